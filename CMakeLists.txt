@@ -1,0 +1,36 @@
+# fsae-auto: real-time high-level control for an autonomous drive-by-wire FSAE car.
+# One library target per folder; executables are thin mains that land in build/bin/.
+cmake_minimum_required(VERSION 3.25)
+project(fsae_auto VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Release, Debug, Asan (ASan+UBSan) or Tsan" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FsaeBuildTypes)
+include(FsaeTargets)
+include(FsaeDependencies)
+
+enable_testing()
+
+# Order follows the dependency direction: config and ipc underneath, rt on them, the rest on top.
+add_subdirectory(config)
+add_subdirectory(ipc)
+add_subdirectory(rt)
+add_subdirectory(drivers)
+add_subdirectory(estimation)
+add_subdirectory(control)
+add_subdirectory(safety)
+add_subdirectory(operator)
+add_subdirectory(sim)
+add_subdirectory(tests)

@@ -1,0 +1,49 @@
+# Helpers that give every target of ours the same standard, warnings and output place.
+
+# Strict warnings apply to our code only; third-party headers come in as SYSTEM includes.
+function(fsae_strict_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+endfunction()
+
+# fsae_library(NAME SOURCES... [DEPS ...]) : a static library for one folder.
+function(fsae_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(${name} STATIC ${ARG_SOURCES})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    fsae_strict_warnings(${name})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+    target_compile_features(${name} INTERFACE cxx_std_20)
+  endif()
+  add_library(fsae::${name} ALIAS ${name})
+endfunction()
+
+# fsae_executable(NAME SOURCES... DEPS ...) : a thin main, output in build/bin/.
+function(fsae_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  fsae_strict_warnings(${name})
+endfunction()
+
+# fsae_test(NAME SOURCES... DEPS ... LABELS unit|integration) : a GoogleTest binary registered
+# with CTest; each test case becomes its own CTest entry carrying the labels.
+function(fsae_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  fsae_strict_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,2 @@
+# config/ library: see config/README.md
+fsae_library(fsae_config)

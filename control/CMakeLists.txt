@@ -1,0 +1,1 @@
+fsae_library(fsae_control)
