@@ -97,7 +97,9 @@ class Param {
   }
 
   // Precondition: value holds the alternative of spec().kind and lies in its range.
-  void store(Cfg& cfg, const Value& value) const {
+  // noinline: inlined into a caller that holds a Cfg with no string field, g++ 12 -O3 flags the
+  // (unreachable) std::string alternative with a false -Warray-bounds.
+  [[gnu::noinline]] void store(Cfg& cfg, const Value& value) const {
     std::visit(
         [&](auto member) {
           using T = std::remove_reference_t<decltype(cfg.*member)>;
@@ -110,7 +112,7 @@ class Param {
         field_);
   }
 
-  Value fetch(const Cfg& cfg) const {
+  [[gnu::noinline]] Value fetch(const Cfg& cfg) const {
     return std::visit(
         [&](auto member) -> Value {
           using T = std::remove_cvref_t<decltype(cfg.*member)>;

@@ -1,0 +1,54 @@
+#pragma once
+// `fsae-control --loop-only`: the real loop machinery (RT thread, absolute-time releases,
+// statistics, RT logging) with no sensors, for measuring wake-up jitter and deadline misses.
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "control/app/loop_only_params.hpp"
+#include "rt/latency_histogram.hpp"
+#include "rt/loop_params.hpp"
+#include "rt/periodic_loop.hpp"
+#include "rt/rt_log.hpp"
+#include "rt/thread_setup.hpp"
+
+namespace fsae::control {
+
+struct LoopOnlyResult {
+  double rate_hz = 0;
+  rt::LatencySummary wake_latency;
+  rt::LatencySummary compute;
+  rt::LoopCounters counters;
+  std::int64_t heap_calls_after_warmup = 0;
+  std::int64_t page_faults_after_warmup = 0;
+  bool heap_counting_active = false;
+  bool warmup_completed = false;  // false when the run ended before warm-up did
+  rt::RtSetupReport setup;
+};
+
+class LoopOnlyJob {
+ public:
+  LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job);
+
+  // Runs the loop on its own RT thread until the duration passes or stop_requested is set.
+  // Blocks. Throws std::runtime_error when require_rt is set and a set-up step failed.
+  LoopOnlyResult run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested);
+
+  // The pooled wake-up latency histogram of the last run (for --histogram-file).
+  [[nodiscard]] const rt::LatencyHistogram& wake_latency() const { return accounting_.wake_latency(); }
+
+ private:
+  rt::LoopParams loop_;
+  LoopOnlyParams job_;
+  rt::LoopAccounting accounting_;
+};
+
+// The report of the schema: rate, cycles, wake latency and compute percentiles in µs,
+// deadline misses, overruns, heap calls and page faults after warm-up; plus the set-up steps.
+nlohmann::ordered_json to_report_json(const LoopOnlyResult& result);
+
+}  // namespace fsae::control

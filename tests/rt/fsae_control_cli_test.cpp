@@ -1,0 +1,101 @@
+// Runs the fsae-control binary as a user would and checks what it writes and prints.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct ProcessRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+ProcessRun run_control(const std::string& args) {
+  const std::string cmd = std::string(FSAE_CONTROL_BIN) + " " + args + " 2>&1";
+  ProcessRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("fsae_cli_" + std::to_string(getpid()) + "_" + name);
+}
+
+TEST(FsaeControlCli, LoopOnlyWritesTheReport) {
+  const auto report = temp_path("report.json");
+  const auto hist = temp_path("hist.txt");
+  const ProcessRun r = run_control("--loop-only --rate-hz 1000 --duration-s 0.3 --priority 0 --set loop.warmup_s=0.1 "
+                    "--report-json " + report.string() + " --histogram-file " + hist.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["rate_hz"], 1000.0);
+  EXPECT_EQ(j["cycles"], 300);
+  EXPECT_EQ(j["heap_calls_after_warmup"], 0);
+  EXPECT_EQ(j["page_faults_after_warmup"], 0);
+  EXPECT_TRUE(std::filesystem::exists(hist));
+  EXPECT_FALSE(std::filesystem::exists(report.string() + ".tmp"));
+  std::filesystem::remove(report);
+  std::filesystem::remove(hist);
+}
+
+TEST(FsaeControlCli, OutOfRangeRateIsRejectedWithKeyAndRange) {
+  const ProcessRun r = run_control("--loop-only --rate-hz 20000 --duration-s 0.1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("loop.rate_hz"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("10000"), std::string::npos) << r.output;
+}
+
+TEST(FsaeControlCli, BadConfigFileNamesFileLineAndKey) {
+  const auto cfg = temp_path("bad.toml");
+  std::ofstream(cfg) << "[loop]\nrate_hz = 100.0\nfifo_prio = 3\n";
+  const ProcessRun r = run_control("--loop-only --config " + cfg.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(cfg.filename().string() + ":3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fifo_prio"), std::string::npos) << r.output;
+  std::filesystem::remove(cfg);
+}
+
+TEST(FsaeControlCli, PrintConfigShowsUnitsAndIsLoadableAgain) {
+  const ProcessRun r = run_control("--print-config --rate-hz 250");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("rate_hz = 250"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Hz"), std::string::npos);
+  const auto cfg = temp_path("printed.toml");
+  std::ofstream(cfg) << r.output;
+  const ProcessRun again = run_control("--print-config --config " + cfg.string());
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  // The values must survive the trip; the comments may say where each came from.
+  const auto values_only = [](const std::string& text) {
+    std::string out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line[0] != '#') out += line + "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(values_only(again.output), values_only(r.output));
+  std::filesystem::remove(cfg);
+}
+
+TEST(FsaeControlCli, WithoutLoopOnlyItSaysWhatIsAvailable) {
+  const ProcessRun r = run_control("");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--loop-only"), std::string::npos) << r.output;
+}
+
+}  // namespace
