@@ -26,8 +26,12 @@ inline void count_free(const volatile void* p) noexcept {
 }  // namespace
 
 namespace fsae::rt {
-HeapCalls thread_heap_calls() noexcept { return {t_counters.allocations, t_counters.frees}; }
-bool alloc_counting_active() noexcept { return g_seen_allocation.load(std::memory_order_relaxed); }
+HeapCalls thread_heap_calls() noexcept {
+  return {t_counters.allocations, t_counters.frees};
+}
+bool alloc_counting_active() noexcept {
+  return g_seen_allocation.load(std::memory_order_relaxed);
+}
 }  // namespace fsae::rt
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
@@ -36,8 +40,12 @@ bool alloc_counting_active() noexcept { return g_seen_allocation.load(std::memor
 #include <sanitizer/allocator_interface.h>
 
 namespace {
-void on_malloc(const volatile void*, std::size_t) { count_allocation(); }
-void on_free(const volatile void* p) { count_free(p); }
+void on_malloc(const volatile void*, std::size_t) {
+  count_allocation();
+}
+void on_free(const volatile void* p) {
+  count_free(p);
+}
 [[gnu::constructor]] void install_hooks() {
   __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
 }

@@ -4,7 +4,11 @@
 
 namespace fsae::rt {
 
-[[gnu::weak]] HeapCalls thread_heap_calls() noexcept { return {}; }
-[[gnu::weak]] bool alloc_counting_active() noexcept { return false; }
+[[gnu::weak]] HeapCalls thread_heap_calls() noexcept {
+  return {};
+}
+[[gnu::weak]] bool alloc_counting_active() noexcept {
+  return false;
+}
 
 }  // namespace fsae::rt

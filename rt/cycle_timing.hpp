@@ -9,9 +9,9 @@
 namespace fsae::rt {
 
 struct CyclePlan {
-  std::int64_t next_release_ns = 0;  // absolute CLOCK_MONOTONIC time of the next wake-up
-  bool deadline_missed = false;      // the work ended after the release that followed it
-  std::int64_t skipped_releases = 0; // releases dropped because they were already in the past
+  std::int64_t next_release_ns = 0;   // absolute CLOCK_MONOTONIC time of the next wake-up
+  bool deadline_missed = false;       // the work ended after the release that followed it
+  std::int64_t skipped_releases = 0;  // releases dropped because they were already in the past
 };
 
 // release_ns: this cycle's planned release; work_end_ns: when its work finished.

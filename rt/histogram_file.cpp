@@ -67,7 +67,8 @@ void read_histogram_file(const std::filesystem::path& path, LatencyHistogram& in
     if (bucket > std::numeric_limits<std::uint32_t>::max()) fail(path, line_no, "bucket too large");
     local.add_bucket_count(static_cast<std::uint32_t>(bucket), static_cast<std::uint64_t>(count));
   }
-  if (overflows > 0) local.add_bucket_count(local.bound_us(), static_cast<std::uint64_t>(overflows));
+  if (overflows > 0)
+    local.add_bucket_count(local.bound_us(), static_cast<std::uint64_t>(overflows));
   if (local.count() > 0 && min_us >= 0 && max_us >= min_us) {
     local.set_exact_extremes_ns(min_us * 1000, max_us * 1000);
   }

@@ -5,9 +5,7 @@
 namespace fsae::rt {
 
 LoopAccounting::LoopAccounting(std::int64_t period_ns, std::uint32_t histogram_bound_us)
-    : period_ns_(period_ns),
-      wake_latency_(histogram_bound_us),
-      compute_time_(histogram_bound_us) {
+    : period_ns_(period_ns), wake_latency_(histogram_bound_us), compute_time_(histogram_bound_us) {
   if (period_ns <= 0) throw std::invalid_argument("LoopAccounting: period_ns must be positive");
 }
 

@@ -1,7 +1,8 @@
+#include "rt/rt_log.hpp"
+
 #include <fmt/args.h>
 #include <fmt/format.h>
 
-#include "rt/rt_log.hpp"
 #include "rt/rt_log_drain.hpp"
 
 namespace fsae::rt {
@@ -13,10 +14,18 @@ std::string format_rt_log_message(const RtLogRecord& record) {
   for (std::size_t i = 0; i < n; ++i) {
     const RtLogArg& a = record.args[i];
     switch (a.kind) {
-      case RtLogArg::Kind::kSigned: store.push_back(a.value.i); break;
-      case RtLogArg::Kind::kUnsigned: store.push_back(a.value.u); break;
-      case RtLogArg::Kind::kReal: store.push_back(a.value.d); break;
-      case RtLogArg::Kind::kNone: store.push_back("?"); break;
+      case RtLogArg::Kind::kSigned:
+        store.push_back(a.value.i);
+        break;
+      case RtLogArg::Kind::kUnsigned:
+        store.push_back(a.value.u);
+        break;
+      case RtLogArg::Kind::kReal:
+        store.push_back(a.value.d);
+        break;
+      case RtLogArg::Kind::kNone:
+        store.push_back("?");
+        break;
     }
   }
   try {
@@ -29,11 +38,16 @@ std::string format_rt_log_message(const RtLogRecord& record) {
 namespace {
 spdlog::level::level_enum to_spdlog(LogLevel level) {
   switch (level) {
-    case LogLevel::kTrace: return spdlog::level::trace;
-    case LogLevel::kDebug: return spdlog::level::debug;
-    case LogLevel::kInfo: return spdlog::level::info;
-    case LogLevel::kWarn: return spdlog::level::warn;
-    case LogLevel::kError: return spdlog::level::err;
+    case LogLevel::kTrace:
+      return spdlog::level::trace;
+    case LogLevel::kDebug:
+      return spdlog::level::debug;
+    case LogLevel::kInfo:
+      return spdlog::level::info;
+    case LogLevel::kWarn:
+      return spdlog::level::warn;
+    case LogLevel::kError:
+      return spdlog::level::err;
   }
   return spdlog::level::info;
 }
@@ -51,7 +65,9 @@ RtLogDrain::RtLogDrain(RtLog& log, std::shared_ptr<spdlog::logger> logger,
   });
 }
 
-RtLogDrain::~RtLogDrain() { stop(); }
+RtLogDrain::~RtLogDrain() {
+  stop();
+}
 
 void RtLogDrain::stop() {
   stop_.store(true, std::memory_order_release);

@@ -11,11 +11,11 @@ RtThread::RtThread(std::string name, const RtThreadConfig& config, std::size_t s
   // The prefault runs on this very stack: leave room for the set-up and the body's own frames.
   constexpr std::size_t kHeadroomBytes = 64 * 1024;
   if (config.prefault_stack_bytes + kHeadroomBytes > stack_bytes) {
-    throw std::invalid_argument("RtThread '" + name_ + "': stack prefault of " +
-                                std::to_string(config.prefault_stack_bytes / 1024) +
-                                " KiB needs a stack of at least " +
-                                std::to_string((config.prefault_stack_bytes + kHeadroomBytes) / 1024) +
-                                " KiB, got " + std::to_string(stack_bytes / 1024) + " KiB");
+    throw std::invalid_argument(
+        "RtThread '" + name_ + "': stack prefault of " +
+        std::to_string(config.prefault_stack_bytes / 1024) + " KiB needs a stack of at least " +
+        std::to_string((config.prefault_stack_bytes + kHeadroomBytes) / 1024) + " KiB, got " +
+        std::to_string(stack_bytes / 1024) + " KiB");
   }
   pthread_attr_t attr;
   pthread_attr_init(&attr);
@@ -32,7 +32,9 @@ RtThread::RtThread(std::string name, const RtThreadConfig& config, std::size_t s
   joinable_ = true;
 }
 
-RtThread::~RtThread() { join(); }
+RtThread::~RtThread() {
+  join();
+}
 
 void RtThread::join() {
   if (!joinable_) return;

@@ -152,8 +152,8 @@ RtSetupReport setup_current_thread(const RtThreadConfig& config) {
   report.steps.push_back(set_affinity(config.cpu));
   report.steps.push_back(set_fifo(config.fifo_priority));
   prefault_stack(config.prefault_stack_bytes);
-  report.steps.push_back(ok("prefault_stack",
-                            std::to_string(config.prefault_stack_bytes / 1024) + " KiB touched"));
+  report.steps.push_back(
+      ok("prefault_stack", std::to_string(config.prefault_stack_bytes / 1024) + " KiB touched"));
   return report;
 }
 

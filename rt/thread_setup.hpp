@@ -13,9 +13,9 @@
 namespace fsae::rt {
 
 struct RtThreadConfig {
-  int fifo_priority = 80;        // SCHED_FIFO priority 1..99; 0 keeps SCHED_OTHER
-  int cpu = -1;                  // pin to this CPU; -1 leaves affinity alone
-  bool lock_memory = true;       // mlockall(MCL_CURRENT | MCL_FUTURE) + malloc tuning
+  int fifo_priority = 80;   // SCHED_FIFO priority 1..99; 0 keeps SCHED_OTHER
+  int cpu = -1;             // pin to this CPU; -1 leaves affinity alone
+  bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) + malloc tuning
   std::size_t prefault_stack_bytes = 256 * 1024;
   std::size_t prefault_heap_bytes = 8 * 1024 * 1024;
   bool hold_cpu_dma_latency = true;  // open /dev/cpu_dma_latency, write 0, keep it open
@@ -25,7 +25,7 @@ struct RtThreadConfig {
 enum class StepResult { kOk, kSkipped, kFailed };
 
 struct StepStatus {
-  std::string step;    // e.g. "sched_fifo"
+  std::string step;  // e.g. "sched_fifo"
   StepResult result = StepResult::kSkipped;
   std::string detail;  // what was done, or the errno text of the failure
 };

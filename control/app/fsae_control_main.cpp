@@ -21,7 +21,9 @@
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
 
 // Writes beside the target then renames, so a reader never sees a half-written report.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
@@ -90,8 +92,7 @@ int main(int argc, char** argv) {
     fsae::rt::RtLogDrain drain(rt_log, logger);
     fsae::control::LoopOnlyJob loop_job(loop, job);
     logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
-                 loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu,
-                 job.synthetic_load_us);
+                 loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu, job.synthetic_load_us);
     const fsae::control::LoopOnlyResult result = loop_job.run_blocking(rt_log, g_stop);
     drain.stop();
     for (const auto& step : result.setup.steps) {

@@ -11,9 +11,12 @@ namespace {
 
 const char* result_name(rt::StepResult r) {
   switch (r) {
-    case rt::StepResult::kOk: return "ok";
-    case rt::StepResult::kSkipped: return "skipped";
-    case rt::StepResult::kFailed: return "failed";
+    case rt::StepResult::kOk:
+      return "ok";
+    case rt::StepResult::kSkipped:
+      return "skipped";
+    case rt::StepResult::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -33,9 +36,9 @@ LoopOnlyJob::LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job)
       accounting_(rt::period_ns(loop), static_cast<std::uint32_t>(loop.histogram_bound_us)) {
   // RtThread needs 64 KiB of headroom above the prefault; say it in config terms here.
   if (loop.prefault_stack_kib + 64 > loop.stack_kib) {
-    throw std::invalid_argument("loop.prefault_stack_kib (" + std::to_string(loop.prefault_stack_kib) +
-                                ") must be at least 64 below loop.stack_kib (" +
-                                std::to_string(loop.stack_kib) + ")");
+    throw std::invalid_argument(
+        "loop.prefault_stack_kib (" + std::to_string(loop.prefault_stack_kib) +
+        ") must be at least 64 below loop.stack_kib (" + std::to_string(loop.stack_kib) + ")");
   }
 }
 
@@ -52,7 +55,8 @@ LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>
 
   const std::int64_t period = accounting_.period_ns();
   const auto max_cycles = static_cast<std::int64_t>(std::llround(job_.duration_s * loop_.rate_hz));
-  const auto warmup_cycles = static_cast<std::int64_t>(std::llround(loop_.warmup_s * loop_.rate_hz));
+  const auto warmup_cycles =
+      static_cast<std::int64_t>(std::llround(loop_.warmup_s * loop_.rate_hz));
   const auto load_ns = static_cast<std::int64_t>(std::llround(job_.synthetic_load_us * 1000.0));
   const auto stack_bytes = static_cast<std::size_t>(loop_.stack_kib) * 1024U;
   const bool process_ok = result.setup.all_ok();

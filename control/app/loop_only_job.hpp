@@ -2,10 +2,9 @@
 // `fsae-control --loop-only`: the real loop machinery (RT thread, absolute-time releases,
 // statistics, RT logging) with no sensors, for measuring wake-up jitter and deadline misses.
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -39,7 +38,9 @@ class LoopOnlyJob {
   LoopOnlyResult run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested);
 
   // The pooled wake-up latency histogram of the last run (for --histogram-file).
-  [[nodiscard]] const rt::LatencyHistogram& wake_latency() const { return accounting_.wake_latency(); }
+  [[nodiscard]] const rt::LatencyHistogram& wake_latency() const {
+    return accounting_.wake_latency();
+  }
 
  private:
   rt::LoopParams loop_;

@@ -3,11 +3,10 @@
 // the pooled histograms as plot data. Used by scripts/measure-jitter.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -37,9 +36,9 @@ double ratio(double ours, double theirs) {
 }
 
 nlohmann::json to_json(const LatencySummary& s) {
-  return {{"cycles", s.count},  {"min", s.min_us},     {"p50", s.p50_us},
-          {"p99", s.p99_us},    {"p999", s.p999_us},   {"p9999", s.p9999_us},
-          {"max", s.max_us},    {"overflows", s.overflows}};
+  return {{"cycles", s.count}, {"min", s.min_us},         {"p50", s.p50_us},
+          {"p99", s.p99_us},   {"p999", s.p999_us},       {"p9999", s.p9999_us},
+          {"max", s.max_us},   {"overflows", s.overflows}};
 }
 
 }  // namespace
@@ -85,25 +84,29 @@ int main(int argc, char** argv) {
                 ratio(sa.max_us, sb.max_us), target_ratio,
                 (r99 >= 0 && r99 <= target_ratio) ? "met" : "NOT met");
 
-    nlohmann::json counters = {{"deadline_misses", 0}, {"overruns", 0},
-                               {"heap_calls_after_warmup", 0}, {"page_faults_after_warmup", 0}};
+    nlohmann::json counters = {{"deadline_misses", 0},
+                               {"overruns", 0},
+                               {"heap_calls_after_warmup", 0},
+                               {"page_faults_after_warmup", 0}};
     for (const auto& f : ours_reports) {
       std::ifstream in(f);
       if (!in) throw std::runtime_error(f + ": cannot open");
       const nlohmann::json j = nlohmann::json::parse(in);
       for (auto& [key, total] : counters.items()) {
         // null means the run ended inside its warm-up: nothing was counted.
-        if (j.contains(key) && !j[key].is_null()) total = total.get<std::int64_t>() + j[key].get<std::int64_t>();
+        if (j.contains(key) && !j[key].is_null())
+          total = total.get<std::int64_t>() + j[key].get<std::int64_t>();
       }
     }
     if (!ours_reports.empty()) {
-      std::printf("%8.0f  fsae-control over %zu runs: %lld deadline misses, %lld overruns, "
-                  "%lld heap calls and %lld page faults after warm-up\n",
-                  rate_hz, ours_reports.size(),
-                  static_cast<long long>(counters["deadline_misses"].get<std::int64_t>()),
-                  static_cast<long long>(counters["overruns"].get<std::int64_t>()),
-                  static_cast<long long>(counters["heap_calls_after_warmup"].get<std::int64_t>()),
-                  static_cast<long long>(counters["page_faults_after_warmup"].get<std::int64_t>()));
+      std::printf(
+          "%8.0f  fsae-control over %zu runs: %lld deadline misses, %lld overruns, "
+          "%lld heap calls and %lld page faults after warm-up\n",
+          rate_hz, ours_reports.size(),
+          static_cast<long long>(counters["deadline_misses"].get<std::int64_t>()),
+          static_cast<long long>(counters["overruns"].get<std::int64_t>()),
+          static_cast<long long>(counters["heap_calls_after_warmup"].get<std::int64_t>()),
+          static_cast<long long>(counters["page_faults_after_warmup"].get<std::int64_t>()));
     }
 
     if (!plot_data.empty()) {
@@ -118,8 +121,12 @@ int main(int argc, char** argv) {
         if (ba[i] != 0 || bb[i] != 0) last = i;
       }
       for (std::size_t i = 0; i <= last; ++i) {
-        out << i << ' ' << static_cast<double>(ba[i]) / static_cast<double>(std::max<std::uint64_t>(a.count(), 1))
-            << ' ' << static_cast<double>(bb[i]) / static_cast<double>(std::max<std::uint64_t>(b.count(), 1))
+        out << i << ' '
+            << static_cast<double>(ba[i]) /
+                   static_cast<double>(std::max<std::uint64_t>(a.count(), 1))
+            << ' '
+            << static_cast<double>(bb[i]) /
+                   static_cast<double>(std::max<std::uint64_t>(b.count(), 1))
             << '\n';
       }
     }

@@ -1,1 +1,5 @@
-# tests for bench
+# Benchmarks: built with the tests, never registered with CTest (their figures are not
+# pass/fail on a shared VM). Output lands in <build>/bin/.
+fsae_executable(fsae-bench-ring
+  SOURCES bench_ring.cpp
+  DEPS fsae::fsae_ipc Boost::headers CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

@@ -16,7 +16,9 @@ namespace {
 // Keeps the optimiser from removing an allocation whose result is unused (osrf issue #14).
 void* volatile g_sink = nullptr;
 
-TEST(AllocGuard, IsActiveWhenLinked) { EXPECT_TRUE(alloc_counting_active()); }
+TEST(AllocGuard, IsActiveWhenLinked) {
+  EXPECT_TRUE(alloc_counting_active());
+}
 
 TEST(AllocGuard, CountsMallocAndFree) {
   const HeapCalls before = thread_heap_calls();
@@ -89,7 +91,8 @@ TEST(AllocGuard, NonAllocatingCodeCountsZero) {
 TEST(PageFaults, FreshPagesFaultAndTouchedPagesDoNot) {
   const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   constexpr std::size_t kPages = 64;
-  void* mem = mmap(nullptr, kPages * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* mem =
+      mmap(nullptr, kPages * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   ASSERT_NE(mem, MAP_FAILED);
   auto* bytes = static_cast<volatile unsigned char*>(mem);
   const PageFaults before = thread_page_faults();

@@ -38,8 +38,10 @@ std::filesystem::path temp_path(const std::string& name) {
 TEST(FsaeControlCli, LoopOnlyWritesTheReport) {
   const auto report = temp_path("report.json");
   const auto hist = temp_path("hist.txt");
-  const ProcessRun r = run_control("--loop-only --rate-hz 1000 --duration-s 0.3 --priority 0 --set loop.warmup_s=0.1 "
-                    "--report-json " + report.string() + " --histogram-file " + hist.string());
+  const ProcessRun r = run_control(
+      "--loop-only --rate-hz 1000 --duration-s 0.3 --priority 0 --set loop.warmup_s=0.1 "
+      "--report-json " +
+      report.string() + " --histogram-file " + hist.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(report);
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -11,8 +11,8 @@ namespace {
 
 class HistogramFile : public ::testing::Test {
  protected:
-  std::filesystem::path path_ = std::filesystem::temp_directory_path() /
-                                ("fsae_hist_" + std::to_string(getpid()) + ".txt");
+  std::filesystem::path path_ =
+      std::filesystem::temp_directory_path() / ("fsae_hist_" + std::to_string(getpid()) + ".txt");
   void TearDown() override { std::filesystem::remove(path_); }
   void write(const std::string& text) { std::ofstream(path_) << text; }
 };

@@ -5,15 +5,17 @@
 namespace fsae::rt {
 namespace {
 
-TEST(LatencyHistogram, RejectsZeroBound) { EXPECT_THROW(LatencyHistogram(0), std::invalid_argument); }
+TEST(LatencyHistogram, RejectsZeroBound) {
+  EXPECT_THROW(LatencyHistogram(0), std::invalid_argument);
+}
 
 TEST(LatencyHistogram, BucketsAreOneMicrosecondWideAndTruncate) {
   LatencyHistogram h(10);
-  h.record_ns(999);   // bucket 0
-  h.record_ns(1000);  // bucket 1
-  h.record_ns(1999);  // bucket 1
-  h.record_ns(9999);  // bucket 9, the last regular one
-  h.record_ns(10000); // overflow: at the bound
+  h.record_ns(999);    // bucket 0
+  h.record_ns(1000);   // bucket 1
+  h.record_ns(1999);   // bucket 1
+  h.record_ns(9999);   // bucket 9, the last regular one
+  h.record_ns(10000);  // overflow: at the bound
   const auto b = h.buckets();
   ASSERT_EQ(b.size(), 11U);
   EXPECT_EQ(b[0], 1U);

@@ -9,10 +9,10 @@ rt::LoopParams fast_params() {
   rt::LoopParams p = rt::loop_section().defaults();
   p.rate_hz = 1000.0;
   p.warmup_s = 0.1;
-  p.fifo_priority = 0;        // tests run beside other tests: no RT priority needed here
+  p.fifo_priority = 0;  // tests run beside other tests: no RT priority needed here
   p.prefault_heap_kib = 1024;
   p.hold_cpu_dma_latency = false;
-  p.lock_memory = false;      // mlockall(MCL_FUTURE) would outlive the test in this process
+  p.lock_memory = false;  // mlockall(MCL_FUTURE) would outlive the test in this process
   return p;
 }
 

@@ -98,7 +98,9 @@ TEST(ThreadSetup, StackTooSmallForThePrefaultIsRefused) {
   EXPECT_FALSE(ran);
 }
 
-TEST(ThreadSetup, KernelModelIsNamed) { EXPECT_FALSE(kernel_preempt_model().empty()); }
+TEST(ThreadSetup, KernelModelIsNamed) {
+  EXPECT_FALSE(kernel_preempt_model().empty());
+}
 
 }  // namespace
 }  // namespace fsae::rt
