@@ -37,7 +37,10 @@ bool alloc_counting_active() noexcept {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 // The sanitizer runtime owns malloc; interposing it would break its bookkeeping. Its allocator
 // calls these hooks for every allocation and deallocation, operator new and delete included.
-#include <sanitizer/allocator_interface.h>
+// Declared here because g++ 12 ships no sanitizer headers; libasan and libtsan define it.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, std::size_t),
+    void (*free_hook)(const volatile void*));
 
 namespace {
 void on_malloc(const volatile void*, std::size_t) {
