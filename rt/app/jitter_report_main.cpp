@@ -10,12 +10,32 @@
 #include <string>
 #include <vector>
 
+#include "config/cli.hpp"
 #include "rt/histogram_file.hpp"
 
 namespace {
 
 using fsae::rt::LatencyHistogram;
 using fsae::rt::LatencySummary;
+
+struct ReportParams {
+  int64_t bound_us;
+  double target_p99_ratio;
+};
+
+const fsae::config::Section<ReportParams>& report_section() {
+  using P = ReportParams;
+  static const fsae::config::Section<P> section{
+      "jitter_report",
+      {
+          fsae::config::integer("bound_us", &P::bound_us, "us", 100, 1000000, 20000,
+                                "Histogram bound the runs were recorded with"),
+          // The issue-2 target: our loop's p99 wake-up latency within 10 % of cyclictest's.
+          fsae::config::real("target_p99_ratio", &P::target_p99_ratio, "", 0.1, 100.0, 1.1,
+                             "Target for p99 ours/cyclictest"),
+      }};
+  return section;
+}
 
 LatencyHistogram pool(const std::vector<std::string>& files, std::uint32_t bound_us) {
   LatencyHistogram h(bound_us);
@@ -45,26 +65,40 @@ nlohmann::json to_json(const LatencySummary& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Compare pooled wake-up latency histograms of fsae-control and cyclictest"};
+  fsae::config::CliOptions config_options;
+  fsae::config::add_config_options(app, config_options);
   double rate_hz = 0;
-  std::uint32_t bound_us = 20000;
-  double target_ratio = 1.1;
   bool header = false;
   std::vector<std::string> ours;
   std::vector<std::string> cyclictest;
   std::vector<std::string> ours_reports;
   std::string plot_data;
   std::string json_file;
-  app.add_option("--rate-hz", rate_hz, "Loop rate of these runs")->required();
-  app.add_option("--bound-us", bound_us, "Histogram bound of the runs (us)");
-  app.add_option("--ours", ours, "Histogram files of fsae-control --loop-only runs")->required();
-  app.add_option("--cyclictest", cyclictest, "Histogram files of cyclictest runs")->required();
-  app.add_option("--target-p99-ratio", target_ratio, "Target for p99 ours/cyclictest");
+  app.add_option("--rate-hz", rate_hz, "Loop rate of these runs (a label for the table)");
+  app.add_option("--ours", ours, "Histogram files of fsae-control --loop-only runs");
+  app.add_option("--cyclictest", cyclictest, "Histogram files of cyclictest runs");
   app.add_option("--ours-report", ours_reports,
                  "fsae-control --report-json files: their counters are summed and printed");
   app.add_option("--plot-data", plot_data, "Write 'bucket_us ours cyclictest' columns here");
   app.add_option("--json", json_file, "Append a JSON line with both summaries here");
   app.add_flag("--header", header, "Print the table header first");
   CLI11_PARSE(app, argc, argv);
+
+  ReportParams params{};
+  fsae::config::Loader loader;
+  loader.bind(report_section(), params);
+  try {
+    if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-jitter-report: %s\n", e.what());
+    return 2;
+  }
+  if (ours.empty() || cyclictest.empty()) {
+    std::fprintf(stderr, "fsae-jitter-report: give histogram files with --ours and --cyclictest\n");
+    return 2;
+  }
+  const auto bound_us = static_cast<std::uint32_t>(params.bound_us);
+  const double target_ratio = params.target_p99_ratio;
 
   try {
     const LatencyHistogram a = pool(ours, bound_us);

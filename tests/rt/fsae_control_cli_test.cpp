@@ -30,6 +30,16 @@ ProcessRun run_control(const std::string& args) {
   return r;
 }
 
+// A printed config without its comments (they say where each value came from).
+std::string values_only(const std::string& text) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != '#') out += line + "\n";
+  }
+  return out;
+}
+
 std::filesystem::path temp_path(const std::string& name) {
   return std::filesystem::temp_directory_path() /
          ("fsae_cli_" + std::to_string(getpid()) + "_" + name);
@@ -82,16 +92,17 @@ TEST(FsaeControlCli, PrintConfigShowsUnitsAndIsLoadableAgain) {
   const ProcessRun again = run_control("--print-config --config " + cfg.string());
   EXPECT_EQ(again.exit_code, 0) << again.output;
   // The values must survive the trip; the comments may say where each came from.
-  const auto values_only = [](const std::string& text) {
-    std::string out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-      if (!line.empty() && line[0] != '#') out += line + "\n";
-    }
-    return out;
-  };
   EXPECT_EQ(values_only(again.output), values_only(r.output));
   std::filesystem::remove(cfg);
+}
+
+// The shipped example must load, and must still say the defaults: regenerate it with
+// `build/bin/fsae-control --print-config > config/fsae-control.toml` when parameters change.
+TEST(FsaeControlCli, ShippedConfigLoadsAndMatchesTheDefaults) {
+  const ProcessRun shipped = run_control("--print-config --config config/fsae-control.toml");
+  ASSERT_EQ(shipped.exit_code, 0) << shipped.output;
+  const ProcessRun defaults = run_control("--print-config");
+  EXPECT_EQ(values_only(shipped.output), values_only(defaults.output));
 }
 
 TEST(FsaeControlCli, WithoutLoopOnlyItSaysWhatIsAvailable) {
