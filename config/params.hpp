@@ -152,19 +152,11 @@ Param<Cfg> real(std::string_view key, double Cfg::*field, std::string_view unit,
   return Param<Cfg>(std::move(spec), field);
 }
 
-template <class Cfg>
-Param<Cfg> integer(std::string_view key, int64_t Cfg::*field, std::string_view unit, int64_t min,
-                   int64_t max, int64_t default_value, std::string_view description) {
-  ParamSpec spec = detail::make_spec(key, Kind::integer, unit, default_value, description);
-  spec.int_min = min;
-  spec.int_max = max;
-  return Param<Cfg>(std::move(spec), field);
-}
-
-// For int fields; Section rejects a range that does not fit int.
-template <class Cfg>
-Param<Cfg> integer(std::string_view key, int Cfg::*field, std::string_view unit, int64_t min,
-                   int64_t max, int64_t default_value, std::string_view description) {
+// For int64_t and int fields; Section rejects an int field whose range does not fit int.
+template <class Cfg, class Int>
+requires std::is_same_v<Int, int64_t> || std::is_same_v<Int, int> Param<Cfg> integer(
+    std::string_view key, Int Cfg::*field, std::string_view unit, int64_t min, int64_t max,
+    int64_t default_value, std::string_view description) {
   ParamSpec spec = detail::make_spec(key, Kind::integer, unit, default_value, description);
   spec.int_min = min;
   spec.int_max = max;
