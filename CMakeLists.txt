@@ -23,11 +23,18 @@ include(FsaeDependencies)
 
 enable_testing()
 
+# FSAE_FUZZ (clang only, scripts/fuzz): build just the parsers and their libFuzzer targets.
+option(FSAE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+
 # Order follows the dependency direction: config and ipc underneath, rt on them, the rest on top.
 add_subdirectory(config)
 add_subdirectory(ipc)
 add_subdirectory(rt)
 add_subdirectory(drivers)
+if(FSAE_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(estimation)
 add_subdirectory(control)
 add_subdirectory(safety)

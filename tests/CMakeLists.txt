@@ -3,4 +3,6 @@
 add_subdirectory(config)
 add_subdirectory(ipc)
 add_subdirectory(rt)
+add_subdirectory(drivers)
+add_subdirectory(fuzz)
 add_subdirectory(bench)

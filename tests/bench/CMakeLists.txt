@@ -2,4 +2,4 @@
 # pass/fail on a shared VM). Output lands in <build>/bin/.
 fsae_executable(fsae-bench-ring
   SOURCES bench_ring.cpp
-  DEPS fsae::fsae_ipc Boost::headers CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  DEPS fsae::fsae_ipc fsae::fsae_config Boost::headers CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

@@ -13,20 +13,44 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "config/cli.hpp"
 #include "ring_harness.hpp"
 
 namespace fsae::bench {
 namespace {
 
+// The measured workload, declared once like every other parameter (--config, --print-config,
+// --set bench_ring.KEY=VALUE); the run-mode flags below stay command-line only.
+struct Workload {
+  int rounds;
+  int64_t items;
+  int64_t trips;
+};
+
+const fsae::config::Section<Workload>& workload_section() {
+  using W = Workload;
+  static const fsae::config::Section<W> section{
+      "bench_ring",
+      {
+          fsae::config::integer("rounds", &W::rounds, "", 1, 100, 7, "Rounds of ours/boost pairs"),
+          fsae::config::integer("items", &W::items, "items", 1, 1'000'000'000, 20'000'000,
+                                "8-byte items per throughput run (64-byte runs use a quarter)"),
+          fsae::config::integer("trips", &W::trips, "trips", 1, 1'000'000'000, 1'000'000,
+                                "Round trips per latency run"),
+      }};
+  return section;
+}
+
 struct Options {
   bool quick = false;
-  int rounds = 7;
-  std::uint64_t items = 20'000'000;
-  std::uint64_t trips = 1'000'000;
+  int rounds = 0;
+  std::uint64_t items = 0;
+  std::uint64_t trips = 0;
   std::string json_path;
   std::vector<int> cpus{0, 1};
   std::uint64_t ops = 0;
@@ -191,11 +215,13 @@ int run_ops(const Options& opt) {
 int main(int argc, char** argv) {
   fsae::bench::Options opt;
   CLI::App app{"SpscRing vs boost::lockfree::spsc_queue (same harness)"};
+  fsae::config::CliOptions config_options;
+  fsae::config::add_config_options(app, config_options);
+  std::string rounds, items, trips;
   app.add_flag("--quick", opt.quick, "short run: 3 rounds, 2M items, 100k round trips");
-  app.add_option("--rounds", opt.rounds, "rounds of ours/boost pairs")->check(CLI::Range(1, 100));
-  app.add_option("--items", opt.items, "8-byte items per throughput run (64-byte: a quarter)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--trips", opt.trips, "round trips per latency run")->check(CLI::PositiveNumber);
+  app.add_option("--rounds", rounds, "Same as --set bench_ring.rounds=N");
+  app.add_option("--items", items, "Same as --set bench_ring.items=N");
+  app.add_option("--trips", trips, "Same as --set bench_ring.trips=N");
   app.add_option("--json", opt.json_path, "also write the results as JSON to this file");
   app.add_option("--cpus", opt.cpus, "producer,consumer CPUs")->delimiter(',')->expected(2);
   auto* ops = app.add_option("--ops", opt.ops, "single-thread mode: N push+pop pairs");
@@ -209,17 +235,31 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{fsae::bench::kSmallRing}))
       ->needs(ops);
   CLI11_PARSE(app, argc, argv);
+
+  fsae::bench::Workload workload{};
+  fsae::config::Loader loader;
+  loader.bind(fsae::bench::workload_section(), workload);
+  // --quick sets a short workload first; the file, --set and the shortcuts then override it.
   if (opt.quick) {
-    if (app.count("--rounds") == 0) {
-      opt.rounds = 3;
-    }
-    if (app.count("--items") == 0) {
-      opt.items = 2'000'000;
-    }
-    if (app.count("--trips") == 0) {
-      opt.trips = 100'000;
-    }
+    config_options.overrides.insert(config_options.overrides.begin(),
+                                    {"bench_ring.rounds=3", "bench_ring.items=2000000",
+                                     "bench_ring.trips=100000"});
   }
+  const auto shortcut = [&](const char* key, const std::string& value) {
+    if (!value.empty()) config_options.overrides.push_back(std::string(key) + "=" + value);
+  };
+  shortcut("bench_ring.rounds", rounds);
+  shortcut("bench_ring.items", items);
+  shortcut("bench_ring.trips", trips);
+  try {
+    if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-bench-ring: %s\n", e.what());
+    return 2;
+  }
+  opt.rounds = workload.rounds;
+  opt.items = static_cast<std::uint64_t>(workload.items);
+  opt.trips = static_cast<std::uint64_t>(workload.trips);
   try {
     if (app.count("--ops") > 0) {
       return fsae::bench::run_ops(opt);
