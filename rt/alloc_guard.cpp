@@ -38,9 +38,9 @@ bool alloc_counting_active() noexcept {
 // The sanitizer runtime owns malloc; interposing it would break its bookkeeping. Its allocator
 // calls these hooks for every allocation and deallocation, operator new and delete included.
 // Declared here because g++ 12 ships no sanitizer headers; libasan and libtsan define it.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t),
-    void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 void on_malloc(const volatile void*, std::size_t) {

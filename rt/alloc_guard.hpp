@@ -5,8 +5,9 @@
 // Heap calls are counted by the fsae_alloc_guard object library: linked into a binary it
 // interposes malloc, calloc, realloc, free and the aligned forms (glibc >= 2.34 removed the
 // malloc hooks, research/realtime.md §4.1), or, in sanitizer builds where the sanitizer owns
-// malloc, registers the sanitizer's allocation hooks instead. Without it, counting is inactive
-// and alloc_counting_active() says so.
+// malloc, registers the sanitizer's allocation hooks instead (gcc 12's TSan runs no hooks for
+// posix_memalign and aligned_alloc, so TSan builds miss those). Without it, counting is
+// inactive and alloc_counting_active() says so.
 
 #include <cstdint>
 

@@ -4,6 +4,15 @@
 #include <system_error>
 
 namespace fsae::rt {
+namespace {
+// glibc carves a thread's static TLS out of its stack, and TSan keeps its (large) per-thread
+// state there: without this margin a 512 KiB stack overflows during the prefault.
+#if defined(__SANITIZE_THREAD__)
+constexpr std::size_t kSanitizerStackExtraBytes = 8 * 1024 * 1024;
+#else
+constexpr std::size_t kSanitizerStackExtraBytes = 0;
+#endif
+}  // namespace
 
 RtThread::RtThread(std::string name, const RtThreadConfig& config, std::size_t stack_bytes,
                    Body body)
@@ -19,7 +28,8 @@ RtThread::RtThread(std::string name, const RtThreadConfig& config, std::size_t s
   }
   pthread_attr_t attr;
   pthread_attr_init(&attr);
-  if (const int rc = pthread_attr_setstacksize(&attr, stack_bytes); rc != 0) {
+  if (const int rc = pthread_attr_setstacksize(&attr, stack_bytes + kSanitizerStackExtraBytes);
+      rc != 0) {
     pthread_attr_destroy(&attr);
     throw std::system_error(rc, std::generic_category(),
                             "RtThread '" + name_ + "': stack size " + std::to_string(stack_bytes));

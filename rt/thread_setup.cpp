@@ -157,6 +157,24 @@ RtSetupReport setup_current_thread(const RtThreadConfig& config) {
   return report;
 }
 
+StepStatus keep_off_cpu(int cpu) {
+  if (cpu < 0) return skipped("housekeeping_affinity", "no RT CPU configured");
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (const int rc = pthread_getaffinity_np(pthread_self(), sizeof(set), &set); rc != 0) {
+    return failed("housekeeping_affinity", "read affinity", rc);
+  }
+  CPU_CLR(static_cast<unsigned>(cpu), &set);
+  if (CPU_COUNT(&set) == 0) {
+    return skipped("housekeeping_affinity",
+                   "CPU " + std::to_string(cpu) + " is the only one allowed");
+  }
+  if (const int rc = pthread_setaffinity_np(pthread_self(), sizeof(set), &set); rc != 0) {
+    return failed("housekeeping_affinity", "keep off CPU " + std::to_string(cpu), rc);
+  }
+  return ok("housekeeping_affinity", "main and logger threads kept off CPU " + std::to_string(cpu));
+}
+
 // noinline and a volatile buffer keep the compiler from shrinking or eliding the touch.
 [[gnu::noinline]] void prefault_stack(std::size_t bytes) noexcept {
   constexpr std::size_t kChunk = 16 * 1024;

@@ -62,6 +62,11 @@ RtSetupReport setup_process_memory(const RtThreadConfig& config);
 // Steps for the calling thread: affinity, SCHED_FIFO and stack prefault.
 RtSetupReport setup_current_thread(const RtThreadConfig& config);
 
+// Keeps the calling thread (and the threads it creates later, which inherit its mask) off
+// `cpu`, so housekeeping threads (logger, main) never share the RT loop's CPU. Skipped when
+// cpu < 0 or this is the only CPU allowed.
+StepStatus keep_off_cpu(int cpu);
+
 // Touches `bytes` of the calling thread's stack so later use takes no page fault.
 void prefault_stack(std::size_t bytes) noexcept;
 

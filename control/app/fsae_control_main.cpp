@@ -88,12 +88,16 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
+    // Before any thread starts, so the logger thread inherits the mask; the loop thread then
+    // pins itself onto the RT CPU.
+    const fsae::rt::StepStatus housekeeping = fsae::rt::keep_off_cpu(loop.cpu);
     fsae::rt::RtLog rt_log;
     fsae::rt::RtLogDrain drain(rt_log, logger);
     fsae::control::LoopOnlyJob loop_job(loop, job);
     logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
                  loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu, job.synthetic_load_us);
-    const fsae::control::LoopOnlyResult result = loop_job.run_blocking(rt_log, g_stop);
+    fsae::control::LoopOnlyResult result = loop_job.run_blocking(rt_log, g_stop);
+    result.setup.steps.insert(result.setup.steps.begin(), housekeeping);
     drain.stop();
     for (const auto& step : result.setup.steps) {
       if (step.result == fsae::rt::StepResult::kFailed) {

@@ -56,7 +56,14 @@ TEST(AllocGuard, CountsCallocReallocPosixMemalign) {
   ASSERT_EQ(posix_memalign(&m, 64, 100), 0);
   g_sink = m;
   std::free(m);
-  EXPECT_EQ((thread_heap_calls() - before).allocations, 3U);
+  // gcc 12's TSan runtime does not run the allocation hooks for aligned C allocations
+  // (posix_memalign, aligned_alloc; checked 2026-12-14), so TSan builds see one fewer.
+#if defined(__SANITIZE_THREAD__)
+  constexpr std::uint64_t kAlignedCallsSeen = 0;
+#else
+  constexpr std::uint64_t kAlignedCallsSeen = 1;
+#endif
+  EXPECT_EQ((thread_heap_calls() - before).allocations, 2U + kAlignedCallsSeen);
 }
 
 TEST(AllocGuard, CountsPerThread) {

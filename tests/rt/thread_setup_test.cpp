@@ -5,6 +5,7 @@
 #include <sched.h>
 
 #include <atomic>
+#include <thread>
 
 #include "rt/rt_thread.hpp"
 
@@ -96,6 +97,22 @@ TEST(ThreadSetup, StackTooSmallForThePrefaultIsRefused) {
   EXPECT_THROW(RtThread("setup-small", c, 256 * 1024, [&](const RtSetupReport&) { ran = true; }),
                std::invalid_argument);
   EXPECT_FALSE(ran);
+}
+
+TEST(ThreadSetup, KeepOffCpuClearsOnlyThatCpu) {
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "needs two CPUs";
+  StepStatus s;
+  cpu_set_t after;
+  CPU_ZERO(&after);
+  std::thread t([&] {
+    s = keep_off_cpu(0);
+    pthread_getaffinity_np(pthread_self(), sizeof(after), &after);
+  });
+  t.join();
+  EXPECT_EQ(s.result, StepResult::kOk) << s.detail;
+  EXPECT_FALSE(CPU_ISSET(0, &after));
+  EXPECT_TRUE(CPU_ISSET(1, &after));
+  EXPECT_EQ(keep_off_cpu(-1).result, StepResult::kSkipped);
 }
 
 TEST(ThreadSetup, KernelModelIsNamed) {
