@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/rt/build_flavour.hpp"
+
 namespace {
 
 struct ProcessRun {
@@ -58,7 +60,9 @@ TEST(FsaeControlCli, LoopOnlyWritesTheReport) {
   EXPECT_EQ(j["rate_hz"], 1000.0);
   EXPECT_EQ(j["cycles"], 300);
   EXPECT_EQ(j["heap_calls_after_warmup"], 0);
-  EXPECT_EQ(j["page_faults_after_warmup"], 0);
+  if (fsae::test::kPageFaultsMeaningful) {
+    EXPECT_EQ(j["page_faults_after_warmup"], 0);
+  }
   EXPECT_TRUE(std::filesystem::exists(hist));
   EXPECT_FALSE(std::filesystem::exists(report.string() + ".tmp"));
   std::filesystem::remove(report);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/rt/build_flavour.hpp"
+
 namespace fsae::control {
 namespace {
 
@@ -27,7 +29,9 @@ TEST(LoopOnlyJob, ReportHasTheIssueSchemaAndZeroHeapAndFaults) {
   EXPECT_TRUE(r.warmup_completed);
   EXPECT_TRUE(r.heap_counting_active);
   EXPECT_EQ(r.heap_calls_after_warmup, 0);
-  EXPECT_EQ(r.page_faults_after_warmup, 0);
+  if (test::kPageFaultsMeaningful) {
+    EXPECT_EQ(r.page_faults_after_warmup, 0);
+  }
 
   const nlohmann::ordered_json j = to_report_json(r);
   for (const char* key : {"rate_hz", "cycles", "wake_latency_us", "compute_us", "deadline_misses",

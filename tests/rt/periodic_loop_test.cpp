@@ -7,6 +7,7 @@
 
 #include "rt/alloc_guard.hpp"
 #include "rt/rt_thread.hpp"
+#include "tests/rt/build_flavour.hpp"
 
 namespace fsae::rt {
 namespace {
@@ -81,7 +82,9 @@ TEST(PeriodicLoop, NoHeapCallsOrPageFaultsAfterWarmup) {
   t.join();
   EXPECT_EQ(cycles, 600);
   EXPECT_EQ(heap.total(), 0U);
-  EXPECT_EQ(faults.total(), 0U);
+  if (test::kPageFaultsMeaningful) {
+    EXPECT_EQ(faults.total(), 0U);
+  }
 }
 
 }  // namespace
