@@ -1,0 +1,1 @@
+target_sources(fsae_drivers PRIVATE capture_format.cpp)

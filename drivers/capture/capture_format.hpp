@@ -1,0 +1,61 @@
+#pragma once
+// Raw captures: the bytes a reader received, with their arrival times, so a drive can be
+// decoded (fsae-decode) and replayed later exactly as it arrived.
+//
+// Layout (all integers little-endian):
+//   file header  "FSAECAP1" (8 bytes), u32 header_bytes (= 16 + name length), u32 version (1),
+//                then the device name (ASCII, not terminated)
+//   each record  i64 rx_time_ns (CLOCK_MONOTONIC when the read returned), u32 length,
+//                then `length` bytes exactly as read from the device
+// A file that ends inside a record is a capture cut short (power lost): readers stop at the
+// last whole record and say so.
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+
+namespace fsae::drivers {
+
+inline constexpr char kCaptureMagic[8] = {'F', 'S', 'A', 'E', 'C', 'A', 'P', '1'};
+inline constexpr std::uint32_t kCaptureVersion = 1;
+inline constexpr std::uint32_t kCaptureMaxRecordBytes = 1U << 20;  // larger is corruption
+
+// Appends records to a capture file. Writes through stdio buffering; flush() at a safe point.
+class CaptureWriter {
+ public:
+  // Creates (truncates) the file and writes its header; throws std::runtime_error naming it.
+  CaptureWriter(const std::filesystem::path& path, const std::string& device_name);
+  CaptureWriter(const CaptureWriter&) = delete;
+  CaptureWriter& operator=(const CaptureWriter&) = delete;
+  ~CaptureWriter();
+
+  // False when the write failed (disk full): the caller counts it and carries on.
+  bool append(std::int64_t rx_time_ns, std::span<const std::uint8_t> bytes);
+  void flush();
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
+struct CaptureSummary {
+  std::string device_name;
+  std::uint64_t records = 0;
+  std::uint64_t bytes = 0;
+  bool truncated = false;  // the file ended inside a record
+};
+
+using CaptureRecordSink =
+    std::function<void(std::int64_t rx_time_ns, std::span<const std::uint8_t>)>;
+
+// True when `head` (the first bytes of a file) starts with the capture magic.
+[[nodiscard]] bool looks_like_capture(std::span<const std::uint8_t> head);
+
+// Reads a whole capture, calling sink for each record in order. Throws std::runtime_error
+// naming the file and offset for a bad header or an impossible record length.
+CaptureSummary read_capture(const std::filesystem::path& path, const CaptureRecordSink& sink);
+
+}  // namespace fsae::drivers

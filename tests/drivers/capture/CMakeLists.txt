@@ -1,0 +1,4 @@
+fsae_test(capture_tests
+  SOURCES capture_format_test.cpp
+  DEPS fsae::fsae_drivers
+  LABELS unit)
