@@ -14,3 +14,9 @@ foreach(part transport nmea xsens ibeo lowlevel gpio capture)
     add_subdirectory(${part})
   endif()
 endforeach()
+target_link_libraries(fsae_drivers PUBLIC nlohmann_json::nlohmann_json)
+
+# fsae-decode (not in fuzz builds, which compile only the parsers).
+if(NOT FSAE_FUZZ)
+  add_subdirectory(app)
+endif()
