@@ -3,11 +3,10 @@
 // object per message or error out. Each protocol folder provides a make_*_decoder() in its
 // <proto>_decoder.cpp. May allocate: never used in a reader thread or the loop.
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string_view>
 

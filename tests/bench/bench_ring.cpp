@@ -241,9 +241,9 @@ int main(int argc, char** argv) {
   loader.bind(fsae::bench::workload_section(), workload);
   // --quick sets a short workload first; the file, --set and the shortcuts then override it.
   if (opt.quick) {
-    config_options.overrides.insert(config_options.overrides.begin(),
-                                    {"bench_ring.rounds=3", "bench_ring.items=2000000",
-                                     "bench_ring.trips=100000"});
+    config_options.overrides.insert(
+        config_options.overrides.begin(),
+        {"bench_ring.rounds=3", "bench_ring.items=2000000", "bench_ring.trips=100000"});
   }
   const auto shortcut = [&](const char* key, const std::string& value) {
     if (!value.empty()) config_options.overrides.push_back(std::string(key) + "=" + value);
