@@ -185,6 +185,11 @@ TEST(XsensMtData2, NoHeapCallsPerMessageAfterWarmUp) {
     const Bytes f = test::frame(0x36, p);
     stream.insert(stream.end(), f.begin(), f.end());
     stream.push_back(0x00);  // garbage between frames: resync path too
+    Bytes legacy;            // the original car's 62-byte MTData payload
+    for (int k = 0; k < 15; ++k) test::put_f32(legacy, 1.0F);
+    test::put16(legacy, static_cast<std::uint16_t>(i));
+    const Bytes l = test::frame(0x32, legacy);
+    stream.insert(stream.end(), l.begin(), l.end());
   }
   const Bytes bad = test::frame(0x31, {0x01});
   stream.insert(stream.end(), bad.begin(), bad.end() - 1);
