@@ -15,15 +15,16 @@ using nlohmann::ordered_json;
 namespace ib = ibeo;
 
 // Shortest decimal that keeps the resolution the wire had: cm for lengths, 1e-5 rad for angles
-// (a Lux tick is 5.5e-4 rad).
-double round_to(double value, double step) {
-  return std::round(value / step) * step;
+// (a Lux tick is 5.5e-4 rad). Dividing by a power of ten gives the double nearest the decimal,
+// which prints shortest.
+double round_to(double value, double per_unit) {
+  return std::round(value * per_unit) / per_unit;
 }
 double m(float v) {
-  return round_to(v, 0.01);
+  return round_to(v, 100.0);
 }
 double rad(float v) {
-  return round_to(v, 1e-5);
+  return round_to(v, 1e5);
 }
 
 void put_header(ordered_json& j, const ib::IbeoHeader& h) {
@@ -155,7 +156,7 @@ ordered_json to_json(const ib::IbeoCommandReply& r) {
     j["firmware_version"] = r.firmware_version;
     j["fpga_version"] = r.fpga_version;
     j["scanner_status"] = r.scanner_status;
-    j["temperature_degc"] = round_to(r.temperature_degc, 0.01);
+    j["temperature_degc"] = round_to(r.temperature_degc, 100.0);
   }
   return j;
 }

@@ -40,6 +40,14 @@ IbeoParser::IbeoParser(std::size_t max_payload_bytes)
       scan_(std::make_unique<IbeoScan>()),
       objects_(std::make_unique<IbeoObjectList>()) {}
 
+void IbeoParser::reset() noexcept {
+  counters_.discarded_bytes += len_ - pos_;
+  buf_offset_ += len_;
+  len_ = 0;
+  pos_ = 0;
+  hunting_ = false;
+}
+
 void IbeoParser::hunt() {
   const std::size_t start = find_magic(buf_.get() + pos_, len_ - pos_);
   if (start == 0) return;

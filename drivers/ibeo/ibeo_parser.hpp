@@ -67,6 +67,10 @@ class IbeoParser {
     }
   }
 
+  // Drops a partial frame (counted as discarded), e.g. when the TCP connection is re-made, so
+  // the old frame's tail is not searched for in the new stream.
+  void reset() noexcept;
+
   [[nodiscard]] const ParserCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] std::size_t max_payload_bytes() const noexcept { return max_payload_; }
   // Bytes held for a frame not yet complete (also counted in counters().bytes).

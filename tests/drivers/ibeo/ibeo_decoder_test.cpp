@@ -30,6 +30,8 @@ TEST(IbeoDecoder, EmitsScanErrorAndParseErrorJson) {
   EXPECT_EQ(out[0]["points"][1][1], 2);  // echo
   EXPECT_DOUBLE_EQ(out[0]["points"][1][4].get<double>(), 25.5);
   EXPECT_DOUBLE_EQ(out[0]["points"][0][3].get<double>(), 0.17453);  // 10° to 1e-5 rad
+  // Rounded to the wire's resolution, so the text is short: 50° prints as 0.87266.
+  EXPECT_EQ(out[0]["start_angle_rad"].dump(), "0.87266");
   EXPECT_EQ(out[1]["type"], "error");
   EXPECT_EQ(out[1]["reason"], "error/warning payload is not 16 bytes");
   EXPECT_EQ(out[1]["offset"], bad_offset);

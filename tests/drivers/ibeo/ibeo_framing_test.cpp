@@ -215,6 +215,21 @@ TEST(IbeoFraming, MalformedPayloadIsCountedAndTheStreamContinues) {
   EXPECT_EQ(parser.counters().frames, 2U);
 }
 
+TEST(IbeoFraming, ResetDropsThePartialFrame) {
+  const Bytes whole = scan_frame(1);
+  IbeoParser parser;
+  Collector c;
+  parser.feed(std::span(whole).first(50), c);
+  EXPECT_EQ(parser.pending_bytes(), 50U);
+  parser.reset();
+  EXPECT_EQ(parser.pending_bytes(), 0U);
+  parser.feed(scan_frame(2), c);
+  EXPECT_EQ(c.events, std::vector<std::string>{"scan 2"});
+  EXPECT_EQ(c.last_scan->header.stream_offset, 50U);  // offsets keep counting across a reset
+  EXPECT_EQ(parser.counters().discarded_bytes, 50U);
+  EXPECT_EQ(parser.counters().errors(), 0U);
+}
+
 TEST(IbeoFraming, CountersAddUp) {
   Bytes s = {1, 2, 3};
   test::append(s, mixed_stream());
