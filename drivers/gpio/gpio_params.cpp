@@ -4,7 +4,6 @@
 #include <charconv>
 
 #include "drivers/gpio/gpio_gpiod.hpp"
-#include "drivers/gpio/gpio_sim.hpp"
 
 namespace fsae::drivers::gpio {
 namespace {
@@ -167,6 +166,11 @@ std::vector<std::string> sim_line_names(const std::vector<LineSpec>& specs) {
     taken[at] = true;
   }
   return names;
+}
+
+SimHardware create_sim_hardware(const GpioParams& params) {
+  const auto names = sim_line_names(parse_line_specs(params.lines));
+  return SimHardware::create(params.shm_name, names);
 }
 
 std::unique_ptr<GpioChip> open_chip(const GpioParams& params) {

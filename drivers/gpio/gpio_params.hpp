@@ -14,6 +14,7 @@
 
 #include "config/params.hpp"
 #include "drivers/gpio/gpio.hpp"
+#include "drivers/gpio/gpio_sim.hpp"
 
 namespace fsae::drivers::gpio {
 
@@ -48,6 +49,10 @@ inline constexpr std::size_t kMaxLineSpecs = 64;
 // offsets in order; unused offsets below the highest are named "line<i>". Throws GpioError
 // when an offset is beyond the simulated bank.
 [[nodiscard]] std::vector<std::string> sim_line_names(const std::vector<LineSpec>& specs);
+
+// The simulator's side: creates params.shm_name with sim_line_names(parse_line_specs(lines)).
+// Start-up only (allocates, throws GpioError).
+[[nodiscard]] SimHardware create_sim_hardware(const GpioParams& params);
 
 // Start-up: opens the configured backend (may block; throws GpioError).
 [[nodiscard]] std::unique_ptr<GpioChip> open_chip(const GpioParams& params);

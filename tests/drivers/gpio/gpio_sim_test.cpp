@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/gpio/gpio_params.hpp"
 #include "rt/alloc_guard.hpp"
 #include "shm_name.hpp"
 
@@ -139,6 +140,23 @@ TEST(GpioSim, SetAndGetAllocateNothing) {
   EXPECT_EQ(seen, 1000);
   EXPECT_FALSE(chip.set(LineHandle{}, true));
   EXPECT_FALSE(chip.get(LineHandle{}).has_value());
+}
+
+TEST(GpioSim, BankFromTheDeclaredConfig) {
+  test::ShmName shm;
+  GpioParams p = gpio_section().defaults();
+  p.shm_name = shm.name;
+  SimHardware hw = create_sim_hardware(p);
+  EXPECT_EQ(hw.line_count(), 12U);
+  const auto chip = open_chip(p);
+  const auto specs = parse_line_specs(p.lines);
+  std::vector<LineHandle> handles;
+  for (const LineSpec& spec : specs) handles.push_back(chip->request(to_request(spec, "test")));
+  // Every output starts inactive: the trip relay open (low), the active-low interlock high.
+  EXPECT_FALSE(hw.level(*hw.find("trip_relay")));
+  EXPECT_TRUE(hw.level(*hw.find("brake_interlock")));
+  EXPECT_TRUE(hw.drive(*hw.find("arm_button"), false));  // pressed (active low)
+  EXPECT_EQ(chip->get(handles[9]), true);
 }
 
 }  // namespace
