@@ -9,7 +9,7 @@ fsae_strict_warnings(fsae_drivers)
 add_library(fsae::fsae_drivers ALIAS fsae_drivers)
 
 # Protocol and transport folders, each optional until it exists.
-foreach(part transport nmea xsens ibeo lowlevel gpio capture)
+foreach(part transport nmea xsens ibeo lowlevel gpio capture reader)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,0 +1,1 @@
+# Reader threads and the low-level writer: header-only templates.

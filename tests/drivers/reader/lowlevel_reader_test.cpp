@@ -1,0 +1,143 @@
+// DeviceReader and LowLevelWriter on a real pty, with the test playing the Arduino.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <variant>
+
+#include "drivers/capture/capture_format.hpp"
+#include "drivers/lowlevel/lowlevel_parser.hpp"
+#include "drivers/reader/device_reader.hpp"
+#include "drivers/reader/lowlevel_writer.hpp"
+#include "drivers/transport/serial_port.hpp"
+#include "rt/clock.hpp"
+
+namespace fsae::drivers {
+namespace {
+
+using LowLevelItem =
+    std::variant<lowlevel::Ack, lowlevel::ErrorReport, lowlevel::Booted, lowlevel::Status>;
+constexpr std::int64_t kMs = 1'000'000;
+
+struct Arduino {  // the far end of a pty
+  int master = -1;
+  std::string tty;
+  Arduino() {
+    master = posix_openpt(O_RDWR | O_NOCTTY);
+    grantpt(master);
+    unlockpt(master);
+    tty = ptsname(master);
+    termios t{};
+    tcgetattr(master, &t);
+    cfmakeraw(&t);
+    tcsetattr(master, TCSANOW, &t);
+  }
+  ~Arduino() { ::close(master); }
+  void say(const std::string& s) const {
+    ASSERT_EQ(::write(master, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+  }
+  std::string heard(int wait_ms = 50) const {
+    usleep(static_cast<useconds_t>(wait_ms) * 1000);
+    char buf[256];
+    const int flags = fcntl(master, F_GETFL);
+    fcntl(master, F_SETFL, flags | O_NONBLOCK);
+    const ssize_t n = ::read(master, buf, sizeof buf);
+    fcntl(master, F_SETFL, flags);
+    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+  }
+};
+
+StreamLink serial_link(const std::string& tty) {
+  SerialSettings s{tty, 115200, true};
+  return StreamLink(
+      "lowlevel", [s](std::string& e) { return open_serial_port(s, e); },
+      BackoffParams{50 * kMs, 200 * kMs});
+}
+
+TEST(ReaderLowLevel, StampsAndRoutesMessagesAndCountsRingDrops) {
+  Arduino arduino;
+  StreamLink link = serial_link(arduino.tty);
+  ASSERT_TRUE(link.open_blocking()) << link.last_error();
+  lowlevel::Parser parser;
+  ipc::SpscRing<LowLevelItem, 2> ring;  // room for two: the third message is dropped
+  auto router = [&](std::int64_t t, const auto& m) { return stamp_and_push(ring, t, m); };
+  DeviceReader reader(link, parser, router, 100);
+
+  const std::int64_t before = rt::monotonic_now_ns();
+  arduino.say("ACKS-45\r\nER5\r\nFinished booting\r\n");
+  for (int i = 0; i < 10 && parser.counters().frames < 3; ++i) reader.step_blocking();
+
+  LowLevelItem item;
+  ASSERT_TRUE(ring.try_pop(item));
+  ASSERT_TRUE(std::holds_alternative<lowlevel::Ack>(item));
+  EXPECT_EQ(std::get<lowlevel::Ack>(item).value, -45);
+  EXPECT_GE(std::get<lowlevel::Ack>(item).rx_time_ns, before);
+  ASSERT_TRUE(ring.try_pop(item));
+  ASSERT_TRUE(std::holds_alternative<lowlevel::ErrorReport>(item));
+  EXPECT_EQ(std::get<lowlevel::ErrorReport>(item).code, lowlevel::ErrorCode::command_timeout);
+  EXPECT_FALSE(ring.try_pop(item)) << "the boot line did not fit and was dropped";
+
+  ReaderStatus status;
+  ASSERT_TRUE(reader.status_cell().try_load(status));
+  EXPECT_EQ(status.link.ring_drops, 1U);
+  EXPECT_EQ(status.parser.frames, 3U);
+  EXPECT_EQ(status.state, LinkState::kOpen);
+  EXPECT_GE(status.last_rx_ns, before);
+}
+
+TEST(ReaderLowLevel, TeesEveryByteToACapture) {
+  const auto path =
+      std::filesystem::temp_directory_path() / ("fsae_reader_" + std::to_string(getpid()) + ".cap");
+  Arduino arduino;
+  StreamLink link = serial_link(arduino.tty);
+  ASSERT_TRUE(link.open_blocking());
+  lowlevel::Parser parser;
+  ipc::SpscRing<LowLevelItem, 16> ring;
+  {
+    CaptureWriter tee(path, "lowlevel");
+    auto router = [&](std::int64_t t, const auto& m) { return stamp_and_push(ring, t, m); };
+    DeviceReader reader(link, parser, router, 100, &tee);
+    arduino.say("ACKA50\n");
+    for (int i = 0; i < 10 && parser.counters().frames < 1; ++i) reader.step_blocking();
+  }
+  std::string bytes;
+  const CaptureSummary s = read_capture(path, [&](std::int64_t, std::span<const std::uint8_t> b) {
+    bytes.append(b.begin(), b.end());
+  });
+  EXPECT_EQ(s.device_name, "lowlevel");
+  EXPECT_EQ(bytes, "ACKA50\n");
+  std::filesystem::remove(path);
+}
+
+TEST(ReaderLowLevelWriter, SendsFreshCommandsOnlyAndNeverAnInvalidOne) {
+  Arduino arduino;
+  StreamLink link = serial_link(arduino.tty);
+  ASSERT_TRUE(link.open_blocking());
+  ipc::SpscRing<TimedActuatorCommand, 8> commands;
+  constexpr std::int64_t kStale = 200 * kMs;  // written here independently of any config
+  LowLevelWriter<8> writer(commands, link, kStale, 100);
+
+  EXPECT_EQ(writer.step_blocking(1000 * kMs), "") << "nothing sent before the first command";
+  ASSERT_TRUE(commands.try_push({1000 * kMs, {-10, 50, 0}}));
+  ASSERT_TRUE(commands.try_push({1010 * kMs, {-12, 60, 0}}));  // the newest wins
+  EXPECT_EQ(writer.step_blocking(1050 * kMs), "S-12\nB0\nA60\n");
+  EXPECT_EQ(arduino.heard(), "S-12\nB0\nA60\n");
+  // Re-sent while fresh, up to the stale limit exactly...
+  EXPECT_EQ(writer.step_blocking(1010 * kMs + kStale), "S-12\nB0\nA60\n");
+  // ...and not one nanosecond after: the firmware's own timeout must then brake the car.
+  EXPECT_EQ(writer.step_blocking(1010 * kMs + kStale + 1), "");
+  EXPECT_EQ(writer.counters().stale_cycles, 2U);
+
+  ASSERT_TRUE(commands.try_push({2000 * kMs, {500, 0, 0}}));  // steer out of range
+  EXPECT_EQ(writer.step_blocking(2001 * kMs), "");
+  EXPECT_EQ(writer.counters().rejected, 1U);
+  EXPECT_EQ(writer.step_blocking(2002 * kMs), "") << "a refused command is not retried";
+  EXPECT_EQ(writer.counters().frames_sent, 2U);
+}
+
+}  // namespace
+}  // namespace fsae::drivers
