@@ -31,10 +31,10 @@ function(fsae_executable name)
   fsae_strict_warnings(${name})
 endfunction()
 
-# fsae_test(NAME SOURCES... DEPS ... LABELS unit|integration) : a GoogleTest binary registered
+# fsae_test(NAME SOURCES... DEPS ... LABELS unit|integration [PREFIX p] [TIMEOUT s]) : a GoogleTest binary registered
 # with CTest; each test case becomes its own CTest entry carrying the labels.
 function(fsae_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;PREFIX" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   fsae_strict_warnings(${name})
@@ -42,7 +42,9 @@ function(fsae_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
+  # PREFIX keeps CTest names apart when several binaries share one test source.
   gtest_discover_tests(${name}
+    TEST_PREFIX "${ARG_PREFIX}"
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)

@@ -51,8 +51,9 @@ bool CaptureWriter::append(std::int64_t rx_time_ns, std::span<const std::uint8_t
   std::array<std::uint8_t, 12> head{};
   put_le<std::int64_t>(head.data(), rx_time_ns);
   put_le<std::uint32_t>(head.data() + 8, static_cast<std::uint32_t>(bytes.size()));
-  return std::fwrite(head.data(), 1, head.size(), file_) == head.size() &&
-         std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size();
+  if (std::fwrite(head.data(), 1, head.size(), file_) != head.size()) return false;
+  // An empty span may carry a null pointer, which fwrite must not be given.
+  return bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size();
 }
 
 void CaptureWriter::flush() {

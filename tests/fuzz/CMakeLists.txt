@@ -16,7 +16,8 @@ foreach(src ${_fsae_fuzz_sources})
     fsae_test(fuzz_replay_${name}
       SOURCES ${src} corpus_replay_test.cpp
       DEPS fsae::fsae_drivers
-      LABELS unit)
+      LABELS unit
+      PREFIX "${name}.")
     target_compile_definitions(fuzz_replay_${name} PRIVATE
       FSAE_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
   endif()
