@@ -5,6 +5,7 @@
 #include <string>
 
 #include "drivers/xsens/xsens_commands.hpp"
+#include "drivers/xsens/xsens_configurator.hpp"
 #include "tests/drivers/xsens/xsens_test_util.hpp"
 
 namespace fsae::drivers::xsens {
@@ -184,6 +185,22 @@ TEST(XsensFraming, TruncatedFrameThenAGoodOneResyncs) {
   EXPECT_EQ(parser.counters().resyncs, 1U);
   EXPECT_EQ(parser.counters().discarded_bytes, truncated.size());
   EXPECT_EQ(parser.counters().frames, 6U);
+}
+
+}  // namespace
+}  // namespace fsae::drivers::xsens
+
+namespace fsae::drivers::xsens {
+namespace {
+
+TEST(XsensNames, MessageAndErrorTables) {
+  EXPECT_STREQ(mid_name(0x31), "GoToConfigAck");
+  EXPECT_STREQ(mid_name(0xC1), "OutputConfiguration");
+  EXPECT_EQ(mid_name(0x99), nullptr);
+  EXPECT_STREQ(error_code_text(3), "invalid period");
+  EXPECT_STREQ(error_code_text(32), "bad baud rate");
+  EXPECT_STREQ(error_code_text(200), "unknown error code");
+  EXPECT_STREQ(step_name(ConfigStep::set_output_settings), "SetOutputSettings");
 }
 
 }  // namespace
