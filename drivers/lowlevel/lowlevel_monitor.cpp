@@ -12,6 +12,8 @@ const char* to_string(EmergencyCause cause) noexcept {
       return "low-level controller reported an emergency error code";
     case EmergencyCause::unexpected_boot:
       return "low-level controller rebooted while the link was up";
+    case EmergencyCause::status_emergency_brake:
+      return "low-level controller status reports its emergency brake latched";
   }
   return "unknown cause";
 }
@@ -53,6 +55,12 @@ void LinkMonitor::on_error(const ErrorReport& report, std::int64_t /*rx_time_ns*
 void LinkMonitor::on_boot(std::int64_t /*rx_time_ns*/) noexcept {
   ++health_.boots;
   if (seen_ack_) request(EmergencyCause::unexpected_boot);
+}
+
+void LinkMonitor::on_status(const Status& status, std::int64_t /*rx_time_ns*/) noexcept {
+  if ((status.present & kEmergencyBrake) != 0 && status.emergency_brake) {
+    request(EmergencyCause::status_emergency_brake);
+  }
 }
 
 const LinkHealth& LinkMonitor::step(std::int64_t now_ns) noexcept {

@@ -17,6 +17,8 @@
 //     ER4 steering driver fault and ER6 steering sensor out of range: steering is gone, and
 //         the firmware itself latches its emergency brake on both. The original only logged
 //         ER4 (its trip was commented out) and ignored ER6.
+//     a status block reporting "Emergency brake: 1": the same latch as ER1, seen even when
+//         the one-shot ER1 line was lost.
 //     an unexpected "Finished booting" after the first ACK: the Arduino reset (brown-out, USB
 //         re-enumeration) and lost its steering target and latches.
 // - Not an emergency: ER0 (one over-long command was ignored; our encoder never sends one, so
@@ -40,6 +42,7 @@ enum class EmergencyCause : std::uint8_t {
   ack_timeout,
   error_code,  // see LinkHealth::cause_code
   unexpected_boot,
+  status_emergency_brake,
 };
 
 [[nodiscard]] const char* to_string(EmergencyCause cause) noexcept;
@@ -66,6 +69,7 @@ class LinkMonitor {
   void on_ack(const Ack& ack, std::int64_t rx_time_ns) noexcept;
   void on_error(const ErrorReport& report, std::int64_t rx_time_ns) noexcept;
   void on_boot(std::int64_t rx_time_ns) noexcept;
+  void on_status(const Status& status, std::int64_t rx_time_ns) noexcept;
 
   // Updates link_lost and the ACK timeout emergency for time now_ns and returns the health.
   const LinkHealth& step(std::int64_t now_ns) noexcept;

@@ -92,6 +92,22 @@ TEST(LowLevelMonitor, BootIsAnEmergencyOnlyOnceTheLinkWasUp) {
   EXPECT_EQ(m.health().boots, 2U);
 }
 
+TEST(LowLevelMonitor, StatusWithTheEmergencyBrakeLatched) {
+  LinkMonitor m = make();
+  Status s;
+  s.present = kBrakeServo;  // no emergency-brake field: nothing to conclude
+  s.emergency_brake = true;
+  m.on_status(s, 0);
+  EXPECT_FALSE(m.step(0).emergency_requested);
+  s.present = kEmergencyBrake;
+  s.emergency_brake = false;
+  m.on_status(s, 0);
+  EXPECT_FALSE(m.step(0).emergency_requested);
+  s.emergency_brake = true;
+  m.on_status(s, 0);
+  EXPECT_EQ(m.step(0).cause, EmergencyCause::status_emergency_brake);
+}
+
 TEST(LowLevelParams, DefaultsMatchTheOriginalCar) {
   const LowLevelParams p = lowlevel_section().defaults();
   EXPECT_EQ(p.protocol, "arduino-ascii");

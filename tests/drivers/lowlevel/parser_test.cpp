@@ -199,7 +199,10 @@ TEST(LowLevelParser, VeryLongGarbageResyncsWithoutGrowing) {
 
 TEST(LowLevelParser, BinaryGarbageIsMalformedThenResyncs) {
   Parser p;
-  const std::string garbage("\x00\xff\x01" "ACKS1\x7f", 9);
+  const std::string garbage(
+      "\x00\xff\x01"
+      "ACKS1\x7f",
+      9);
   auto c = parse(garbage + "\nER2\n", p);
   EXPECT_EQ(p.counters().malformed, 1U);
   ASSERT_EQ(c.all<ErrorReport>().size(), 1U);
