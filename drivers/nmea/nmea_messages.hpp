@@ -51,7 +51,7 @@ struct Rmc {
   std::int64_t time_of_day_ns = 0;
   bool has_date = false;
   Date date;
-  bool valid = false;  // status 'A'; 'V' (warning) or empty reads false
+  bool valid = false;  // status 'A' and FAA mode not 'N'; 'V' (warning) or empty: false
   bool has_position = false;
   double lat_deg = 0;
   double lon_deg = 0;

@@ -158,7 +158,8 @@ Decoded decode_rmc(const Fields& f, Talker talker) noexcept {
   }
   if (ok && m.has_mag_var && var_dir == '\0') ok = c.fail(11);
   if (!ok) return malformed(c);
-  m.valid = status == 'A';
+  // NMEA 2.3+ mode 'N' (not valid) overrides an 'A' status, as gpsd reads it.
+  m.valid = status == 'A' && m.faa_mode != 'N';
   m.speed_mps *= kMpsPerKnot;
   if (var_dir == 'W') m.mag_var_deg = -m.mag_var_deg;
   return m;

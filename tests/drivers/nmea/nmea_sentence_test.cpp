@@ -113,6 +113,12 @@ TEST(NmeaRmc, Nmea41NavStatusAndEmptyCourse) {
   EXPECT_NEAR(m.lat_deg, 44.0 + 4.13993 / 60.0, 1e-12);
 }
 
+TEST(NmeaRmc, FaaModeNotValidOverridesStatusA) {
+  EXPECT_FALSE(
+      only<Rmc>(sentence("GPRMC,145243.000,A,3401.9764,N,11744.8274,W,0.00,119.27,030610,,,N"))
+          .valid);
+}
+
 TEST(NmeaRmc, AllEmptyBeforeAFix) {
   const auto m = only<Rmc>(sentence("GPRMC,,V,,,,,,,,,,N"));
   EXPECT_FALSE(m.valid);
