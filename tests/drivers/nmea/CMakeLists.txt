@@ -5,6 +5,7 @@ fsae_test(nmea_tests
     nmea_stream_test.cpp
     nmea_pmtk_test.cpp
     nmea_decoder_test.cpp
+    nmea_boundary_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_drivers
   LABELS unit)
