@@ -31,12 +31,14 @@ void push_le64(Bytes& b, std::uint64_t v) {
 }
 
 Bytes frame(std::uint16_t type, const Bytes& payload) {
-  Bytes b(ib::kHeaderBytes);
+  // Sized once for header and payload: growing a 24-byte vector by insert() trips a false
+  // -Warray-bounds in g++ 12 at -O3.
+  Bytes b(ib::kHeaderBytes + payload.size());
   ib::put_be32(b.data(), ib::kMagicWord);
   ib::put_be32(b.data() + 8, static_cast<std::uint32_t>(payload.size()));
   ib::put_be16(b.data() + 14, type);
   ib::put_be32(b.data() + 16, 3913056000U);  // 2024-01-01 in NTP seconds
-  b.insert(b.end(), payload.begin(), payload.end());
+  std::copy(payload.begin(), payload.end(), b.begin() + ib::kHeaderBytes);
   return b;
 }
 
