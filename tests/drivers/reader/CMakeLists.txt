@@ -1,5 +1,5 @@
-# Reader and writer threads against a pty speaking the low-level link.
+# Readers, the low-level writer and device start-up against ptys speaking the protocols.
 fsae_test(reader_integration_tests
-  SOURCES lowlevel_reader_test.cpp
+  SOURCES lowlevel_reader_test.cpp gps_reader_test.cpp
   DEPS fsae::fsae_drivers
   LABELS integration)
