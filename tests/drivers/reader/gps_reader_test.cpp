@@ -15,26 +15,14 @@
 #include "drivers/reader/mtk_configure.hpp"
 #include "drivers/transport/serial_port.hpp"
 #include "ipc/spsc_ring.hpp"
+#include "tests/drivers/fake_tty.hpp"
 
 namespace fsae::drivers {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-struct MtkReceiver {
-  int master = -1;
-  std::string tty;
-  MtkReceiver() {
-    master = posix_openpt(O_RDWR | O_NOCTTY);
-    grantpt(master);
-    unlockpt(master);
-    tty = ptsname(master);
-    termios t{};
-    tcgetattr(master, &t);
-    cfmakeraw(&t);
-    tcsetattr(master, TCSANOW, &t);
-  }
-  ~MtkReceiver() { ::close(master); }
+struct MtkReceiver : test::FakeTty {
   // Waits for a command line from the host, then answers with `reply` (if any).
   std::thread answer_once(std::string reply) const {
     return std::thread([this, reply] {

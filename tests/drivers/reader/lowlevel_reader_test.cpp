@@ -15,6 +15,7 @@
 #include "drivers/reader/lowlevel_writer.hpp"
 #include "drivers/transport/serial_port.hpp"
 #include "rt/clock.hpp"
+#include "tests/drivers/fake_tty.hpp"
 
 namespace fsae::drivers {
 namespace {
@@ -23,23 +24,7 @@ using LowLevelItem =
     std::variant<lowlevel::Ack, lowlevel::ErrorReport, lowlevel::Booted, lowlevel::Status>;
 constexpr std::int64_t kMs = 1'000'000;
 
-struct Arduino {  // the far end of a pty
-  int master = -1;
-  std::string tty;
-  Arduino() {
-    master = posix_openpt(O_RDWR | O_NOCTTY);
-    grantpt(master);
-    unlockpt(master);
-    tty = ptsname(master);
-    termios t{};
-    tcgetattr(master, &t);
-    cfmakeraw(&t);
-    tcsetattr(master, TCSANOW, &t);
-  }
-  ~Arduino() { ::close(master); }
-  void say(const std::string& s) const {
-    ASSERT_EQ(::write(master, s.data(), s.size()), static_cast<ssize_t>(s.size()));
-  }
+struct Arduino : test::FakeTty {  // the far end of a pty
   std::string heard(int wait_ms = 50) const {
     usleep(static_cast<useconds_t>(wait_ms) * 1000);
     char buf[256];

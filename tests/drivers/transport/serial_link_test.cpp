@@ -13,35 +13,14 @@
 
 #include "drivers/transport/serial_port.hpp"
 #include "drivers/transport/stream_link.hpp"
+#include "tests/drivers/fake_tty.hpp"
 
 namespace fsae::drivers {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-struct Pty {
-  int master = -1;
-  std::string slave;
-  Pty() {
-    master = posix_openpt(O_RDWR | O_NOCTTY);
-    grantpt(master);
-    unlockpt(master);
-    slave = ptsname(master);
-    // The master side must not echo what the link writes back into what it reads.
-    termios t{};
-    tcgetattr(master, &t);
-    cfmakeraw(&t);
-    tcsetattr(master, TCSANOW, &t);
-  }
-  ~Pty() { close_master(); }
-  void close_master() {
-    if (master >= 0) ::close(master);
-    master = -1;
-  }
-  void write_text(const std::string& s) const {
-    ASSERT_EQ(::write(master, s.data(), s.size()), static_cast<ssize_t>(s.size()));
-  }
-};
+using Pty = test::FakeTty;
 
 class SerialLink : public ::testing::Test {
  protected:
@@ -71,10 +50,10 @@ std::string read_text(StreamLink& link, int timeout_ms) {
 
 TEST_F(SerialLink, ReadsWritesAndTimesOut) {
   Pty pty;
-  point_link_at(pty.slave);
+  point_link_at(pty.tty);
   StreamLink link = make_link();
   ASSERT_TRUE(link.open_blocking()) << link.last_error();
-  pty.write_text("$GPRMC\r\n");
+  pty.say("$GPRMC\r\n");
   EXPECT_EQ(read_text(link, 500), "$GPRMC\r\n");
   std::array<std::uint8_t, 16> buf{};
   EXPECT_EQ(link.read_blocking(buf, 20).status, ReadStatus::kTimeout);
@@ -92,7 +71,7 @@ TEST_F(SerialLink, ReadsWritesAndTimesOut) {
 TEST_F(SerialLink, OpensTheTtyExclusively) {
   // Root may open an exclusive tty anyway, so ask the kernel whether the flag is set instead.
   Pty pty;
-  point_link_at(pty.slave);
+  point_link_at(pty.tty);
   std::string error;
   const int fd = open_serial_port(SerialSettings{link_.string(), 9600, true}, error);
   ASSERT_GE(fd, 0) << error;
@@ -120,10 +99,10 @@ TEST_F(SerialLink, MissingDeviceAndBadBaudNameThePath) {
 
 TEST_F(SerialLink, DeviceThatVanishesAndReturnsIsReopenedWithBackoff) {
   auto pty = std::make_unique<Pty>();
-  point_link_at(pty->slave);
+  point_link_at(pty->tty);
   StreamLink link = make_link();
   ASSERT_TRUE(link.open_blocking());
-  pty->write_text("a");
+  pty->say("a");
   EXPECT_EQ(read_text(link, 500), "a");
 
   pty.reset();  // unplugged: the slave reads EIO and its /dev/pts node goes away
@@ -137,12 +116,12 @@ TEST_F(SerialLink, DeviceThatVanishesAndReturnsIsReopenedWithBackoff) {
   EXPECT_GE(link.counters().open_failures, 1U);
 
   auto back = std::make_unique<Pty>();  // plugged in again, under a new name
-  point_link_at(back->slave);
+  point_link_at(back->tty);
   // Bytes sent before the reopen are flushed as stale, so send once the link is open again.
   for (int i = 0; i < 20 && link.state() != LinkState::kOpen; ++i)
     (void)link.read_blocking(buf, 50);
   ASSERT_EQ(link.state(), LinkState::kOpen) << link.last_error();
-  back->write_text("b");
+  back->say("b");
   const std::string got = read_text(link, 500);
   EXPECT_EQ(got, "b");
   EXPECT_EQ(link.counters().reconnects, 1U);

@@ -1,0 +1,45 @@
+#pragma once
+// The far end of a pty, standing in for a serial device (GPS, IMU, Arduino) in driver tests:
+// the code under test opens `tty`; the test reads and writes `master`.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <string>
+
+namespace fsae::drivers::test {
+
+struct FakeTty {
+  int master = -1;
+  std::string tty;
+
+  FakeTty() {
+    master = posix_openpt(O_RDWR | O_NOCTTY);
+    grantpt(master);
+    unlockpt(master);
+    tty = ptsname(master);
+    // Raw: the master must not echo what the link writes back into what the link reads.
+    termios t{};
+    tcgetattr(master, &t);
+    cfmakeraw(&t);
+    tcsetattr(master, TCSANOW, &t);
+  }
+  FakeTty(const FakeTty&) = delete;
+  FakeTty& operator=(const FakeTty&) = delete;
+  ~FakeTty() { close_master(); }
+
+  // Unplugs the device: the tty side then reads EIO and its /dev/pts node goes away.
+  void close_master() {
+    if (master >= 0) ::close(master);
+    master = -1;
+  }
+
+  void say(const std::string& s) const {
+    ASSERT_EQ(::write(master, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+  }
+};
+
+}  // namespace fsae::drivers::test
