@@ -1,2 +1,9 @@
 # sim/: vehicle dynamics and device emulators on the real wire protocols (issue 4).
-fsae_library(fsae_sim DEPS fsae::fsae_config)
+# The library is pure models (time passed in, bytes in and out); sim/app holds the I/O.
+# GeographicLib ships only a Find module in Debian's cmake path, so link the library directly.
+find_library(FSAE_GEOGRAPHICLIB GeographicLib REQUIRED)
+fsae_library(fsae_sim
+  SOURCES
+    vehicle/vehicle_params.cpp
+    vehicle/vehicle_model.cpp
+  DEPS fsae::fsae_config fsae::fsae_drivers ${FSAE_GEOGRAPHICLIB})

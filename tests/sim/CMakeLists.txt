@@ -1,0 +1,6 @@
+# sim/ tests: physical sanity of the vehicle, emulator output decoded by our own drivers.
+fsae_test(sim_tests
+  SOURCES
+    vehicle_test.cpp
+  DEPS fsae::fsae_sim
+  LABELS unit)
