@@ -6,4 +6,7 @@ fsae_library(fsae_sim
   SOURCES
     vehicle/vehicle_params.cpp
     vehicle/vehicle_model.cpp
+    devices/gps_profile.cpp
+    devices/gps_emulator.cpp
+    devices/nmea_format.cpp
   DEPS fsae::fsae_config fsae::fsae_drivers ${FSAE_GEOGRAPHICLIB})

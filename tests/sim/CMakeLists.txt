@@ -2,5 +2,7 @@
 fsae_test(sim_tests
   SOURCES
     vehicle_test.cpp
+    gps_emulator_test.cpp
+    noise_test.cpp
   DEPS fsae::fsae_sim
   LABELS unit)
