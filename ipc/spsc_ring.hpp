@@ -58,6 +58,14 @@ class SpscRing {
   // Producer only. Returns false (and counts one drop) when the ring is full; the refused item
   // is the one dropped, items already queued are untouched.
   [[nodiscard]] bool try_push(const T& item) noexcept {
+    return try_push_with([&item](T& slot) noexcept { slot = item; });
+  }
+
+  // Producer only. Like try_push, but `fill(T& slot)` writes the item straight into its slot,
+  // so a large T (an 80 kB lidar scan) is never copied onto the producer's stack first. `fill`
+  // runs only when there is room and must not throw.
+  template <class Fill>
+  [[nodiscard]] bool try_push_with(Fill&& fill) noexcept {
     const std::uint64_t write = producer_.write_index.load(std::memory_order_relaxed);
     if (write == producer_.write_limit) {
       // Looks full: refresh from the consumer's index. Acquire pairs with the consumer's
@@ -69,7 +77,7 @@ class SpscRing {
         return false;
       }
     }
-    slots_[write & kMask] = item;
+    fill(slots_[write & kMask]);
     producer_.write_index.store(write + 1, std::memory_order_release);  // publishes the slot
     return true;
   }

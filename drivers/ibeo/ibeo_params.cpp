@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "drivers/ibeo/ibeo_parser.hpp"
 
@@ -31,8 +33,23 @@ const config::Section<IbeoParams>& ibeo_section() {
           config::integer("max_payload_bytes", &P::max_payload_bytes, "bytes", 1024, 1048576,
                           static_cast<int64_t>(kDefaultMaxPayloadBytes),
                           "Largest payload buffered; longer frames are counted and skipped"),
+          // The Lux takes these three only (protocols.md §1.7); check_ibeo_params() says so.
+          config::real("scan_frequency_hz", &P::scan_frequency_hz, "Hz", 12.5, 50.0, 12.5,
+                       "Scan frequency set at start-up: 12.5, 25 or 50"),
+          config::real("reply_timeout_s", &P::reply_timeout_s, "s", 0.01, 10.0, 0.5,
+                       "Wait for the reply to each start-up command"),
+          config::integer("attempts", &P::attempts, "", 1, 10, 3,
+                          "Sends of each start-up command before the lidar is declared silent"),
       }};
   return section;
+}
+
+void check_ibeo_params(const IbeoParams& params) {
+  const double f = params.scan_frequency_hz;
+  if (f != 12.5 && f != 25.0 && f != 50.0) {
+    throw std::invalid_argument("drivers.ibeo.scan_frequency_hz = " + std::to_string(f) +
+                                ": the Lux scans at 12.5, 25 or 50 Hz only");
+  }
 }
 
 LayerTable make_layer_table(const IbeoParams& params) {

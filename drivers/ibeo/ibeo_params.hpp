@@ -20,7 +20,14 @@ struct IbeoParams {
   double layer2_elevation_deg;
   double layer3_elevation_deg;
   int64_t max_payload_bytes;
+  double scan_frequency_hz;  // 12.5, 25 or 50: set at start-up
+  double reply_timeout_s;
+  int attempts;
 };
+
+// Throws std::invalid_argument naming the key when a value is in range but not one the Lux
+// takes (a scan frequency other than 12.5, 25 or 50 Hz).
+void check_ibeo_params(const IbeoParams& params);
 
 // Declared once; the defaults come from here.
 const config::Section<IbeoParams>& ibeo_section();

@@ -93,6 +93,8 @@ IbeoParser::Event IbeoParser::step(std::span<const std::uint8_t>& bytes) {
         const Event event = decode_frame(header, payload);
         if (event == Event::error) return event;
         hunting_ = false;
+        frame_begin_ = pos_;
+        frame_size_ = kHeaderBytes + size;
         pos_ += kHeaderBytes + size;
         if (event != Event::none) {
           ++counters_.frames;

@@ -20,15 +20,13 @@
 #include <utility>
 
 #include "drivers/ibeo/ibeo_messages.hpp"
+#include "drivers/parse_error.hpp"
 #include "drivers/parser_counters.hpp"
 
 namespace fsae::drivers::ibeo {
 
-// A rejected frame: `reason` is a static string, `offset` the stream offset of its magic word.
-struct ParseError {
-  const char* reason = "";
-  std::uint64_t offset = 0;
-};
+// ParseError: a rejected frame, offset at its magic word.
+using drivers::ParseError;
 
 // A scan of kScanPointCapacity points is 44 + 10 x 8192 = 81,964 bytes; 256 KiB also takes the
 // largest plausible object list (128 objects x (58 + 4 x 34) bytes = 24,832 bytes) many times over.
@@ -71,6 +69,13 @@ class IbeoParser {
   // the old frame's tail is not searched for in the new stream.
   void reset() noexcept;
 
+  // The whole frame (header and payload, as received) of the message the sink is being given;
+  // valid during the sink call only. The lidar reader captures these, so an IBEO capture holds
+  // whole messages, IDC-style, rather than reads cut anywhere.
+  [[nodiscard]] std::span<const std::uint8_t> current_frame() const noexcept {
+    return {buf_.get() + frame_begin_, frame_size_};
+  }
+
   [[nodiscard]] const ParserCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] std::size_t max_payload_bytes() const noexcept { return max_payload_; }
   // Bytes held for a frame not yet complete (also counted in counters().bytes).
@@ -92,6 +97,8 @@ class IbeoParser {
   std::size_t pos_ = 0;           // first unprocessed byte in buf_
   std::uint64_t buf_offset_ = 0;  // stream offset of buf_[0]
   bool hunting_ = false;          // discarding bytes since the last resync was counted
+  std::size_t frame_begin_ = 0;   // the frame last decoded: buf_[frame_begin_, + frame_size_)
+  std::size_t frame_size_ = 0;
   ParserCounters counters_;
   std::unique_ptr<IbeoScan> scan_;
   std::unique_ptr<IbeoObjectList> objects_;

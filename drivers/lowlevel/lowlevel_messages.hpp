@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "drivers/parse_error.hpp"
+
 namespace fsae::drivers::lowlevel {
 
 // Longest line the parser keeps, without its "\r\n". The longest line the firmware prints is
@@ -90,11 +92,8 @@ struct UnknownLine {
   std::array<char, kMaxLineBytes> text{};
 };
 
-// A rejected line: reason is a static string, offset the stream offset of the line's first byte.
-struct ParseError {
-  const char* reason = "";
-  std::uint64_t offset = 0;
-};
+// ParseError: a rejected line, offset at its first byte.
+using drivers::ParseError;
 
 static_assert(std::is_trivially_copyable_v<Ack>);
 static_assert(std::is_trivially_copyable_v<ErrorReport>);

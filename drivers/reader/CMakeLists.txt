@@ -1,2 +1,3 @@
-# Reader threads and the low-level writer are header-only templates; device start-up steps:
-target_sources(fsae_drivers PRIVATE mtk_configure.cpp)
+# Device threads and their start-up steps; DeviceReader and LowLevelWriter are header-only.
+target_sources(fsae_drivers PRIVATE mtk_configure.cpp xsens_configure.cpp ibeo_configure.cpp
+  reader_params.cpp reader_thread.cpp)

@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "drivers/capture/capture_format.hpp"
+#include "drivers/parse_error.hpp"
 #include "drivers/parser_counters.hpp"
 #include "drivers/transport/stream_link.hpp"
 #include "ipc/seqlock.hpp"
@@ -47,8 +48,13 @@ class DeviceReader {
     const ReadResult r = link_.read_blocking(buffer_, timeout_ms_);
     if (r.status == ReadStatus::kData) {
       const std::span<const std::uint8_t> bytes(buffer_.data(), r.bytes);
-      if (tee_ != nullptr && !tee_->append(r.rx_time_ns, bytes)) ++status_.capture_write_failures;
+      if constexpr (!kTeesFrames) tee(r.rx_time_ns, bytes);
       parser_.feed(bytes, [&](const auto& message) {
+        if constexpr (kTeesFrames) {
+          if constexpr (!std::is_same_v<std::decay_t<decltype(message)>, ParseError>) {
+            tee(r.rx_time_ns, parser_.current_frame());
+          }
+        }
         status_.last_rx_ns = r.rx_time_ns;
         if (!router_(r.rx_time_ns, message)) ++ring_drops_;
       });
@@ -64,6 +70,14 @@ class DeviceReader {
   [[nodiscard]] const ipc::Seqlock<ReaderStatus>& status_cell() const noexcept { return cell_; }
 
  private:
+  // A parser that hands out whole frames (the IBEO's) gets them captured one record each;
+  // the others' captures hold each read exactly as it came.
+  static constexpr bool kTeesFrames = requires(const Parser& p) { p.current_frame(); };
+
+  void tee(std::int64_t rx_time_ns, std::span<const std::uint8_t> bytes) {
+    if (tee_ != nullptr && !tee_->append(rx_time_ns, bytes)) ++status_.capture_write_failures;
+  }
+
   void publish() {
     status_.state = link_.state();
     status_.link = link_.counters();
@@ -83,13 +97,20 @@ class DeviceReader {
   ipc::Seqlock<ReaderStatus> cell_;
 };
 
-// The usual router body: copy the message, stamp it, push it; a message type the ring's element
-// cannot hold (a parse error, say) is accepted and ignored: the parser has counted it.
+// The usual router body: stamp the message and push it; a message type the ring's element
+// cannot hold (a parse error, say) is accepted and ignored: the parser has counted it. A message
+// that is the ring's element type is written straight into its slot (scans are 80 kB: a copy on
+// a reader's stack would not fit).
 template <class Ring, class M>
 bool stamp_and_push(Ring& ring, std::int64_t rx_time_ns, const M& message) {
   using Item = typename Ring::value_type;
-  if constexpr (std::is_constructible_v<Item, M>) {
-    M stamped = message;
+  if constexpr (std::is_same_v<Item, M>) {
+    return ring.try_push_with([&](Item& slot) noexcept {
+      slot = message;
+      if constexpr (requires { slot.rx_time_ns; }) slot.rx_time_ns = rx_time_ns;
+    });
+  } else if constexpr (std::is_constructible_v<Item, M>) {
+    M stamped = message;  // a small message into a variant element
     if constexpr (requires { stamped.rx_time_ns; }) stamped.rx_time_ns = rx_time_ns;
     return ring.try_push(Item(stamped));
   } else {

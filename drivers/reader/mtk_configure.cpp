@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "drivers/nmea/pmtk.hpp"
+#include "drivers/reader/read_until.hpp"
 #include "rt/clock.hpp"
 
 namespace fsae::drivers {
@@ -29,21 +30,16 @@ MtkConfigureResult configure_mtk_rate_blocking(StreamLink& link, nmea::Parser& p
     }
     const std::int64_t deadline =
         rt::monotonic_now_ns() + static_cast<std::int64_t>(reply_timeout_ms) * 1'000'000;
-    bool answered = false;
     nmea::AckFlag flag = nmea::AckFlag::invalid;
-    while (!answered && rt::monotonic_now_ns() < deadline) {
-      const int left_ms = static_cast<int>((deadline - rt::monotonic_now_ns()) / 1'000'000) + 1;
-      const ReadResult r = link.read_blocking(buf, left_ms);
-      if (r.status != ReadStatus::kData) continue;
-      parser.feed({buf.data(), r.bytes}, [&](const auto& m) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, nmea::PmtkAck>) {
-          if (m.command == 220) {
-            answered = true;
-            flag = m.flag;
-          }
+    const bool answered = read_until_blocking(link, parser, buf, deadline, [&](const auto& m) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(m)>, nmea::PmtkAck>) {
+        if (m.command == 220) {
+          flag = m.flag;
+          return true;
         }
-      });
-    }
+      }
+      return false;
+    });
     if (answered && flag == nmea::AckFlag::success) {
       result.ok = true;
       return result;

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <span>
 
+#include "drivers/parse_error.hpp"
 #include "drivers/parser_counters.hpp"
 
 namespace fsae::drivers::xsens {
@@ -58,11 +59,8 @@ inline constexpr std::uint8_t ack(std::uint8_t m) {
 // Text for the code carried by an Error (0x42) message; "unknown error code" if not listed.
 [[nodiscard]] const char* error_code_text(std::uint8_t code) noexcept;
 
-// A rejected frame: reason is a static string, offset the stream offset of its preamble.
-struct ParseError {
-  const char* reason;
-  std::uint64_t offset;
-};
+// ParseError: a rejected frame, offset at its preamble.
+using drivers::ParseError;
 
 // A checked frame, valid only during the callback.
 struct XbusFrame {

@@ -50,8 +50,8 @@ const char* step_name(ConfigStep step) noexcept {
 }
 
 XsensConfigurator::XsensConfigurator(const XsensDeviceSetup& setup,
-                                     const ConfiguratorTiming& timing)
-    : setup_(setup), timing_(timing) {
+                                     const ConfiguratorTiming& timing, std::string device_name)
+    : setup_(setup), timing_(timing), device_name_(std::move(device_name)) {
   if (timing_.attempts < 1) timing_.attempts = 1;
   auto add = [this](ConfigStep s) { steps_[step_count_++] = s; };
   add(ConfigStep::go_to_config);
@@ -113,9 +113,9 @@ TxFrame XsensConfigurator::frame_for(ConfigStep step) const {
   return make_go_to_config();
 }
 
-void XsensConfigurator::fail(std::string message) {
+void XsensConfigurator::fail(const std::string& message) {
   state_ = State::failed;
-  error_ = std::move(message);
+  error_ = device_name_ + ": " + message;
 }
 
 std::optional<TxFrame> XsensConfigurator::poll(std::int64_t now_ns) {
@@ -129,9 +129,9 @@ std::optional<TxFrame> XsensConfigurator::poll(std::int64_t now_ns) {
     if (now_ns - sent_at_ns_ < timing_.reply_timeout_ns) return std::nullopt;
     if (attempts_sent_ >= timing_.attempts) {
       char text[160];
-      std::snprintf(text, sizeof text, "xsens: no reply to %s within %g s (%d attempt%s)",
-                    step_name(step), static_cast<double>(timing_.reply_timeout_ns) * 1e-9,
-                    attempts_sent_, attempts_sent_ == 1 ? "" : "s");
+      std::snprintf(text, sizeof text, "no reply to %s within %g s (%d attempt%s)", step_name(step),
+                    static_cast<double>(timing_.reply_timeout_ns) * 1e-9, attempts_sent_,
+                    attempts_sent_ == 1 ? "" : "s");
       fail(text);
       return std::nullopt;
     }
@@ -148,8 +148,7 @@ bool XsensConfigurator::check_reply(ConfigStep step, const XsensReply& reply) {
   const std::uint8_t* p = reply.payload.data();
   if (step == ConfigStep::req_did) {
     if (n < 4) {
-      fail("xsens: DeviceID reply to ReqDID carries " + std::to_string(n) +
-           " bytes, expected at least 4");
+      fail("DeviceID reply to ReqDID carries " + std::to_string(n) + " bytes, expected at least 4");
       return false;
     }
     device_id_ = static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 |
@@ -157,7 +156,7 @@ bool XsensConfigurator::check_reply(ConfigStep step, const XsensReply& reply) {
   }
   if (step == ConfigStep::set_output_configuration) {
     if (reply.truncated() || n != setup_.output_count * 4) {
-      fail("xsens: SetOutputConfiguration echo has " + std::to_string(reply.payload_size / 4) +
+      fail("SetOutputConfiguration echo has " + std::to_string(reply.payload_size / 4) +
            " entries, asked for " + std::to_string(setup_.output_count));
       return false;
     }
@@ -167,8 +166,8 @@ bool XsensConfigurator::check_reply(ConfigStep step, const XsensReply& reply) {
       const OutputRequest& asked = setup_.outputs[i];
       if (got.data_id != asked.data_id ||
           normalise_rate(got.rate_hz) != normalise_rate(asked.rate_hz)) {
-        fail("xsens: SetOutputConfiguration echo differs at entry " + std::to_string(i) +
-             ": asked " + describe(asked) + ", device set " + describe(got));
+        fail("SetOutputConfiguration echo differs at entry " + std::to_string(i) + ": asked " +
+             describe(asked) + ", device set " + describe(got));
         return false;
       }
     }
@@ -186,7 +185,7 @@ void XsensConfigurator::on_reply(const XsensReply& reply, std::int64_t now_ns) {
     wakeup_ack_due_ = true;
     if (state_ == State::done) wakeups_this_run_ = 0;  // a reboot while measuring: a new run
     if (++wakeups_this_run_ > timing_.max_wakeups) {
-      fail("xsens: device sent WakeUp " + std::to_string(wakeups_this_run_) +
+      fail("device sent WakeUp " + std::to_string(wakeups_this_run_) +
            " times during configuration (is it rebooting?)");
       return;
     }
@@ -201,13 +200,12 @@ void XsensConfigurator::on_reply(const XsensReply& reply, std::int64_t now_ns) {
   if (reply.mid == mid::kError) {
     const int code = reply.payload_size >= 1 ? reply.payload[0] : -1;
     std::string text =
-        std::string("xsens: ") + step_name(step) + " refused: error " + std::to_string(code) +
-        " (" + (code >= 0 ? error_code_text(static_cast<std::uint8_t>(code)) : "no error code") +
-        ")";
+        std::string(step_name(step)) + " refused: error " + std::to_string(code) + " (" +
+        (code >= 0 ? error_code_text(static_cast<std::uint8_t>(code)) : "no error code") + ")";
     if (step == ConfigStep::set_output_configuration && code == 4) {
       text += "; a legacy (Mark III) device? set drivers.xsens.mode = \"legacy\"";
     }
-    fail(std::move(text));
+    fail(text);
     return;
   }
   if (reply.mid != mid::ack(mid_of(step))) {

@@ -48,7 +48,9 @@ class XsensConfigurator {
  public:
   enum class State : std::uint8_t { idle, running, done, failed };
 
-  XsensConfigurator(const XsensDeviceSetup& setup, const ConfiguratorTiming& timing);
+  // device_name starts every error() message, so the operator knows which device failed.
+  XsensConfigurator(const XsensDeviceSetup& setup, const ConfiguratorTiming& timing,
+                    std::string device_name = "xsens");
 
   // (Re)starts the sequence at GoToConfig; the first poll() returns its frame.
   void start(std::int64_t now_ns);
@@ -78,7 +80,7 @@ class XsensConfigurator {
  private:
   [[nodiscard]] TxFrame frame_for(ConfigStep step) const;
   [[nodiscard]] bool check_reply(ConfigStep step, const XsensReply& reply);
-  void fail(std::string message);
+  void fail(const std::string& message);
   void restart();
 
   XsensDeviceSetup setup_;
@@ -96,6 +98,7 @@ class XsensConfigurator {
   std::uint64_t retries_ = 0;
   std::uint64_t wakeups_ = 0;
   std::uint64_t ignored_ = 0;
+  std::string device_name_;
   std::string error_;
 };
 

@@ -10,6 +10,9 @@
 
 #include <string>
 
+#include "drivers/transport/serial_port.hpp"
+#include "drivers/transport/stream_link.hpp"
+
 namespace fsae::drivers::test {
 
 struct FakeTty {
@@ -41,5 +44,14 @@ struct FakeTty {
     ASSERT_EQ(::write(master, s.data(), s.size()), static_cast<ssize_t>(s.size()));
   }
 };
+
+// A link to `tty` as the readers open their devices, with a short back-off for tests.
+inline StreamLink serial_link(const std::string& name, const std::string& tty, int baud) {
+  constexpr std::int64_t kMs = 1'000'000;
+  const SerialSettings s{tty, baud, true};
+  return StreamLink(
+      name, [s](std::string& e) { return open_serial_port(s, e); },
+      BackoffParams{50 * kMs, 200 * kMs});
+}
 
 }  // namespace fsae::drivers::test

@@ -168,5 +168,29 @@ TEST(ipc_SpscRing, CopiesWholeSixtyFourByteItems) {
   }
 }
 
+TEST(ipc_SpscRing, PushWithFillsTheSlotInPlaceAndIsNotCalledWhenFull) {
+  SpscRing<std::uint64_t, 2> ring;
+  int calls = 0;
+  auto fill_with = [&](std::uint64_t v) {
+    return [&calls, v](std::uint64_t& slot) noexcept {
+      ++calls;
+      slot = v;
+    };
+  };
+  EXPECT_TRUE(ring.try_push_with(fill_with(7)));
+  EXPECT_TRUE(ring.try_push_with(fill_with(8)));
+  EXPECT_FALSE(ring.try_push_with(fill_with(9)));
+  EXPECT_EQ(calls, 2) << "a full ring must not hand out a slot still queued";
+  EXPECT_EQ(ring.drops(), 1U);
+  std::uint64_t out = 0;
+  ASSERT_TRUE(ring.try_pop(out));
+  EXPECT_EQ(out, 7U);
+  EXPECT_TRUE(ring.try_push_with(fill_with(10)));
+  ASSERT_TRUE(ring.try_pop(out));
+  EXPECT_EQ(out, 8U);
+  ASSERT_TRUE(ring.try_pop(out));
+  EXPECT_EQ(out, 10U);
+}
+
 }  // namespace
 }  // namespace fsae::ipc

@@ -1,5 +1,6 @@
 # Readers, the low-level writer and device start-up against ptys speaking the protocols.
 fsae_test(reader_integration_tests
-  SOURCES lowlevel_reader_test.cpp gps_reader_test.cpp
+  SOURCES lowlevel_reader_test.cpp gps_reader_test.cpp imu_reader_test.cpp
+    lidar_reader_test.cpp
   DEPS fsae::fsae_drivers
   LABELS integration)

@@ -20,8 +20,6 @@
 namespace fsae::drivers {
 namespace {
 
-constexpr std::int64_t kMs = 1'000'000;
-
 struct MtkReceiver : test::FakeTty {
   // Waits for a command line from the host, then answers with `reply` (if any).
   std::thread answer_once(std::string reply) const {
@@ -35,10 +33,7 @@ struct MtkReceiver : test::FakeTty {
 };
 
 StreamLink gps_link(const std::string& tty) {
-  SerialSettings s{tty, 9600, true};
-  return StreamLink(
-      "gps", [s](std::string& e) { return open_serial_port(s, e); },
-      BackoffParams{50 * kMs, 200 * kMs});
+  return test::serial_link("gps", tty, 9600);
 }
 
 TEST(ReaderGps, RateIsConfiguredWhenTheReceiverAcknowledges) {

@@ -37,10 +37,7 @@ struct Arduino : test::FakeTty {  // the far end of a pty
 };
 
 StreamLink serial_link(const std::string& tty) {
-  SerialSettings s{tty, 115200, true};
-  return StreamLink(
-      "lowlevel", [s](std::string& e) { return open_serial_port(s, e); },
-      BackoffParams{50 * kMs, 200 * kMs});
+  return test::serial_link("lowlevel", tty, 115200);
 }
 
 TEST(ReaderLowLevel, StampsAndRoutesMessagesAndCountsRingDrops) {

@@ -10,29 +10,14 @@
 
 #include "drivers/transport/stream_link.hpp"
 #include "drivers/transport/tcp_client.hpp"
+#include "tests/drivers/loopback_listener.hpp"
 
 namespace fsae::drivers {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-struct Listener {
-  int fd = -1;
-  std::uint16_t port = 0;
-  Listener() {
-    fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a));
-    ::listen(fd, 4);
-    socklen_t len = sizeof(a);
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-    port = ntohs(a.sin_port);
-  }
-  ~Listener() { ::close(fd); }
-  int accept_one() const { return ::accept(fd, nullptr, nullptr); }
-};
+using Listener = test::LoopbackListener;
 
 StreamLink make_link(std::uint16_t port) {
   TcpSettings s{"127.0.0.1", port, 500};
