@@ -1,0 +1,57 @@
+#pragma once
+// The two records the watchdog shares with other processes (design.md §4: trivially copyable,
+// versioned, size-asserted, stamped, units in names). They travel in ipc::Seqlock cells of the
+// watchdog's segment (safety/watchdog/safety_shm.hpp); this header has no IPC dependency so
+// the control process and the tests can use the types alone.
+
+#include <cstdint>
+#include <type_traits>
+
+namespace fsae::safety {
+
+// Written by the control loop once per cycle, read by the watchdog.
+struct ControlHeartbeat {
+  static constexpr std::uint32_t kVersion = 1;
+  std::uint32_t version;
+  std::int32_t pid;              // the writer, so the watchdog can tell dead from stopped
+  std::uint64_t counter;         // +1 every cycle; a frozen counter is a stuck loop
+  std::int64_t stamp_ns;         // CLOCK_MONOTONIC at the write
+  std::int64_t cycle_time_ns;    // the loop's last compute time, for the operator
+  std::uint32_t emergency_code;  // 0 = none; else control's reason (fence post, stale sensor...)
+  std::uint32_t reserved;
+};
+static_assert(std::is_trivially_copyable_v<ControlHeartbeat>);
+static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on change");
+
+// Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
+struct WatchdogStatus {
+  static constexpr std::uint32_t kVersion = 1;
+  std::uint32_t version;
+  std::int32_t watchdog_pid;
+  std::int64_t stamp_ns;
+  std::uint64_t cycles;
+  std::uint8_t state;        // safety::State
+  std::uint8_t trip_reason;  // safety::TripReason that latched the (last) Emergency
+  std::uint8_t arm_step;     // safety::ArmStep
+  std::uint8_t mode;         // safety::Mode
+  std::uint32_t causes;      // safety::CauseSet now
+  std::uint8_t relay_closed;
+  std::uint8_t brake_applied;
+  std::uint8_t alarm;
+  std::uint8_t autonomy_permitted;
+  std::uint8_t last_arm_fault;   // safety::ArmFault
+  std::uint8_t control_process;  // safety::ControlProcess
+  std::uint16_t link_quality_permille;
+  std::uint32_t trips;
+  std::uint32_t arm_aborts;
+  std::uint32_t rejected_go;
+  std::uint32_t rejected_reset;
+  std::uint32_t control_emergency_code;
+  std::uint32_t reserved;
+  std::uint64_t link_accepted;
+  std::uint64_t link_dropped;
+};
+static_assert(std::is_trivially_copyable_v<WatchdogStatus>);
+static_assert(sizeof(WatchdogStatus) == 80, "shared layout: bump kVersion on change");
+
+}  // namespace fsae::safety

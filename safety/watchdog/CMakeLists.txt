@@ -1,0 +1,1 @@
+# fsae-watchdog: placeholder until the adapters land

@@ -1,0 +1,9 @@
+# safety/ tests. Suite names start with "Safety" so `ctest -R Safety` selects them.
+fsae_test(safety_tests
+  SOURCES
+    supervisor_arming_test.cpp
+    supervisor_ready_test.cpp
+    supervisor_trip_test.cpp
+    trip_reason_test.cpp
+  DEPS fsae::fsae_safety
+  LABELS unit)

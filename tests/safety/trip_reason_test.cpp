@@ -1,0 +1,92 @@
+// Names and the cause set: every enum value has its own name (they are reported everywhere).
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "safety/safety_params.hpp"
+#include "safety/supervisor.hpp"
+
+namespace fsae::safety {
+namespace {
+
+TEST(SafetyNames, EveryTripReasonHasADistinctName) {
+  std::set<std::string> names;
+  for (int i = 0; i < kTripReasonCount; ++i) {
+    names.insert(to_string(static_cast<TripReason>(i)));
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(kTripReasonCount));
+  EXPECT_EQ(names.count("unknown"), 0U);
+  EXPECT_STREQ(to_string(TripReason::base_link_lost), "base_link_lost");
+  EXPECT_STREQ(to_string(static_cast<TripReason>(kTripReasonCount)), "unknown");
+}
+
+TEST(SafetyNames, OtherEnums) {
+  EXPECT_STREQ(to_string(ArmFault::none), "none");
+  EXPECT_STREQ(to_string(ArmFault::released_early), "released_early");
+  EXPECT_STREQ(to_string(ArmFault::throttle_pressed), "throttle_pressed");
+  EXPECT_STREQ(to_string(ArmFault::cause_active), "cause_active");
+  EXPECT_STREQ(to_string(ArmFault::not_permitted), "not_permitted");
+  EXPECT_STREQ(to_string(static_cast<ArmFault>(99)), "unknown");
+  const char* states[] = {"off", "arming", "ready", "driving", "emergency"};
+  for (int i = 0; i < 5; ++i) EXPECT_STREQ(to_string(static_cast<State>(i)), states[i]);
+  EXPECT_STREQ(to_string(static_cast<State>(5)), "unknown");
+  EXPECT_STREQ(to_string(Mode::driverless), "driverless");
+  EXPECT_STREQ(to_string(Mode::human_on_board), "human_on_board");
+  const char* steps[] = {"idle",    "debounce", "hold",         "relay_settle",
+                         "confirm", "settle",   "wait_release", "release_settle"};
+  for (int i = 0; i < 8; ++i) EXPECT_STREQ(to_string(static_cast<ArmStep>(i)), steps[i]);
+  EXPECT_STREQ(to_string(static_cast<ArmStep>(8)), "unknown");
+}
+
+TEST(SafetyNames, CauseSetBitsAndFirstCause) {
+  EXPECT_EQ(cause_bit(TripReason::none), 0U);
+  EXPECT_EQ(cause_bit(TripReason::base_stop), 2U);
+  EXPECT_EQ(cause_bit(TripReason::arm_enable_dropped), 1U << 10);
+  EXPECT_EQ(first_cause(0), TripReason::none);
+  for (int i = 1; i < kTripReasonCount; ++i) {
+    const auto r = static_cast<TripReason>(i);
+    EXPECT_EQ(first_cause(cause_bit(r)), r);
+    EXPECT_EQ(first_cause(cause_bit(r) | cause_bit(TripReason::arm_enable_dropped)), r);
+  }
+}
+
+TEST(SafetyParams, DefaultsAreThePicAndRuleFigures) {
+  const SafetyParams p = safety_section().defaults();
+  const SupervisorConfig c = to_supervisor_config(p);
+  EXPECT_EQ(c.arm_debounce_ns, 20'000'000);
+  EXPECT_EQ(c.arm_hold_ns, 4'000'000'000);
+  EXPECT_EQ(c.relay_settle_ns, 200'000'000);
+  EXPECT_EQ(c.arm_confirm_ns, 4'000'000'000);
+  EXPECT_EQ(c.arm_settle_ns, 10'000'000'000);
+  EXPECT_EQ(c.release_settle_ns, 2'000'000'000);
+  EXPECT_EQ(c.ready_delay_ns, 5'000'000'000);
+  EXPECT_EQ(c.base_timeout_ns, 250'000'000);
+  EXPECT_EQ(c.control_timeout_ns, 30'000'000);
+  EXPECT_EQ(c.emergency_alarm_ns, 15'000'000'000);
+}
+
+TEST(SafetyParams, ConversionRoundsToTheNearestNanosecond) {
+  SafetyParams p = safety_section().defaults();
+  p.base_timeout_s = 0.2500000004;
+  p.control_timeout_s = 0.0300000006;
+  const SupervisorConfig c = to_supervisor_config(p);
+  EXPECT_EQ(c.base_timeout_ns, 250'000'000);
+  EXPECT_EQ(c.control_timeout_ns, 30'000'001);
+}
+
+TEST(SafetyParams, ReadyDelayCannotGoBelowTheRule) {
+  const auto& params = safety_section().params();
+  bool found = false;
+  for (const auto& param : params) {
+    if (param.spec().key == "ready_delay_s") {
+      found = true;
+      EXPECT_EQ(param.spec().real_min, 5.0);
+    }
+  }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(safety_section().table(), "safety");
+}
+
+}  // namespace
+}  // namespace fsae::safety
