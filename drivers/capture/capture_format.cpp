@@ -6,22 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "drivers/byte_order.hpp"
+
 namespace fsae::drivers {
 namespace {
-
-template <class T>
-void put_le(std::uint8_t* out, T v) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) {
-    out[i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(v) >> (8 * i));
-  }
-}
-
-template <class T>
-T get_le(const std::uint8_t* in) {
-  std::uint64_t v = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) v |= static_cast<std::uint64_t>(in[i]) << (8 * i);
-  return static_cast<T>(v);
-}
 
 using FilePtr = std::unique_ptr<std::FILE, decltype(&std::fclose)>;
 
@@ -33,8 +21,8 @@ CaptureWriter::CaptureWriter(const std::filesystem::path& path, const std::strin
   if (file_ == nullptr) throw std::runtime_error(path_ + ": cannot create capture file");
   std::array<std::uint8_t, 16> header{};
   std::memcpy(header.data(), kCaptureMagic, 8);
-  put_le<std::uint32_t>(header.data() + 8, static_cast<std::uint32_t>(16 + device_name.size()));
-  put_le<std::uint32_t>(header.data() + 12, kCaptureVersion);
+  put_le32(header.data() + 8, static_cast<std::uint32_t>(16 + device_name.size()));
+  put_le32(header.data() + 12, kCaptureVersion);
   if (std::fwrite(header.data(), 1, header.size(), file_) != header.size() ||
       std::fwrite(device_name.data(), 1, device_name.size(), file_) != device_name.size()) {
     std::fclose(file_);
@@ -49,8 +37,8 @@ CaptureWriter::~CaptureWriter() {
 
 bool CaptureWriter::append(std::int64_t rx_time_ns, std::span<const std::uint8_t> bytes) {
   std::array<std::uint8_t, 12> head{};
-  put_le<std::int64_t>(head.data(), rx_time_ns);
-  put_le<std::uint32_t>(head.data() + 8, static_cast<std::uint32_t>(bytes.size()));
+  put_le64(head.data(), static_cast<std::uint64_t>(rx_time_ns));
+  put_le32(head.data() + 8, static_cast<std::uint32_t>(bytes.size()));
   if (std::fwrite(head.data(), 1, head.size(), file_) != head.size()) return false;
   // An empty span may carry a null pointer, which fwrite must not be given.
   return bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size();
@@ -72,8 +60,8 @@ CaptureSummary read_capture(const std::filesystem::path& path, const CaptureReco
   if (std::fread(header.data(), 1, 16, f.get()) != 16 || !looks_like_capture(header)) {
     throw std::runtime_error(name + ": not a capture file (no FSAECAP1 header)");
   }
-  const auto header_bytes = get_le<std::uint32_t>(header.data() + 8);
-  const auto version = get_le<std::uint32_t>(header.data() + 12);
+  const auto header_bytes = le32(header.data() + 8);
+  const auto version = le32(header.data() + 12);
   if (version != kCaptureVersion) {
     throw std::runtime_error(name + ": capture version " + std::to_string(version) +
                              ", this build reads version " + std::to_string(kCaptureVersion));
@@ -97,7 +85,7 @@ CaptureSummary read_capture(const std::filesystem::path& path, const CaptureReco
       summary.truncated = true;
       break;
     }
-    const auto length = get_le<std::uint32_t>(head.data() + 8);
+    const auto length = le32(head.data() + 8);
     if (length > kCaptureMaxRecordBytes) {
       throw std::runtime_error(name + ": record at offset " + std::to_string(offset) + " claims " +
                                std::to_string(length) + " bytes (corrupt capture)");
@@ -107,7 +95,7 @@ CaptureSummary read_capture(const std::filesystem::path& path, const CaptureReco
       summary.truncated = true;
       break;
     }
-    sink(get_le<std::int64_t>(head.data()), payload);
+    sink(static_cast<std::int64_t>(le64(head.data())), payload);
     ++summary.records;
     summary.bytes += length;
     offset += 12 + length;

@@ -1,9 +1,12 @@
 #pragma once
 // Byte-level facts of the IBEO Lux protocol (protocols.md §1): the magic word, data type IDs,
-// the two byte orders and the two NTP64 layouts. Everything here is constexpr and allocation-free.
+// the two NTP64 layouts (the byte-order readers are drivers/byte_order.hpp). Everything here is
+// constexpr and allocation-free.
 
 #include <cstddef>
 #include <cstdint>
+
+#include "drivers/byte_order.hpp"
 
 namespace fsae::drivers::ibeo {
 
@@ -46,49 +49,6 @@ inline constexpr std::int64_t kNtpToUnixSeconds = 2208988800LL;
   const std::uint64_t fraction =
       ((static_cast<std::uint64_t>(rem_ns) << 32) + 999999999ULL) / 1000000000ULL;
   return (static_cast<std::uint64_t>(seconds + kNtpToUnixSeconds) << 32) + fraction;
-}
-
-// Unaligned readers. The payload pointer is never aligned, so read byte by byte; g++ folds these
-// into single loads (and a bswap for big-endian) at -O2.
-[[nodiscard]] inline std::uint16_t be16(const std::uint8_t* p) noexcept {
-  return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
-}
-[[nodiscard]] inline std::uint32_t be32(const std::uint8_t* p) noexcept {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
-         std::uint32_t{p[3]};
-}
-[[nodiscard]] inline std::uint64_t be64(const std::uint8_t* p) noexcept {
-  return (std::uint64_t{be32(p)} << 32) | be32(p + 4);
-}
-[[nodiscard]] inline std::uint16_t le16(const std::uint8_t* p) noexcept {
-  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
-}
-[[nodiscard]] inline std::int16_t le16s(const std::uint8_t* p) noexcept {
-  return static_cast<std::int16_t>(le16(p));
-}
-[[nodiscard]] inline std::uint32_t le32(const std::uint8_t* p) noexcept {
-  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
-         (std::uint32_t{p[3]} << 24);
-}
-[[nodiscard]] inline std::uint64_t le64(const std::uint8_t* p) noexcept {
-  return std::uint64_t{le32(p)} | (std::uint64_t{le32(p + 4)} << 32);
-}
-
-inline void put_be16(std::uint8_t* p, std::uint16_t v) noexcept {
-  p[0] = static_cast<std::uint8_t>(v >> 8);
-  p[1] = static_cast<std::uint8_t>(v);
-}
-inline void put_be32(std::uint8_t* p, std::uint32_t v) noexcept {
-  put_be16(p, static_cast<std::uint16_t>(v >> 16));
-  put_be16(p + 2, static_cast<std::uint16_t>(v));
-}
-inline void put_le16(std::uint8_t* p, std::uint16_t v) noexcept {
-  p[0] = static_cast<std::uint8_t>(v);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
-}
-inline void put_le32(std::uint8_t* p, std::uint32_t v) noexcept {
-  put_le16(p, static_cast<std::uint16_t>(v));
-  put_le16(p + 2, static_cast<std::uint16_t>(v >> 16));
 }
 
 }  // namespace fsae::drivers::ibeo

@@ -2,19 +2,10 @@
 
 #include <bit>
 
+#include "drivers/byte_order.hpp"
+
 namespace fsae::drivers::xsens {
 namespace {
-
-std::uint16_t be16(const std::uint8_t* p) noexcept {
-  return static_cast<std::uint16_t>(p[0] << 8 | p[1]);
-}
-std::uint32_t be32(const std::uint8_t* p) noexcept {
-  return static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 |
-         static_cast<std::uint32_t>(p[2]) << 8 | p[3];
-}
-std::uint64_t be64(const std::uint8_t* p) noexcept {
-  return static_cast<std::uint64_t>(be32(p)) << 32 | be32(p + 4);
-}
 
 template <std::size_t N>
 void read_vector(const std::uint8_t* p, Precision precision, std::array<double, N>& out) noexcept {

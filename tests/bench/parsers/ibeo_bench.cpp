@@ -34,10 +34,10 @@ Bytes frame(std::uint16_t type, const Bytes& payload) {
   // Sized once for header and payload: growing a 24-byte vector by insert() trips a false
   // -Warray-bounds in g++ 12 at -O3.
   Bytes b(ib::kHeaderBytes + payload.size());
-  ib::put_be32(b.data(), ib::kMagicWord);
-  ib::put_be32(b.data() + 8, static_cast<std::uint32_t>(payload.size()));
-  ib::put_be16(b.data() + 14, type);
-  ib::put_be32(b.data() + 16, 3913056000U);  // 2024-01-01 in NTP seconds
+  drivers::put_be32(b.data(), ib::kMagicWord);
+  drivers::put_be32(b.data() + 8, static_cast<std::uint32_t>(payload.size()));
+  drivers::put_be16(b.data() + 14, type);
+  drivers::put_be32(b.data() + 16, 3913056000U);  // 2024-01-01 in NTP seconds
   std::copy(payload.begin(), payload.end(), b.begin() + ib::kHeaderBytes);
   return b;
 }
