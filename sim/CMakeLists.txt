@@ -9,4 +9,5 @@ fsae_library(fsae_sim
     devices/gps_profile.cpp
     devices/gps_emulator.cpp
     devices/nmea_format.cpp
+    devices/lowlevel_firmware.cpp
   DEPS fsae::fsae_config fsae::fsae_drivers ${FSAE_GEOGRAPHICLIB})

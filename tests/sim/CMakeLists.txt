@@ -4,5 +4,6 @@ fsae_test(sim_tests
     vehicle_test.cpp
     gps_emulator_test.cpp
     noise_test.cpp
+    lowlevel_firmware_test.cpp
   DEPS fsae::fsae_sim
   LABELS unit)
