@@ -88,6 +88,30 @@ TEST(IbeoParams, DefaultsAreTheSickConvention) {
   EXPECT_DOUBLE_EQ(p.layer3_elevation_deg, 1.2);
   EXPECT_EQ(p.port, 12002);
   EXPECT_EQ(p.max_payload_bytes, 262144);
+  EXPECT_DOUBLE_EQ(p.scan_frequency_hz, 12.5);
+  EXPECT_DOUBLE_EQ(p.reply_timeout_s, 0.5);
+  EXPECT_EQ(p.attempts, 3);
+  EXPECT_NO_THROW(check_ibeo_params(p));
+}
+
+TEST(IbeoParams, ScanFrequencyInRangeButNotOneTheLuxTakesIsRejectedByName) {
+  IbeoParams p = ibeo_section().defaults();
+  for (const double ok : {12.5, 25.0, 50.0}) {
+    p.scan_frequency_hz = ok;
+    EXPECT_NO_THROW(check_ibeo_params(p)) << ok;
+  }
+  p.scan_frequency_hz = 30;
+  try {
+    check_ibeo_params(p);
+    ADD_FAILURE() << "30 Hz accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("drivers.ibeo.scan_frequency_hz"), std::string::npos)
+        << e.what();
+  }
+  config::Loader loader;
+  loader.bind(ibeo_section(), p);
+  EXPECT_THROW(loader.load_string("[drivers.ibeo]\nscan_frequency_hz = 100.0\n", "t.toml"),
+               config::ConfigError);
 }
 
 TEST(IbeoParams, LoadsAndRejectsOutOfRange) {

@@ -4,3 +4,8 @@ fsae_test(reader_integration_tests
     lidar_reader_test.cpp
   DEPS fsae::fsae_drivers
   LABELS integration)
+
+fsae_test(reader_tests
+  SOURCES reader_params_test.cpp
+  DEPS fsae::fsae_drivers
+  LABELS unit)
