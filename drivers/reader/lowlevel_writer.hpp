@@ -6,12 +6,14 @@
 // leave the last command being replayed. Pure apart from the StreamLink write.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 
 #include "drivers/lowlevel/lowlevel_encoder.hpp"
 #include "drivers/transport/stream_link.hpp"
 #include "ipc/spsc_ring.hpp"
+#include "rt/clock.hpp"
 
 namespace fsae::drivers {
 
@@ -64,6 +66,20 @@ class LowLevelWriter {
     }
     ++counters_.frames_sent;
     return {frame_.data(), r.size};
+  }
+
+  // The writer thread's body: one step at every absolute period boundary (the original host
+  // sent every 50 ms) until the flag is raised. Counters are the thread's: read them after it
+  // has been joined.
+  void run_blocking(std::int64_t period_ns, const std::atomic<bool>& stop_requested) {
+    std::int64_t release = rt::monotonic_now_ns();
+    while (!stop_requested.load(std::memory_order_relaxed)) {
+      (void)step_blocking(rt::monotonic_now_ns());
+      release += period_ns;
+      const std::int64_t now = rt::monotonic_now_ns();
+      if (release < now) release = now;  // a late writer skips ahead, it does not burst
+      rt::sleep_until_ns_blocking(release);
+    }
   }
 
   [[nodiscard]] const LowLevelWriterCounters& counters() const noexcept { return counters_; }

@@ -13,6 +13,8 @@
 #include "drivers/lowlevel/lowlevel_parser.hpp"
 #include "drivers/reader/device_reader.hpp"
 #include "drivers/reader/lowlevel_writer.hpp"
+#include "drivers/reader/reader_params.hpp"
+#include "drivers/reader/reader_thread.hpp"
 #include "drivers/transport/serial_port.hpp"
 #include "rt/clock.hpp"
 #include "tests/drivers/fake_tty.hpp"
@@ -30,9 +32,12 @@ struct Arduino : test::FakeTty {  // the far end of a pty
     char buf[256];
     const int flags = fcntl(master, F_GETFL);
     fcntl(master, F_SETFL, flags | O_NONBLOCK);
-    const ssize_t n = ::read(master, buf, sizeof buf);
+    std::string all;  // everything waiting, however much
+    for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0;) {
+      all.append(buf, static_cast<std::size_t>(n));
+    }
     fcntl(master, F_SETFL, flags);
-    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+    return all;
   }
 };
 
@@ -119,6 +124,33 @@ TEST(ReaderLowLevelWriter, SendsFreshCommandsOnlyAndNeverAnInvalidOne) {
   EXPECT_EQ(writer.counters().rejected, 1U);
   EXPECT_EQ(writer.step_blocking(2002 * kMs), "") << "a refused command is not retried";
   EXPECT_EQ(writer.counters().frames_sent, 2U);
+}
+
+TEST(ReaderLowLevelWriter, WriterThreadSendsWhileTheLoopProducesAndFallsSilentWhenItStops) {
+  Arduino arduino;
+  StreamLink link = serial_link(arduino.tty);
+  ASSERT_TRUE(link.open_blocking());
+  ipc::SpscRing<TimedActuatorCommand, 8> commands;
+  LowLevelWriter<8> writer(commands, link, 100 * kMs, 100);
+  {
+    ReaderThread thread(
+        "lowlevel-writer",
+        reader_thread_config(reader_section().defaults(), ReaderDevice::lowlevel, false),
+        256 * 1024, [] { return std::string(); },
+        [&](const std::atomic<bool>& stop) { writer.run_blocking(20 * kMs, stop); });
+    ASSERT_EQ(thread.wait_started_blocking(5000), std::optional<std::string>(""));
+    // The loop (this thread) issues a command every 10 ms for 0.3 s, then dies.
+    for (int i = 0; i < 30; ++i) {
+      (void)commands.try_push({rt::monotonic_now_ns(), {-5, 40, 0}});
+      usleep(10'000);
+    }
+    std::string heard = arduino.heard(150);  // the last fresh command has gone stale by now
+    EXPECT_NE(heard.find("S-5\nB0\nA40\n"), std::string::npos) << heard;
+    EXPECT_EQ(arduino.heard(300), "") << "a stale command must not be replayed";
+  }
+  EXPECT_GE(writer.counters().frames_sent, 5U);
+  EXPECT_GE(writer.counters().stale_cycles, 10U);
+  EXPECT_EQ(writer.counters().write_failures, 0U);
 }
 
 }  // namespace
