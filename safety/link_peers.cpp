@@ -12,6 +12,8 @@ void BaseLink::make(MessageType type, std::int64_t now_ns, std::uint16_t flag_bi
   d.sequence = ++sequence_;
   d.send_time_ns = now_ns;
   d.peer_session = car_session_;
+  d.echo_sequence = car_sequence_;
+  d.echo_send_time_ns = car_send_time_ns_;
   encode(d, key_, out);
 }
 
@@ -43,6 +45,7 @@ StatusResult BaseLink::accept_status(std::span<const std::uint8_t> bytes,
   }
   car_session_ = d.session_id;
   car_sequence_ = d.sequence;
+  car_send_time_ns_ = d.send_time_ns;
   car_.received = true;
   car_.last = d;
   car_.received_ns = now_ns;

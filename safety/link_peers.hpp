@@ -3,8 +3,9 @@
 // session ids are arguments (the caller draws the session id from the kernel at boot).
 //
 // BaseLink (base station): heartbeats and STOPs with a strictly increasing sequence, echoing
-// the car session learned from authentic status replies; it adopts a car session only from a
-// status that echoes its own session, so a recorded status cannot redirect it.
+// the car session and the send time of the newest authentic status reply (the car's freshness
+// bound, link_receiver.hpp); it adopts a car session only from a status that echoes its own
+// session, so a recorded status cannot redirect it.
 // CarStatusSender (watchdog): status replies echoing the base datagram they answer, so the
 // base computes the round-trip time on its own clock.
 
@@ -56,6 +57,7 @@ class BaseLink {
   std::uint64_t sequence_ = 0;
   std::uint64_t car_session_ = 0;
   std::uint64_t car_sequence_ = 0;
+  std::int64_t car_send_time_ns_ = 0;
   std::uint64_t dropped_ = 0;
   CarStatus car_;
 };

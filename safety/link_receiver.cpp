@@ -57,6 +57,7 @@ RxResult LinkReceiver::accept(std::span<const std::uint8_t> bytes, std::int64_t 
   if (retired(d.session_id)) return count(RxResult::replay);
   if (d.type == MessageType::stop) return count(accept_stop(d, now_ns));
   if (d.peer_session != car_session_) return count(RxResult::unsynced);
+  if (stale(d, now_ns)) return count(RxResult::stale);
   adopt(d, now_ns);
   return count(RxResult::heartbeat);
 }
@@ -73,21 +74,19 @@ RxResult LinkReceiver::check_sequence(const Datagram& d, std::int64_t now_ns) no
     if (back >= kWindow) return RxResult::replay;
     return (seen_bits_ >> back) & 1U ? RxResult::replay : RxResult::reorder;
   }
-  const std::int64_t offset = now_ns - d.send_time_ns;
-  const std::int64_t drift = (now_ns - base_offset_at_ns_) / 1'000'000 * config_.max_drift_ppm;
   // A late STOP is still honoured: stopping is always safe.
-  const bool late = offset - base_offset_ns_ - drift > config_.max_age_ns;
-  if (late && d.type != MessageType::stop) return RxResult::stale;
-  if (offset < base_offset_ns_) {
-    base_offset_ns_ = offset;
-    base_offset_at_ns_ = now_ns;
-  }
+  if (d.type == MessageType::heartbeat && stale(d, now_ns)) return RxResult::stale;
   const std::uint64_t ahead = d.sequence - last_seq_;
   seen_bits_ = ahead >= kWindow ? 1U : (seen_bits_ << ahead) | 1U;
   quality_lost_ += ahead - 1;
   last_seq_ = d.sequence;
   adopt(d, now_ns);
   return d.type == MessageType::stop ? RxResult::stop : RxResult::heartbeat;
+}
+
+bool LinkReceiver::stale(const Datagram& d, std::int64_t now_ns) const noexcept {
+  // An echo from the future cannot be one of our times (it is authentic, so a base bug).
+  return d.echo_send_time_ns > now_ns || now_ns - d.echo_send_time_ns > config_.max_age_ns;
 }
 
 void LinkReceiver::adopt(const Datagram& d, std::int64_t now_ns) noexcept {
@@ -101,8 +100,6 @@ void LinkReceiver::adopt(const Datagram& d, std::int64_t now_ns) noexcept {
     session_ = d.session_id;
     last_seq_ = d.sequence;
     seen_bits_ = 1;
-    base_offset_ns_ = now_ns - d.send_time_ns;
-    base_offset_at_ns_ = now_ns;
     quality_ok_ = 0;
     quality_lost_ = 0;
   }

@@ -11,9 +11,11 @@
 // replaced are remembered, so a replay of an earlier base session of this boot is dropped too.
 // An authentic STOP is honoured from any session (stopping is always safe), but never adopts.
 //
-// Staleness across two machines' monotonic clocks: the smallest (receive - send) offset seen
-// in the session is taken as the transit-free offset; a datagram whose offset exceeds it by
-// more than max_age (plus a drift allowance for a slower sender clock) is stale.
+// Staleness without comparing two machines' clocks: every heartbeat echoes the send time of
+// the newest status reply the base station has received from us, a time on *our* clock. A
+// heartbeat was therefore sent after that time, and it is stale when that time is more than
+// max_age ago (a challenge-response bound, research/safety-supervisors.md §5.3's handshake).
+// An offset-tracking estimate of the sender's clock would let a delay grow with clock drift.
 
 #include <array>
 #include <cstdint>
@@ -43,8 +45,7 @@ inline constexpr int kRxResultCount = 12;
 
 struct LinkReceiverConfig {
   std::uint32_t car_id = 0;
-  std::int64_t max_age_ns = 0;
-  std::int64_t max_drift_ppm = 0;
+  std::int64_t max_age_ns = 0;  // bound on now - echoed status time
 };
 
 struct LinkCounters {
@@ -87,6 +88,7 @@ class LinkReceiver {
  private:
   RxResult accept_stop(const Datagram& d, std::int64_t now_ns) noexcept;
   RxResult check_sequence(const Datagram& d, std::int64_t now_ns) noexcept;
+  [[nodiscard]] bool stale(const Datagram& d, std::int64_t now_ns) const noexcept;
   void adopt(const Datagram& d, std::int64_t now_ns) noexcept;
   [[nodiscard]] bool retired(std::uint64_t session) const noexcept;
   RxResult count(RxResult r) noexcept;
@@ -101,8 +103,6 @@ class LinkReceiver {
   std::uint64_t session_ = 0;
   std::uint64_t last_seq_ = 0;
   std::uint64_t seen_bits_ = 0;  // bit i: last_seq_ - i was accepted
-  std::int64_t base_offset_ns_ = 0;
-  std::int64_t base_offset_at_ns_ = 0;
   std::array<std::uint64_t, kRetiredSessions> retired_{};
   std::size_t retired_count_ = 0;
   std::size_t retired_next_ = 0;

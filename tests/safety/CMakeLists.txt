@@ -5,5 +5,8 @@ fsae_test(safety_tests
     supervisor_ready_test.cpp
     supervisor_trip_test.cpp
     trip_reason_test.cpp
-  DEPS fsae::fsae_safety
+    link_codec_test.cpp
+    link_receiver_test.cpp
+    link_peers_test.cpp
+  DEPS fsae::fsae_safety PkgConfig::SODIUM
   LABELS unit)

@@ -1,0 +1,135 @@
+// The datagram codec: layout round trip, length checks, and authentication of every bit.
+#include <gtest/gtest.h>
+
+#include "tests/safety/link_rig.hpp"
+
+namespace fsae::safety::test {
+namespace {
+
+Datagram sample() {
+  Datagram d;
+  d.type = MessageType::status;
+  d.flags = flags::go | flags::reset;
+  d.car_id = 0xA1B2C3D4;
+  d.session_id = 0x0102030405060708ULL;
+  d.sequence = 0x1112131415161718ULL;
+  d.send_time_ns = -5;
+  d.peer_session = 0x2122232425262728ULL;
+  d.echo_sequence = 0x3132333435363738ULL;
+  d.echo_send_time_ns = 0x4142434445464748LL;
+  d.status = StatusBody{1, 2, 3, 1, 0x51525354, 999, 0x61626364, 0x7172737475767778ULL};
+  return d;
+}
+
+TEST(SafetyCodec, RoundTripKeepsEveryField) {
+  ASSERT_TRUE(crypto_init());
+  const LinkKey key = test_key();
+  Bytes b{};
+  const Datagram d = sample();
+  encode(d, key, b);
+  EXPECT_EQ(b[0], 'F');
+  EXPECT_EQ(b[1], 'S');
+  EXPECT_EQ(b[2], 'H');
+  EXPECT_EQ(b[3], 'B');
+  EXPECT_EQ(b[4], kWireVersion);
+  EXPECT_EQ(b[8], 0xD4);  // little-endian car id
+  Datagram out;
+  ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+  EXPECT_EQ(out.type, d.type);
+  EXPECT_EQ(out.flags, d.flags);
+  EXPECT_EQ(out.car_id, d.car_id);
+  EXPECT_EQ(out.session_id, d.session_id);
+  EXPECT_EQ(out.sequence, d.sequence);
+  EXPECT_EQ(out.send_time_ns, d.send_time_ns);
+  EXPECT_EQ(out.peer_session, d.peer_session);
+  EXPECT_EQ(out.echo_sequence, d.echo_sequence);
+  EXPECT_EQ(out.echo_send_time_ns, d.echo_send_time_ns);
+  EXPECT_EQ(out.status.state, 1);
+  EXPECT_EQ(out.status.trip_reason, 2);
+  EXPECT_EQ(out.status.arm_step, 3);
+  EXPECT_EQ(out.status.mode, 1);
+  EXPECT_EQ(out.status.causes, 0x51525354U);
+  EXPECT_EQ(out.status.link_quality_permille, 999);
+  EXPECT_EQ(out.status.control_emergency_code, 0x61626364U);
+  EXPECT_EQ(out.status.dropped, 0x7172737475767778ULL);
+}
+
+TEST(SafetyCodec, LengthIsCheckedFirst) {
+  const LinkKey key = test_key();
+  Bytes b{};
+  encode(sample(), key, b);
+  std::vector<std::uint8_t> longer(b.begin(), b.end());
+  longer.push_back(0);
+  Datagram out;
+  out.car_id = 99;
+  EXPECT_EQ(decode(std::span(b.data(), kDatagramBytes - 1), key, out), DecodeResult::truncated);
+  EXPECT_EQ(decode(std::span(b.data(), 0), key, out), DecodeResult::truncated);
+  EXPECT_EQ(decode(longer, key, out), DecodeResult::oversized);
+  EXPECT_EQ(out.car_id, 99U);  // untouched on failure
+}
+
+TEST(SafetyCodec, EveryFlippedBitFailsTheMac) {
+  const LinkKey key = test_key();
+  Bytes b{};
+  encode(sample(), key, b);
+  for (std::size_t bit = 0; bit < kDatagramBytes * 8; ++bit) {
+    Bytes c = b;
+    c[bit / 8] = static_cast<std::uint8_t>(c[bit / 8] ^ (1U << (bit % 8)));
+    Datagram out;
+    ASSERT_EQ(decode(c, key, out), DecodeResult::bad_mac) << "bit " << bit;
+  }
+}
+
+TEST(SafetyCodec, AnotherKeyFailsTheMac) {
+  Bytes b{};
+  encode(sample(), test_key(1), b);
+  Datagram out;
+  EXPECT_EQ(decode(b, test_key(2), out), DecodeResult::bad_mac);
+}
+
+TEST(SafetyCodec, AuthenticButMalformedIsRefused) {
+  const LinkKey key = test_key();
+  struct Edit {
+    std::size_t offset;
+    std::uint8_t value;
+  };
+  const Edit edits[] = {{0, 'X'},  {4, 2},  {4, 0},  {5, 0},  {5, 4}, {6, 0x10},
+                        {7, 0x80}, {12, 1}, {15, 1}, {74, 1}, {75, 1}};
+  for (const Edit& e : edits) {
+    Bytes b{};
+    encode(sample(), key, b);
+    b[e.offset] = e.value;
+    reseal(b, key);
+    Datagram out;
+    EXPECT_EQ(decode(b, key, out), DecodeResult::malformed) << "offset " << e.offset;
+  }
+  for (std::uint8_t type = 1; type <= 3; ++type) {
+    Bytes b{};
+    encode(sample(), key, b);
+    b[5] = type;
+    b[6] = static_cast<std::uint8_t>(flags::all);
+    reseal(b, key);
+    Datagram out;
+    EXPECT_EQ(decode(b, key, out), DecodeResult::ok) << int(type);
+    EXPECT_EQ(static_cast<int>(out.type), type);
+  }
+}
+
+TEST(SafetyCodec, ResultNames) {
+  EXPECT_STREQ(to_string(DecodeResult::ok), "ok");
+  EXPECT_STREQ(to_string(DecodeResult::truncated), "truncated");
+  EXPECT_STREQ(to_string(DecodeResult::oversized), "oversized");
+  EXPECT_STREQ(to_string(DecodeResult::bad_mac), "bad_mac");
+  EXPECT_STREQ(to_string(DecodeResult::malformed), "malformed");
+  EXPECT_STREQ(to_string(static_cast<DecodeResult>(9)), "unknown");
+  const char* names[] = {"heartbeat", "stop",      "truncated", "oversized",
+                         "bad_mac",   "malformed", "wrong_car", "wrong_type",
+                         "replay",    "reorder",   "stale",     "unsynced"};
+  for (int i = 0; i < kRxResultCount; ++i) {
+    EXPECT_STREQ(to_string(static_cast<RxResult>(i)), names[i]);
+  }
+  EXPECT_STREQ(to_string(static_cast<RxResult>(kRxResultCount)), "unknown");
+}
+
+}  // namespace
+}  // namespace fsae::safety::test
