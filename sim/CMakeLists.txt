@@ -10,4 +10,6 @@ fsae_library(fsae_sim
     devices/gps_emulator.cpp
     devices/nmea_format.cpp
     devices/lowlevel_firmware.cpp
+    devices/xbus_writer.cpp
+    devices/xsens_emulator.cpp
   DEPS fsae::fsae_config fsae::fsae_drivers ${FSAE_GEOGRAPHICLIB})

@@ -5,5 +5,6 @@ fsae_test(sim_tests
     gps_emulator_test.cpp
     noise_test.cpp
     lowlevel_firmware_test.cpp
+    xsens_emulator_test.cpp
   DEPS fsae::fsae_sim
   LABELS unit)

@@ -38,9 +38,9 @@ struct Rig {
 
   // Runs at 100 Hz truth steps with a constant velocity from (e0, n0), decoding everything.
   void run(double seconds, double ve = 0, double vn = 0) {
-    const auto steps = static_cast<int>(seconds * 100);
+    const auto steps = static_cast<int>(std::lround(seconds * 1e9 / static_cast<double>(step_ns)));
     for (int i = 0; i < steps; ++i) {
-      if (!truth.empty()) now_ns += 10'000'000;
+      if (!truth.empty()) now_ns += step_ns;
       Truth t;
       t.time_ns = now_ns;
       t.east_m = e0 + ve * static_cast<double>(now_ns) * 1e-9;
@@ -80,6 +80,7 @@ struct Rig {
   nmea::Parser parser;
   Decoded d;
   std::int64_t now_ns = 0;
+  std::int64_t step_ns = 10'000'000;  // truth and poll step
   double e0 = 0, n0 = 0;
 };
 
@@ -158,6 +159,7 @@ TEST(GpsEmulator, StationaryMeanDeviationOverFortyMinutesMatchesThePaper) {
   std::vector<double> per_run;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     Rig rig(consumer(), seed);
+    rig.step_ns = 100'000'000;  // stationary: a coarse poll loses nothing
     rig.run(40 * 60.0);
     ASSERT_EQ(rig.d.errors, 0);
     double me = 0, mn = 0;
