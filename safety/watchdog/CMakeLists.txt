@@ -1,1 +1,15 @@
-# fsae-watchdog: placeholder until the adapters land
+# safety/watchdog/: the fsae-watchdog process: its I/O adapters (UDP, key file, shared memory,
+# GPIO, process probe) around the pure safety/ logic, and the thin main.
+fsae_library(fsae_watchdog_io
+  SOURCES
+    key_file.cpp
+    udp_socket.cpp
+    process_probe.cpp
+    watchdog_params.cpp
+    watchdog.cpp
+  DEPS fsae::fsae_safety fsae::fsae_drivers fsae::fsae_ipc fsae::fsae_rt
+  PRIVATE_DEPS PkgConfig::SODIUM)
+
+fsae_executable(fsae-watchdog
+  SOURCES watchdog_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
+  DEPS fsae::fsae_watchdog_io CLI11::CLI11 spdlog::spdlog PkgConfig::SODIUM)

@@ -10,3 +10,12 @@ fsae_test(safety_tests
     link_peers_test.cpp
   DEPS fsae::fsae_safety PkgConfig::SODIUM
   LABELS unit)
+
+# The watchdog's adapters with real sockets, shared memory and the simulated GPIO bank.
+fsae_test(safety_watchdog_tests
+  SOURCES
+    watchdog_cycle_test.cpp
+    $<TARGET_OBJECTS:fsae_alloc_guard>
+  DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
+  LABELS integration
+  TIMEOUT 60)

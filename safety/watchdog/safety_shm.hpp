@@ -1,0 +1,23 @@
+#pragma once
+// The watchdog's shared-memory segment: the control loop's heartbeat (control writes) and the
+// watchdog's status (watchdog writes; control gates throttle on it, the operator displays it).
+// The watchdog creates it at start-up, replacing a stale one; both cells are single-writer
+// seqlocks, so no lock lives in shared memory.
+
+#include <cstdint>
+
+#include "ipc/seqlock.hpp"
+#include "safety/shared_state.hpp"
+
+namespace fsae::safety {
+
+struct SafetyShm {
+  static constexpr std::uint32_t kLayoutVersion =
+      1000 * ControlHeartbeat::kVersion + WatchdogStatus::kVersion;
+  ipc::Seqlock<ControlHeartbeat> control;
+  ipc::Seqlock<WatchdogStatus> watchdog;
+};
+
+inline constexpr const char* kDefaultSafetyShmName = "/fsae_safety";
+
+}  // namespace fsae::safety

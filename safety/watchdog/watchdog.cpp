@@ -1,0 +1,243 @@
+#include "safety/watchdog/watchdog.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace fsae::safety {
+namespace gpio = drivers::gpio;
+
+namespace {
+
+gpio::LineSpec find_line(const std::vector<gpio::LineSpec>& specs, const std::string& name,
+                         gpio::Direction direction, const char* key) {
+  const auto it = std::find_if(specs.begin(), specs.end(),
+                               [&](const gpio::LineSpec& s) { return s.name == name; });
+  if (it == specs.end()) {
+    throw gpio::GpioError(std::string("watchdog.") + key + " = '" + name +
+                          "': no such line in drivers.gpio.lines");
+  }
+  if (it->direction != direction) {
+    throw gpio::GpioError(std::string("watchdog.") + key + " = '" + name + "': must be an " +
+                          gpio::to_string(direction) + " in drivers.gpio.lines");
+  }
+  return *it;
+}
+
+gpio::LineHandle request(gpio::GpioChip& chip, const gpio::LineSpec& spec,
+                         const std::string& consumer, bool initial_active) {
+  gpio::LineRequest r = gpio::to_request(spec, consumer);
+  r.initial_active = initial_active;
+  return chip.request(r);
+}
+
+}  // namespace
+
+Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& params,
+                   const gpio::GpioParams& gpio_params, const LinkKey& key,
+                   std::uint64_t car_session, UdpSocket& socket, gpio::GpioChip& chip,
+                   SafetyShm& shm, rt::RtLog* log)
+    : supervisor_(supervisor),
+      receiver_(key,
+                LinkReceiverConfig{static_cast<std::uint32_t>(params.car_id),
+                                   static_cast<std::int64_t>(params.link_max_age_s * 1e9)},
+                car_session),
+      status_sender_(key, static_cast<std::uint32_t>(params.car_id), car_session),
+      socket_(socket),
+      chip_(chip),
+      shm_(shm),
+      log_(log),
+      max_datagrams_(params.max_datagrams_per_cycle),
+      default_mode_(params.default_mode == "human_on_board" ? Mode::human_on_board
+                                                            : Mode::driverless),
+      self_pid_(::getpid()) {
+  using gpio::Direction;
+  // Every name is checked before any line is requested, so a bad config claims nothing.
+  const auto specs = gpio::parse_line_specs(gpio_params.lines);
+  const auto out = [&](const std::string& name, const char* what) {
+    return find_line(specs, name, Direction::output, what);
+  };
+  const auto in = [&](const std::string& name, const char* what) {
+    return find_line(specs, name, Direction::input, what);
+  };
+  const gpio::LineSpec relay = out(params.trip_relay_line, "trip_relay_line");
+  const gpio::LineSpec brake = out(params.brake_line, "brake_line");
+  const gpio::LineSpec alarm = out(params.alarm_line, "alarm_line");
+  const gpio::LineSpec alive = out(params.alive_line, "alive_line");
+  const gpio::LineSpec arm = in(params.arm_line, "arm_line");
+  const gpio::LineSpec throttle = in(params.throttle_line, "throttle_line");
+  const gpio::LineSpec estop = in(params.estop_line, "estop_line");
+  const std::string& consumer = gpio_params.consumer;
+  // Safe levels from the moment of the request: relay open, brake applied.
+  relay_ = request(chip, relay, consumer, false);
+  brake_ = request(chip, brake, consumer, true);
+  alarm_ = request(chip, alarm, consumer, false);
+  alive_ = request(chip, alive, consumer, false);
+  arm_ = request(chip, arm, consumer, false);
+  throttle_ = request(chip, throttle, consumer, false);
+  estop_ = request(chip, estop, consumer, false);
+}
+
+void Watchdog::read_link(std::int64_t now_ns) noexcept {
+  for (int i = 0; i < max_datagrams_; ++i) {
+    UdpPeer from;
+    std::size_t length = 0;
+    if (!socket_.try_receive(rx_buf_, from, length)) break;
+    const EchoInfo before = receiver_.echo();
+    (void)receiver_.accept(std::span(rx_buf_.data(), std::min(length, rx_buf_.size())), now_ns);
+    const EchoInfo& after = receiver_.echo();
+    // Any authentic base datagram for this car, adopted or not, gets an answer: that is how
+    // a new base session learns our session id and the time to echo.
+    if (after.valid && (after.sequence != before.sequence || after.session != before.session)) {
+      reply_to_ = from;
+      reply_due_ = true;
+    }
+  }
+}
+
+ControlInputs Watchdog::read_control() noexcept {
+  ControlHeartbeat hb;
+  if (shm_.control.try_load(hb)) {
+    heartbeat_ = hb;
+    have_heartbeat_ = true;
+  } else if (have_heartbeat_) {
+    // A writer preempted (or killed) mid-store: keep the last copy; if it never advances
+    // again, the counter check trips.
+    ++counters_.heartbeat_load_failures;
+  }
+  ControlInputs c;
+  c.present = have_heartbeat_ && heartbeat_.version == ControlHeartbeat::kVersion;
+  process_ = c.present ? probe_.probe(heartbeat_.pid) : ControlProcess::unknown;
+  c.process = process_;
+  c.counter = heartbeat_.counter;
+  c.emergency_code = heartbeat_.emergency_code;
+  return c;
+}
+
+bool Watchdog::read_line(gpio::LineHandle h, bool fallback) noexcept {
+  const auto v = chip_.get(h);
+  if (!v) {
+    ++counters_.gpio_failures;
+    self_check_ok_ = false;
+    return fallback;
+  }
+  return *v;
+}
+
+PanelInputs Watchdog::read_panel() noexcept {
+  PanelInputs p;
+  // An unreadable switch reads as the unsafe position: e-stop and throttle pressed.
+  p.arm_button = read_line(arm_, false);
+  p.throttle_pedal = read_line(throttle_, true);
+  p.dash_estop = read_line(estop_, true);
+  return p;
+}
+
+void Watchdog::write_outputs(const SupervisorOutputs& out) noexcept {
+  alive_level_ = !alive_level_;
+  const struct {
+    gpio::LineHandle h;
+    bool v;
+  } lines[] = {{relay_, out.relay_closed},
+               {brake_, out.brake_applied},
+               {alarm_, out.alarm},
+               {alive_, alive_level_}};
+  for (const auto& l : lines) {
+    const bool written = chip_.set(l.h, l.v);
+    const auto back = chip_.get(l.h);
+    if (!written || !back || *back != l.v) {
+      ++counters_.gpio_failures;
+      self_check_ok_ = false;
+    }
+  }
+}
+
+StatusBody Watchdog::status_body() const noexcept {
+  const SupervisorState& s = supervisor_.state();
+  StatusBody b;
+  b.state = static_cast<std::uint8_t>(s.state);
+  b.trip_reason = static_cast<std::uint8_t>(s.trip_reason);
+  b.arm_step = static_cast<std::uint8_t>(s.arm_step);
+  b.mode = static_cast<std::uint8_t>(s.mode);
+  b.causes = s.causes;
+  b.link_quality_permille = receiver_.link_quality_permille();
+  b.control_emergency_code = s.control_emergency_code;
+  b.dropped = receiver_.counters().dropped();
+  return b;
+}
+
+void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexcept {
+  const SupervisorState& s = supervisor_.state();
+  WatchdogStatus st{};
+  st.version = WatchdogStatus::kVersion;
+  st.watchdog_pid = self_pid_;
+  st.stamp_ns = now_ns;
+  st.cycles = counters_.cycles;
+  st.state = static_cast<std::uint8_t>(s.state);
+  st.trip_reason = static_cast<std::uint8_t>(s.trip_reason);
+  st.arm_step = static_cast<std::uint8_t>(s.arm_step);
+  st.mode = static_cast<std::uint8_t>(s.mode);
+  st.causes = s.causes;
+  st.relay_closed = out.relay_closed;
+  st.brake_applied = out.brake_applied;
+  st.alarm = out.alarm;
+  st.autonomy_permitted = out.autonomy_permitted;
+  st.last_arm_fault = static_cast<std::uint8_t>(s.last_arm_fault);
+  st.control_process = static_cast<std::uint8_t>(process_);
+  st.link_quality_permille = receiver_.link_quality_permille();
+  st.trips = s.trips;
+  st.arm_aborts = s.arm_aborts;
+  st.rejected_go = s.rejected_go;
+  st.rejected_reset = s.rejected_reset;
+  st.control_emergency_code = s.control_emergency_code;
+  st.link_accepted =
+      receiver_.counters().of(RxResult::heartbeat) + receiver_.counters().of(RxResult::stop);
+  st.link_dropped = receiver_.counters().dropped();
+  shm_.watchdog.store(st);
+}
+
+void Watchdog::reply(std::int64_t now_ns) noexcept {
+  if (!reply_due_) return;
+  reply_due_ = false;
+  const EchoInfo& e = receiver_.echo();
+  status_sender_.make(now_ns, e.session, e.sequence, e.send_time_ns, status_body(), tx_buf_);
+  if (socket_.send_to(reply_to_, tx_buf_)) {
+    ++counters_.replies_sent;
+  } else {
+    ++counters_.reply_failures;
+  }
+}
+
+void Watchdog::cycle(std::int64_t now_ns) noexcept {
+  read_link(now_ns);
+  SupervisorInputs in;
+  in.now_ns = now_ns;
+  in.base = receiver_.base_inputs();
+  if (!in.base.heartbeat_seen) in.base.requested_mode = default_mode_;
+  in.control = read_control();
+  in.panel = read_panel();
+  in.self_check_ok = self_check_ok_;
+  self_check_ok_ = true;  // re-earned every cycle by this cycle's reads and writes
+  const SupervisorOutputs out = supervisor_.step(in);
+  write_outputs(out);
+  ++counters_.cycles;
+  publish(now_ns, out);
+  reply(now_ns);
+  const SupervisorState& s = supervisor_.state();
+  if (log_ != nullptr && s.state != last_state_) {
+    (void)log_->try_log(rt::LogLevel::kWarn, "state {} -> {} (trip reason {}, causes {:#x})",
+                        static_cast<int>(last_state_), static_cast<int>(s.state),
+                        static_cast<int>(s.trip_reason), s.causes);
+  }
+  last_state_ = s.state;
+  last_out_ = out;
+}
+
+void Watchdog::make_safe() noexcept {
+  (void)chip_.set(relay_, false);
+  (void)chip_.set(brake_, true);
+}
+
+}  // namespace fsae::safety

@@ -1,0 +1,162 @@
+// Watchdog::cycle against real loopback UDP, the simulated GPIO bank and the real segment.
+#include <gtest/gtest.h>
+
+#include "rt/alloc_guard.hpp"
+#include "tests/safety/watchdog_rig.hpp"
+
+namespace fsae::safety::test {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+TEST(SafetyWatchdog, StartsSafeAndSyncsWithTheBase) {
+  WatchdogRig r;
+  // Before the first cycle the lines already sit at their safe levels.
+  EXPECT_FALSE(r.relay());
+  EXPECT_TRUE(r.brake());
+  r.cycle(5 * kMs);
+  EXPECT_TRUE(r.base.car().received);  // the status answered the unsynced heartbeat
+  EXPECT_EQ(r.wd->link().counters().of(RxResult::unsynced), 1U);
+  r.cycle(5 * kMs);
+  EXPECT_EQ(r.wd->link().counters().of(RxResult::heartbeat), 1U);
+  EXPECT_TRUE(r.wd->supervisor().state().base_link_fresh);
+  EXPECT_EQ(r.wd->supervisor().state().causes, 0U);
+  EXPECT_EQ(r.base.car().rtt_ns, 0);  // scripted time: the reply left in the same instant
+  EXPECT_EQ(r.base.car().last.status.link_quality_permille, 1000);
+  EXPECT_EQ(r.wd->control_process(), ControlProcess::running);
+}
+
+TEST(SafetyWatchdog, AliveLineTogglesEveryCycle) {
+  WatchdogRig r;
+  bool last = r.hw.active(Lines::alive);
+  for (int i = 0; i < 10; ++i) {
+    r.cycle(5 * kMs);
+    const bool now = r.hw.active(Lines::alive);
+    EXPECT_NE(now, last);
+    last = now;
+  }
+}
+
+TEST(SafetyWatchdog, ArmsOnThePanelDrivesAndStopsOnBaseStop) {
+  WatchdogRig r;
+  r.to_driving();
+  ASSERT_EQ(r.state(), State::driving);
+  EXPECT_TRUE(r.relay());
+  EXPECT_FALSE(r.brake());
+  WatchdogStatus st{};
+  ASSERT_TRUE(r.shm->watchdog.try_load(st));
+  EXPECT_EQ(st.state, static_cast<std::uint8_t>(State::driving));
+  EXPECT_EQ(st.autonomy_permitted, 1);
+  EXPECT_EQ(st.version, WatchdogStatus::kVersion);
+  r.now += kMs;
+  r.write_control();
+  r.stop();
+  r.wd->cycle(r.now);
+  EXPECT_EQ(r.state(), State::emergency);
+  EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_stop);
+  EXPECT_TRUE(r.brake());
+  EXPECT_FALSE(r.relay());
+  EXPECT_TRUE(r.hw.active(Lines::alarm));
+  ASSERT_TRUE(r.shm->watchdog.try_load(st));
+  EXPECT_EQ(st.trip_reason, static_cast<std::uint8_t>(TripReason::base_stop));
+  EXPECT_EQ(st.brake_applied, 1);
+  (void)r.pump_status();
+  EXPECT_EQ(r.base.car().last.status.trip_reason, static_cast<std::uint8_t>(TripReason::base_stop));
+}
+
+TEST(SafetyWatchdog, DashEstopOnTheBankTrips) {
+  WatchdogRig r;
+  r.to_driving();
+  r.press(Lines::estop, true);
+  r.cycle(5 * kMs);
+  EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::dash_estop);
+  EXPECT_TRUE(r.brake());
+}
+
+TEST(SafetyWatchdog, FrozenControlCounterTrips) {
+  WatchdogRig r;
+  r.to_driving();
+  r.control_alive = false;
+  for (int i = 0; i < 6; ++i) r.cycle(5 * kMs);  // 30 ms: the timeout itself
+  EXPECT_EQ(r.state(), State::driving);
+  r.cycle(5 * kMs);
+  EXPECT_EQ(r.state(), State::emergency);
+  EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::control_frozen);
+}
+
+TEST(SafetyWatchdog, HeartbeatLossTripsAfterTheTimeout) {
+  WatchdogRig r;
+  r.to_driving();
+  for (int i = 0; i < 50; ++i) {  // 250 ms with no base datagram
+    r.now += 5 * kMs;
+    r.write_control();
+    r.wd->cycle(r.now);
+  }
+  EXPECT_EQ(r.state(), State::driving);
+  r.now += 5 * kMs;
+  r.write_control();
+  r.wd->cycle(r.now);
+  EXPECT_EQ(r.state(), State::emergency);
+  EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_link_lost);
+}
+
+TEST(SafetyWatchdog, GarbageAndOversizedDatagramsAreCounted) {
+  WatchdogRig r;
+  r.cycle(5 * kMs);
+  std::vector<std::uint8_t> big(500, 0xAB);
+  ASSERT_TRUE(r.base_socket.send_to(r.car_addr, big));
+  std::array<std::uint8_t, 1> empty{};
+  ASSERT_TRUE(r.base_socket.send_to(r.car_addr, std::span(empty.data(), 0)));
+  Bytes junk{};
+  junk.fill(0x11);
+  ASSERT_TRUE(r.base_socket.send_to(r.car_addr, junk));
+  r.cycle(5 * kMs);
+  const LinkCounters& c = r.wd->link().counters();
+  EXPECT_EQ(c.of(RxResult::oversized), 1U);
+  EXPECT_EQ(c.of(RxResult::truncated), 1U);
+  EXPECT_EQ(c.of(RxResult::bad_mac), 1U);
+  EXPECT_EQ(c.of(RxResult::heartbeat), 1U);
+}
+
+TEST(SafetyWatchdog, MissingLineIsNamedAtStartUp) {
+  WatchdogRig r;
+  WatchdogParams p = r.params;
+  p.alarm_line = "siren";
+  try {
+    Watchdog w(fast_config(), p, r.gpio, r.key, 1, r.car_socket, r.chip, *r.shm);
+    FAIL() << "expected GpioError";
+  } catch (const drivers::gpio::GpioError& e) {
+    EXPECT_NE(std::string(e.what()).find("watchdog.alarm_line = 'siren'"), std::string::npos)
+        << e.what();
+  }
+  p = r.params;
+  p.arm_line = "alarm";  // an output where an input is needed
+  EXPECT_THROW(Watchdog(fast_config(), p, r.gpio, r.key, 1, r.car_socket, r.chip, *r.shm),
+               drivers::gpio::GpioError);
+}
+
+TEST(SafetyWatchdog, CycleIsAllocationFree) {
+  WatchdogRig r;
+  for (int i = 0; i < 20; ++i) r.cycle(5 * kMs);
+  ASSERT_TRUE(rt::alloc_counting_active());
+  // Prepare every datagram first: only the watchdog's cycle is measured.
+  std::vector<Bytes> hb(200);
+  for (auto& b : hb) {
+    r.now += 5 * kMs;
+    r.base.heartbeat(r.now, flags::arm_enable, b);
+  }
+  r.now -= 200 * 5 * kMs;
+  const rt::HeapCalls before = rt::thread_heap_calls();
+  for (const auto& b : hb) {
+    r.now += 5 * kMs;
+    r.write_control();
+    (void)r.base_socket.send_to(r.car_addr, b);
+    r.wd->cycle(r.now);
+  }
+  const rt::HeapCalls used = rt::thread_heap_calls() - before;
+  EXPECT_EQ(used.total(), 0U);
+  EXPECT_GT(r.wd->counters().replies_sent, 200U);
+}
+
+}  // namespace
+}  // namespace fsae::safety::test

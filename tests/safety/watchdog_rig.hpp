@@ -1,0 +1,154 @@
+#pragma once
+// fsae-watchdog's cycle in-process against real I/O: a simulated GPIO bank (the hardware side
+// is this test), a real UDP socket on loopback with a base station on another, and the real
+// shared-memory segment. Time is passed to cycle(), so timelines are still scripted.
+#include <unistd.h>
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "drivers/gpio/gpio_params.hpp"
+#include "drivers/gpio/gpio_sim.hpp"
+#include "ipc/shm_segment.hpp"
+#include "safety/link_peers.hpp"
+#include "safety/safety_params.hpp"
+#include "safety/watchdog/safety_shm.hpp"
+#include "safety/watchdog/udp_socket.hpp"
+#include "safety/watchdog/watchdog.hpp"
+#include "tests/safety/link_rig.hpp"
+
+namespace fsae::safety::test {
+
+inline std::string unique_name(const char* what) {
+  static std::atomic<int> counter{0};
+  return std::string("/fsae_test_") + what + "_" + std::to_string(::getpid()) + "_" +
+         std::to_string(counter++);
+}
+
+// Offsets of the default [drivers.gpio] lines (drivers/gpio/gpio_params.cpp).
+struct Lines {
+  static constexpr std::size_t relay = 0, brake = 1, alarm = 2, alive = 7, estop = 8, arm = 9,
+                               throttle = 10;
+};
+
+inline SupervisorConfig fast_config() {
+  SafetyParams p = safety_section().defaults();
+  p.arm_debounce_s = 0.01;
+  p.arm_hold_s = 0.05;
+  p.relay_settle_s = 0.01;
+  p.arm_confirm_s = 0.05;
+  p.arm_settle_s = 0.05;
+  p.release_settle_s = 0.05;
+  return to_supervisor_config(p);  // ready delay stays 5 s: the rule's floor
+}
+
+struct WatchdogRig {
+  std::string gpio_name = unique_name("gpio");
+  std::string shm_name = unique_name("safety");
+  drivers::gpio::GpioParams gpio = [this] {
+    auto g = drivers::gpio::gpio_section().defaults();
+    g.shm_name = gpio_name;
+    return g;
+  }();
+  WatchdogParams params = [] {
+    auto p = watchdog_section().defaults();
+    p.car_id = static_cast<int>(kCarId);
+    p.link_max_age_s = 0.15;
+    return p;
+  }();
+  drivers::gpio::SimHardware hw = drivers::gpio::create_sim_hardware(gpio);
+  drivers::gpio::SimChip chip{gpio_name};
+  ipc::ShmObject<SafetyShm> shm =
+      ipc::ShmObject<SafetyShm>::create(shm_name, ipc::IfExists::kReplace);
+  LinkKey key = test_key();
+  UdpSocket car_socket{"127.0.0.1", 0};
+  UdpSocket base_socket{"127.0.0.1", 0};
+  UdpPeer car_addr;
+  BaseLink base{key, kCarId, kBaseSession};
+  std::unique_ptr<Watchdog> wd;
+  std::int64_t now = 1'000'000'000;
+  std::uint64_t counter = 0;
+  bool control_alive = true;
+  std::uint16_t base_flags = flags::arm_enable;  // what the base sends unless told otherwise
+
+  explicit WatchdogRig(SupervisorConfig config = fast_config()) {
+    (void)crypto_init();
+    // The panel switches are active-low: high = released.
+    (void)hw.drive(Lines::estop, true);
+    (void)hw.drive(Lines::arm, true);
+    (void)hw.drive(Lines::throttle, true);
+    car_addr.addr = make_address("127.0.0.1", car_socket.port());
+    car_addr.valid = true;
+    wd = std::make_unique<Watchdog>(config, params, gpio, key, 0xCA7, car_socket, chip, *shm);
+  }
+  ~WatchdogRig() {
+    wd.reset();
+    ipc::ShmSegment::remove(shm_name);
+    drivers::gpio::SimHardware::remove(gpio_name);
+  }
+
+  void write_control() {
+    ControlHeartbeat hb{};
+    hb.version = ControlHeartbeat::kVersion;
+    hb.pid = ::getpid();
+    hb.counter = ++counter;
+    hb.stamp_ns = now;
+    shm->control.store(hb);
+  }
+  void send(const Bytes& b) { ASSERT_TRUE(base_socket.send_to(car_addr, b)); }
+  void heartbeat(std::uint16_t f) {
+    Bytes b{};
+    base.heartbeat(now, f, b);
+    send(b);
+  }
+  void stop() {
+    Bytes b{};
+    base.stop(now, b);
+    send(b);
+  }
+  // Reads every status reply waiting for the base.
+  int pump_status() {
+    int n = 0;
+    std::array<std::uint8_t, kDatagramBytes + 1> buf{};
+    UdpPeer from;
+    std::size_t len = 0;
+    while (base_socket.try_receive(buf, from, len)) {
+      if (base.accept_status(std::span(buf.data(), std::min(len, buf.size())), now) ==
+          StatusResult::accepted) {
+        ++n;
+      }
+    }
+    return n;
+  }
+  // One watchdog cycle dt after the last; control and base station act first.
+  void cycle(std::int64_t dt) { cycle_with(dt, base_flags); }
+  void cycle_with(std::int64_t dt, std::uint16_t f) {
+    now += dt;
+    if (control_alive) write_control();
+    heartbeat(f);
+    wd->cycle(now);
+    (void)pump_status();
+  }
+  State state() const { return wd->supervisor().state().state; }
+  bool brake() const { return hw.active(Lines::brake); }
+  bool relay() const { return hw.active(Lines::relay); }
+  void press(std::size_t line, bool pressed) { (void)hw.drive(line, !pressed); }
+
+  // Walks the arming sequence on the simulated panel into Ready, then Driving.
+  void to_driving() {
+    const std::int64_t ms = 1'000'000;
+    for (int i = 0; i < 5; ++i) cycle(5 * ms);
+    press(Lines::arm, true);
+    for (int i = 0; i < 50 && wd->supervisor().state().arm_step != ArmStep::wait_release; ++i) {
+      cycle(5 * ms);
+    }
+    press(Lines::arm, false);
+    for (int i = 0; i < 50 && state() != State::ready; ++i) cycle(5 * ms);
+    for (int i = 0; i < 1001; ++i) cycle(5 * ms);  // 5 s in Ready
+    base_flags = flags::arm_enable | flags::go;
+    cycle(5 * ms);
+  }
+};
+
+}  // namespace fsae::safety::test
