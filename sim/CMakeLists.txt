@@ -12,4 +12,8 @@ fsae_library(fsae_sim
     devices/lowlevel_firmware.cpp
     devices/xbus_writer.cpp
     devices/xsens_emulator.cpp
-  DEPS fsae::fsae_config fsae::fsae_drivers ${FSAE_GEOGRAPHICLIB})
+    devices/lidar_params.cpp
+    scenario/section_table.cpp
+    scenario/track.cpp
+    scenario/scenario.cpp
+  DEPS fsae::fsae_config fsae::fsae_drivers tomlplusplus::tomlplusplus ${FSAE_GEOGRAPHICLIB})

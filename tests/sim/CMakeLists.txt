@@ -6,5 +6,6 @@ fsae_test(sim_tests
     noise_test.cpp
     lowlevel_firmware_test.cpp
     xsens_emulator_test.cpp
+    scenario_test.cpp
   DEPS fsae::fsae_sim
   LABELS unit)
