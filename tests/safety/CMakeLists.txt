@@ -11,10 +11,16 @@ fsae_test(safety_tests
   DEPS fsae::fsae_safety PkgConfig::SODIUM
   LABELS unit)
 
+fsae_test(safety_basestation_tests
+  SOURCES base_controller_test.cpp
+  DEPS fsae::fsae_basestation_core
+  LABELS unit)
+
 # The watchdog's adapters with real sockets, shared memory and the simulated GPIO bank.
 fsae_test(safety_watchdog_tests
   SOURCES
     watchdog_cycle_test.cpp
+    watchdog_io_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
   LABELS integration

@@ -1,0 +1,201 @@
+// fsae-basestation: the base-station end of the heartbeat link (design.md §2). Sends signed
+// heartbeats at a fixed rate and STOP from the keyboard, a GPIO button or `fsae-basestation
+// stop`; shows the car's state, link quality and round-trip time. Normal priority: if this
+// process stalls or dies, the car trips on the missing heartbeats.
+
+#include <sodium.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "config/cli.hpp"
+#include "drivers/gpio/gpio_params.hpp"
+#include "operator/basestation/base_controller.hpp"
+#include "operator/basestation/base_params.hpp"
+#include "operator/basestation/key_input.hpp"
+#include "operator/basestation/status_line.hpp"
+#include "rt/clock.hpp"
+#include "safety/link_peers.hpp"
+#include "safety/watchdog/key_file.hpp"
+#include "safety/watchdog/udp_socket.hpp"
+
+namespace {
+
+using namespace fsae;
+namespace gpio = drivers::gpio;
+
+std::atomic<bool> g_signal{false};
+extern "C" void on_signal(int) {
+  g_signal.store(true);
+}
+
+struct Link {
+  safety::UdpSocket socket;
+  safety::UdpPeer car;
+  safety::BaseLink base;
+  Link(const basestation::BaseParams& p, const safety::LinkKey& key, std::uint64_t session)
+      : socket(p.bind_address, 0), base(key, static_cast<std::uint32_t>(p.car_id), session) {
+    car.addr = safety::make_address(p.car_address, p.car_port);
+    car.valid = true;
+  }
+  bool send(basestation::Send what, std::uint16_t flag_bits) {
+    std::array<std::uint8_t, safety::kDatagramBytes> b{};
+    const std::int64_t now = rt::monotonic_now_ns();
+    if (what == basestation::Send::stop) {
+      base.stop(now, b);
+    } else {
+      base.heartbeat(now, flag_bits, b);
+    }
+    return socket.send_to(car, b);
+  }
+  void receive() {
+    std::array<std::uint8_t, safety::kDatagramBytes + 1> b{};
+    safety::UdpPeer from;
+    std::size_t len = 0;
+    while (socket.try_receive(b, from, len)) {
+      (void)base.accept_status(std::span(b.data(), std::min(len, b.size())),
+                               rt::monotonic_now_ns());
+    }
+  }
+};
+
+std::uint64_t new_session() {
+  std::uint64_t s = 0;
+  while (s == 0) randombytes_buf(&s, sizeof s);
+  return s;
+}
+
+std::int64_t period_ns(const basestation::BaseParams& p) {
+  return static_cast<std::int64_t>(1e9 / p.rate_hz + 0.5);
+}
+
+int run_stop(const basestation::BaseParams& p, const safety::LinkKey& key) {
+  Link link(p, key, new_session());
+  int sent = 0;
+  std::int64_t t = rt::monotonic_now_ns();
+  for (int i = 0; i < p.stop_repeats; ++i) {
+    if (link.send(basestation::Send::stop, 0)) ++sent;
+    t += period_ns(p);
+    if (i + 1 < p.stop_repeats) rt::sleep_until_ns_blocking(t);
+  }
+  std::printf("fsae-basestation: sent %d of %d STOP datagrams to %s:%d\n", sent, p.stop_repeats,
+              p.car_address.c_str(), p.car_port);
+  return sent > 0 ? 0 : 1;
+}
+
+int run_station(const basestation::BaseParams& p, const gpio::GpioParams& gp,
+                const safety::LinkKey& key, bool ui_wanted) {
+  Link link(p, key, new_session());
+  std::unique_ptr<gpio::GpioChip> chip;
+  gpio::LineHandle button;
+  if (!p.stop_line.empty()) {
+    const auto specs = gpio::parse_line_specs(gp.lines);
+    const auto it = std::find_if(specs.begin(), specs.end(),
+                                 [&](const gpio::LineSpec& s) { return s.name == p.stop_line; });
+    if (it == specs.end() || it->direction != gpio::Direction::input) {
+      throw gpio::GpioError("basestation.stop_line = '" + p.stop_line +
+                            "': no such input in drivers.gpio.lines");
+    }
+    chip = gpio::open_chip(gp);
+    button = chip->request(gpio::to_request(*it, gp.consumer));
+  }
+  const basestation::ControllerConfig cc{period_ns(p),
+                                         static_cast<std::int64_t>(p.confirm_timeout_s * 1e9),
+                                         static_cast<std::int64_t>(p.reset_pulse_s * 1e9)};
+  basestation::BaseController controller(cc);
+  basestation::KeyInput keys;
+  const bool tty_ui = ui_wanted && keys.is_terminal();
+  std::int64_t next_draw = 0;
+  std::string last_line;
+  int stops_left = -1;  // counting down the STOP datagrams sent before exiting
+  std::int64_t t = rt::monotonic_now_ns();
+  const std::int64_t poll_ns = 2'000'000;
+  while (stops_left != 0) {
+    t += poll_ns;
+    rt::sleep_until_ns_blocking(t);
+    const std::int64_t now = rt::monotonic_now_ns();
+    char c = 0;
+    while (keys.try_read(c)) controller.key(c, now);
+    if (chip) {
+      // An unreadable button counts as pressed.
+      if (chip->get(button).value_or(true)) controller.stop();
+    }
+    if ((g_signal.load() || controller.quit_requested()) && stops_left < 0) {
+      controller.stop();
+      stops_left = std::max(1, p.stop_repeats);
+    }
+    const basestation::Send what = controller.poll(now);
+    if (what != basestation::Send::nothing) {
+      (void)link.send(what, controller.flags(now));
+      if (what == basestation::Send::stop && stops_left > 0) --stops_left;
+    }
+    link.receive();
+    if (now >= next_draw) {
+      next_draw = now + 100'000'000;
+      const std::string line =
+          basestation::status_line(link.base.car(), controller, now, 4 * period_ns(p));
+      if (tty_ui) {
+        std::printf("\r\x1b[K%s", line.c_str());
+        std::fflush(stdout);
+      } else if (ui_wanted && line != last_line) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+      }
+      last_line = line;
+    }
+  }
+  if (tty_ui) std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fsae-basestation: heartbeats, STOP, GO/arm/reset and the car's status"};
+  config::CliOptions config_options;
+  config::add_config_options(app, config_options);
+  bool no_ui = false;
+  app.add_flag("--no-ui", no_ui, "Do not print the status line");
+  auto* stop_cmd = app.add_subcommand("stop", "Send STOP datagrams to the car and exit");
+  auto* keygen_cmd = app.add_subcommand("keygen", "Write a new random key file (mode 0600)");
+  std::string keygen_path;
+  keygen_cmd->add_option("file", keygen_path, "Where to write the key")->required();
+  app.footer(
+      "Keys: space or s = STOP;  G y = GO on/off;  A y = arm permission on/off;  R y = reset;\n"
+      "      H y = human-on-board mode on/off;  C y = clear STOP;  Q y = quit (sends STOP).");
+  CLI11_PARSE(app, argc, argv);
+
+  basestation::BaseParams params{};
+  gpio::GpioParams gpio_params{};
+  config::Loader loader;
+  loader.bind(basestation::base_section(), params);
+  loader.bind(gpio::gpio_section(), gpio_params);
+  try {
+    if (config::apply_config_options(config_options, loader, std::cout)) return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-basestation: %s\n", e.what());
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    if (!safety::crypto_init()) throw std::runtime_error("libsodium failed to initialise");
+    if (*keygen_cmd) {
+      safety::generate_key_file(keygen_path);
+      std::printf("fsae-basestation: wrote %s\n", keygen_path.c_str());
+      return 0;
+    }
+    const safety::LinkKey key = safety::load_key_file(params.key_file);
+    if (*stop_cmd) return run_stop(params, key);
+    return run_station(params, gpio_params, key, !no_ui);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-basestation: %s\n", e.what());
+    return 1;
+  }
+}
