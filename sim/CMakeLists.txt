@@ -13,6 +13,8 @@ fsae_library(fsae_sim
     devices/xbus_writer.cpp
     devices/xsens_emulator.cpp
     devices/lidar_params.cpp
+    devices/lidar_raycast.cpp
+    devices/ibeo_emulator.cpp
     scenario/section_table.cpp
     scenario/track.cpp
     scenario/scenario.cpp

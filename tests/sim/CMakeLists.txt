@@ -7,5 +7,6 @@ fsae_test(sim_tests
     lowlevel_firmware_test.cpp
     xsens_emulator_test.cpp
     scenario_test.cpp
+    ibeo_emulator_test.cpp
   DEPS fsae::fsae_sim
   LABELS unit)

@@ -1,0 +1,136 @@
+#include "sim/devices/lidar_raycast.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fsae::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kMarchStepM = 0.1;  // below the smallest feature (a 0.12 m curb at grazing angle)
+// The ground stays within this band of the centre line's height (curb tops, grass bumps).
+constexpr double kGroundBandM = 0.4;
+
+}  // namespace
+
+LidarRaycaster::LidarRaycaster(const LidarParams& params, const Track& track,
+                               std::vector<Obstacle> obstacles)
+    : p_(params), track_(track), obstacles_(std::move(obstacles)) {}
+
+void LidarRaycaster::origin(const CarPose& car, double& e, double& n, double& u) const {
+  const double c = std::cos(car.yaw_rad), s = std::sin(car.yaw_rad);
+  e = car.east_m + c * p_.mount_x_m - s * p_.mount_y_m;
+  n = car.north_m + s * p_.mount_x_m + c * p_.mount_y_m;
+  const auto w = track_.locate(car.east_m, car.north_m);
+  u = track_.height_m(w, car.east_m, car.north_m) + p_.mount_z_m;
+}
+
+bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, double du,
+                          const std::vector<std::size_t>& segments, LidarHit& hit) const {
+  double best = p_.range_max_m;
+  bool found = false;
+  // Boxes: slab test in each box's own frame, from the ground under it to its top.
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const Obstacle& o = obstacles_[i];
+    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+    const double rx = e - o.east_m, ry = n - o.north_m;
+    const double ox = c * rx + s * ry, oy = -s * rx + c * ry;  // origin in the box frame
+    const double dx = c * de + s * dn, dy = -s * de + c * dn;
+    double t0 = 0, t1 = best;
+    const auto slab = [&](double origin, double dir, double half) {
+      if (std::abs(dir) < 1e-12) return std::abs(origin) <= half;
+      double a = (-half - origin) / dir, b = (half - origin) / dir;
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+      return t0 <= t1;
+    };
+    if (!slab(ox, dx, o.length_m / 2) || !slab(oy, dy, o.width_m / 2)) continue;
+    const auto w = track_.locate(o.east_m, o.north_m, segments);
+    const double base = track_.height_m(w, o.east_m, o.north_m);
+    const double z_in = u + du * t0;
+    if (z_in < base || z_in > base + o.height_m) continue;  // passes over or hits the ground first
+    if (t0 < best && t0 >= p_.range_min_m) {
+      best = t0;
+      found = true;
+      hit.kind = HitKind::obstacle;
+      hit.obstacle = static_cast<int>(i);
+    }
+  }
+  // Ground: march where the ray is inside the band the surface can occupy, then bisect.
+  if (du < 0) {
+    double t = std::max(p_.range_min_m, (u - kGroundBandM) / -du);
+    const double t_end = std::min(best, (u + kGroundBandM) / -du);
+    double prev = t;
+    bool below = false;
+    for (; t <= t_end; t += kMarchStepM) {
+      const double pe = e + de * t, pn = n + dn * t;
+      const auto w = track_.locate(pe, pn, segments);
+      if (u + du * t <= track_.height_m(w, pe, pn)) {
+        below = true;
+        break;
+      }
+      prev = t;
+    }
+    if (below && t < best) {
+      double lo = prev, hi = t;
+      for (int k = 0; k < 12; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const auto w = track_.locate(e + de * mid, n + dn * mid, segments);
+        if (u + du * mid <= track_.height_m(w, e + de * mid, n + dn * mid)) {
+          hi = mid;
+        } else {
+          lo = mid;
+        }
+      }
+      SurfaceKind kind{};
+      const auto w = track_.locate(e + de * hi, n + dn * hi, segments);
+      (void)track_.height_m(w, e + de * hi, n + dn * hi, &kind);
+      if (hi >= p_.range_min_m) {
+        best = hi;
+        found = true;
+        hit.obstacle = -1;
+        hit.kind = kind == SurfaceKind::road    ? HitKind::road
+                   : kind == SurfaceKind::grass ? HitKind::grass
+                   : kind == SurfaceKind::curb  ? HitKind::curb
+                                                : HitKind::ground;
+      }
+    }
+  }
+  hit.range_m = best;
+  return found;
+}
+
+void LidarRaycaster::scan(const CarPose& car, double resolution_deg, Rng& rng,
+                          std::vector<LidarHit>& out) const {
+  out.clear();
+  double e = 0, n = 0, u = 0;
+  origin(car, e, n, u);
+  const auto segments = track_.segments_near(e, n, std::min(p_.range_max_m, 120.0));
+  const double pitch = p_.mount_pitch_deg * kDeg;
+  const double yaw0 = car.yaw_rad + p_.mount_yaw_deg * kDeg;
+  const auto steps =
+      static_cast<int>(std::floor((p_.start_angle_deg - p_.end_angle_deg) / resolution_deg + 1e-9));
+  for (int i = 0; i <= steps; ++i) {
+    const double a = (p_.start_angle_deg - i * resolution_deg) * kDeg;  // left to right
+    for (std::uint8_t layer = 0; layer < kLidarLayers; ++layer) {
+      const double el = kLayerElevationDeg[layer] * kDeg;
+      // Lidar frame (x forward, y left, z up), then the nose-down mount pitch about y.
+      const double lx = std::cos(el) * std::cos(a), ly = std::cos(el) * std::sin(a);
+      const double lz = std::sin(el);
+      const double mx = lx * std::cos(pitch) + lz * std::sin(pitch);
+      const double mz = lz * std::cos(pitch) - lx * std::sin(pitch);
+      const double de = mx * std::cos(yaw0) - ly * std::sin(yaw0);
+      const double dn = mx * std::sin(yaw0) + ly * std::cos(yaw0);
+      LidarHit hit;
+      if (!cast(e, n, u, de, dn, mz, segments, hit)) continue;
+      hit.layer = layer;
+      hit.angle_rad = a;
+      hit.range_m = std::max(p_.range_min_m, hit.range_m + gaussian(rng, p_.range_noise_m));
+      out.push_back(hit);
+    }
+  }
+}
+
+}  // namespace fsae::sim
