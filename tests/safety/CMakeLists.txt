@@ -25,3 +25,15 @@ fsae_test(safety_watchdog_tests
   DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
   LABELS integration
   TIMEOUT 60)
+
+# The built processes together on loopback (one suite of a few seconds: one case waits the
+# 5 s ready delay of the rules).
+fsae_test(safety_process_tests
+  SOURCES process_test.cpp
+  DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
+  LABELS integration
+  TIMEOUT 90)
+target_compile_definitions(safety_process_tests PRIVATE
+  FSAE_WATCHDOG_BIN="$<TARGET_FILE:fsae-watchdog>"
+  FSAE_BASESTATION_BIN="$<TARGET_FILE:fsae-basestation>")
+add_dependencies(safety_process_tests fsae-watchdog fsae-basestation)

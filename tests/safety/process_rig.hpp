@@ -1,0 +1,271 @@
+#pragma once
+// Real processes on loopback: fsae-watchdog and fsae-basestation (the built binaries), a
+// control-heartbeat stand-in (a forked child writing the segment at 1 kHz), and this test as
+// the safety hardware (the simulated GPIO banks of the car and of the base-station PC).
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "drivers/gpio/gpio_params.hpp"
+#include "drivers/gpio/gpio_sim.hpp"
+#include "ipc/shm_segment.hpp"
+#include "rt/clock.hpp"
+#include "safety/supervisor.hpp"
+#include "safety/watchdog/key_file.hpp"
+#include "safety/watchdog/safety_shm.hpp"
+#include "safety/watchdog/udp_socket.hpp"
+#include "tests/safety/watchdog_rig.hpp"
+
+namespace fsae::safety::test {
+
+inline int free_udp_port() {
+  UdpSocket s{"127.0.0.1", 0};
+  return s.port();
+}
+
+struct Child {
+  pid_t pid = -1;
+  int stdin_fd = -1;
+  void signal(int sig) const {
+    if (pid > 0) ::kill(pid, sig);
+  }
+  int wait_exit() {
+    int status = 0;
+    if (pid <= 0 || ::waitpid(pid, &status, 0) != pid) return -1;
+    pid = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  void kill_and_reap() {
+    if (stdin_fd >= 0) ::close(stdin_fd);
+    stdin_fd = -1;
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+      pid = -1;
+    }
+  }
+  void type(const std::string& keys) const {
+    ASSERT_EQ(::write(stdin_fd, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
+  }
+};
+
+// Starts argv[0] with stdout/stderr appended to `log`; with_stdin gives it a pipe.
+inline Child spawn(const std::vector<std::string>& args, const std::string& log,
+                   bool with_stdin = false) {
+  int pipe_fds[2] = {-1, -1};
+  if (with_stdin && ::pipe(pipe_fds) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (with_stdin) {
+      ::dup2(pipe_fds[0], STDIN_FILENO);
+      ::close(pipe_fds[1]);
+    } else {
+      const int null_fd = ::open("/dev/null", O_RDONLY);
+      ::dup2(null_fd, STDIN_FILENO);
+    }
+    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    ::dup2(out, STDOUT_FILENO);
+    ::dup2(out, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Child c;
+  c.pid = pid;
+  if (with_stdin) {
+    ::close(pipe_fds[0]);
+    c.stdin_fd = pipe_fds[1];
+  }
+  return c;
+}
+
+// The control loop's stand-in: +1 per millisecond; SIGUSR1 freezes the counter.
+inline volatile sig_atomic_t g_standin_frozen = 0;
+extern "C" inline void standin_freeze(int) {
+  g_standin_frozen = 1;
+}
+inline Child spawn_control_standin(const std::string& shm_name) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::signal(SIGUSR1, standin_freeze);
+    try {
+      auto shm = ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5));
+      ControlHeartbeat hb{};
+      hb.version = ControlHeartbeat::kVersion;
+      hb.pid = ::getpid();
+      std::int64_t t = rt::monotonic_now_ns();
+      for (;;) {
+        if (!g_standin_frozen) ++hb.counter;
+        hb.stamp_ns = rt::monotonic_now_ns();
+        shm->control.store(hb);
+        t += 1'000'000;
+        rt::sleep_until_ns_blocking(t);
+      }
+    } catch (...) {
+      _exit(3);
+    }
+  }
+  Child c;
+  c.pid = pid;
+  return c;
+}
+
+template <class Pred>
+bool wait_until(Pred pred, std::chrono::milliseconds limit = std::chrono::milliseconds(3000)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
+}
+
+struct ProcessRig {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("fsae_safety_proc_" + std::to_string(::getpid()) +
+                                                "_" + std::to_string(rt::monotonic_now_ns()));
+  std::string key = (dir / "heartbeat.key").string();
+  std::string log = (dir / "log.txt").string();
+  std::string car_gpio = unique_name("cargpio");
+  std::string base_gpio = unique_name("basegpio");
+  std::string shm_name = unique_name("safety");
+  int port = free_udp_port();
+  drivers::gpio::GpioParams car_gpio_params = [this] {
+    auto g = drivers::gpio::gpio_section().defaults();
+    g.shm_name = car_gpio;
+    return g;
+  }();
+  drivers::gpio::SimHardware car = drivers::gpio::create_sim_hardware(car_gpio_params);
+  drivers::gpio::GpioParams base_gpio_params = [this] {
+    auto g = drivers::gpio::gpio_section().defaults();
+    g.shm_name = base_gpio;
+    g.lines = "stop_button=in:0:active_low";
+    return g;
+  }();
+  drivers::gpio::SimHardware base_hw = drivers::gpio::create_sim_hardware(base_gpio_params);
+  Child watchdog, control, base;
+  std::optional<ipc::ShmObject<SafetyShm>> shm;
+
+  ProcessRig() {
+    std::filesystem::create_directories(dir);
+    generate_key_file(key);
+    (void)car.drive(Lines::estop, true);
+    (void)car.drive(Lines::arm, true);
+    (void)car.drive(Lines::throttle, true);
+    (void)base_hw.drive(0, true);  // stop button released
+  }
+  ~ProcessRig() {
+    base.kill_and_reap();
+    control.kill_and_reap();
+    watchdog.kill_and_reap();
+    shm.reset();
+    ipc::ShmSegment::remove(shm_name);
+    drivers::gpio::SimHardware::remove(car_gpio);
+    drivers::gpio::SimHardware::remove(base_gpio);
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  std::string log_text() const {
+    std::string s;
+    if (FILE* f = std::fopen(log.c_str(), "r")) {
+      char buf[4096];
+      std::size_t n = 0;
+      while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+      std::fclose(f);
+    }
+    return s;
+  }
+  std::vector<std::string> watchdog_args(std::vector<std::string> extra = {}) const {
+    std::vector<std::string> a = {FSAE_WATCHDOG_BIN,
+                                  "--set",
+                                  "watchdog.key_file=" + key,
+                                  "--set",
+                                  "watchdog.port=" + std::to_string(port),
+                                  "--set",
+                                  "watchdog.bind_address=127.0.0.1",
+                                  "--set",
+                                  "watchdog.car_id=7",
+                                  "--set",
+                                  "watchdog.shm_name=" + shm_name,
+                                  "--set",
+                                  "watchdog.fifo_priority=0",
+                                  "--set",
+                                  "watchdog.lock_memory=false",
+                                  "--set",
+                                  "drivers.gpio.shm_name=" + car_gpio,
+                                  "--set",
+                                  "safety.arm_debounce_s=0.01",
+                                  "--set",
+                                  "safety.arm_hold_s=0.05",
+                                  "--set",
+                                  "safety.relay_settle_s=0.01",
+                                  "--set",
+                                  "safety.arm_confirm_s=0.05",
+                                  "--set",
+                                  "safety.arm_settle_s=0.05",
+                                  "--set",
+                                  "safety.release_settle_s=0.05"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+  std::vector<std::string> base_args(std::vector<std::string> extra = {}) const {
+    std::vector<std::string> a = {FSAE_BASESTATION_BIN,
+                                  "--set",
+                                  "basestation.key_file=" + key,
+                                  "--set",
+                                  "basestation.car_address=127.0.0.1",
+                                  "--set",
+                                  "basestation.car_port=" + std::to_string(port),
+                                  "--set",
+                                  "basestation.car_id=7",
+                                  "--set",
+                                  "basestation.bind_address=127.0.0.1",
+                                  "--set",
+                                  "drivers.gpio.shm_name=" + base_gpio,
+                                  "--set",
+                                  "drivers.gpio.lines=stop_button=in:0:active_low"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+  void start_all() {
+    watchdog = spawn(watchdog_args(), log);
+    shm.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
+    control = spawn_control_standin(shm_name);
+    base = spawn(base_args({"--set", "basestation.stop_line=stop_button", "--no-ui"}), log, true);
+    base.type("Ay");  // arm permission
+  }
+  WatchdogStatus status() const {
+    WatchdogStatus s{};
+    (void)(*shm)->watchdog.try_load(s);
+    return s;
+  }
+  State state() const { return static_cast<State>(status().state); }
+  // Arms on the simulated panel and waits for Ready.
+  bool arm_to_ready() {
+    if (!wait_until([&] {
+          const WatchdogStatus s = status();
+          return s.cycles > 0 && s.causes == 0;
+        })) {
+      return false;
+    }
+    (void)car.drive(Lines::arm, false);  // press
+    if (!wait_until(
+            [&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; })) {
+      return false;
+    }
+    (void)car.drive(Lines::arm, true);
+    return wait_until([&] { return state() == State::ready; });
+  }
+};
+
+}  // namespace fsae::safety::test

@@ -1,0 +1,116 @@
+// fsae-watchdog and fsae-basestation as real processes on loopback, the simulated GPIO banks
+// as the safety hardware. Reaction times are printed, not asserted tightly (shared VM); the
+// bounds asserted are the safety ones (it trips, for the right reason, and never early).
+#include <gtest/gtest.h>
+
+#include "tests/safety/process_rig.hpp"
+
+namespace fsae::safety::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+double ms_since(std::int64_t t0) {
+  return static_cast<double>(rt::monotonic_now_ns() - t0) / 1e6;
+}
+
+TEST(SafetyProcess, BasestationStopButtonTripsTheWatchdogAndAppliesTheBrake) {
+  ProcessRig r;
+  r.start_all();
+  ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
+  EXPECT_TRUE(r.car.active(Lines::relay));
+  EXPECT_TRUE(r.car.active(Lines::brake));
+  std::this_thread::sleep_for(5100ms);  // the rule's 5 s in Ready
+  r.base.type("Gy");
+  ASSERT_TRUE(wait_until([&] { return r.state() == State::driving; })) << r.log_text();
+  ASSERT_TRUE(wait_until([&] { return !r.car.active(Lines::brake); }));
+  EXPECT_TRUE(r.car.active(Lines::relay));
+  const std::int64_t t0 = rt::monotonic_now_ns();
+  (void)r.base_hw.drive(0, false);  // the big red button on the base-station PC
+  ASSERT_TRUE(wait_until([&] { return r.car.active(Lines::brake); }));
+  const double reaction_ms = ms_since(t0);
+  std::printf("base-station GPIO STOP -> brake interlock asserted: %.2f ms\n", reaction_ms);
+  EXPECT_LT(reaction_ms, 1000.0);
+  EXPECT_FALSE(r.car.active(Lines::relay));
+  const WatchdogStatus s = r.status();
+  EXPECT_EQ(static_cast<State>(s.state), State::emergency);
+  EXPECT_EQ(static_cast<TripReason>(s.trip_reason), TripReason::base_stop);
+}
+
+TEST(SafetyProcess, StopCommandFromAnotherProcessTrips) {
+  ProcessRig r;
+  r.start_all();
+  ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
+  Child stop = spawn(r.base_args({"stop"}), r.log);
+  ASSERT_TRUE(wait_until([&] { return r.state() == State::emergency; })) << r.log_text();
+  EXPECT_EQ(static_cast<TripReason>(r.status().trip_reason), TripReason::base_stop);
+  EXPECT_FALSE(r.car.active(Lines::relay));
+  EXPECT_EQ(stop.wait_exit(), 0) << r.log_text();
+}
+
+TEST(SafetyProcess, KilledStoppedAndFrozenControlAreToldApart) {
+  struct Case {
+    int signal;
+    TripReason reason;
+  };
+  for (const Case c :
+       {Case{SIGKILL, TripReason::control_dead}, Case{SIGSTOP, TripReason::control_stopped},
+        Case{SIGUSR1, TripReason::control_frozen}}) {
+    ProcessRig r;
+    r.start_all();
+    ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
+    const std::int64_t t0 = rt::monotonic_now_ns();
+    r.control.signal(c.signal);
+    ASSERT_TRUE(wait_until([&] { return !r.car.active(Lines::relay); })) << r.log_text();
+    std::printf("control %s -> trip relay open: %.2f ms\n", to_string(c.reason), ms_since(t0));
+    EXPECT_EQ(static_cast<TripReason>(r.status().trip_reason), c.reason);
+    if (c.signal == SIGSTOP) r.control.signal(SIGCONT);
+  }
+}
+
+TEST(SafetyProcess, BasestationDeathTripsAfterTheHeartbeatTimeoutNotBefore) {
+  ProcessRig r;
+  r.start_all();
+  ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
+  const std::int64_t t0 = rt::monotonic_now_ns();
+  r.base.kill_and_reap();
+  ASSERT_TRUE(wait_until([&] { return r.state() == State::emergency; }));
+  const double reaction_ms = ms_since(t0);
+  std::printf("base station killed -> trip: %.2f ms (timeout 250 ms)\n", reaction_ms);
+  EXPECT_EQ(static_cast<TripReason>(r.status().trip_reason), TripReason::base_link_lost);
+  // The last heartbeat left at most one 50 ms period before the kill.
+  EXPECT_GE(reaction_ms, 250.0 - 50.0);
+}
+
+TEST(SafetyProcess, WatchdogExitOpensTheRelay) {
+  ProcessRig r;
+  r.start_all();
+  ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
+  r.watchdog.signal(SIGTERM);
+  EXPECT_EQ(r.watchdog.wait_exit(), 0) << r.log_text();
+  EXPECT_FALSE(r.car.active(Lines::relay));
+  EXPECT_TRUE(r.car.active(Lines::brake));
+}
+
+TEST(SafetyProcess, StartUpErrorsAreNamed) {
+  ProcessRig r;
+  Child bad_key = spawn(r.watchdog_args({"--set", "watchdog.key_file=/nonexistent/k"}), r.log);
+  EXPECT_EQ(bad_key.wait_exit(), 1);
+  EXPECT_NE(r.log_text().find("key file '/nonexistent/k': missing"), std::string::npos)
+      << r.log_text();
+  Child bad_value = spawn(r.watchdog_args({"--set", "safety.ready_delay_s=4"}), r.log);
+  EXPECT_EQ(bad_value.wait_exit(), 2);
+  EXPECT_NE(r.log_text().find("safety.ready_delay_s"), std::string::npos) << r.log_text();
+  Child print = spawn({FSAE_WATCHDOG_BIN, "--print-config"}, r.log);
+  EXPECT_EQ(print.wait_exit(), 0);
+  EXPECT_NE(r.log_text().find("[watchdog]"), std::string::npos);
+  Child base_print = spawn({FSAE_BASESTATION_BIN, "--print-config"}, r.log);
+  EXPECT_EQ(base_print.wait_exit(), 0);
+  EXPECT_NE(r.log_text().find("[basestation]"), std::string::npos);
+  Child bad_line = spawn(r.base_args({"--set", "basestation.stop_line=nope"}), r.log);
+  EXPECT_EQ(bad_line.wait_exit(), 1);
+  EXPECT_NE(r.log_text().find("basestation.stop_line = 'nope'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fsae::safety::test
