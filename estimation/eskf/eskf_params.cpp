@@ -1,0 +1,91 @@
+#include "estimation/eskf/eskf_params.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace fsae::estimation {
+
+const config::Section<EskfParams>& eskf_section() {
+  using P = EskfParams;
+  static const config::Section<P> section{
+      "estimation.eskf",
+      {
+          // MTK receivers report a fix about 0.1 s after its epoch (ArduPilot's notes put u-blox
+          // at 120-200 ms; research/estimation-control.md §1.3).
+          config::real("gps_latency_s", &P::gps_latency_s, "s", 0.0, 1.0, 0.1,
+                       "Age of a GPS fix when its last byte arrives"),
+          config::real("horizon_delay_s", &P::horizon_delay_s, "s", 0.0, 1.0, 0.15,
+                       "The filter runs this far behind now, so late fixes fuse at their time"),
+          config::real("accel_noise_mps2", &P::accel_noise_mps2, "m/s^2", 1e-4, 10.0, 0.35,
+                       "Accelerometer white noise plus unmodelled vibration"),
+          config::real("gyro_noise_radps", &P::gyro_noise_radps, "rad/s", 1e-6, 1.0, 0.004,
+                       "Gyro white noise"),
+          config::real("gyro_bias_rw", &P::gyro_bias_rw, "rad/s/sqrt(s)", 1e-8, 0.1, 2e-4,
+                       "Gyro bias random walk"),
+          config::real("accel_bias_rw", &P::accel_bias_rw, "m/s^2/sqrt(s)", 1e-8, 1.0, 2e-3,
+                       "Accelerometer bias random walk"),
+          config::flag("estimate_heading_bias", &P::estimate_heading_bias, true,
+                       "Estimate the IMU's magnetic heading error (wander under disturbance)"),
+          config::real("heading_bias_rw_deg", &P::heading_bias_rw_deg, "deg/sqrt(s)", 1e-6, 10.0,
+                       0.1, "Random walk of the magnetic heading error"),
+          config::real("imu_heading_sigma_deg", &P::imu_heading_sigma_deg, "deg", 0.01, 90.0, 2.6,
+                       "IMU heading noise about its bias (paper: 2.6 mean deviation)"),
+          config::real("imu_heading_interval_s", &P::imu_heading_interval_s, "s", 0.0, 10.0, 0.2,
+                       "Fuse the IMU heading at most this often (its errors are correlated)"),
+          config::real("gps_vel_sigma_mps", &P::gps_vel_sigma_mps, "m/s", 0.001, 10.0, 0.15,
+                       "GPS velocity noise per axis"),
+          config::real("gps_uere_m", &P::gps_uere_m, "m", 0.01, 50.0, 1.5,
+                       "Position sigma per unit HDOP when the receiver sends no GST"),
+          config::real("gps_pos_sigma_floor_m", &P::gps_pos_sigma_floor_m, "m", 0.001, 50.0, 0.3,
+                       "Smallest position sigma believed for a non-RTK fix"),
+          config::real("rtk_pos_sigma_m", &P::rtk_pos_sigma_m, "m", 0.001, 5.0, 0.02,
+                       "Position sigma of an RTK fixed solution (fix quality 4) without GST"),
+          config::real("nhc_sigma_mps", &P::nhc_sigma_mps, "m/s", 0.001, 10.0, 0.15,
+                       "Lateral-velocity constraint: sideslip beyond the kinematic slip"),
+          config::real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5.0, 1.6,
+                       "Wheelbase, for the antenna's kinematic slip in turns"),
+          config::real("antenna_from_rear_axle_m", &P::antenna_from_rear_axle_m, "m", 0.0, 5.0, 0.8,
+                       "GPS antenna ahead of the rear axle"),
+          // Chi-square at 99.9 %: 13.8 for 2 degrees of freedom, 10.8 for 1.
+          config::real("gate_pos_chi2", &P::gate_pos_chi2, "", 1.0, 1000.0, 13.8,
+                       "Innovation gate of a GPS position (2 dof)"),
+          config::real("gate_vel_chi2", &P::gate_vel_chi2, "", 1.0, 1000.0, 13.8,
+                       "Innovation gate of a GPS velocity (2 dof)"),
+          config::real("gate_heading_chi2", &P::gate_heading_chi2, "", 1.0, 1000.0, 10.8,
+                       "Innovation gate of an IMU heading (1 dof)"),
+          config::real("reset_after_s", &P::reset_after_s, "s", 0.1, 60.0, 5.0,
+                       "GPS positions rejected this long reset the position to GPS"),
+          // PX4's EKF2_GPS_CHECK asks for 6 satellites and an accuracy; a consumer MTK reports
+          // HDOP only, so satellites and HDOP are what we can check.
+          config::integer("min_sats", &P::min_sats, "", 0, 32, 5,
+                          "Satellites a fix needs to be used"),
+          config::real("max_hdop", &P::max_hdop, "", 0.5, 99.0, 5.0,
+                       "Largest HDOP of a usable fix"),
+          config::integer("good_fixes_required", &P::good_fixes_required, "", 1, 100, 5,
+                          "Consecutive good fixes before the GPS is first used"),
+          config::real("gps_stale_after_s", &P::gps_stale_after_s, "s", 0.05, 60.0, 1.0,
+                       "No fused fix for this long: the position is dead reckoning (stale)"),
+          config::real("imu_stale_after_s", &P::imu_stale_after_s, "s", 0.005, 10.0, 0.1,
+                       "No IMU sample for this long: the estimate is stale"),
+          config::real("max_imu_dt_s", &P::max_imu_dt_s, "s", 0.001, 1.0, 0.1,
+                       "A longer gap between IMU samples is not integrated across"),
+          config::real("min_course_speed_mps", &P::min_course_speed_mps, "m/s", 0.0, 10.0, 0.5,
+                       "Below this speed the lateral-velocity constraint is not applied"),
+      }};
+  return section;
+}
+
+void check_eskf_params(const EskfParams& params) {
+  if (params.horizon_delay_s < params.gps_latency_s) {
+    throw std::invalid_argument(
+        "estimation.eskf.horizon_delay_s = " + std::to_string(params.horizon_delay_s) +
+        " must be at least estimation.eskf.gps_latency_s = " +
+        std::to_string(params.gps_latency_s));
+  }
+  if (params.antenna_from_rear_axle_m > params.wheelbase_m) {
+    throw std::invalid_argument(
+        "estimation.eskf.antenna_from_rear_axle_m is beyond the front axle (wheelbase_m)");
+  }
+}
+
+}  // namespace fsae::estimation
