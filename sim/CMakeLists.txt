@@ -18,4 +18,6 @@ fsae_library(fsae_sim
     scenario/section_table.cpp
     scenario/track.cpp
     scenario/scenario.cpp
+    world/safety_hardware.cpp
+    world/sim_world.cpp
   DEPS fsae::fsae_config fsae::fsae_drivers tomlplusplus::tomlplusplus ${FSAE_GEOGRAPHICLIB})

@@ -8,9 +8,9 @@ namespace fsae::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kMarchStepM = 0.1;  // below the smallest feature (a 0.12 m curb at grazing angle)
-// The ground stays within this band of the centre line's height (curb tops, grass bumps).
-constexpr double kGroundBandM = 0.4;
+// March step along a ray, then bisection to the surface. 0.2 m is below the grass cell and
+// far below a curb face's extent along a grazing ray, so no feature is stepped over.
+constexpr double kMarchStepM = 0.2;
 
 }  // namespace
 
@@ -27,7 +27,7 @@ void LidarRaycaster::origin(const CarPose& car, double& e, double& n, double& u)
 }
 
 bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, double du,
-                          const std::vector<std::size_t>& segments, LidarHit& hit) const {
+                          LidarHit& hit) const {
   double best = p_.range_max_m;
   bool found = false;
   // Boxes: slab test in each box's own frame, from the ground under it to its top.
@@ -47,7 +47,7 @@ bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, do
       return t0 <= t1;
     };
     if (!slab(ox, dx, o.length_m / 2) || !slab(oy, dy, o.width_m / 2)) continue;
-    const auto w = track_.locate(o.east_m, o.north_m, segments);
+    const auto w = track_.locate(o.east_m, o.north_m);
     const double base = track_.height_m(w, o.east_m, o.north_m);
     const double z_in = u + du * t0;
     if (z_in < base || z_in > base + o.height_m) continue;  // passes over or hits the ground first
@@ -60,13 +60,14 @@ bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, do
   }
   // Ground: march where the ray is inside the band the surface can occupy, then bisect.
   if (du < 0) {
-    double t = std::max(p_.range_min_m, (u - kGroundBandM) / -du);
-    const double t_end = std::min(best, (u + kGroundBandM) / -du);
+    // The ray can meet the ground only between the highest and the lowest ground heights.
+    double t = std::max(p_.range_min_m, (u - track_.max_height_m()) / -du);
+    const double t_end = std::min(best, (u - track_.min_height_m()) / -du + kMarchStepM);
     double prev = t;
     bool below = false;
     for (; t <= t_end; t += kMarchStepM) {
       const double pe = e + de * t, pn = n + dn * t;
-      const auto w = track_.locate(pe, pn, segments);
+      const auto w = track_.locate(pe, pn);
       if (u + du * t <= track_.height_m(w, pe, pn)) {
         below = true;
         break;
@@ -77,7 +78,7 @@ bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, do
       double lo = prev, hi = t;
       for (int k = 0; k < 12; ++k) {
         const double mid = 0.5 * (lo + hi);
-        const auto w = track_.locate(e + de * mid, n + dn * mid, segments);
+        const auto w = track_.locate(e + de * mid, n + dn * mid);
         if (u + du * mid <= track_.height_m(w, e + de * mid, n + dn * mid)) {
           hi = mid;
         } else {
@@ -85,7 +86,7 @@ bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, do
         }
       }
       SurfaceKind kind{};
-      const auto w = track_.locate(e + de * hi, n + dn * hi, segments);
+      const auto w = track_.locate(e + de * hi, n + dn * hi);
       (void)track_.height_m(w, e + de * hi, n + dn * hi, &kind);
       if (hi >= p_.range_min_m) {
         best = hi;
@@ -107,7 +108,6 @@ void LidarRaycaster::scan(const CarPose& car, double resolution_deg, Rng& rng,
   out.clear();
   double e = 0, n = 0, u = 0;
   origin(car, e, n, u);
-  const auto segments = track_.segments_near(e, n, std::min(p_.range_max_m, 120.0));
   const double pitch = p_.mount_pitch_deg * kDeg;
   const double yaw0 = car.yaw_rad + p_.mount_yaw_deg * kDeg;
   const auto steps =
@@ -124,7 +124,7 @@ void LidarRaycaster::scan(const CarPose& car, double resolution_deg, Rng& rng,
       const double de = mx * std::cos(yaw0) - ly * std::sin(yaw0);
       const double dn = mx * std::sin(yaw0) + ly * std::cos(yaw0);
       LidarHit hit;
-      if (!cast(e, n, u, de, dn, mz, segments, hit)) continue;
+      if (!cast(e, n, u, de, dn, mz, hit)) continue;
       hit.layer = layer;
       hit.angle_rad = a;
       hit.range_m = std::max(p_.range_min_m, hit.range_m + gaussian(rng, p_.range_noise_m));

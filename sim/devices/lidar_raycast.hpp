@@ -47,8 +47,7 @@ class LidarRaycaster {
 
  private:
   // Nearest hit along a ray from (e, n, u) with unit direction (de, dn, du); false if none.
-  bool cast(double e, double n, double u, double de, double dn, double du,
-            const std::vector<std::size_t>& segments, LidarHit& hit) const;
+  bool cast(double e, double n, double u, double de, double dn, double du, LidarHit& hit) const;
 
   LidarParams p_;
   const Track& track_;

@@ -34,6 +34,53 @@ Track::Track(std::vector<TrackPoint> points, bool closed, TrackSurface surface)
     length_m_ += len;
     station_.push_back(length_m_);
   }
+  for (const auto& p : points_)
+    max_half_width_m_ = std::max({max_half_width_m_, p.left_m, p.right_m});
+  build_index();
+}
+
+double Track::segment_distance(std::size_t i, double e, double n) const {
+  TrackWhere w;
+  double d2 = std::numeric_limits<double>::infinity();
+  locate_segment(i, e, n, w, d2);
+  return std::sqrt(d2);
+}
+
+// A cell lists segment j if j's distance to the cell centre is within the nearest segment's
+// distance plus the cell's diagonal: for any point in the cell, its nearest segment is listed.
+void Track::build_index() {
+  double e_min = 1e18, e_max = -1e18, n_min = 1e18, n_max = -1e18;
+  for (const auto& p : points_) {
+    e_min = std::min(e_min, p.east_m), e_max = std::max(e_max, p.east_m);
+    n_min = std::min(n_min, p.north_m), n_max = std::max(n_max, p.north_m);
+  }
+  grid_e0_ = e_min - kIndexMarginM;
+  grid_n0_ = n_min - kIndexMarginM;
+  grid_w_ = static_cast<std::size_t>(std::ceil((e_max - e_min + 2 * kIndexMarginM) / kIndexCellM));
+  grid_h_ = static_cast<std::size_t>(std::ceil((n_max - n_min + 2 * kIndexMarginM) / kIndexCellM));
+  grid_.assign(grid_w_ * grid_h_, {});
+  const double diagonal = kIndexCellM * std::sqrt(2.0);
+  std::vector<double> d(segments());
+  for (std::size_t gy = 0; gy < grid_h_; ++gy) {
+    for (std::size_t gx = 0; gx < grid_w_; ++gx) {
+      const double ce = grid_e0_ + (static_cast<double>(gx) + 0.5) * kIndexCellM;
+      const double cn = grid_n0_ + (static_cast<double>(gy) + 0.5) * kIndexCellM;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < segments(); ++i)
+        best = std::min(best, d[i] = segment_distance(i, ce, cn));
+      auto& cell = grid_[gy * grid_w_ + gx];
+      for (std::size_t i = 0; i < segments(); ++i) {
+        if (d[i] <= best + diagonal) cell.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+  }
+}
+
+double Track::min_height_m() const {
+  return -surface_.cross_fall * max_half_width_m_ - surface_.grass_roughness_m - 1e-3;
+}
+double Track::max_height_m() const {
+  return std::max(surface_.curb_height_m, surface_.grass_roughness_m) + 1e-3;
 }
 
 void Track::locate_segment(std::size_t i, double e, double n, TrackWhere& w,
@@ -60,29 +107,15 @@ void Track::locate_segment(std::size_t i, double e, double n, TrackWhere& w,
 TrackWhere Track::locate(double east_m, double north_m) const {
   TrackWhere w;
   double best = std::numeric_limits<double>::infinity();
+  const double fx = (east_m - grid_e0_) / kIndexCellM, fy = (north_m - grid_n0_) / kIndexCellM;
+  if (fx >= 0 && fy >= 0 && fx < static_cast<double>(grid_w_) &&
+      fy < static_cast<double>(grid_h_)) {
+    const auto& cell = grid_[static_cast<std::size_t>(fy) * grid_w_ + static_cast<std::size_t>(fx)];
+    for (const std::uint32_t i : cell) locate_segment(i, east_m, north_m, w, best);
+    return w;
+  }
   for (std::size_t i = 0; i < segments(); ++i) locate_segment(i, east_m, north_m, w, best);
   return w;
-}
-
-TrackWhere Track::locate(double east_m, double north_m,
-                         const std::vector<std::size_t>& candidates) const {
-  if (candidates.empty()) return locate(east_m, north_m);
-  TrackWhere w;
-  double best = std::numeric_limits<double>::infinity();
-  for (const std::size_t i : candidates) locate_segment(i, east_m, north_m, w, best);
-  return w;
-}
-
-std::vector<std::size_t> Track::segments_near(double east_m, double north_m,
-                                              double radius_m) const {
-  std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < segments(); ++i) {
-    TrackWhere w;
-    double d2 = std::numeric_limits<double>::infinity();
-    locate_segment(i, east_m, north_m, w, d2);
-    if (d2 <= radius_m * radius_m) out.push_back(i);
-  }
-  return out;
 }
 
 // Smooth value noise: a hash per grid node, bilinear between them, so the grass is the same

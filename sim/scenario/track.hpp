@@ -56,13 +56,15 @@ class Track {
   [[nodiscard]] const std::vector<TrackPoint>& points() const { return points_; }
   [[nodiscard]] const TrackSurface& surface() const { return surface_; }
 
-  // Nearest segment among all, or among `candidates` (a speed-up for ray casting).
+  // Nearest segment: through a grid of candidate lists within kIndexMarginM of the track
+  // (exact: each cell lists every segment that can be nearest to a point in it), else all.
   [[nodiscard]] TrackWhere locate(double east_m, double north_m) const;
-  [[nodiscard]] TrackWhere locate(double east_m, double north_m,
-                                  const std::vector<std::size_t>& candidates) const;
-  // Segments with any point within radius_m of (east, north).
-  [[nodiscard]] std::vector<std::size_t> segments_near(double east_m, double north_m,
-                                                       double radius_m) const;
+  // Lowest and highest ground anywhere (for bounding a ray's search).
+  [[nodiscard]] double min_height_m() const;
+  [[nodiscard]] double max_height_m() const;
+
+  static constexpr double kIndexCellM = 2.5;
+  static constexpr double kIndexMarginM = 100.0;
 
   // Ground height (up, metres, datum frame) and its kind at a point.
   [[nodiscard]] double height_m(const TrackWhere& where, double east_m, double north_m,
@@ -73,6 +75,8 @@ class Track {
 
  private:
   void locate_segment(std::size_t i, double e, double n, TrackWhere& w, double& best_d2) const;
+  [[nodiscard]] double segment_distance(std::size_t i, double e, double n) const;
+  void build_index();
   [[nodiscard]] double grass_noise(double e, double n) const;
 
   std::vector<TrackPoint> points_;
@@ -80,6 +84,10 @@ class Track {
   bool closed_ = false;
   TrackSurface surface_;
   double length_m_ = 0;
+  double max_half_width_m_ = 0;
+  double grid_e0_ = 0, grid_n0_ = 0;
+  std::size_t grid_w_ = 0, grid_h_ = 0;
+  std::vector<std::vector<std::uint32_t>> grid_;
 };
 
 }  // namespace fsae::sim

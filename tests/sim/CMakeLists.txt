@@ -8,5 +8,6 @@ fsae_test(sim_tests
     xsens_emulator_test.cpp
     scenario_test.cpp
     ibeo_emulator_test.cpp
+    world_test.cpp
   DEPS fsae::fsae_sim
   LABELS unit)
