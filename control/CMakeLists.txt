@@ -1,5 +1,30 @@
-# control/: trajectory, PIDs and supervision (issue 7). Pure: no I/O, time passed in.
-fsae_library(fsae_control)
+# control/: maps, trajectory, PIDs and supervision (issue 7). Pure: no I/O, time passed in,
+# except the map files in control/map (host side, *_blocking).
+# Debian ships GeographicLib's Find module outside CMake's default path; this scope only.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
+fsae_library(fsae_control
+  SOURCES
+    map/geo.cpp
+    map/map_build.cpp
+    map/wyp_format.cpp
+    map/geojson.cpp
+    map/map_file.cpp
+    map/recorder.cpp
+    map/map_edit.cpp
+    trajectory/spline.cpp
+    trajectory/progress.cpp
+    trajectory/speed_profile.cpp
+    trajectory/reference.cpp
+    controllers/pid.cpp
+    controllers/stanley.cpp
+    supervision/supervisor.cpp
+    control_params.cpp
+    control_step.cpp
+  DEPS fsae::fsae_config ${GeographicLib_LIBRARIES}
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_include_directories(fsae_control SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 # The fsae-control process: its main and the jobs it runs.
 add_subdirectory(app)

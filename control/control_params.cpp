@@ -1,0 +1,181 @@
+#include "control/control_params.hpp"
+
+#include <numbers>
+
+namespace fsae::control {
+
+using config::integer;
+using config::real;
+using config::Section;
+using config::text;
+
+const Section<TrajectoryParams>& trajectory_section() {
+  using P = TrajectoryParams;
+  static const Section<P> s{
+      "control.trajectory",
+      {// Paper §6: the test map was driven with a 2.5 m waypoint radius.
+       real("waypoint_radius_m", &P::waypoint_radius_m, "m", 0.5, 10, 2.5,
+            "A waypoint is reached within this distance"),
+       real("pass_capture_m", &P::pass_capture_m, "m", 1, 50, 8,
+            "A waypoint passed outside its radius counts only within this distance"),
+       // The original spline ran through the next 3 waypoints (Control::GetInterpolatedVector).
+       integer("spline_waypoints", &P::spline_waypoints, "", 1, 7, 3,
+               "Waypoints ahead of the car the trajectory spline passes through"),
+       real("lookahead_m", &P::lookahead_m, "m", 0.05, 10, 1.0,
+            "Distance along the spline at which the required bearing is taken")}};
+  return s;
+}
+
+const Section<SteeringParams>& steering_section() {
+  using P = SteeringParams;
+  static const Section<P> s{
+      "control.steering",
+      {text("controller", &P::controller, "heading_pid", {"heading_pid", "stanley"},
+            "Lateral controller: the paper's heading PID or Stanley"),
+       real("kp", &P::kp, "1/rad", 0, 20, 1.5, "Heading PID: steering per radian of error"),
+       real("ki", &P::ki, "1/(rad s)", 0, 20, 0.05, "Heading PID: integral gain"),
+       real("kd", &P::kd, "s/rad", 0, 5, 0.1, "Heading PID: gain on the heading rate"),
+       // The sim's steering servo: 0.9 rad/s over a 0.42 rad lock (sim/vehicle), ~2.1 locks/s.
+       real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 2.0,
+            "Largest change of normalised steering per second (0 = none)"),
+       real("max_steer_angle_deg", &P::max_steer_angle_deg, "deg", 5, 45, 24,
+            "Road-wheel angle at full lock")}};
+  return s;
+}
+
+const Section<StanleyParams>& stanley_section() {
+  using P = StanleyParams;
+  static const Section<P> s{
+      "control.stanley",
+      {real("gain_per_s", &P::gain_per_s, "1/s", 0, 20, 1.0, "Cross-track gain k"),
+       real("softening_mps", &P::softening_mps, "m/s", 0.1, 10, 1.0,
+            "Speed added in the cross-track term so it stays finite at standstill"),
+       // sim/vehicle: cg_to_front_m 0.86.
+       real("front_axle_m", &P::front_axle_m, "m", 0, 3, 0.86,
+            "Front axle ahead of the estimate's reference point")}};
+  return s;
+}
+
+const Section<trajectory::SpeedConfig>& speed_section() {
+  using P = trajectory::SpeedConfig;
+  static const Section<P> s{
+      "control.speed",
+      {real("max_speed_mps", &P::max_speed_mps, "m/s", 0.5, 25, 10, "Top desired speed"),
+       real("lateral_accel_mps2", &P::lateral_accel_mps2, "m/s^2", 0.5, 15, 4,
+            "Lateral acceleration allowed in curves"),
+       real("decel_mps2", &P::decel_mps2, "m/s^2", 0.2, 10, 2.5,
+            "Deceleration planned into slower sections and the end of the map"),
+       real("creep_speed_mps", &P::creep_speed_mps, "m/s", 0, 3, 0.8,
+            "Least desired speed until the last waypoint is reached"),
+       integer("curvature_span", &P::curvature_span, "waypoints", 1, 8, 1,
+               "Curvature at a waypoint from the circle through it and this many each side")}};
+  return s;
+}
+
+const Section<ThrottleParams>& throttle_section() {
+  using P = ThrottleParams;
+  static const Section<P> s{
+      "control.throttle",
+      {real("kp", &P::kp, "1/(m/s)", 0, 10, 0.15, "Incremental PID: throttle per change of error"),
+       real("ki", &P::ki, "1/(m s^-1 s)", 0, 10, 0.12, "Incremental PID: throttle rate per error"),
+       real("kd", &P::kd, "s/(m/s)", 0, 5, 0.0, "Incremental PID: gain on acceleration"),
+       real("max", &P::max, "", 0, 1, 0.8, "Largest throttle (fraction of full)"),
+       real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 1.0,
+            "Largest throttle change per second (0 = none)")}};
+  return s;
+}
+
+const Section<BrakeParams>& brake_section() {
+  using P = BrakeParams;
+  static const Section<P> s{
+      "control.brake",
+      {real("kp", &P::kp, "1/(m/s)", 0, 10, 0.3, "Brake per m/s of overspeed"),
+       real("ki", &P::ki, "1/(m s^-1 s)", 0, 10, 0.2, "Integral gain on overspeed"),
+       real("kd", &P::kd, "s/(m/s)", 0, 5, 0.0, "Gain on deceleration"),
+       real("deadband_mps", &P::deadband_mps, "m/s", 0, 3, 0.3,
+            "Overspeed tolerated before braking (throttle alone slows that much)"),
+       real("max", &P::max, "", 0.1, 1, 1.0, "Largest brake while following"),
+       real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 4.0,
+            "Largest brake change per second (0 = none)"),
+       real("hold", &P::hold, "", 0.1, 1, 0.6, "Brake held once stopped, until the next run"),
+       real("stop_speed_mps", &P::stop_speed_mps, "m/s", 0.05, 2, 0.2,
+            "Below this speed a stopping car is stopped and the hold brake applies")}};
+  return s;
+}
+
+const Section<supervision::SupervisionConfig>& supervision_section() {
+  using P = supervision::SupervisionConfig;
+  static const Section<P> s{"control.supervision",
+                            {real("fence_distance_m", &P::fence_distance_m, "m", 0.5, 20, 2.75,
+                                  "Emergency when the car comes this close to a fence post"),
+                             real("max_estimate_age_s", &P::max_estimate_age_s, "s", 0.01, 2, 0.25,
+                                  "An estimate older than this is stale")}};
+  return s;
+}
+
+const Section<map::RecorderConfig>& recording_section() {
+  using P = map::RecorderConfig;
+  static const Section<P> s{
+      "control.recording",
+      {real("spacing_m", &P::spacing_m, "m", 0.5, 50, 5.5,
+            "Driven distance between recorded waypoints"),
+       real("max_step_m", &P::max_step_m, "m", 1, 200, 30,
+            "A position update jumping further than this is rejected as a glitch")}};
+  return s;
+}
+
+void bind_control_params(config::Loader& loader, ControlParams& p) {
+  loader.bind(trajectory_section(), p.trajectory);
+  loader.bind(steering_section(), p.steering);
+  loader.bind(stanley_section(), p.stanley);
+  loader.bind(speed_section(), p.speed);
+  loader.bind(throttle_section(), p.throttle);
+  loader.bind(brake_section(), p.brake);
+  loader.bind(supervision_section(), p.supervision);
+  loader.bind(recording_section(), p.recording);
+}
+
+ControlParams default_control_params() {
+  return {trajectory_section().defaults(),  steering_section().defaults(),
+          stanley_section().defaults(),     speed_section().defaults(),
+          throttle_section().defaults(),    brake_section().defaults(),
+          supervision_section().defaults(), recording_section().defaults()};
+}
+
+map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
+  using map::Status;
+  if (p.trajectory.pass_capture_m <= p.trajectory.waypoint_radius_m) {
+    return Status::failure(
+        "control.trajectory.pass_capture_m must be larger than control.trajectory."
+        "waypoint_radius_m");
+  }
+  if (p.speed.creep_speed_mps >= p.speed.max_speed_mps) {
+    return Status::failure(
+        "control.speed.creep_speed_mps must be below control.speed.max_speed_mps");
+  }
+  if (p.brake.stop_speed_mps >= p.speed.max_speed_mps) {
+    return Status::failure(
+        "control.brake.stop_speed_mps must be below control.speed.max_speed_mps");
+  }
+  const double deg = std::numbers::pi / 180.0;
+  out.progress = {p.trajectory.waypoint_radius_m, p.trajectory.pass_capture_m};
+  out.reference = {p.trajectory.spline_waypoints, p.trajectory.lookahead_m};
+  out.speed = p.speed;
+  out.lateral = p.steering.controller == "stanley" ? LateralController::stanley
+                                                   : LateralController::heading_pid;
+  out.steering = {p.steering.kp, p.steering.ki, p.steering.kd,
+                  -1.0,          1.0,           p.steering.rate_limit_per_s};
+  out.stanley = {p.stanley.gain_per_s, p.stanley.softening_mps,
+                 p.steering.max_steer_angle_deg * deg, p.steering.rate_limit_per_s};
+  out.front_axle_m = p.stanley.front_axle_m;
+  out.throttle = {p.throttle.kp, p.throttle.ki,  p.throttle.kd,
+                  0.0,           p.throttle.max, p.throttle.rate_limit_per_s};
+  out.brake = {{p.brake.kp, p.brake.ki, p.brake.kd, 0.0, p.brake.max, p.brake.rate_limit_per_s},
+               p.brake.deadband_mps};
+  out.hold_brake = p.brake.hold;
+  out.stop_speed_mps = p.brake.stop_speed_mps;
+  out.supervision = p.supervision;
+  return Status::success();
+}
+
+}  // namespace fsae::control

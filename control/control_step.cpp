@@ -1,0 +1,168 @@
+#include "control/control_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fsae::control {
+
+using supervision::kEmergencyInvalidInput;
+
+void prepare_map(const map::Map& m, const trajectory::SpeedConfig& c, PreparedMap& out) {
+  out.map = m;
+  trajectory::build_speed_profile(out.map, c, out.profile);
+}
+
+namespace {
+
+bool finite_estimate(const Estimate& e) {
+  return std::isfinite(e.position.east_m) && std::isfinite(e.position.north_m) &&
+         std::isfinite(e.heading_rad) && std::isfinite(e.speed_mps);
+}
+
+void start_run(ControlState& s, const Estimate& e) {
+  trajectory::start_progress(s.progress, e.position);
+  s.heading_pid = {};
+  s.stanley = {};
+  s.stanley.output = s.steering;
+  s.heading_pid.pid.output = s.steering;
+  s.brake_pid = {};
+  controllers::throttle_pid_reset(s.throttle_pid);
+  s.mode = ControlMode::following;
+}
+
+// Steering toward zero at the rate limit: a frozen or jumping wheel is worse than a straight one
+// when the estimate cannot be trusted.
+double centre(const ControlConfig& c, double steering, double dt_s) {
+  if (c.steering.rate_limit_per_s <= 0.0) return 0.0;
+  const double step = c.steering.rate_limit_per_s * dt_s;
+  return std::clamp(0.0, steering - step, steering + step);
+}
+
+double lateral(const ControlConfig& c, ControlState& s, const trajectory::Reference& r,
+               const Estimate& e, double dt_s) {
+  if (c.lateral == LateralController::stanley) {
+    return controllers::stanley_step(c.stanley, s.stanley, r.segment_heading_rad, e.heading_rad,
+                                     r.cross_track_m, e.speed_mps, dt_s);
+  }
+  return controllers::heading_pid_step(c.steering, s.heading_pid, r.bearing_rad, e.heading_rad,
+                                       dt_s);
+}
+
+}  // namespace
+
+ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, ControlState& s,
+                           const ControlInput& in) {
+  ControlOutput out;
+  const map::Map& m = pm.map;
+  const Estimate& e = in.estimate;
+  double dt_s = 0.0;
+  if (s.has_time && in.now_ns > s.last_now_ns) {
+    dt_s = static_cast<double>(in.now_ns - s.last_now_ns) * 1e-9;
+  }
+  s.has_time = true;
+  s.last_now_ns = std::max(s.last_now_ns, in.now_ns);
+
+  const bool rising = in.engage && !s.engage_was;
+  const bool falling = !in.engage && s.engage_was;
+  s.engage_was = in.engage;
+
+  const bool valid = finite_estimate(e);
+  const double age_s = static_cast<double>(in.now_ns - e.stamp_ns) * 1e-9;
+  const supervision::FenceCheck fence =
+      valid ? supervision::check_fences(m, c.supervision, e.position) : supervision::FenceCheck{};
+  std::uint32_t causes =
+      supervision::emergency_causes(c.supervision, fence, e.stale, age_s, in.sensors);
+  if (!valid) causes |= kEmergencyInvalidInput;
+  out.nearest_fence_m = fence.nearest_m;
+  out.causes_now = causes;
+
+  // Mode transitions.
+  if (s.mode == ControlMode::emergency && falling) {
+    s.mode = ControlMode::holding;
+    s.latched_reasons = 0;
+  }
+  if (rising && s.mode != ControlMode::emergency && causes == 0 && m.waypoint_count > 0) {
+    start_run(s, e);
+  }
+  const bool engaged = s.mode == ControlMode::following || s.mode == ControlMode::stopping;
+  if (engaged && causes != 0) {
+    s.mode = ControlMode::emergency;
+    s.latched_reasons |= causes;
+  } else if (s.mode == ControlMode::emergency) {
+    s.latched_reasons |= causes;
+  }
+  if (s.mode == ControlMode::following && !in.engage) s.mode = ControlMode::stopping;
+
+  trajectory::Reference ref;
+  if (s.mode == ControlMode::following) {
+    trajectory::update_progress(m, c.progress, s.progress, e.position);
+    if (s.progress.finished) s.mode = ControlMode::stopping;
+  }
+  if (s.mode == ControlMode::following || s.mode == ControlMode::stopping) {
+    const map::EnuPoint axle{e.position.east_m + c.front_axle_m * std::sin(e.heading_rad),
+                             e.position.north_m + c.front_axle_m * std::cos(e.heading_rad)};
+    ref = trajectory::compute_reference(m, c.reference, s.progress, e.position, axle, s.spline);
+  }
+
+  ActuatorCommand cmd;
+  switch (s.mode) {
+    case ControlMode::following: {
+      if (ref.valid) s.steering = lateral(c, s, ref, e, dt_s);
+      const double desired = trajectory::desired_speed_mps(pm.profile, c.speed, s.progress.next,
+                                                           ref.distance_to_next_m);
+      out.desired_speed_mps = desired;
+      if (!in.gate.driving_allowed) {
+        // Engaged but not allowed to drive (safety Ready, or tripped): never throttle, and stop.
+        controllers::throttle_pid_reset(s.throttle_pid);
+        cmd.brake = e.speed_mps < c.stop_speed_mps
+                        ? c.hold_brake
+                        : controllers::brake_pid_step(c.brake, s.brake_pid, 0.0, e.speed_mps, dt_s);
+        break;
+      }
+      cmd.brake = controllers::brake_pid_step(c.brake, s.brake_pid, desired, e.speed_mps, dt_s);
+      if (cmd.brake > 0.0) {
+        controllers::throttle_pid_reset(s.throttle_pid);
+      } else {
+        cmd.throttle =
+            controllers::throttle_pid_step(c.throttle, s.throttle_pid, desired, e.speed_mps, dt_s);
+      }
+      break;
+    }
+    case ControlMode::stopping: {
+      if (ref.valid) s.steering = lateral(c, s, ref, e, dt_s);
+      controllers::throttle_pid_reset(s.throttle_pid);
+      cmd.brake = controllers::brake_pid_step(c.brake, s.brake_pid, 0.0, e.speed_mps, dt_s);
+      if (e.speed_mps < c.stop_speed_mps) {
+        s.mode = ControlMode::holding;
+        cmd.brake = std::max(cmd.brake, c.hold_brake);
+      }
+      break;
+    }
+    case ControlMode::idle:
+    case ControlMode::holding:
+      s.steering = centre(c, s.steering, dt_s);
+      cmd.brake = c.hold_brake;
+      break;
+    case ControlMode::emergency:
+      s.steering = centre(c, s.steering, dt_s);
+      cmd.brake = 1.0;
+      break;
+  }
+  cmd.steering = s.steering;
+  // Default-deny: no throttle outside Following under a Driving safety state.
+  if (s.mode != ControlMode::following || !in.gate.driving_allowed) cmd.throttle = 0.0;
+  if (cmd.brake > 0.0) cmd.throttle = 0.0;
+
+  out.command = cmd;
+  out.mode = s.mode;
+  out.emergency_request = s.mode == ControlMode::emergency;
+  out.emergency_reasons = s.latched_reasons;
+  out.finished = s.progress.finished;
+  out.next_waypoint = s.progress.next;
+  out.laps = s.progress.laps;
+  out.bearing_rad = ref.bearing_rad;
+  out.cross_track_m = ref.cross_track_m;
+  return out;
+}
+
+}  // namespace fsae::control

@@ -1,0 +1,44 @@
+#pragma once
+// Which waypoint the car is heading for. A waypoint is reached inside the waypoint radius
+// (paper §6: 2.5 m). The original counted only that, so a car that passed a waypoint just
+// outside its radius turned back and orbited it (research/original-system.md §8.4 item 23).
+// Here a waypoint is also passed once the car crosses the line through it that bisects the
+// route's turn there, provided the car is within the capture distance; and only the next
+// waypoint is ever tested, so one the car can still reach ahead is never skipped.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "control/map/map_types.hpp"
+
+namespace fsae::control::trajectory {
+
+struct ProgressConfig {
+  double waypoint_radius_m;
+  // Beyond this distance crossing the bisector does not count (a car far off the route must
+  // drive to the waypoint first).
+  double pass_capture_m;
+};
+
+struct ProgressState {
+  std::size_t next = 0;
+  std::uint32_t laps = 0;
+  bool finished = false;
+  // Where the car was when the run started: the "previous waypoint" of the first one.
+  map::EnuPoint start{};
+  std::uint32_t reached_in_radius = 0;
+  std::uint32_t passed_outside_radius = 0;
+};
+
+void start_progress(ProgressState& s, const map::EnuPoint& car);
+
+// Advances past every waypoint the car has reached or passed (at most the map's length per
+// call). After the last waypoint an open map is finished; a closed one wraps to the first and
+// counts a lap.
+void update_progress(const map::Map& m, const ProgressConfig& c, ProgressState& s,
+                     const map::EnuPoint& car);
+
+// The point the car is coming from: the previous waypoint, or the start position.
+[[nodiscard]] map::EnuPoint previous_point(const map::Map& m, const ProgressState& s);
+
+}  // namespace fsae::control::trajectory
