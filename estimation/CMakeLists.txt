@@ -11,4 +11,6 @@ fsae_library(fsae_estimation
     paper_filter/paper_filter.cpp
     eskf/eskf_params.cpp
     eskf/eskf.cpp
+    road_edges/road_edge_params.cpp
+    road_edges/road_edges.cpp
   DEPS fsae::fsae_config Eigen3::Eigen ${FSAE_GEOGRAPHICLIB})

@@ -1,0 +1,249 @@
+#include "estimation/road_edges/road_edges.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "estimation/angles.hpp"
+#include "estimation/road_edges/line_fit.hpp"
+
+namespace fsae::estimation {
+
+RoadEdgeDetector::RoadEdgeDetector(const RoadEdgeParams& params)
+    : params_(params),
+      cos_mount_roll_(std::cos(params.mount_roll_deg * kDegToRad)),
+      sin_mount_roll_(std::sin(params.mount_roll_deg * kDegToRad)) {
+  trackers_[0].pos = params_.kf_init_left_m;
+  trackers_[1].pos = params_.kf_init_right_m;
+  for (Tracker& t : trackers_) t.p00 = t.p11 = 1.0;
+}
+
+std::size_t RoadEdgeDetector::project_layer(const RoadScanInput& scan,
+                                            std::uint8_t layer) noexcept {
+  // Level frame = Rx(roll) · Ry(pitch down) · lidar frame (x forward, y left, z up). The lidar
+  // tilted down by the mount, the car nose-up by the IMU's pitch: they cancel in part.
+  const double down = params_.mount_pitch_deg * kDegToRad - scan.vehicle_pitch_rad;
+  const double roll = params_.mount_roll_deg * kDegToRad + scan.vehicle_roll_rad;
+  const double cp = std::cos(down), sp = std::sin(down);
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  const double max_range2 = params_.max_range_m * params_.max_range_m;
+  std::size_t n = 0;
+  for (const LidarScanPoint& p : scan.points) {
+    if (p.layer != layer || p.echo != 0) continue;  // the first echo only, as the original
+    const double x1 = cp * p.x_m + sp * p.z_m;      // about y: pitch
+    const double z1 = -sp * p.x_m + cp * p.z_m;
+    const double y2 = cr * p.y_m - sr * z1;  // about x: roll
+    const double z2 = sr * p.y_m + cr * z1;
+    if (x1 <= 0 || x1 * x1 + y2 * y2 >= max_range2) continue;
+    if (n == work_.size()) break;
+    work_[n++] = {y2, x1, z2};
+  }
+  // Left to right: by bearing, i.e. by lateral over forward, descending.
+  std::sort(work_.begin(), work_.begin() + static_cast<std::ptrdiff_t>(n),
+            [](const Planar& a, const Planar& b) {
+              return a.lateral_m * b.forward_m > b.lateral_m * a.forward_m;
+            });
+  return n;
+}
+
+bool RoadEdgeDetector::find_seed(std::size_t n, std::size_t& begin) const noexcept {
+  const auto s = static_cast<std::size_t>(params_.seed_points);
+  if (n < s) return false;
+  // The point straight ahead, then windows around it alternately right and left of centre.
+  std::size_t centre = 0;
+  double best = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::fabs(work_[i].lateral_m / work_[i].forward_m);
+    if (a < best) best = a, centre = i;
+  }
+  const auto first = static_cast<std::ptrdiff_t>(centre) - static_cast<std::ptrdiff_t>(s / 2);
+  const auto last_begin = static_cast<std::ptrdiff_t>(n - s);
+  const auto step = static_cast<std::ptrdiff_t>(std::max<std::size_t>(1, s / 2));
+  for (std::ptrdiff_t k = 0; k <= last_begin / step + 1; ++k) {
+    for (const std::ptrdiff_t b : {first + k * step, first - k * step}) {
+      if (b < 0 || b > last_begin) continue;
+      LineFit fit;
+      for (std::size_t i = 0; i < s; ++i) {
+        const Planar& p = work_[static_cast<std::size_t>(b) + i];
+        fit.add(p.lateral_m, p.height_m);
+      }
+      if (std::fabs(fit.slope()) < params_.seed_max_slope &&
+          fit.residual_rms() < params_.break_residual_m) {
+        begin = static_cast<std::size_t>(b);
+        return true;
+      }
+      if (k == 0) break;  // the centred window has no mirror image
+    }
+  }
+  return false;
+}
+
+std::size_t RoadEdgeDetector::grow(std::size_t n, std::size_t seed_begin, Side side,
+                                   std::array<double, kMaxBreaks>& breaks) const noexcept {
+  const auto s = static_cast<std::size_t>(params_.seed_points);
+  const auto window = static_cast<std::size_t>(params_.fit_window_points);
+  const bool right = side == Side::right;
+  const auto sign = right ? -1.0 : 1.0;  // lateral distance outwards
+  const std::ptrdiff_t di = right ? 1 : -1;
+  // The sliding fit holds the last `window` road points, oldest first in `kept`.
+  std::array<std::size_t, 64> kept{};
+  std::size_t kept_head = 0, kept_count = 0;
+  LineFit fit;
+  auto keep = [&](std::size_t idx) {
+    if (kept_count == window) {
+      const Planar& old = work_[kept[kept_head]];
+      fit.remove(old.lateral_m, old.height_m);
+      kept_head = (kept_head + 1) % kept.size();
+      --kept_count;
+    }
+    kept[(kept_head + kept_count) % kept.size()] = idx;
+    ++kept_count;
+    fit.add(work_[idx].lateral_m, work_[idx].height_m);
+  };
+  // The seed, walked from its inner end outwards, so the window ends at its outer edge.
+  for (std::size_t k = 0; k < s; ++k) keep(right ? seed_begin + k : seed_begin + s - 1 - k);
+  std::size_t last_inlier = right ? seed_begin + s - 1 : seed_begin;
+  const auto off_line = [&](std::ptrdiff_t j) {
+    const Planar& p = work_[static_cast<std::size_t>(j)];
+    const double limit =
+        std::max(params_.break_residual_m, params_.break_sigmas * fit.residual_rms());
+    return std::fabs(p.height_m - fit.predict(p.lateral_m)) > limit;
+  };
+  const auto inside = [&](std::ptrdiff_t j) {
+    return j >= 0 && j < static_cast<std::ptrdiff_t>(n);
+  };
+  bool in_break = false;
+  int on_run = 0;
+  std::size_t found = 0;
+  for (std::ptrdiff_t i = static_cast<std::ptrdiff_t>(last_inlier) + di; inside(i); i += di) {
+    const Planar& p = work_[static_cast<std::size_t>(i)];
+    if (sign * p.lateral_m > params_.max_lateral_m) break;
+    if (off_line(i)) {
+      on_run = 0;
+      if (in_break) continue;
+      // Off the line: an edge if enough of the next points are off too, else one noisy point.
+      int off = 0;
+      for (std::ptrdiff_t j = i, k = 0; k < params_.break_window_points && inside(j);
+           j += di, ++k) {
+        off += off_line(j) ? 1 : 0;
+      }
+      if (off < params_.break_confirm_points) continue;
+      in_break = true;
+      const double edge = sign * 0.5 * (work_[last_inlier].lateral_m + p.lateral_m);
+      if (edge >= params_.min_lateral_m && edge <= params_.max_lateral_m &&
+          p.forward_m <= params_.max_forward_m && found < kMaxBreaks) {
+        breaks[found++] = edge;
+      }
+      continue;
+    }
+    // On the road line. After a break, the road has resumed once enough points in a row are
+    // back on it (a pothole, a puddle), and a later break is another candidate.
+    if (in_break && ++on_run < params_.break_confirm_points) continue;
+    in_break = false;
+    keep(static_cast<std::size_t>(i));
+    last_inlier = static_cast<std::size_t>(i);
+    if (std::fabs(fit.slope()) > params_.cutoff_slope) break;
+  }
+  return found;
+}
+
+void RoadEdgeDetector::predict(Tracker& t, std::int64_t now_ns) const noexcept {
+  const double dt = std::max(0.0, static_cast<double>(now_ns - t.last_update_ns) * 1e-9);
+  if (!t.started) {
+    t.started = true;
+    t.last_update_ns = now_ns;
+    return;
+  }
+  // x = [pos, vel], F = [[1, dt], [0, 1]] (paper eq. 6); Q grows with dt.
+  t.pos += t.vel * dt;
+  const double p00 = t.p00 + 2 * dt * t.p01 + dt * dt * t.p11 + params_.kf_q_pos * dt;
+  const double p01 = t.p01 + dt * t.p11;
+  const double p11 = t.p11 + params_.kf_q_vel * dt;
+  t.p00 = p00, t.p01 = p01, t.p11 = p11;
+  t.last_update_ns = now_ns;
+}
+
+void RoadEdgeDetector::update(Tracker& t, double measured_m) const noexcept {
+  // H = [1, 0]: the lateral position is measured, its velocity is not.
+  const double r = params_.kf_r_pos_m * params_.kf_r_pos_m;
+  const double s = t.p00 + r;
+  const double k0 = t.p00 / s, k1 = t.p01 / s;
+  const double y = measured_m - t.pos;
+  t.pos += k0 * y;
+  t.vel += k1 * y;
+  const double p00 = (1 - k0) * t.p00;
+  const double p01 = (1 - k0) * t.p01;
+  const double p11 = t.p11 - k1 * t.p01;
+  t.p00 = p00, t.p01 = p01, t.p11 = p11;
+}
+
+RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
+  for (Tracker& t : trackers_) {
+    predict(t, scan.time_ns);
+    t.detected = false;
+  }
+  for (std::uint8_t layer = 0; layer < kLayers; ++layer) {  // lowest usable layer first
+    if (trackers_[0].detected && trackers_[1].detected) break;
+    const std::size_t n = project_layer(scan, layer);
+    if (n < static_cast<std::size_t>(params_.min_points)) continue;
+    std::size_t seed = 0;
+    if (!find_seed(n, seed)) continue;
+    for (const Side side : {Side::left, Side::right}) {
+      Tracker& t = trackers_[side == Side::left ? 0 : 1];
+      if (t.detected) continue;
+      std::array<double, kMaxBreaks> breaks{};
+      const std::size_t count = grow(n, seed, side, breaks);
+      if (count == 0) continue;
+      double chosen = breaks[0];
+      if (t.last_detect_ns >= 0 && std::fabs(chosen - t.pos) > params_.allowed_variation_m) {
+        // The nearest break is implausibly far from the tracked edge: a later one near it wins.
+        for (std::size_t k = 1; k < count; ++k) {
+          if (std::fabs(breaks[k] - t.pos) <= params_.allowed_variation_m) {
+            chosen = breaks[k];
+            break;
+          }
+        }
+      }
+      if (t.last_detect_ns < 0) {  // first sight: start the filter at the measurement
+        t.pos = chosen;
+        t.vel = 0;
+        t.p00 = params_.kf_r_pos_m * params_.kf_r_pos_m;
+        t.p01 = 0;
+      } else {
+        update(t, chosen);
+      }
+      t.detected = true;
+      t.last_detect_ns = scan.time_ns;
+      t.layer = layer;
+    }
+  }
+  last_scan_ns_ = scan.time_ns;
+  RoadEdges out;
+  out.time_ns = scan.time_ns;
+  out.left = to_estimate(trackers_[0], scan.time_ns);
+  out.right = to_estimate(trackers_[1], scan.time_ns);
+  return out;
+}
+
+EdgeEstimate RoadEdgeDetector::to_estimate(const Tracker& t, std::int64_t now_ns) const noexcept {
+  EdgeEstimate e;
+  Tracker copy = t;
+  predict(copy, now_ns);
+  e.distance_m = std::max(0.0, copy.pos);
+  e.sigma_m = std::sqrt(std::max(0.0, copy.p00));
+  e.lateral_velocity_mps = copy.vel;
+  e.detected_this_scan = t.detected && now_ns == last_scan_ns_;
+  e.stale = t.last_detect_ns < 0 ||
+            now_ns - t.last_detect_ns > static_cast<std::int64_t>(params_.stale_after_s * 1e9);
+  e.layer = t.layer;
+  return e;
+}
+
+RoadEdges RoadEdgeDetector::estimate(std::int64_t now_ns) const noexcept {
+  RoadEdges out;
+  out.time_ns = now_ns;
+  out.left = to_estimate(trackers_[0], now_ns);
+  out.right = to_estimate(trackers_[1], now_ns);
+  return out;
+}
+
+}  // namespace fsae::estimation
