@@ -13,4 +13,5 @@ fsae_library(fsae_estimation
     eskf/eskf.cpp
     road_edges/road_edge_params.cpp
     road_edges/road_edges.cpp
+    objects/dynamic_fence_posts.cpp
   DEPS fsae::fsae_config Eigen3::Eigen ${FSAE_GEOGRAPHICLIB})
