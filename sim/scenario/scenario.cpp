@@ -149,7 +149,8 @@ double compass_deg_from_yaw(double yaw_rad) {
   return std::fmod(90.0 - yaw_rad / kDeg + 720.0, 360.0);
 }
 
-Scenario parse_scenario(std::string_view toml_text, const std::string& source_name) {
+Scenario parse_scenario(std::string_view toml_text, const std::string& source_name,
+                        const VehicleParams* vehicle_base) {
   toml::table root;
   try {
     root = toml::parse(toml_text, source_name);
@@ -222,7 +223,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   s.lowlevel = lowlevel_firmware_section().defaults();
   apply_table(lowlevel_firmware_section(), subtable(file, root, "lowlevel", false), s.lowlevel,
               file, "lowlevel");
-  s.vehicle = vehicle_section().defaults();
+  s.vehicle = vehicle_base ? *vehicle_base : vehicle_section().defaults();
   apply_table(vehicle_section(), subtable(file, root, "vehicle", false), s.vehicle, file,
               "vehicle");
   if (s.lidar.start_angle_deg <= s.lidar.end_angle_deg) {
@@ -231,12 +232,12 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& path) {
+Scenario load_scenario(const std::filesystem::path& path, const VehicleParams* vehicle_base) {
   std::ifstream in(path);
   if (!in) throw ScenarioError(path.string(), 0, "", "cannot open the scenario file");
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_scenario(buf.str(), path.string());
+  return parse_scenario(buf.str(), path.string(), vehicle_base);
 }
 
 }  // namespace fsae::sim

@@ -52,8 +52,12 @@ struct Scenario {
 };
 
 // Throws ScenarioError (file:line: key '...': what).
-Scenario load_scenario(const std::filesystem::path& path);
-Scenario parse_scenario(std::string_view toml_text, const std::string& source_name);
+// vehicle_base: the [sim.vehicle] values the scenario's [vehicle] keys override (declared
+// defaults when null).
+Scenario load_scenario(const std::filesystem::path& path,
+                       const VehicleParams* vehicle_base = nullptr);
+Scenario parse_scenario(std::string_view toml_text, const std::string& source_name,
+                        const VehicleParams* vehicle_base = nullptr);
 
 // Compass heading (0 north, clockwise, degrees) <-> ENU yaw (0 east, counter-clockwise, rad).
 double yaw_from_compass_deg(double heading_deg);
