@@ -5,3 +5,8 @@ fsae_test(estimation_tests
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_estimation fsae::fsae_rt
   LABELS unit)
+
+fsae_test(estimation_inputs_tests
+  SOURCES inputs_test.cpp
+  DEPS fsae::fsae_estimation_inputs
+  LABELS unit)
