@@ -14,19 +14,6 @@ map::EnuPoint unit(double e, double n) {
   return {e / len, n / len};
 }
 
-// The waypoint after `i` along the route, or none at the end of an open map.
-bool following(const map::Map& m, std::size_t i, std::size_t& out) {
-  if (i + 1 < m.waypoint_count) {
-    out = i + 1;
-    return true;
-  }
-  if (m.closed && m.waypoint_count > 1) {
-    out = 0;
-    return true;
-  }
-  return false;
-}
-
 bool passed(const map::Map& m, const ProgressConfig& c, const ProgressState& s,
             const map::EnuPoint& car) {
   const map::EnuPoint wp = m.waypoints[s.next].pos;
@@ -34,19 +21,9 @@ bool passed(const map::Map& m, const ProgressConfig& c, const ProgressState& s,
   if (d <= c.waypoint_radius_m) return true;
   if (d > c.pass_capture_m) return false;
   const map::EnuPoint from = previous_point(m, s);
-  map::EnuPoint dir_in = unit(wp.east_m - from.east_m, wp.north_m - from.north_m);
-  map::EnuPoint normal = dir_in;
-  std::size_t after = 0;
-  if (following(m, s.next, after)) {
-    const map::EnuPoint to = m.waypoints[after].pos;
-    const map::EnuPoint dir_out = unit(to.east_m - wp.east_m, to.north_m - wp.north_m);
-    const map::EnuPoint bis =
-        unit(dir_in.east_m + dir_out.east_m, dir_in.north_m + dir_out.north_m);
-    // A hairpin (in and out opposite) has no bisector; the incoming direction is the safe one.
-    if (bis.east_m != 0.0 || bis.north_m != 0.0) normal = bis;
-  }
-  if (normal.east_m == 0.0 && normal.north_m == 0.0) return false;
-  return (car.east_m - wp.east_m) * normal.east_m + (car.north_m - wp.north_m) * normal.north_m >
+  const map::EnuPoint dir_in = unit(wp.east_m - from.east_m, wp.north_m - from.north_m);
+  if (dir_in.east_m == 0.0 && dir_in.north_m == 0.0) return false;
+  return (car.east_m - wp.east_m) * dir_in.east_m + (car.north_m - wp.north_m) * dir_in.north_m >
          0.0;
 }
 

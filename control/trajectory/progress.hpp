@@ -2,9 +2,12 @@
 // Which waypoint the car is heading for. A waypoint is reached inside the waypoint radius
 // (paper §6: 2.5 m). The original counted only that, so a car that passed a waypoint just
 // outside its radius turned back and orbited it (research/original-system.md §8.4 item 23).
-// Here a waypoint is also passed once the car crosses the line through it that bisects the
-// route's turn there, provided the car is within the capture distance; and only the next
-// waypoint is ever tested, so one the car can still reach ahead is never skipped.
+// Here a waypoint is also passed once the car crosses the line through it square to the segment
+// leading to it, provided the car is within the capture distance. Only the next waypoint is
+// ever tested, and a car still short of that line (even one cutting inside a hairpin, close to
+// a later waypoint) keeps it, so a waypoint the car can still reach ahead is never skipped. (A
+// bisector of the turn would do for gentle turns, but in a hairpin it lies almost along the
+// incoming segment and would pass a car cutting inside.)
 
 #include <cstddef>
 #include <cstdint>

@@ -8,6 +8,24 @@ fsae_test(control_map_tests
     map_edit_test.cpp
   DEPS fsae::fsae_control nlohmann_json::nlohmann_json
   LABELS unit)
+
+# The alloc guard objects are linked in so the control step's heap calls are really counted.
+fsae_test(control_tests
+  SOURCES
+    spline_test.cpp
+    progress_test.cpp
+    speed_profile_test.cpp
+    pid_test.cpp
+    stanley_test.cpp
+    control_params_test.cpp
+    control_step_test.cpp
+    closed_loop_test.cpp
+    $<TARGET_OBJECTS:fsae_alloc_guard>
+  DEPS fsae::fsae_control fsae::fsae_rt
+  LABELS unit)
+
 # g++ 12 -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329); the
 # tests build strings that way freely.
 target_compile_options(control_map_tests PRIVATE -Wno-restrict)
+target_compile_options(control_tests PRIVATE -Wno-restrict)
+add_subdirectory(bench)
