@@ -22,14 +22,15 @@ fsae_library(fsae_sim
     world/sim_world.cpp
   DEPS fsae::fsae_config fsae::fsae_drivers tomlplusplus::tomlplusplus ${FSAE_GEOGRAPHICLIB})
 
-# fsae-sim: the I/O shell (ptys, TCP, shared-memory GPIO, control socket) around SimWorld.
+# fsae-sim: the I/O shell (ptys, TCP, shared-memory GPIO, control socket) around SimWorld,
+# kept out of fsae_sim so the models stay free of file descriptors.
 if(NOT FSAE_FUZZ)
-  fsae_executable(fsae-sim
+  fsae_library(fsae_sim_app
     SOURCES
-      app/main.cpp
       app/sim_runner.cpp
       app/pty_device.cpp
       app/tcp_server.cpp
       app/ctl_socket.cpp
-    DEPS fsae::fsae_sim fsae::fsae_rt CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+    DEPS fsae::fsae_sim fsae::fsae_rt nlohmann_json::nlohmann_json Threads::Threads)
+  fsae_executable(fsae-sim SOURCES app/main.cpp DEPS fsae::fsae_sim_app CLI11::CLI11)
 endif()

@@ -9,13 +9,14 @@ fsae_test(sim_tests
     scenario_test.cpp
     ibeo_emulator_test.cpp
     world_test.cpp
-  DEPS fsae::fsae_sim
+    gpsdecode_test.cpp
+  DEPS fsae::fsae_sim nlohmann_json::nlohmann_json
   LABELS unit)
 
 # fsae-sim as a process, read through our drivers over ptys, TCP and the sim GPIO bank.
 fsae_test(sim_process_tests
-  SOURCES fsae_sim_process_test.cpp ../../sim/app/ctl_socket.cpp
-  DEPS fsae::fsae_sim fsae::fsae_drivers nlohmann_json::nlohmann_json
+  SOURCES fsae_sim_process_test.cpp
+  DEPS fsae::fsae_sim_app fsae::fsae_drivers nlohmann_json::nlohmann_json
   LABELS integration
   TIMEOUT 60)
 target_compile_definitions(sim_process_tests PRIVATE FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
