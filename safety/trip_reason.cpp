@@ -35,7 +35,7 @@ CauseSet cause_bit(TripReason r) noexcept {
 }
 
 TripReason first_cause(CauseSet causes) noexcept {
-  for (int i = 1; i < kTripReasonCount; ++i) {
+  for (int i = static_cast<int>(TripReason::base_stop); i < kTripReasonCount; ++i) {
     const auto r = static_cast<TripReason>(i);
     if ((causes & cause_bit(r)) != 0U) return r;
   }

@@ -44,6 +44,9 @@ TEST(SafetyNames, CauseSetBitsAndFirstCause) {
   EXPECT_EQ(cause_bit(TripReason::base_stop), 2U);
   EXPECT_EQ(cause_bit(TripReason::arm_enable_dropped), 1U << 10);
   EXPECT_EQ(first_cause(0), TripReason::none);
+  // Bits that name no reason are ignored.
+  EXPECT_EQ(first_cause(1U), TripReason::none);
+  EXPECT_EQ(first_cause(1U << kTripReasonCount), TripReason::none);
   for (int i = 1; i < kTripReasonCount; ++i) {
     const auto r = static_cast<TripReason>(i);
     EXPECT_EQ(first_cause(cause_bit(r)), r);
