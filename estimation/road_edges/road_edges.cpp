@@ -78,7 +78,7 @@ bool RoadEdgeDetector::find_seed(std::size_t n, std::size_t& begin) const noexce
 }
 
 std::size_t RoadEdgeDetector::grow(std::size_t n, std::size_t seed_begin, Side side,
-                                   std::array<double, kMaxBreaks>& breaks) const noexcept {
+                                   std::array<Break, kMaxBreaks>& breaks) const noexcept {
   const auto s = static_cast<std::size_t>(params_.seed_points);
   const auto window = static_cast<std::size_t>(params_.fit_window_points);
   const bool right = side == Side::right;
@@ -131,7 +131,7 @@ std::size_t RoadEdgeDetector::grow(std::size_t n, std::size_t seed_begin, Side s
       const double edge = sign * 0.5 * (work_[last_inlier].lateral_m + p.lateral_m);
       if (edge >= params_.min_lateral_m && edge <= params_.max_lateral_m &&
           p.forward_m <= params_.max_forward_m && found < kMaxBreaks) {
-        breaks[found++] = edge;
+        breaks[found++] = {edge, p.forward_m};
       }
       continue;
     }
@@ -190,19 +190,22 @@ RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
     for (const Side side : {Side::left, Side::right}) {
       Tracker& t = trackers_[side == Side::left ? 0 : 1];
       if (t.detected) continue;
-      std::array<double, kMaxBreaks> breaks{};
+      std::array<Break, kMaxBreaks> breaks{};
       const std::size_t count = grow(n, seed, side, breaks);
       if (count == 0) continue;
-      double chosen = breaks[0];
-      if (t.last_detect_ns >= 0 && std::fabs(chosen - t.pos) > params_.allowed_variation_m) {
+      Break chosen_break = breaks[0];
+      if (t.last_detect_ns >= 0 &&
+          std::fabs(chosen_break.distance_m - t.pos) > params_.allowed_variation_m) {
         // The nearest break is implausibly far from the tracked edge: a later one near it wins.
         for (std::size_t k = 1; k < count; ++k) {
-          if (std::fabs(breaks[k] - t.pos) <= params_.allowed_variation_m) {
-            chosen = breaks[k];
+          if (std::fabs(breaks[k].distance_m - t.pos) <= params_.allowed_variation_m) {
+            chosen_break = breaks[k];
             break;
           }
         }
       }
+      const double chosen = chosen_break.distance_m;
+      t.forward_m = chosen_break.forward_m;
       if (t.last_detect_ns < 0) {  // first sight: start the filter at the measurement
         t.pos = chosen;
         t.vel = 0;
@@ -235,6 +238,7 @@ EdgeEstimate RoadEdgeDetector::to_estimate(const Tracker& t, std::int64_t now_ns
   e.stale = t.last_detect_ns < 0 ||
             now_ns - t.last_detect_ns > static_cast<std::int64_t>(params_.stale_after_s * 1e9);
   e.layer = t.layer;
+  e.forward_m = t.forward_m;
   return e;
 }
 

@@ -48,6 +48,7 @@ struct EdgeEstimate {
   double distance_m = 0;  // from the lidar to the edge, perpendicular to the car, >= 0
   double sigma_m = 0;
   double lateral_velocity_mps = 0;  // the edge moving outwards positive
+  double forward_m = 0;             // how far ahead the last detection lay
   bool detected_this_scan = false;
   bool stale = true;  // not detected within stale_after_s (or never)
   int layer = -1;     // the layer of the last detection
@@ -83,7 +84,12 @@ class RoadEdgeDetector {
     bool started = false;
     std::int64_t last_detect_ns = -1;
     int layer = -1;
+    double forward_m = 0;
     bool detected = false;
+  };
+  struct Break {
+    double distance_m;  // outwards from the lidar
+    double forward_m;
   };
   enum class Side { left, right };
 
@@ -91,7 +97,7 @@ class RoadEdgeDetector {
   bool find_seed(std::size_t n, std::size_t& begin) const noexcept;
   // Breaks found growing from the seed towards one side: lateral distances, nearest first.
   std::size_t grow(std::size_t n, std::size_t seed_begin, Side side,
-                   std::array<double, kMaxBreaks>& breaks) const noexcept;
+                   std::array<Break, kMaxBreaks>& breaks) const noexcept;
   void predict(Tracker& t, std::int64_t now_ns) const noexcept;
   void update(Tracker& t, double measured_m) const noexcept;
   [[nodiscard]] EdgeEstimate to_estimate(const Tracker& t, std::int64_t now_ns) const noexcept;

@@ -4,3 +4,4 @@ fsae_executable(fsae-bench-ring
   SOURCES bench_ring.cpp
   DEPS fsae::fsae_ipc fsae::fsae_config Boost::headers CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 add_subdirectory(parsers)
+add_subdirectory(estimation)

@@ -1,0 +1,304 @@
+// fsae-bench-estimation: the estimators on the simulated car, in-process and faster than real
+// time, fixed seeds (the scenarios'), every figure next to the paper's.
+//
+//   fsae-bench-estimation [--quick] [--json] [--scenarios DIR]
+//     heading error against truth binned by speed (paper Figure 2) for the raw GPS course, the
+//     IMU, the paper's fusion and ours; position error for raw GPS, the paper's filter and ours
+//     (total RMS and high-frequency RMS: the error minus its 30 s moving mean); road-edge error
+//     mean +- sd on the grassed and the curbed road; compute time per filter step and per scan.
+//   --json ends the output with one line of the figures.
+// Nothing is asserted: targets are printed beside the figures.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/cli.hpp"
+#include "estimation/angles.hpp"
+#include "estimation/eskf/eskf.hpp"
+#include "estimation/from_drivers/sensor_adapters.hpp"
+#include "estimation/heading/paper_heading_fusion.hpp"
+#include "estimation/paper_filter/paper_filter.hpp"
+#include "estimation/road_edges/road_edges.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "tests/bench/estimation/series.hpp"
+#include "tests/bench/estimation/sim_drive.hpp"
+
+namespace fsae::bench {
+namespace {
+
+using estimation::kDegToRad;
+using estimation::kRadToDeg;
+using Clock = std::chrono::steady_clock;
+
+double compass_from_yaw(double yaw_enu) {
+  return estimation::wrap_two_pi(estimation::kPi / 2 - yaw_enu);
+}
+
+struct Params {
+  estimation::EskfParams eskf;
+  estimation::HeadingParams heading;
+  estimation::PaperFilterParams paper;
+  estimation::RoadEdgeParams edges;
+};
+
+struct NavFigures {
+  BinnedRms gps_course, imu, paper, ours;  // heading errors, deg
+  std::vector<Sample2> raw_pos, paper_pos, ours_pos;
+  std::vector<double> step_us;
+  double duration_s = 0;
+};
+
+NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, double end_s) {
+  // Stand, crawl, then speed up in steps (the paper's Figure 2 drive varied its speed and
+  // stopped several times), stop again, and drive on.
+  const SpeedSchedule schedule = {{0, 0},     {15, 1.0},  {35, 2.5},  {55, 4.0}, {75, 6.0},
+                                  {110, 8.0}, {150, 0.0}, {170, 5.0}, {230, 0}};
+  SimDrive drive(scenario, schedule);
+  const sim::VehicleParams& vp = scenario.vehicle;
+  const double rear_to_cg = vp.wheelbase_m - vp.cg_to_front_m;  // the sim's GPS is at the CG
+
+  estimation::EskfParams ep = params.eskf;
+  ep.wheelbase_m = vp.wheelbase_m;
+  ep.antenna_from_rear_axle_m = rear_to_cg;
+  estimation::Eskf eskf(ep);
+  estimation::HeadingParams hp = params.heading;
+  hp.wheelbase_m = vp.wheelbase_m;
+  hp.antenna_from_rear_axle_m = rear_to_cg;
+  estimation::PaperHeadingFusion fusion(estimation::make_heading_config(hp));
+  estimation::PaperFilter paper(params.paper);
+
+  NavFigures f;
+  double last_imu_heading = 0;
+  bool have_imu = false;
+  DriveEvents ev;
+  ev.on_imu = [&](const estimation::ImuInput& in) {
+    const auto t0 = Clock::now();
+    eskf.on_imu(in);
+    (void)eskf.estimate(in.time_ns);
+    f.step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    if (in.heading_rad) {
+      (void)fusion.on_imu_heading(in.time_ns, *in.heading_rad);
+      last_imu_heading = *in.heading_rad;
+      have_imu = true;
+      // The paper's filter takes the IMU's acceleration in the earth frame (its orientation
+      // matrix, magnetic heading included).
+      const double sr = std::sin(in.roll_rad), cr = std::cos(in.roll_rad);
+      const double sp = std::sin(in.pitch_rad), cp = std::cos(in.pitch_rad);
+      const double* a = in.accel_mps2;
+      const double fwd = cp * a[0] + sp * sr * a[1] + sp * cr * a[2];
+      const double right = cr * a[1] - sr * a[2];
+      const double h = *in.heading_rad;
+      paper.on_accel(in.time_ns, std::sin(h) * fwd + std::cos(h) * right,
+                     std::cos(h) * fwd - std::sin(h) * right);
+    }
+  };
+  ev.on_gps = [&](const estimation::GpsInput& fix, const sim::GpsFixRecord& rec) {
+    eskf.on_gps(fix);
+    const estimation::HeadingEstimate h =
+        fusion.on_gps({fix.rx_time_ns, fix.course_rad, fix.speed_mps, fix.steer_rad});
+    (void)paper.on_gps(fix.rx_time_ns, fix.east_m, fix.north_m,
+                       fix.speed_mps * std::sin(h.heading_rad),
+                       fix.speed_mps * std::cos(h.heading_rad));
+    const double t_s = static_cast<double>(rec.epoch_ns) * 1e-9;
+    if (t_s > 20)
+      f.raw_pos.push_back({t_s, rec.east_m - rec.true_east_m, rec.north_m - rec.true_north_m});
+    const sim::Truth& at_epoch = drive.world().truth().at_or_before(rec.epoch_ns);
+    const double speed = std::hypot(at_epoch.ve_mps, at_epoch.vn_mps);
+    if (fix.course_rad && t_s > 20) {
+      f.gps_course.add(
+          speed,
+          estimation::angle_diff(*fix.course_rad, compass_from_yaw(at_epoch.yaw_rad)) * kRadToDeg);
+    }
+  };
+  ev.every_10ms = [&](std::int64_t t) {
+    const double t_s = static_cast<double>(t) * 1e-9;
+    if (t_s <= 20 || !have_imu) return;  // after start-up and the filters' convergence
+    const sim::VehicleState& s = drive.world().vehicle().state();
+    const double truth_h = compass_from_yaw(s.yaw_rad);
+    const double speed = std::hypot(s.vx_mps, s.vy_mps);
+    const estimation::NavEstimate e = eskf.estimate(t);
+    if (!e.not_initialised) {
+      f.ours.add(speed, estimation::angle_diff(e.heading_rad, truth_h) * kRadToDeg);
+      f.ours_pos.push_back({t_s, e.east_m - s.x_m, e.north_m - s.y_m});
+    }
+    f.imu.add(speed, estimation::angle_diff(last_imu_heading, truth_h) * kRadToDeg);
+    f.paper.add(speed, estimation::angle_diff(fusion.estimate(t).heading_rad, truth_h) * kRadToDeg);
+    const estimation::PaperFilterOutput p = paper.estimate(t);
+    if (p.initialised) f.paper_pos.push_back({t_s, p.east_m - s.x_m, p.north_m - s.y_m});
+  };
+  drive.run_until(static_cast<std::int64_t>(end_s * 1e9), ev);
+  f.duration_s = end_s;
+  return f;
+}
+
+struct EdgeFigures {
+  std::vector<double> err_m;
+  std::vector<double> scan_us;
+  std::size_t scans = 0, detections = 0;
+};
+
+EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, double speed_mps,
+                      double end_s) {
+  SimDrive drive(scenario, {{0, 0}, {1.0, speed_mps}});
+  estimation::RoadEdgeParams rp = params.edges;
+  rp.mount_pitch_deg = scenario.lidar.mount_pitch_deg;
+  estimation::RoadEdgeDetector detector(rp);
+  const drivers::ibeo::LayerTable layers =
+      drivers::ibeo::make_layer_table(drivers::ibeo::ibeo_section().defaults());
+  std::vector<estimation::LidarScanPoint> pts(8192);
+  estimation::ImuInput last_imu;
+  EdgeFigures f;
+  DriveEvents ev;
+  ev.on_imu = [&](const estimation::ImuInput& in) { last_imu = in; };
+  ev.on_scan = [&](const drivers::ibeo::IbeoScan& scan) {
+    const std::size_t n = estimation::to_lidar_points(scan, layers, pts);
+    estimation::RoadScanInput in;
+    in.time_ns = drive.world().now_ns();
+    in.vehicle_roll_rad = last_imu.roll_rad;
+    in.vehicle_pitch_rad = last_imu.pitch_rad;
+    in.points = {pts.data(), n};
+    const auto t0 = Clock::now();
+    const estimation::RoadEdges e = detector.on_scan(in);
+    f.scan_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    ++f.scans;
+    if (static_cast<double>(in.time_ns) * 1e-9 < 3.0) return;  // moving, filters settled
+    for (const auto* side : {&e.left, &e.right}) {
+      if (!side->detected_this_scan) continue;
+      double left = 0, right = 0;
+      true_edges(drive.world(), side->forward_m, left, right);
+      f.err_m.push_back(side->distance_m - (side == &e.left ? left : right));
+      ++f.detections;
+    }
+  };
+  drive.run_until(static_cast<std::int64_t>(end_s * 1e9), ev);
+  return f;
+}
+
+void print_heading_table(const NavFigures& f) {
+  std::printf(
+      "\nHeading error RMS (deg) against truth, by true speed (paper Figure 2: GPS\n"
+      "course jitter falls with speed; IMU 2.6 deg mean deviation)\n");
+  std::printf("  %-12s %9s %9s %9s %9s %8s\n", "speed m/s", "GPS crs", "IMU", "paper", "ours",
+              "samples");
+  for (std::size_t b = 0; b < kSpeedBins; ++b) {
+    char label[32];
+    if (b + 1 == kSpeedBins) {
+      std::snprintf(label, sizeof label, ">= %.2g", kSpeedBinEdges[b]);
+    } else {
+      std::snprintf(label, sizeof label, "%.2g-%.2g", kSpeedBinEdges[b], kSpeedBinEdges[b + 1]);
+    }
+    std::printf("  %-12s %9.2f %9.2f %9.2f %9.2f %8zu\n", label, f.gps_course.rms(b), f.imu.rms(b),
+                f.paper.rms(b), f.ours.rms(b), f.ours.n[b]);
+  }
+}
+
+double rms_over(const BinnedRms& r, std::size_t from_bin, std::size_t to_bin) {
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t b = from_bin; b < to_bin; ++b) s += r.sum2[b], n += r.n[b];
+  return n ? std::sqrt(s / static_cast<double>(n)) : NAN;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  CLI::App app{"Estimation benchmarks on the simulated car"};
+  bool quick = false, json = false;
+  std::string scenarios = "config/scenarios";
+  app.add_flag("--quick", quick, "Shorter drives (a smoke test)");
+  app.add_flag("--json", json, "End with one line of JSON figures");
+  app.add_option("--scenarios", scenarios, "Folder of the scenario files");
+  // The estimators' parameters come from config (--config, --set); only the vehicle geometry
+  // (wheelbase, where the GPS sits) is taken from each scenario's car.
+  fsae::config::CliOptions config_options;
+  fsae::config::add_config_options(app, config_options);
+  CLI11_PARSE(app, argc, argv);
+  Params params;
+  fsae::config::Loader loader;
+  loader.bind(estimation::eskf_section(), params.eskf);
+  loader.bind(estimation::heading_section(), params.heading);
+  loader.bind(estimation::paper_filter_section(), params.paper);
+  loader.bind(estimation::road_edge_section(), params.edges);
+  if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
+
+  const double nav_s = quick ? 90 : 240;
+  std::fprintf(stderr, "fsae-bench-estimation: paper-loop, %.0f s of simulated driving\n", nav_s);
+  const NavFigures nav =
+      run_navigation(sim::load_scenario(scenarios + "/paper-loop.toml"), params, nav_s);
+  print_heading_table(nav);
+  const double moving = rms_over(nav.ours, 3, kSpeedBins);  // bins from 2 m/s up
+  const double standstill = nav.ours.rms(0);
+  std::printf(
+      "  ours: %.2f deg above 2 m/s (target <= 1.0), %.2f deg at standstill (target <= 2.0)\n",
+      moving, standstill);
+
+  const PositionFigures raw = position_figures(nav.raw_pos, 30);
+  const PositionFigures pap = position_figures(nav.paper_pos, 30);
+  const PositionFigures our = position_figures(nav.ours_pos, 30);
+  std::printf(
+      "\nPosition error (m) against truth (paper: GPS 1.5 m mean deviation from the mean)\n");
+  std::printf("  %-14s %9s %9s\n", "", "total RMS", "HF RMS");
+  std::printf("  %-14s %9.3f %9.3f\n", "raw GPS", raw.total_rms, raw.hf_rms);
+  std::printf("  %-14s %9.3f %9.3f\n", "paper filter", pap.total_rms, pap.hf_rms);
+  std::printf("  %-14s %9.3f %9.3f\n", "ours (ESKF)", our.total_rms, our.hf_rms);
+  // The GPS's slow bias: the 30 s moving mean of its error (its white noise averages out
+  // over 150 fixes), the part no filter can remove.
+  const double bias_rms = raw.lf_rms;
+  const double hf_ratio = our.hf_rms / raw.hf_rms;
+  const double total_over_bias = our.total_rms / bias_rms;
+  std::printf(
+      "  ours HF / raw HF = %.3f (target <= 0.2); ours total / GPS bias RMS %.3f m = %.3f "
+      "(target <= 1.1)\n",
+      hf_ratio, bias_rms, total_over_bias);
+
+  const double edge_s = quick ? 12 : 25;
+  std::fprintf(stderr, "fsae-bench-estimation: grass-road and curb-road, %.0f s each\n", edge_s);
+  const EdgeFigures grass =
+      run_edges(sim::load_scenario(scenarios + "/grass-road.toml"), params, 5.0, edge_s);
+  const EdgeFigures curb =
+      run_edges(sim::load_scenario(scenarios + "/curb-road.toml"), params, 5.0, edge_s);
+  const MeanSd g = mean_sd(grass.err_m), c = mean_sd(curb.err_m);
+  std::printf(
+      "\nRoad-edge lateral error (m), detected - true (paper: 0.06 +- 0.31 grassed, "
+      "0.10 +- 0.16 curbed)\n");
+  std::printf("  grassed: %.3f +- %.3f over %zu edges in %zu scans\n", g.mean, g.sd, g.n,
+              grass.scans);
+  std::printf("  curbed:  %.3f +- %.3f over %zu edges in %zu scans\n", c.mean, c.sd, c.n,
+              curb.scans);
+  std::printf("  target |mean| <= 0.05, sd <= 0.10\n");
+
+  std::vector<double> scan_us = grass.scan_us;
+  scan_us.insert(scan_us.end(), curb.scan_us.begin(), curb.scan_us.end());
+  const double step_p99 = percentile(nav.step_us, 0.99);
+  const double scan_p99 = percentile(scan_us, 0.99);
+  std::printf(
+      "\nCompute: filter step (IMU predict + estimate) p50 %.2f us, p99 %.2f us (target "
+      "<= 20); road edges per scan p50 %.1f us, p99 %.1f us (target <= 500)\n",
+      percentile(nav.step_us, 0.5), step_p99, percentile(scan_us, 0.5), scan_p99);
+  if (json) {
+    const nlohmann::json j = {
+        {"heading_rms_deg_moving", moving}, {"heading_rms_deg_standstill", standstill},
+        {"pos_hf_rms_ratio", hf_ratio},     {"pos_total_rms_over_bias_rms", total_over_bias},
+        {"edge_grass_mean_m", g.mean},      {"edge_grass_sd_m", g.sd},
+        {"edge_curb_mean_m", c.mean},       {"edge_curb_sd_m", c.sd},
+        {"filter_step_us_p99", step_p99},   {"road_edge_scan_us_p99", scan_p99}};
+    std::printf("%s\n", j.dump().c_str());
+  }
+  return 0;
+}
+
+}  // namespace fsae::bench
+
+int main(int argc, char** argv) {
+  try {
+    return fsae::bench::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-bench-estimation: %s\n", e.what());
+    return 1;
+  }
+}

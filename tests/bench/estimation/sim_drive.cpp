@@ -1,0 +1,154 @@
+#include "tests/bench/estimation/sim_drive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "drivers/lowlevel/lowlevel_encoder.hpp"
+#include "drivers/xsens/xsens_params.hpp"
+#include "estimation/from_drivers/sensor_adapters.hpp"
+
+namespace fsae::bench {
+namespace {
+
+std::span<const std::uint8_t> bytes_of(const std::string& s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
+drivers::xsens::XsensParams imu_params() {
+  return drivers::xsens::xsens_params().defaults();
+}
+
+}  // namespace
+
+SimDrive::SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule)
+    : world_(scenario, sim::safety_hardware_section().defaults(), true),
+      schedule_(std::move(schedule)),
+      frame_({scenario.datum_lat_deg, scenario.datum_lon_deg, scenario.datum_alt_m}),
+      gps_(frame_),
+      setup_(drivers::xsens::make_device_setup(imu_params())),
+      configurator_(setup_, drivers::xsens::make_timing(imu_params()), "imu"),
+      xsens_(drivers::xsens::make_parser_config(imu_params())) {
+  world_.power_on(0);
+  configurator_.start(0);
+}
+
+double SimDrive::target_speed(double t_s) const {
+  double v = 0;
+  for (const auto& [from_s, speed] : schedule_) {
+    if (t_s >= from_s) v = speed;
+  }
+  return v;
+}
+
+void SimDrive::drive(std::int64_t now_ns) {
+  const sim::VehicleState& s = world_.vehicle().state();
+  const sim::Track& track = world_.scenario().track;
+  const double v = std::hypot(s.vx_mps, s.vy_mps);
+  // Pure pursuit on the centre line with the true pose.
+  const double look = std::max(5.0, 0.8 * v);
+  const sim::TrackWhere where = track.locate(s.x_m, s.y_m);
+  double te = 0, tn = 0, th = 0;
+  track.pose_at(where.station_m + look, te, tn, th);
+  const double dx = te - s.x_m, dy = tn - s.y_m;
+  const double left = -std::sin(s.yaw_rad) * dx + std::cos(s.yaw_rad) * dy;
+  const double wheelbase = world_.scenario().vehicle.wheelbase_m;
+  const double delta_left = std::atan(2.0 * wheelbase * left / (dx * dx + dy * dy));
+  const double lock = world_.scenario().vehicle.steer_lock_rad;
+  drivers::lowlevel::ActuatorCommand cmd;
+  cmd.steer_cmd = std::clamp(static_cast<int>(std::lround(-delta_left / lock * 127.0)), -128, 127);
+  const double want = target_speed(static_cast<double>(now_ns) * 1e-9);
+  const double err = want - v;
+  if (want <= 0.0) {
+    cmd.brake_cmd = 160;
+  } else if (err > -0.3) {
+    cmd.throttle_cmd = std::clamp(static_cast<int>(std::lround(40.0 + 60.0 * err)), 0, 255);
+  } else {
+    cmd.brake_cmd = std::clamp(static_cast<int>(std::lround(-80.0 * err)), 0, 255);
+  }
+  std::array<char, drivers::lowlevel::kMaxFrameBytes> frame{};
+  const drivers::lowlevel::EncodeResult r = drivers::lowlevel::encode_frame(cmd, frame);
+  if (r.ok()) {
+    world_.receive(sim::Device::lowlevel,
+                   {reinterpret_cast<const std::uint8_t*>(frame.data()), r.size});
+  }
+}
+
+void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
+  for (std::int64_t t = world_.now_ns() + sim::SimWorld::kTickNs; t <= end_ns;
+       t += sim::SimWorld::kTickNs) {
+    // The supervisor's lines: relay closed, brake released, alive toggling (the sim's
+    // hardware watchdog opens the relay otherwise).
+    if (t % 10'000'000 == 0) alive_ = !alive_;
+    world_.set_supervisor_lines({true, false, false, alive_});
+    if (t % 50'000'000 == 0) drive(t);
+    while (const auto f = configurator_.poll(t)) world_.receive(sim::Device::imu, f->span());
+    world_.step_to(t);
+
+    world_.take_output(sim::Device::gps, buf_);
+    nmea_.feed(bytes_of(buf_), [&](const auto& m) {
+      using T = std::remove_cvref_t<decltype(m)>;
+      std::optional<estimation::GpsInput> fix;
+      if constexpr (std::is_same_v<T, drivers::nmea::Gga> ||
+                    std::is_same_v<T, drivers::nmea::Rmc>) {
+        T stamped = m;
+        stamped.rx_time_ns = t;
+        if constexpr (std::is_same_v<T, drivers::nmea::Gga>) fix = gps_.on_gga(stamped);
+        if constexpr (std::is_same_v<T, drivers::nmea::Rmc>) fix = gps_.on_rmc(stamped);
+      } else if constexpr (std::is_same_v<T, drivers::nmea::Gst>) {
+        gps_.on_gst(m);
+      }
+      if (fix && events.on_gps) {
+        fix->steer_rad = steer_right_rad();
+        events.on_gps(*fix, world_.gps().last_fix());
+      }
+    });
+
+    world_.take_output(sim::Device::imu, buf_);
+    xsens_.feed(bytes_of(buf_), [&](const auto& m) {
+      using T = std::remove_cvref_t<decltype(m)>;
+      if constexpr (std::is_same_v<T, drivers::xsens::XsensReply>) {
+        configurator_.on_reply(m, t);
+      } else if constexpr (std::is_same_v<T, drivers::xsens::XsensData>) {
+        drivers::xsens::XsensData stamped = m;
+        stamped.rx_time_ns = t;
+        estimation::ImuInput in;
+        if (events.on_imu && estimation::to_imu_input(stamped, in)) events.on_imu(in);
+      }
+    });
+    if (configurator_.done()) xsens_.set_legacy_output(setup_.legacy);
+
+    world_.take_output(sim::Device::lidar, buf_);
+    ibeo_.feed(bytes_of(buf_), [&](const auto& m) {
+      if constexpr (std::is_same_v<std::remove_cvref_t<decltype(m)>, drivers::ibeo::IbeoScan>) {
+        if (events.on_scan) events.on_scan(m);
+      }
+    });
+    world_.take_output(sim::Device::lowlevel, buf_);  // ACKs and status: not needed here
+    if (t % 10'000'000 == 0 && events.every_10ms) events.every_10ms(t);
+  }
+}
+
+void true_edges(const sim::SimWorld& world, double forward_m, double& left_m, double& right_m) {
+  const sim::VehicleState& s = world.vehicle().state();
+  const sim::LidarParams& lp = world.scenario().lidar;
+  const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
+  // The lidar, then the point `forward_m` ahead of it along the car's axis.
+  const double le = s.x_m + c * lp.mount_x_m - sn * lp.mount_y_m;
+  const double ln = s.y_m + sn * lp.mount_x_m + c * lp.mount_y_m;
+  const double pe = le + c * forward_m, pn = ln + sn * forward_m;
+  const sim::Track& track = world.scenario().track;
+  const sim::TrackWhere w = track.locate(pe, pn);
+  const sim::TrackPoint& seg = track.points()[w.segment];
+  // The road's left normal there; edges are offset from the centre line along it.
+  const double ne = -std::sin(w.heading_rad), nn = std::cos(w.heading_rad);
+  const double ce = pe - w.offset_m * ne, cn = pn - w.offset_m * nn;
+  const double left_e = ce + seg.left_m * ne, left_n = cn + seg.left_m * nn;
+  const double right_e = ce - seg.right_m * ne, right_n = cn - seg.right_m * nn;
+  // Lateral coordinates in the car's frame (left positive) relative to the lidar.
+  const double car_left_e = -sn, car_left_n = c;
+  left_m = (left_e - le) * car_left_e + (left_n - ln) * car_left_n;
+  right_m = -((right_e - le) * car_left_e + (right_n - ln) * car_left_n);
+}
+
+}  // namespace fsae::bench

@@ -1,0 +1,70 @@
+#pragma once
+// The simulated car driven in-process, faster than real time, for the estimation benchmarks:
+// SimWorld's devices speak their wire protocols, and everything they send is decoded by OUR
+// drivers (the Xsens configured by our configurator over the same bytes) and adapted to the
+// filters' inputs, exactly as fsae-control would. The car is driven by a "ghost driver" that
+// sees the true pose (pure pursuit on the track's centre line, a speed schedule through the
+// Arduino protocol), so the motion does not depend on the estimators being measured.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "drivers/ibeo/ibeo_params.hpp"
+#include "drivers/ibeo/ibeo_parser.hpp"
+#include "drivers/nmea/nmea_parser.hpp"
+#include "drivers/xsens/xsens_configurator.hpp"
+#include "drivers/xsens/xsens_parser.hpp"
+#include "estimation/eskf/eskf_types.hpp"
+#include "estimation/frames/geo_frame.hpp"
+#include "estimation/from_drivers/gps_fix_assembler.hpp"
+#include "sim/world/sim_world.hpp"
+
+namespace fsae::bench {
+
+// Piecewise-constant target speed: (from_s, speed_mps), in time order.
+using SpeedSchedule = std::vector<std::pair<double, double>>;
+
+struct DriveEvents {
+  std::function<void(const estimation::GpsInput&, const sim::GpsFixRecord&)> on_gps;
+  std::function<void(const estimation::ImuInput&)> on_imu;
+  std::function<void(const drivers::ibeo::IbeoScan&)> on_scan;
+  std::function<void(std::int64_t now_ns)> every_10ms;
+};
+
+class SimDrive {
+ public:
+  SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule);
+
+  // Runs 1 ms ticks up to end_ns, calling the events as the decoded messages arrive.
+  void run_until(std::int64_t end_ns, const DriveEvents& events);
+
+  [[nodiscard]] const sim::SimWorld& world() const { return world_; }
+  [[nodiscard]] const estimation::GeoFrame& frame() const { return frame_; }
+  // The road-wheel angle now, clockwise (right) positive, as the low-level feedback gives it.
+  [[nodiscard]] double steer_right_rad() const { return -world_.vehicle().state().steer_rad; }
+  [[nodiscard]] bool imu_configured() const { return configurator_.done(); }
+
+ private:
+  void drive(std::int64_t now_ns);
+  [[nodiscard]] double target_speed(double t_s) const;
+
+  sim::SimWorld world_;
+  SpeedSchedule schedule_;
+  estimation::GeoFrame frame_;
+  estimation::GpsFixAssembler gps_;
+  drivers::nmea::Parser nmea_;
+  drivers::xsens::XsensDeviceSetup setup_;
+  drivers::xsens::XsensConfigurator configurator_;
+  drivers::xsens::XsensParser xsens_;
+  drivers::ibeo::IbeoParser ibeo_;
+  std::string buf_;
+  bool alive_ = false;
+};
+
+// The true edges of the road at a point `forward_m` ahead of the lidar, measured perpendicular
+// to the car: distances to the left and to the right edge.
+void true_edges(const sim::SimWorld& world, double forward_m, double& left_m, double& right_m);
+
+}  // namespace fsae::bench
