@@ -1,5 +1,5 @@
-#fsae - bench - estimation : the estimators on the in - process simulated car(issue 6).
-fsae_executable(fsae - bench -
-                estimation SOURCES bench_estimation_main.cpp sim_drive.cpp DEPS
-                    fsae::fsae_estimation_inputs fsae::fsae_sim fsae::fsae_config CLI11::CLI11
-                        nlohmann_json::nlohmann_json)
+# fsae-bench-estimation: the estimators on the in-process simulated car (issue 6).
+fsae_executable(fsae-bench-estimation
+  SOURCES bench_estimation_main.cpp sim_drive.cpp
+  DEPS fsae::fsae_estimation_inputs fsae::fsae_sim fsae::fsae_config CLI11::CLI11
+    nlohmann_json::nlohmann_json)
