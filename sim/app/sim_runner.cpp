@@ -22,7 +22,6 @@ namespace {
 
 namespace gpio = drivers::gpio;
 constexpr std::int64_t kTickNs = SimWorld::kTickNs;
-constexpr int kTruthEveryTicks = 10;  // 100 Hz
 
 struct Line {
   std::size_t offset = 0;
@@ -225,6 +224,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   world.power_on(0);
   std::vector<std::uint8_t> buf(4096);
   std::string out;
+  std::vector<TruthRow> rows;
+  rows.reserve(64);
   const std::int64_t max_cycles =
       o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e3) : -1;
   std::atomic<bool> loop_stop{false};
@@ -264,8 +265,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
       std::lock_guard lock(truth_mutex);
       shared_truth.push(world.truth().latest());
     }
-    if (cx.cycle % kTruthEveryTicks == 0) {
-      const TruthRow t = world.truth_row();
+    world.take_truth_rows(rows);
+    for (const TruthRow& t : rows) {
       std::fprintf(
           truth,
           "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d\n",

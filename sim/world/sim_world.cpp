@@ -23,6 +23,7 @@ SimWorld::SimWorld(const Scenario& scenario, const SafetyHardwareParams& safety,
                                           scenario_.seed + 2, scenario_.utc_start_ns);
   vehicle_.place(scenario_.start_east_m, scenario_.start_north_m, scenario_.start_yaw_rad);
   history_.push(make_truth());
+  truth_rows_.push_back(truth_row());
 }
 
 void SimWorld::power_on(std::int64_t now_ns) {
@@ -112,6 +113,12 @@ void SimWorld::tick(std::int64_t t_ns) {
   gps_.poll(t_ns, history_, gps_out_);
   imu_.poll(t_ns, history_, imu_out_);
   if (inline_lidar_) lidar_->poll(t_ns, history_, lidar_out_);
+  if (t_ns % kTruthPeriodNs == 0) truth_rows_.push_back(truth_row());
+}
+
+void SimWorld::take_truth_rows(std::vector<TruthRow>& out) {
+  out.clear();
+  out.swap(truth_rows_);
 }
 
 TruthRow SimWorld::truth_row() const {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "sim/devices/geodesy.hpp"
 #include "sim/devices/gps_emulator.hpp"
@@ -67,6 +68,10 @@ class SimWorld {
   void lidar_error(const IbeoRegisters& registers);
 
   [[nodiscard]] TruthRow truth_row() const;
+  // The rows taken every kTruthPeriodNs of simulated time since the last call (so a late
+  // real-time cycle that runs several ticks at once still logs each 10 ms).
+  void take_truth_rows(std::vector<TruthRow>& out);
+  static constexpr std::int64_t kTruthPeriodNs = 10'000'000;
   [[nodiscard]] const TruthHistory& truth() const { return history_; }
   [[nodiscard]] std::int64_t now_ns() const { return now_ns_; }
   [[nodiscard]] const VehicleModel& vehicle() const { return vehicle_; }
@@ -96,6 +101,7 @@ class SimWorld {
   bool paused_ = false;
   std::int64_t now_ns_ = 0;
   std::string gps_out_, imu_out_, lowlevel_out_, lidar_out_;
+  std::vector<TruthRow> truth_rows_;
   ActuatorInputs inputs_;
 };
 

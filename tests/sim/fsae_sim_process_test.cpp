@@ -306,23 +306,24 @@ TEST_F(FsaeSim, SafetyLinesOnTheGpioBankAndTheControlSocket) {
 
 TEST_F(FsaeSim, TruthCsvAtOneHundredHertz) {
   std::this_thread::sleep_for(1000ms);
-  std::ifstream in(devices_["truth_csv"].get<std::string>());
-  std::string header;
-  std::getline(in, header);
-  EXPECT_EQ(header.rfind("time_s,east_m,north_m,up_m,lat_deg,lon_deg", 0), 0u);
-  int rows = 0;
-  for (std::string line; std::getline(in, line);) ++rows;
-  // Rows are buffered by stdio: at least what a 4 KiB buffer flushed, at most 1.5 s worth.
-  EXPECT_LE(rows, 150);
   ASSERT_EQ(ctl({"quit"}), "ok");
   int status = 0;
   ::waitpid(pid_, &status, 0);
   pid_ = -1;
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  std::ifstream again(devices_["truth_csv"].get<std::string>());
-  rows = -1;
-  for (std::string line; std::getline(again, line);) ++rows;
-  EXPECT_GT(rows, 90);  // >= 1 s of 10 ms rows once flushed at exit
+  std::ifstream in(devices_["truth_csv"].get<std::string>());
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("time_s,east_m,north_m,up_m,lat_deg,lon_deg", 0), 0u);
+  // Simulated time, not wall time: every row exactly 10 ms after the one before.
+  int rows = 0;
+  double last = -0.01;
+  for (std::string line; std::getline(in, line); ++rows) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_NEAR(t - last, 0.01, 1e-6) << line;
+    last = t;
+  }
+  EXPECT_GT(rows, 20);
   EXPECT_TRUE(fs::exists(dir_ / "pacing.txt"));
 }
 

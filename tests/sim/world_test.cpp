@@ -154,6 +154,19 @@ TEST(SimWorld, PauseHoldsAndTeleportMoves) {
   EXPECT_NEAR(h.world.truth_row().heading_deg, 180.0, 1e-9);
 }
 
+TEST(SimWorld, TruthRowsEveryTenMillisecondsEvenWhenSteppedInOneGo) {
+  Host h("paper-loop");
+  std::vector<TruthRow> rows;
+  h.world.take_truth_rows(rows);  // the row at time 0
+  ASSERT_EQ(rows.size(), 1u);
+  h.world.step_to(1000 * kMs);  // a late cycle catching up a whole second
+  h.world.take_truth_rows(rows);
+  ASSERT_EQ(rows.size(), 100u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_NEAR(rows[i].time_s, 0.01 * static_cast<double>(i + 1), 1e-9);
+  }
+}
+
 TEST(SimWorld, RunsFasterThanRealTime) {
   Host h("curb-road", true);
   const auto t0 = std::chrono::steady_clock::now();
