@@ -21,3 +21,9 @@ fsae_test(sim_process_tests
   TIMEOUT 60)
 target_compile_definitions(sim_process_tests PRIVATE FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
 add_dependencies(sim_process_tests fsae-sim)
+
+# Not a test: real-time factor of SimWorld and the cost of one lidar scan (run from the repo root).
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE fsae::fsae_sim benchmark::benchmark)
+fsae_strict_warnings(sim_bench)
+set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
