@@ -119,6 +119,26 @@ TEST(IbeoEmulator, StraightAheadRangesMatchTheMountGeometry) {
   EXPECT_EQ(checked, 4);
 }
 
+TEST(IbeoEmulator, RangeNoiseMatchesItsSigma) {
+  Rig rig(road("grass", ""));  // range_noise_m = 0 in the base text; set it here
+  rig.s.lidar.range_noise_m = 0.05;
+  IbeoEmulator lux(rig.s.lidar, rig.s.track, rig.s.obstacles, 7, kUtc);
+  double s2 = 0;
+  int n = 0;
+  for (int k = 1; k <= 400; ++k) {
+    std::string out;
+    lux.poll(k * 80 * kMs, rig.truth, out);
+    for (const auto& h : lux.last_scan()) {
+      if (std::abs(h.angle_rad) > 1e-4) continue;
+      const double down = (4.0 - kLayerElevationDeg[h.layer]) * M_PI / 180;
+      s2 += std::pow(h.range_m - 1.225 / std::sin(down), 2);
+      ++n;
+    }
+  }
+  ASSERT_EQ(n, 1600);
+  EXPECT_NEAR(std::sqrt(s2 / n), 0.05, 0.005);
+}
+
 TEST(IbeoEmulator, CurbsAreStepsAndTheRoadIsCrowned) {
   Rig rig(road("curb"));
   rig.run_to(100 * kMs);

@@ -210,6 +210,19 @@ TEST(XsensEmulator, GyroWhiteNoiseMatchesItsDensity) {
   EXPECT_NEAR(sigma_dps, 0.05 * std::sqrt(100.0), 0.05 * 0.05 * std::sqrt(100.0));
 }
 
+TEST(XsensEmulator, AccelerometerWhiteNoiseMatchesItsDensity) {
+  auto p = quiet();
+  p.accel_noise_mps2_rthz = 0.01;
+  Rig rig(p, legacy_setup());
+  rig.cfg.start(0);
+  rig.run_to(30000 * kMs);
+  ASSERT_GT(rig.data.size(), 2500u);
+  double s2 = 0;
+  for (const auto& d : rig.data) s2 += d.accel_mps2[0] * d.accel_mps2[0];
+  const double sigma = std::sqrt(s2 / static_cast<double>(rig.data.size()));
+  EXPECT_NEAR(sigma, 0.01 * std::sqrt(100.0), 0.05 * 0.01 * std::sqrt(100.0));
+}
+
 TEST(XsensEmulator, GyroBiasWalksAsConfigured) {
   auto p = quiet();
   p.gyro_bias_walk_dps_rts = 0.01;
