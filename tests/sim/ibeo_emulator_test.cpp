@@ -122,6 +122,8 @@ TEST(IbeoEmulator, StraightAheadRangesMatchTheMountGeometry) {
 TEST(IbeoEmulator, RangeNoiseMatchesItsSigma) {
   Rig rig(road("grass", ""));  // range_noise_m = 0 in the base text; set it here
   rig.s.lidar.range_noise_m = 0.05;
+  rig.s.lidar.start_angle_deg = 1;  // a narrow fan keeps 400 scans quick
+  rig.s.lidar.end_angle_deg = -1;
   IbeoEmulator lux(rig.s.lidar, rig.s.track, rig.s.obstacles, 7, kUtc);
   double s2 = 0;
   int n = 0;
