@@ -85,9 +85,12 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
     start_run(s, e);
   }
   const bool engaged = s.mode == ControlMode::following || s.mode == ControlMode::stopping;
-  if (engaged && causes != 0) {
+  // Holding still needs its inputs: a stale link could lose the brake command. A fence post
+  // next to where the car stands is no reason to cut power to a stopped car.
+  const std::uint32_t holding_causes = causes & ~std::uint32_t{supervision::kEmergencyFencePost};
+  if ((engaged && causes != 0) || (s.mode == ControlMode::holding && holding_causes != 0)) {
+    s.latched_reasons |= engaged ? causes : holding_causes;
     s.mode = ControlMode::emergency;
-    s.latched_reasons |= causes;
   } else if (s.mode == ControlMode::emergency) {
     s.latched_reasons |= causes;
   }

@@ -5,8 +5,9 @@
 // Modes: Idle (brake held, waiting for a run) -> Following (on a rising edge of `engage` with a
 // map and a fresh estimate) -> Stopping (end of an open map, or `engage` dropped; throttle off,
 // brake to a stop) -> Holding (stopped; hold brake until the next rising edge of `engage`).
-// Emergency (fence post, stale estimate or sensor while engaged) latches, requests the
-// emergency and brakes fully, until `engage` drops (then Holding).
+// Emergency (fence post, stale estimate or sensor while Following or Stopping; stale input while
+// Holding) latches, requests the emergency and brakes fully, until `engage` drops (then
+// Holding). In Idle nothing is requested: stale input only refuses a start (causes_now).
 
 #include <cstdint>
 

@@ -6,6 +6,7 @@ fsae_test(control_map_tests
     geojson_test.cpp
     recorder_test.cpp
     map_edit_test.cpp
+    example_maps_test.cpp
   DEPS fsae::fsae_control nlohmann_json::nlohmann_json
   LABELS unit)
 

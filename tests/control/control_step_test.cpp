@@ -153,6 +153,18 @@ TEST_F(ControlStepTest, EndOfMapStopsAndHoldsTheBrakeForever) {
     ASSERT_GE(out.command.brake, c.hold_brake) << "released after " << i * 10 << " ms";
     ASSERT_EQ(out.command.throttle, 0.0);
   }
+  // Holding still watches its inputs: a stale low-level link is an emergency; a fence post
+  // beside the stopped car is not.
+  pm->map.fence_posts[0] = pm->map.waypoints[9].pos;
+  pm->map.fence_count = 1;
+  out = step_at(pm->map.waypoints[9].pos, 0.0);
+  EXPECT_EQ(out.mode, ControlMode::holding);
+  ControlInput stale = healthy(0, pm->map.waypoints[9].pos);
+  stale.sensors.lowlevel_stale = true;
+  out = step(stale);
+  EXPECT_TRUE(out.emergency_request);
+  EXPECT_EQ(out.emergency_reasons, kEmergencySensorStale);
+  pm->map.fence_count = 0;
   // A new run starts only on a new rising edge.
   ControlInput off = healthy(0, {0, 0});
   off.engage = false;
