@@ -70,6 +70,8 @@ constexpr const char* kCtlHelp =
 int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   const Scenario scenario = load_scenario(o.scenario, &o.vehicle);
   std::filesystem::create_directories(o.run_dir);
+  // A devices.json left by an earlier run must not look like this run being up.
+  std::filesystem::remove(o.run_dir / "devices.json");
   SimWorld world(scenario, o.safety, false);
 
   PtyDevice gps_tty("gps"), imu_tty("imu"), lowlevel_tty("lowlevel");
