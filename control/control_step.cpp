@@ -38,6 +38,14 @@ double centre(const ControlConfig& c, double steering, double dt_s) {
   return std::clamp(0.0, steering - step, steering + step);
 }
 
+// Braking to a standstill has no dead band: with one, a car rolling between the stop speed and
+// the dead band (0.2..0.3 m/s by default) would coast unbraked, down a slope for ever.
+double stop_brake(const ControlConfig& c, ControlState& s, const Estimate& e, double dt_s) {
+  controllers::BrakePidConfig stop = c.brake;
+  stop.deadband_mps = 0.0;
+  return controllers::brake_pid_step(stop, s.brake_pid, 0.0, e.speed_mps, dt_s);
+}
+
 double lateral(const ControlConfig& c, ControlState& s, const trajectory::Reference& r,
                const Estimate& e, double dt_s) {
   if (c.lateral == LateralController::stanley) {
@@ -117,9 +125,7 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
       if (!in.gate.driving_allowed) {
         // Engaged but not allowed to drive (safety Ready, or tripped): never throttle, and stop.
         controllers::throttle_pid_reset(s.throttle_pid);
-        cmd.brake = e.speed_mps < c.stop_speed_mps
-                        ? c.hold_brake
-                        : controllers::brake_pid_step(c.brake, s.brake_pid, 0.0, e.speed_mps, dt_s);
+        cmd.brake = e.speed_mps < c.stop_speed_mps ? c.hold_brake : stop_brake(c, s, e, dt_s);
         break;
       }
       cmd.brake = controllers::brake_pid_step(c.brake, s.brake_pid, desired, e.speed_mps, dt_s);
@@ -134,7 +140,7 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
     case ControlMode::stopping: {
       if (ref.valid) s.steering = lateral(c, s, ref, e, dt_s);
       controllers::throttle_pid_reset(s.throttle_pid);
-      cmd.brake = controllers::brake_pid_step(c.brake, s.brake_pid, 0.0, e.speed_mps, dt_s);
+      cmd.brake = stop_brake(c, s, e, dt_s);
       if (e.speed_mps < c.stop_speed_mps) {
         s.mode = ControlMode::holding;
         cmd.brake = std::max(cmd.brake, c.hold_brake);

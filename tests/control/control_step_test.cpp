@@ -182,6 +182,21 @@ TEST_F(ControlStepTest, DisengageStopsUnderControl) {
   EXPECT_FALSE(out.emergency_request);
 }
 
+TEST_F(ControlStepTest, StoppingBrakesBelowTheDeadBandUntilStopped) {
+  (void)step_at({0, 0}, 1.0);
+  ControlInput in = healthy(0, {0, 2}, 0.25);  // above the 0.2 m/s stop, inside the 0.3 dead band
+  in.engage = false;
+  ControlOutput out = step(in);
+  EXPECT_EQ(out.mode, ControlMode::stopping);
+  EXPECT_GT(out.command.brake, 0.0);
+  for (int i = 0; i < 100; ++i) out = step(in);
+  EXPECT_GT(out.command.brake, 0.02) << "the integral holds it on while the car still rolls";
+  in.estimate.speed_mps = 0.19;
+  out = step(in);
+  EXPECT_EQ(out.mode, ControlMode::holding);
+  EXPECT_GE(out.command.brake, c.hold_brake);
+}
+
 TEST_F(ControlStepTest, EmptyMapNeverStarts) {
   pm->map.waypoint_count = 0;
   EXPECT_EQ(step_at({0, 0}).mode, ControlMode::idle);
