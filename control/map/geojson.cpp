@@ -93,6 +93,10 @@ Status format_geojson(const Map& m, std::string& out) {
   return Status::success();
 }
 
+namespace {
+Status interpret(const nlohmann::json& doc, const std::string& src, Map& out);
+}  // namespace
+
 Status parse_geojson(std::string_view text, std::string_view source, Map& out) {
   const std::string src(source);
   auto fail = [&](const std::string& what) { return Status::failure(src + ": " + what); };
@@ -102,7 +106,21 @@ Status parse_geojson(std::string_view text, std::string_view source, Map& out) {
   } catch (const json::parse_error& e) {
     return Status::failure(src + ":" + location(text, e.byte == 0 ? 0 : e.byte - 1) + ": " +
                            e.what());
+  } catch (const json::exception& e) {
+    // e.g. out_of_range for a number that overflows a double (found by the mutation test).
+    return fail(e.what());
   }
+  try {
+    return interpret(doc, src, out);
+  } catch (const json::exception& e) {
+    return fail(e.what());
+  }
+}
+
+namespace {
+
+Status interpret(const json& doc, const std::string& src, Map& out) {
+  auto fail = [&](const std::string& what) { return Status::failure(src + ": " + what); };
   if (!doc.is_object() || doc.value("type", "") != "FeatureCollection" ||
       !doc.contains("features") || !doc["features"].is_array()) {
     return fail("not a GeoJSON FeatureCollection with a 'features' array");
@@ -155,8 +173,12 @@ Status parse_geojson(std::string_view text, std::string_view source, Map& out) {
   const bool has_waypoints = std::any_of(
       points.begin(), points.end(), [](const auto& p) { return p.kind == PointKind::waypoint; });
   if (!has_waypoints && route_line) {
-    const json& coords = features[*route_line]["geometry"]["coordinates"];
-    if (!coords.is_array()) return fail("feature " + std::to_string(*route_line) + ": bad line");
+    // const operator[] on a missing key is undefined behaviour in nlohmann: look first.
+    const json& geom = features[*route_line]["geometry"];
+    if (!geom.contains("coordinates") || !geom["coordinates"].is_array()) {
+      return fail("feature " + std::to_string(*route_line) + ": LineString without coordinates");
+    }
+    const json& coords = geom["coordinates"];
     for (const auto& c : coords) {
       const auto at = read_position(c);
       if (!at) {
@@ -191,5 +213,7 @@ Status parse_geojson(std::string_view text, std::string_view source, Map& out) {
   }
   return Status::success();
 }
+
+}  // namespace
 
 }  // namespace fsae::control::map

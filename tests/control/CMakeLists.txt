@@ -7,6 +7,7 @@ fsae_test(control_map_tests
     recorder_test.cpp
     map_edit_test.cpp
     example_maps_test.cpp
+    map_mutation_test.cpp
   DEPS fsae::fsae_control nlohmann_json::nlohmann_json
   LABELS unit)
 

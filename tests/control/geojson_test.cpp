@@ -53,6 +53,16 @@ TEST(ControlGeoJson, ForeignLineStringBecomesTheRouteAndItsStartTheDatum) {
   EXPECT_NEAR(m->waypoints[1].pos.east_m, 94.5, 0.2);
 }
 
+TEST(ControlGeoJson, DeepNestingWithinTheFileBoundIsAnErrorNotACrash) {
+  // A million levels: far beyond any recursion an 8 MiB stack would survive.
+  const std::string deep(1u << 20, '[');
+  auto m = std::make_unique<Map>();
+  const Status s = parse_geojson(deep, "deep.json", *m);
+  EXPECT_FALSE(s.ok());
+  const std::string closed = std::string(1u << 18, '[') + std::string(1u << 18, ']');
+  EXPECT_NE(parse_geojson(closed, "deep.json", *m).error.find("not a GeoJSON"), std::string::npos);
+}
+
 TEST(ControlGeoJson, ErrorsSayWhereAndWhat) {
   auto m = std::make_unique<Map>();
   Status s =
@@ -77,6 +87,17 @@ TEST(ControlGeoJson, ErrorsSayWhereAndWhat) {
       {"type":"Feature","properties":{"speed_limit_mps":99},"geometry":{"type":"Point","coordinates":[0,0]}}]})",
                     "e.json", *m);
   EXPECT_NE(s.error.find("feature 0: waypoint: speed limit"), std::string::npos) << s.error;
+
+  s = parse_geojson(R"({"type":"FeatureCollection","features":[{"type":"Feature",
+      "geometry":{"type":"LineString"}}]})",
+                    "g.json", *m);
+  EXPECT_EQ(s.error, "g.json: feature 0: LineString without coordinates");
+  s = parse_geojson(R"({"type":"FeatureCollection","features":[{"type":"Feature",
+      "geometry":{"type":"Point","coordinates":[1e999,0]}}]})",
+                    "h.json", *m);
+  EXPECT_NE(s.error.find("h.json: "), std::string::npos) << s.error;
+  s = parse_geojson(R"({"type":7,"features":[]})", "i.json", *m);
+  EXPECT_EQ(s.error.rfind("i.json: ", 0), 0U) << s.error;
 
   s = parse_geojson(R"({"type":"FeatureCollection","features":[]})", "f.json", *m);
   EXPECT_NE(s.error.find("no datum"), std::string::npos) << s.error;
