@@ -15,15 +15,15 @@ TEST(ControlExampleMaps, LapMapLoadsClosedWithItsSlowSection) {
   const Status s = load_map_file_blocking("config/maps/example-loop.wyp", *m);
   ASSERT_TRUE(s.ok()) << s.error;
   EXPECT_TRUE(m->closed);
-  EXPECT_EQ(m->waypoint_count, 39U);
+  EXPECT_EQ(m->waypoint_count, 37U);
   EXPECT_EQ(m->fence_count, 3U);
-  EXPECT_DOUBLE_EQ(m->waypoints[9].speed_limit_mps, 4.0);
+  EXPECT_DOUBLE_EQ(m->waypoints[7].speed_limit_mps, 4.0);
   // The first straight runs north from the datum, 5.5 m apart.
   EXPECT_NEAR(m->waypoints[1].pos.north_m, 5.5, 0.05);
   EXPECT_NEAR(m->waypoints[1].pos.east_m, 0.0, 1e-6);
   trajectory::SpeedProfile p;
   trajectory::build_speed_profile(*m, {10.0, 4.0, 2.5, 0.8, 1}, p);
-  EXPECT_LE(p.speed_mps[9], 4.0);
+  EXPECT_LE(p.speed_mps[7], 4.0);
 }
 
 TEST(ControlExampleMaps, LegacyMapImportsNearTheLapMap) {

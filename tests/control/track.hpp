@@ -1,5 +1,5 @@
 #pragma once
-// A test track for closed-loop runs of control/ alone: a rounded rectangle, 60 m x 30 m with
+// A test track for closed-loop runs of control/ alone: a rounded rectangle, 60 m x 50 m with
 // 10 m corner radii, sampled every 0.1 m. The dense line is the truth a car is measured
 // against; record_route() "records" a map from it the way the recorder does (every 5.5 m).
 
@@ -31,7 +31,7 @@ inline std::vector<map::EnuPoint> rounded_rectangle() {
     }
   };
   constexpr double kPi = std::numbers::pi;
-  straight({0, 0}, {0, 40});
+  straight({0, 10}, {0, 40});  // the last arc ends at (0, 10): a closed loop
   arc({10, 40}, kPi);
   straight({10, 50}, {50, 50});
   arc({50, 40}, kPi / 2);
