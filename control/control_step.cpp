@@ -7,6 +7,8 @@ namespace fsae::control {
 
 using supervision::kEmergencyInvalidInput;
 
+constexpr double kMaxStepDt_s = 0.1;
+
 void prepare_map(const map::Map& m, const trajectory::SpeedConfig& c, PreparedMap& out) {
   out.map = m;
   trajectory::build_speed_profile(out.map, c, out.profile);
@@ -65,7 +67,9 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
   const Estimate& e = in.estimate;
   double dt_s = 0.0;
   if (s.has_time && in.now_ns > s.last_now_ns) {
-    dt_s = static_cast<double>(in.now_ns - s.last_now_ns) * 1e-9;
+    // A stalled loop must not hand the integrators a second of error at once; longer gaps are
+    // the staleness check's business.
+    dt_s = std::min(kMaxStepDt_s, static_cast<double>(in.now_ns - s.last_now_ns) * 1e-9);
   }
   s.has_time = true;
   s.last_now_ns = std::max(s.last_now_ns, in.now_ns);
