@@ -159,7 +159,10 @@ TEST(GpsEmulator, StationaryMeanDeviationOverFortyMinutesMatchesThePaper) {
   std::vector<double> per_run;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     Rig rig(consumer(), seed);
-    rig.step_ns = 100'000'000;  // stationary: a coarse poll loses nothing
+    rig.step_ns = 100'000'000;     // stationary: a coarse poll loses nothing
+    nmea::SentenceRates gga_only;  // the noise draws do not depend on the sentences sent
+    gga_only.gga = 1;
+    rig.send(nmea::pmtk314_sentence_output(gga_only)->view());
     rig.run(40 * 60.0);
     ASSERT_EQ(rig.d.errors, 0);
     double me = 0, mn = 0;

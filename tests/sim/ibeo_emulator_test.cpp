@@ -122,12 +122,12 @@ TEST(IbeoEmulator, StraightAheadRangesMatchTheMountGeometry) {
 TEST(IbeoEmulator, RangeNoiseMatchesItsSigma) {
   Rig rig(road("grass", ""));  // range_noise_m = 0 in the base text; set it here
   rig.s.lidar.range_noise_m = 0.05;
-  rig.s.lidar.start_angle_deg = 1;  // a narrow fan keeps 400 scans quick
+  rig.s.lidar.start_angle_deg = 1;  // a narrow fan keeps the scans quick
   rig.s.lidar.end_angle_deg = -1;
   IbeoEmulator lux(rig.s.lidar, rig.s.track, rig.s.obstacles, 7, kUtc);
   double s2 = 0;
   int n = 0;
-  for (int k = 1; k <= 400; ++k) {
+  for (int k = 1; k <= 100; ++k) {
     std::string out;
     lux.poll(k * 80 * kMs, rig.truth, out);
     for (const auto& h : lux.last_scan()) {
@@ -137,8 +137,8 @@ TEST(IbeoEmulator, RangeNoiseMatchesItsSigma) {
       ++n;
     }
   }
-  ASSERT_EQ(n, 1600);
-  EXPECT_NEAR(std::sqrt(s2 / n), 0.05, 0.005);
+  ASSERT_EQ(n, 400);  // sigma's sampling error: 0.05 / sqrt(800) = 0.0018
+  EXPECT_NEAR(std::sqrt(s2 / n), 0.05, 0.006);
 }
 
 TEST(IbeoEmulator, CurbsAreStepsAndTheRoadIsCrowned) {

@@ -231,12 +231,13 @@ TEST(XsensEmulator, GyroBiasWalksAsConfigured) {
   for (int seed = 1; seed <= runs; ++seed) {
     Rig rig(p, legacy_setup(), static_cast<std::uint64_t>(seed));
     rig.step_ns = 10 * kMs;
-    rig.run_to(100000 * kMs, false);  // 100 s of samples, no host needed
+    rig.run_to(25000 * kMs, false);  // 25 s of samples, no host needed
     const double b = rig.imu.gyro_bias_radps()[2] / kDeg;
     s2 += b * b;
   }
-  // Spread after ~99.4 s of measuring: 0.01 * sqrt(99.4) deg/s; 40 runs give ~11 % sampling error.
-  EXPECT_NEAR(std::sqrt(s2 / runs), 0.01 * std::sqrt(99.4), 0.3 * 0.01 * std::sqrt(99.4));
+  // Spread after ~24.4 s of measuring (boot 0.1 s + wake-up window 0.5 s first):
+  // 0.01 * sqrt(24.4) deg/s; 40 runs give ~11 % sampling error.
+  EXPECT_NEAR(std::sqrt(s2 / runs), 0.01 * std::sqrt(24.4), 0.3 * 0.01 * std::sqrt(24.4));
 }
 
 // The paper: IMU heading mean deviation of 2.6 deg over a trip.
