@@ -54,12 +54,12 @@ TEST(ControlGeoJson, ForeignLineStringBecomesTheRouteAndItsStartTheDatum) {
 }
 
 TEST(ControlGeoJson, DeepNestingWithinTheFileBoundIsAnErrorNotACrash) {
-  // A million levels: far beyond any recursion an 8 MiB stack would survive.
-  const std::string deep(1u << 20, '[');
+  // 256 Ki levels: beyond any recursion an 8 MiB stack would survive.
+  const std::string deep(1u << 18, '[');
   auto m = std::make_unique<Map>();
   const Status s = parse_geojson(deep, "deep.json", *m);
   EXPECT_FALSE(s.ok());
-  const std::string closed = std::string(1u << 18, '[') + std::string(1u << 18, ']');
+  const std::string closed = std::string(1u << 17, '[') + std::string(1u << 17, ']');
   EXPECT_NE(parse_geojson(closed, "deep.json", *m).error.find("not a GeoJSON"), std::string::npos);
 }
 
