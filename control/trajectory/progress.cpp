@@ -42,7 +42,9 @@ map::EnuPoint previous_point(const map::Map& m, const ProgressState& s) {
 
 void update_progress(const map::Map& m, const ProgressConfig& c, ProgressState& s,
                      const map::EnuPoint& car) {
-  if (s.finished || m.waypoint_count == 0) {
+  // A map swapped for a shorter one under a running car ends the run rather than follow
+  // waypoints that are no longer there.
+  if (s.finished || s.next >= m.waypoint_count) {
     s.finished = true;
     return;
   }

@@ -197,6 +197,16 @@ TEST_F(ControlStepTest, StoppingBrakesBelowTheDeadBandUntilStopped) {
   EXPECT_GE(out.command.brake, c.hold_brake);
 }
 
+TEST_F(ControlStepTest, AMapShortenedUnderARunningCarEndsTheRun) {
+  (void)step_at({0, 0});
+  for (std::size_t i = 0; i < 6; ++i) (void)step_at(pm->map.waypoints[i].pos, 3.0);
+  ASSERT_EQ(s.progress.next, 6U);
+  pm->map.waypoint_count = 3;
+  const ControlOutput out = step_at(pm->map.waypoints[5].pos, 3.0);
+  EXPECT_EQ(out.mode, ControlMode::stopping);
+  EXPECT_EQ(out.command.throttle, 0.0);
+}
+
 TEST_F(ControlStepTest, EmptyMapNeverStarts) {
   pm->map.waypoint_count = 0;
   EXPECT_EQ(step_at({0, 0}).mode, ControlMode::idle);
