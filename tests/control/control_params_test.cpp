@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 namespace fsae::control {
 namespace {
 
@@ -40,6 +42,24 @@ TEST(ControlParams, LoadsFromTomlAndRejectsBadValues) {
                config::ConfigError);
   EXPECT_THROW(loader.load_string("[control.speed]\nmax_speed = 5\n", "x.toml"),
                config::ConfigError);
+}
+
+TEST(ControlParams, PrintedConfigLoadsBackToTheSameValues) {
+  ControlParams p;
+  config::Loader loader;
+  bind_control_params(loader, p);
+  loader.set("control.stanley.gain_per_s", "2.5");
+  loader.set("control.recording.spacing_m", "3");
+  std::ostringstream printed;
+  loader.print(printed);
+  ControlParams q;
+  config::Loader again;
+  bind_control_params(again, q);
+  again.load_string(printed.str(), "printed.toml");
+  EXPECT_DOUBLE_EQ(q.stanley.gain_per_s, 2.5);
+  EXPECT_DOUBLE_EQ(q.recording.spacing_m, 3.0);
+  EXPECT_EQ(q.steering.controller, p.steering.controller);
+  EXPECT_EQ(printed.str().find("[control.supervision]") != std::string::npos, true);
 }
 
 TEST(ControlParams, CrossKeyRulesNameTheKeys) {
