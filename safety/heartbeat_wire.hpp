@@ -10,7 +10,7 @@
 //    6    2 flags                   64    4 state, trip_reason, arm_step, mode (status)
 //    8    4 car_id                  68    4 causes (status)
 //   12    4 reserved (0)            72    2 link_quality_permille, 2 reserved (status)
-//   16    8 session_id (per boot)   76    4 control_emergency_code (status)
+//   16    8 session_id (per boot, never 0)  76    4 control_emergency_code (status)
 //   24    8 sequence (strictly up)  80    8 dropped datagrams (status)
 //   32    8 send_time_ns (sender's CLOCK_MONOTONIC)
 //   88   32 MAC over bytes 0..87
@@ -75,7 +75,7 @@ enum class DecodeResult : std::uint8_t {
   truncated = 1,  // shorter than kDatagramBytes
   oversized = 2,  // longer than kDatagramBytes
   bad_mac = 3,
-  malformed = 4,  // authentic but wrong magic, version, type, flags or reserved bytes
+  malformed = 4,  // authentic but wrong magic, version, type, flags, reserved bytes, session 0
 };
 [[nodiscard]] const char* to_string(DecodeResult result) noexcept;
 

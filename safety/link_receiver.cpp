@@ -30,8 +30,9 @@ RxResult LinkReceiver::count(RxResult r) noexcept {
 }
 
 bool LinkReceiver::retired(std::uint64_t session) const noexcept {
-  for (std::size_t i = 0; i < retired_count_; ++i) {
-    if (retired_[i] == session) return true;
+  // Unused slots hold 0, which decode() never lets through as a session id.
+  for (const std::uint64_t s : retired_) {
+    if (s == session) return true;
   }
   return false;
 }
@@ -65,6 +66,7 @@ RxResult LinkReceiver::accept(std::span<const std::uint8_t> bytes, std::int64_t 
 // A STOP from a session we have not adopted: honoured, but it changes nothing else.
 RxResult LinkReceiver::accept_stop(const Datagram&, std::int64_t) noexcept {
   base_.stop = true;
+  stop_since_step_ = true;
   return RxResult::stop;
 }
 
@@ -94,7 +96,6 @@ void LinkReceiver::adopt(const Datagram& d, std::int64_t now_ns) noexcept {
     if (have_session_) {
       retired_[retired_next_] = session_;
       retired_next_ = (retired_next_ + 1) % kRetiredSessions;
-      if (retired_count_ < kRetiredSessions) ++retired_count_;
     }
     have_session_ = true;
     session_ = d.session_id;
@@ -110,6 +111,7 @@ void LinkReceiver::adopt(const Datagram& d, std::int64_t now_ns) noexcept {
   }
   if (d.type == MessageType::stop) {
     base_.stop = true;
+    stop_since_step_ = true;
     return;
   }
   base_.stop = false;

@@ -77,7 +77,15 @@ class LinkReceiver {
   RxResult accept(std::span<const std::uint8_t> bytes, std::int64_t now_ns) noexcept;
 
   // The supervisor's view of the base station (requested_mode from the newest heartbeat).
-  [[nodiscard]] BaseInputs base_inputs() const noexcept { return base_; }
+  // `stop` holds if the newest message was a STOP or a STOP arrived since the last
+  // consume_events(), so a STOP followed by a heartbeat in one batch still reaches the step.
+  [[nodiscard]] BaseInputs base_inputs() const noexcept {
+    BaseInputs b = base_;
+    b.stop = b.stop || stop_since_step_;
+    return b;
+  }
+  // Call after each supervisor step that used base_inputs().
+  void consume_events() noexcept { stop_since_step_ = false; }
   [[nodiscard]] const LinkCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] const EchoInfo& echo() const noexcept { return echo_; }
   [[nodiscard]] std::uint64_t session() const noexcept { return session_; }
@@ -97,6 +105,7 @@ class LinkReceiver {
   LinkReceiverConfig config_;
   std::uint64_t car_session_;
   BaseInputs base_;
+  bool stop_since_step_ = false;
   LinkCounters counters_;
   EchoInfo echo_;
   bool have_session_ = false;
@@ -104,7 +113,6 @@ class LinkReceiver {
   std::uint64_t last_seq_ = 0;
   std::uint64_t seen_bits_ = 0;  // bit i: last_seq_ - i was accepted
   std::array<std::uint64_t, kRetiredSessions> retired_{};
-  std::size_t retired_count_ = 0;
   std::size_t retired_next_ = 0;
   std::uint64_t quality_ok_ = 0;
   std::uint64_t quality_lost_ = 0;

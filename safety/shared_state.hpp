@@ -25,7 +25,7 @@ static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on c
 
 // Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
 struct WatchdogStatus {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
   std::uint32_t version;
   std::int32_t watchdog_pid;
   std::int64_t stamp_ns;
@@ -50,8 +50,9 @@ struct WatchdogStatus {
   std::uint32_t reserved;
   std::uint64_t link_accepted;
   std::uint64_t link_dropped;
+  std::int64_t state_since_ns;  // the cycle that entered the current state (its outputs too)
 };
 static_assert(std::is_trivially_copyable_v<WatchdogStatus>);
-static_assert(sizeof(WatchdogStatus) == 80, "shared layout: bump kVersion on change");
+static_assert(sizeof(WatchdogStatus) == 88, "shared layout: bump kVersion on change");
 
 }  // namespace fsae::safety

@@ -152,23 +152,19 @@ void Supervisor::step_arming(const SupervisorInputs& in, CauseSet causes) noexce
     if (!held) next_step(ArmStep::release_settle, now);
     return;
   }
-  // Indexed by ArmStep; idle and wait_release are not timed.
-  const std::int64_t durations[] = {0,
-                                    config_.arm_debounce_ns,
-                                    config_.arm_hold_ns,
-                                    config_.relay_settle_ns,
-                                    config_.arm_confirm_ns,
-                                    config_.arm_settle_ns,
-                                    0,
-                                    config_.release_settle_ns};
-  const auto index = static_cast<std::size_t>(s_.arm_step);
-  if (!step_done(now, durations[index])) return;
   if (s_.arm_step == ArmStep::release_settle) {
-    enter(State::ready, now);
-    s_.ready_clear_since_ns = now;
-  } else {
-    next_step(static_cast<ArmStep>(index + 1), now);
+    if (step_done(now, config_.release_settle_ns)) {
+      enter(State::ready, now);
+      s_.ready_clear_since_ns = now;
+    }
+    return;
   }
+  // The timed steps debounce (1) .. settle (5), each followed by the next.
+  const std::int64_t durations[] = {config_.arm_debounce_ns, config_.arm_hold_ns,
+                                    config_.relay_settle_ns, config_.arm_confirm_ns,
+                                    config_.arm_settle_ns};
+  const auto step = static_cast<std::size_t>(s_.arm_step);
+  if (step_done(now, durations[step - 1])) next_step(static_cast<ArmStep>(step + 1), now);
 }
 
 void Supervisor::step_ready(const SupervisorInputs& in, CauseSet causes) noexcept {
@@ -211,7 +207,7 @@ void Supervisor::step_emergency(const SupervisorInputs& in, CauseSet causes) noe
 void Supervisor::enter(State next, std::int64_t now_ns) noexcept {
   s_.state = next;
   s_.state_since_ns = now_ns;
-  if (next != State::arming) s_.arm_step = ArmStep::idle;
+  s_.arm_step = ArmStep::idle;  // arming sets its first step right after
 }
 
 void Supervisor::trip(TripReason reason, std::int64_t now_ns) noexcept {

@@ -195,6 +195,7 @@ void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexce
   st.link_accepted =
       receiver_.counters().of(RxResult::heartbeat) + receiver_.counters().of(RxResult::stop);
   st.link_dropped = receiver_.counters().dropped();
+  st.state_since_ns = s.state_since_ns;
   shm_.watchdog.store(st);
 }
 
@@ -221,6 +222,7 @@ void Watchdog::cycle(std::int64_t now_ns) noexcept {
   in.self_check_ok = self_check_ok_;
   self_check_ok_ = true;  // re-earned every cycle by this cycle's reads and writes
   const SupervisorOutputs out = supervisor_.step(in);
+  receiver_.consume_events();
   write_outputs(out);
   ++counters_.cycles;
   publish(now_ns, out);

@@ -25,9 +25,11 @@ const config::Section<WatchdogParams>& watchdog_section() {
                           "This car's id; datagrams for another car are dropped"),
           config::text("key_file", &P::key_file, "/etc/fsae/heartbeat.key", {},
                        "Pre-shared 32-byte heartbeat key (mode 0600)"),
-          // The base sends at 20 Hz and we answer each: an echo is normally ~50 ms old; 150 ms
-          // survives one lost reply.
-          config::real("link_max_age_s", &P::link_max_age_s, "s", 0.01, 5.0, 0.15,
+          // The first heartbeat after a gap echoes a status from before the gap, so a bound
+          // below the heartbeat timeout would shorten that timeout (scripts/fault-inject's
+          // 200 ms gap tripped at 200 ms); equal to it, nothing older than the timeout is
+          // believed.
+          config::real("link_max_age_s", &P::link_max_age_s, "s", 0.01, 5.0, 0.25,
                        "A heartbeat echoing a status older than this is stale"),
           config::integer("max_datagrams_per_cycle", &P::max_datagrams_per_cycle, "", 1, 1024, 64,
                           "Datagrams read per cycle at most (a flood cannot stall the loop)"),

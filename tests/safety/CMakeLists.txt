@@ -28,6 +28,12 @@ fsae_test(safety_watchdog_tests
 
 # The built processes together on loopback (one suite of a few seconds: one case waits the
 # 5 s ready delay of the rules).
+# The control loop's heartbeat stand-in, a separate program the process tests start.
+add_executable(safety_control_standin control_standin.cpp)
+target_link_libraries(safety_control_standin PRIVATE fsae::fsae_ipc fsae::fsae_rt)
+fsae_strict_warnings(safety_control_standin)
+set_target_properties(safety_control_standin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
 fsae_test(safety_process_tests
   SOURCES process_test.cpp
   DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
@@ -35,5 +41,7 @@ fsae_test(safety_process_tests
   TIMEOUT 90)
 target_compile_definitions(safety_process_tests PRIVATE
   FSAE_WATCHDOG_BIN="$<TARGET_FILE:fsae-watchdog>"
-  FSAE_BASESTATION_BIN="$<TARGET_FILE:fsae-basestation>")
-add_dependencies(safety_process_tests fsae-watchdog fsae-basestation)
+  FSAE_BASESTATION_BIN="$<TARGET_FILE:fsae-basestation>"
+  FSAE_STANDIN_BIN="$<TARGET_FILE:safety_control_standin>")
+add_dependencies(safety_process_tests fsae-watchdog fsae-basestation safety_control_standin)
+add_subdirectory(fault_inject)

@@ -39,6 +39,7 @@ TEST(SafetyLink, FlagsMapToTheSupervisorInputs) {
   EXPECT_TRUE(r.car.base_inputs().reset);
   EXPECT_FALSE(r.car.base_inputs().go);
   EXPECT_EQ(r.car.base_inputs().requested_mode, Mode::human_on_board);
+  EXPECT_FALSE(r.car.base_inputs().arm_enable);
   // The sender masks undefined bits instead of producing a malformed datagram.
   ASSERT_EQ(r.deliver(r.heartbeat(0xFFF0)), RxResult::heartbeat);
   EXPECT_FALSE(r.car.base_inputs().reset);
@@ -112,7 +113,7 @@ TEST(SafetyLink, ReplayWindowEdge) {
   LinkRig r;
   r.sync();
   std::vector<Bytes> sent;
-  for (std::uint64_t i = 0; i < LinkReceiver::kWindow + 2; ++i) {
+  for (std::uint64_t i = 0; i < LinkReceiver::kWindow + 4; ++i) {
     sent.push_back(r.heartbeat());
     r.advance(kLinkMs);
   }
@@ -126,6 +127,10 @@ TEST(SafetyLink, ReplayWindowEdge) {
   EXPECT_EQ(r.deliver(sent[n - 1 - (LinkReceiver::kWindow - 1)]), RxResult::reorder);
   EXPECT_EQ(r.deliver(sent[n - 1 - LinkReceiver::kWindow]), RxResult::replay);
   EXPECT_EQ(r.deliver(sent[0]), RxResult::replay);
+  // Beyond the window it is a replay whatever the bit at (distance mod 64) would say: S - 66
+  // was never seen, and S - 2 (bit 2 mod 64) was not seen either.
+  ASSERT_GE(n, 68U);
+  EXPECT_EQ(r.deliver(sent[n - 1 - 66]), RxResult::replay);
 }
 
 TEST(SafetyLink, SequenceJumpBeyondTheWindowForgetsOldBits) {
@@ -137,9 +142,31 @@ TEST(SafetyLink, SequenceJumpBeyondTheWindowForgetsOldBits) {
   for (std::uint64_t i = 0; i < LinkReceiver::kWindow; ++i) skipped.push_back(r.heartbeat());
   Bytes far = r.heartbeat();
   ASSERT_EQ(r.deliver(far), RxResult::heartbeat);
+  EXPECT_EQ(r.deliver(far), RxResult::replay);  // the newest is remembered after the jump
   // The skipped ones right below were never seen: reorder, not replay.
   EXPECT_EQ(r.deliver(skipped.back()), RxResult::reorder);
   EXPECT_EQ(r.deliver(skipped[1]), RxResult::reorder);
+}
+
+TEST(SafetyLink, JumpOfExactlyTheWindowForgetsTheOldBits) {
+  LinkRig r;
+  r.sync();
+  for (int i = 0; i < 6; ++i) ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  std::vector<Bytes> skipped;
+  for (std::uint64_t i = 0; i + 1 < LinkReceiver::kWindow; ++i) skipped.push_back(r.heartbeat());
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);  // exactly 64 ahead
+  // The one just below was never seen, whatever the six before the jump left behind.
+  EXPECT_EQ(r.deliver(skipped.back()), RxResult::reorder);
+  EXPECT_EQ(r.deliver(skipped[skipped.size() - 3]), RxResult::reorder);
+}
+
+TEST(SafetyLink, FirstDatagramOfASessionIsRememberedAsSeen) {
+  LinkRig r;
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::unsynced);
+  ASSERT_EQ(r.reply(), StatusResult::accepted);
+  const Bytes first = r.heartbeat();
+  ASSERT_EQ(r.deliver(first), RxResult::heartbeat);
+  EXPECT_EQ(r.deliver(first), RxResult::replay);
 }
 
 TEST(SafetyLink, StaleBoundaryOnTheEchoedStatusTime) {
@@ -194,6 +221,7 @@ TEST(SafetyLink, StopIsHonouredFromTheSessionAndFromAnyOther) {
   const std::int64_t last_hb = r.car.base_inputs().last_heartbeat_ns;
   r.advance(kLinkMs);
   EXPECT_EQ(r.car.base_inputs().last_heartbeat_ns, last_hb);  // a STOP is not a heartbeat
+  r.car.consume_events();                                     // the supervisor has stepped with it
   ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
   EXPECT_FALSE(r.car.base_inputs().stop);
   // `fsae-basestation stop` from another process: its own, unsynced session.
@@ -204,6 +232,24 @@ TEST(SafetyLink, StopIsHonouredFromTheSessionAndFromAnyOther) {
   EXPECT_TRUE(r.car.base_inputs().stop);
   EXPECT_EQ(r.car.session(), kBaseSession);  // not adopted
   ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+}
+
+TEST(SafetyLink, StopFollowedByAHeartbeatInOneBatchStillReachesTheStep) {
+  LinkRig r;
+  r.sync();
+  BaseLink side{r.key, kCarId, 0x5555};
+  Bytes s{};
+  side.stop(1, s);
+  ASSERT_EQ(r.deliver(s), RxResult::stop);
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  EXPECT_TRUE(r.car.base_inputs().stop);
+  r.car.consume_events();
+  EXPECT_FALSE(r.car.base_inputs().stop);
+  ASSERT_EQ(r.deliver(r.stop()), RxResult::stop);  // from the adopted session too
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  EXPECT_TRUE(r.car.base_inputs().stop);
+  r.car.consume_events();
+  EXPECT_FALSE(r.car.base_inputs().stop);
 }
 
 TEST(SafetyLink, LateStopIsStillHonoured) {
@@ -258,6 +304,17 @@ TEST(SafetyLink, RecordingsFromAnEarlierCarBootAreNeverAdopted) {
   LinkReceiver rebooted{r.key, receiver_config(), kCarSession + 1};
   EXPECT_EQ(rebooted.accept(recorded, r.car_clock_ns), RxResult::unsynced);
   EXPECT_FALSE(rebooted.base_inputs().heartbeat_seen);
+}
+
+TEST(SafetyLink, LinkQualityWindowHalvesAbove256) {
+  LinkRig r;
+  r.sync();
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);  // 1 ok
+  (void)r.heartbeat();                                       // 1 lost
+  for (int i = 0; i < 254; ++i) ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  EXPECT_EQ(r.car.link_quality_permille(), 996);  // 255 of 256: the window is not yet halved
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  EXPECT_EQ(r.car.link_quality_permille(), 1000);  // 257 -> halved: 128 ok, 0 lost
 }
 
 TEST(SafetyLink, LinkQualityCountsGaps) {

@@ -22,113 +22,10 @@
 #include "safety/watchdog/key_file.hpp"
 #include "safety/watchdog/safety_shm.hpp"
 #include "safety/watchdog/udp_socket.hpp"
+#include "tests/safety/processes.hpp"
 #include "tests/safety/watchdog_rig.hpp"
 
 namespace fsae::safety::test {
-
-inline int free_udp_port() {
-  UdpSocket s{"127.0.0.1", 0};
-  return s.port();
-}
-
-struct Child {
-  pid_t pid = -1;
-  int stdin_fd = -1;
-  void signal(int sig) const {
-    if (pid > 0) ::kill(pid, sig);
-  }
-  int wait_exit() {
-    int status = 0;
-    if (pid <= 0 || ::waitpid(pid, &status, 0) != pid) return -1;
-    pid = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  void kill_and_reap() {
-    if (stdin_fd >= 0) ::close(stdin_fd);
-    stdin_fd = -1;
-    if (pid > 0) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, nullptr, 0);
-      pid = -1;
-    }
-  }
-  void type(const std::string& keys) const {
-    ASSERT_EQ(::write(stdin_fd, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
-  }
-};
-
-// Starts argv[0] with stdout/stderr appended to `log`; with_stdin gives it a pipe.
-inline Child spawn(const std::vector<std::string>& args, const std::string& log,
-                   bool with_stdin = false) {
-  int pipe_fds[2] = {-1, -1};
-  if (with_stdin && ::pipe(pipe_fds) != 0) return {};
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (with_stdin) {
-      ::dup2(pipe_fds[0], STDIN_FILENO);
-      ::close(pipe_fds[1]);
-    } else {
-      const int null_fd = ::open("/dev/null", O_RDONLY);
-      ::dup2(null_fd, STDIN_FILENO);
-    }
-    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    ::dup2(out, STDOUT_FILENO);
-    ::dup2(out, STDERR_FILENO);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Child c;
-  c.pid = pid;
-  if (with_stdin) {
-    ::close(pipe_fds[0]);
-    c.stdin_fd = pipe_fds[1];
-  }
-  return c;
-}
-
-// The control loop's stand-in: +1 per millisecond; SIGUSR1 freezes the counter.
-inline volatile sig_atomic_t g_standin_frozen = 0;
-extern "C" inline void standin_freeze(int) {
-  g_standin_frozen = 1;
-}
-inline Child spawn_control_standin(const std::string& shm_name) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::signal(SIGUSR1, standin_freeze);
-    try {
-      auto shm = ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5));
-      ControlHeartbeat hb{};
-      hb.version = ControlHeartbeat::kVersion;
-      hb.pid = ::getpid();
-      std::int64_t t = rt::monotonic_now_ns();
-      for (;;) {
-        if (!g_standin_frozen) ++hb.counter;
-        hb.stamp_ns = rt::monotonic_now_ns();
-        shm->control.store(hb);
-        t += 1'000'000;
-        rt::sleep_until_ns_blocking(t);
-      }
-    } catch (...) {
-      _exit(3);
-    }
-  }
-  Child c;
-  c.pid = pid;
-  return c;
-}
-
-template <class Pred>
-bool wait_until(Pred pred, std::chrono::milliseconds limit = std::chrono::milliseconds(3000)) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
-  }
-  return true;
-}
 
 struct ProcessRig {
   std::filesystem::path dir =
@@ -240,9 +137,9 @@ struct ProcessRig {
   void start_all() {
     watchdog = spawn(watchdog_args(), log);
     shm.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
-    control = spawn_control_standin(shm_name);
+    control = spawn_control_standin(FSAE_STANDIN_BIN, shm_name, log);
     base = spawn(base_args({"--set", "basestation.stop_line=stop_button", "--no-ui"}), log, true);
-    base.type("Ay");  // arm permission
+    (void)base.type("Ay");  // arm permission
   }
   WatchdogStatus status() const {
     WatchdogStatus s{};

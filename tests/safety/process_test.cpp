@@ -21,7 +21,7 @@ TEST(SafetyProcess, BasestationStopButtonTripsTheWatchdogAndAppliesTheBrake) {
   EXPECT_TRUE(r.car.active(Lines::relay));
   EXPECT_TRUE(r.car.active(Lines::brake));
   std::this_thread::sleep_for(5100ms);  // the rule's 5 s in Ready
-  r.base.type("Gy");
+  ASSERT_TRUE(r.base.type("Gy"));
   ASSERT_TRUE(wait_until([&] { return r.state() == State::driving; })) << r.log_text();
   ASSERT_TRUE(wait_until([&] { return !r.car.active(Lines::brake); }));
   EXPECT_TRUE(r.car.active(Lines::relay));

@@ -59,6 +59,7 @@ TEST(SafetyWatchdog, ArmsOnThePanelDrivesAndStopsOnBaseStop) {
   EXPECT_TRUE(r.hw.active(Lines::alarm));
   ASSERT_TRUE(r.shm->watchdog.try_load(st));
   EXPECT_EQ(st.trip_reason, static_cast<std::uint8_t>(TripReason::base_stop));
+  EXPECT_EQ(st.state_since_ns, r.now);
   EXPECT_EQ(st.brake_applied, 1);
   (void)r.pump_status();
   EXPECT_EQ(r.base.car().last.status.trip_reason, static_cast<std::uint8_t>(TripReason::base_stop));

@@ -17,20 +17,9 @@
 #include "safety/watchdog/udp_socket.hpp"
 #include "safety/watchdog/watchdog.hpp"
 #include "tests/safety/link_rig.hpp"
+#include "tests/safety/sim_lines.hpp"
 
 namespace fsae::safety::test {
-
-inline std::string unique_name(const char* what) {
-  static std::atomic<int> counter{0};
-  return std::string("/fsae_test_") + what + "_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++);
-}
-
-// Offsets of the default [drivers.gpio] lines (drivers/gpio/gpio_params.cpp).
-struct Lines {
-  static constexpr std::size_t relay = 0, brake = 1, alarm = 2, alive = 7, estop = 8, arm = 9,
-                               throttle = 10;
-};
 
 inline SupervisorConfig fast_config() {
   SafetyParams p = safety_section().defaults();

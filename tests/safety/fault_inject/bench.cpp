@@ -1,0 +1,203 @@
+#include "tests/safety/fault_inject/bench.hpp"
+
+#include <cstdio>
+
+#include "safety/watchdog/key_file.hpp"
+
+namespace fsae::safety::test {
+namespace {
+
+drivers::gpio::GpioParams bank(const std::string& name, const char* lines) {
+  auto g = drivers::gpio::gpio_section().defaults();
+  g.shm_name = name;
+  if (lines != nullptr) g.lines = lines;
+  return g;
+}
+
+sim::SafetyHardwareParams hardware_params() {
+  return sim::safety_hardware_section().defaults();  // the 100 ms external watchdog
+}
+
+}  // namespace
+
+Bench::Bench(const BenchPaths& paths, std::uint64_t seed)
+    : paths_(paths),
+      dir_(std::filesystem::temp_directory_path() /
+           ("fsae_fault_inject_" + std::to_string(::getpid()))),
+      key_((dir_ / "heartbeat.key").string()),
+      log_((dir_ / "processes.log").string()),
+      car_gpio_(unique_name("fi_car")),
+      base_gpio_name_(unique_name("fi_base")),
+      shm_name_(unique_name("fi_safety")),
+      watchdog_port_(free_udp_port()),
+      car_params_(bank(car_gpio_, nullptr)),
+      base_params_(bank(base_gpio_name_, "stop_button=in:0:active_low")),
+      car_(drivers::gpio::create_sim_hardware(car_params_)),
+      base_gpio_(drivers::gpio::create_sim_hardware(base_params_)),
+      hw_(hardware_params()) {
+  std::filesystem::create_directories(dir_);
+  generate_key_file(key_);
+  press(Lines::estop, false);
+  press(Lines::arm, false);
+  press(Lines::throttle, false);
+  press_stop_button(false);
+  UdpPeer wd;
+  wd.addr = make_address("127.0.0.1", watchdog_port_);
+  wd.valid = true;
+  proxy_ = std::make_unique<UdpProxy>(wd, seed, load_key_file(key_), 7U);
+  start_watchdog();
+  base_ = spawn(
+      {paths_.basestation_bin, "--no-ui", "--set", "basestation.key_file=" + key_, "--set",
+       "basestation.car_address=127.0.0.1", "--set",
+       "basestation.car_port=" + std::to_string(proxy_->front_port()), "--set",
+       "basestation.car_id=7", "--set", "basestation.bind_address=127.0.0.1", "--set",
+       "basestation.stop_line=stop_button", "--set", "drivers.gpio.shm_name=" + base_gpio_name_,
+       "--set", "drivers.gpio.lines=stop_button=in:0:active_low"},
+      log_, true);
+  (void)type("Ay");
+}
+
+Bench::~Bench() {
+  base_.kill_and_reap();
+  control_.kill_and_reap();
+  watchdog_.kill_and_reap();
+  proxy_.reset();
+  shm_.reset();
+  ipc::ShmSegment::remove(shm_name_);
+  drivers::gpio::SimHardware::remove(car_gpio_);
+  drivers::gpio::SimHardware::remove(base_gpio_name_);
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+void Bench::start_watchdog() {
+  watchdog_ = spawn({paths_.watchdog_bin,
+                     "--set",
+                     "watchdog.key_file=" + key_,
+                     "--set",
+                     "watchdog.port=" + std::to_string(watchdog_port_),
+                     "--set",
+                     "watchdog.bind_address=127.0.0.1",
+                     "--set",
+                     "watchdog.car_id=7",
+                     "--set",
+                     "watchdog.shm_name=" + shm_name_,
+                     "--set",
+                     "drivers.gpio.shm_name=" + car_gpio_,
+                     "--set",
+                     "safety.arm_debounce_s=0.01",
+                     "--set",
+                     "safety.arm_hold_s=0.05",
+                     "--set",
+                     "safety.relay_settle_s=0.01",
+                     "--set",
+                     "safety.arm_confirm_s=0.05",
+                     "--set",
+                     "safety.arm_settle_s=0.05",
+                     "--set",
+                     "safety.release_settle_s=0.05"},
+                    log_);
+  shm_.reset();
+  shm_.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name_, std::chrono::seconds(5)));
+  control_.kill_and_reap();
+  control_ = spawn_control_standin(paths_.standin_bin, shm_name_, log_);
+}
+
+void Bench::restart_watchdog() {
+  watchdog_.kill_and_reap();
+  ipc::ShmSegment::remove(shm_name_);
+  start_watchdog();
+}
+
+void Bench::restart_control() {
+  control_.kill_and_reap();
+  control_ = spawn_control_standin(paths_.standin_bin, shm_name_, log_);
+}
+
+void Bench::pump() {
+  sim::SupervisorLines l;
+  l.trip_relay_closed = car_.active(Lines::relay);
+  l.brake_interlock = car_.active(Lines::brake);
+  l.alarm = car_.active(Lines::alarm);
+  l.alive_level = car_.level(Lines::alive);
+  hw_.step(rt::monotonic_now_ns(), l);
+}
+
+WatchdogStatus Bench::status() const {
+  WatchdogStatus s{};
+  (void)(*shm_)->watchdog.try_load(s);
+  return s;
+}
+
+bool Bench::set_go(bool on) {
+  if (go_ == on) return true;
+  go_ = on;
+  return type("Gy");
+}
+
+void Bench::clear_stop() {
+  // The base may be in STOP (button, earlier row): clear it and give arm permission again.
+  (void)type("Cy");
+  sleep(0.06);
+  (void)type("Ay");
+  go_ = false;
+}
+
+bool Bench::to_ready() {
+  proxy_->set_fault(Fault::none);
+  press(Lines::arm, false);
+  press(Lines::throttle, false);
+  press(Lines::estop, false);
+  press_stop_button(false);
+  if (state() == State::ready) return true;
+  sleep(0.02);
+  if ((status().causes & cause_bit(TripReason::base_stop)) != 0) clear_stop();
+  if (state() != State::off) {
+    if (!wait([&] { return status().causes == 0; }, 2.0)) return false;
+    (void)type("Ry");
+    if (!wait([&] { return state() == State::off; }, 2.0)) return false;
+    sleep(0.55);  // let the 0.5 s reset pulse end, so the next reset is a fresh edge
+  }
+  if (!wait([&] { return status().causes == 0 && state() == State::off; }, 3.0)) {
+    if (!reported_)
+      std::fprintf(stderr, "to_ready: causes 0x%x state %d\n%s\n", status().causes,
+                   static_cast<int>(state()), log_tail().c_str());
+    reported_ = true;
+    return false;
+  }
+  sleep(0.03);
+  press(Lines::arm, true);
+  if (!wait([&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; },
+            2.0)) {
+    press(Lines::arm, false);
+    return false;
+  }
+  press(Lines::arm, false);
+  return wait([&] { return state() == State::ready && drive_power(); }, 2.0);
+}
+
+bool Bench::leave_ready() {
+  press(Lines::estop, true);
+  const bool ok = wait([&] { return state() == State::emergency; }, 1.0);
+  press(Lines::estop, false);
+  return ok;
+}
+
+bool Bench::to_driving() {
+  if (!set_go(false) || !to_ready()) return false;
+  sleep(5.05);  // the rule's 5 s in Ready
+  return set_go(true) && wait([&] { return state() == State::driving && !brake(); }, 2.0);
+}
+
+std::string Bench::log_tail() const {
+  std::string s;
+  if (FILE* f = std::fopen(log_.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+    std::fclose(f);
+  }
+  return s.size() > 3000 ? s.substr(s.size() - 3000) : s;
+}
+
+}  // namespace fsae::safety::test

@@ -1,0 +1,91 @@
+#pragma once
+// The fault-injection bench: fsae-watchdog, fsae-basestation (through the UDP proxy) and a
+// control-heartbeat stand-in as real processes; this process is the safety hardware (the
+// simulated GPIO banks, with sim::SafetyHardware's external watchdog on the alive line).
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "drivers/gpio/gpio_params.hpp"
+#include "drivers/gpio/gpio_sim.hpp"
+#include "safety/supervisor.hpp"
+#include "sim/world/safety_hardware.hpp"
+#include "tests/safety/fault_inject/udp_proxy.hpp"
+#include "tests/safety/processes.hpp"
+#include "tests/safety/sim_lines.hpp"
+
+namespace fsae::safety::test {
+
+struct BenchPaths {
+  std::string watchdog_bin;
+  std::string basestation_bin;
+  std::string standin_bin;
+};
+
+class Bench {
+ public:
+  Bench(const BenchPaths& paths, std::uint64_t seed);
+  ~Bench();
+
+  // Steps the hardware model from the bank's lines; call often (every wait does).
+  void pump();
+  // Waits (pumping) until pred() or the limit; returns false on timeout.
+  template <class Pred>
+  bool wait(Pred pred, double limit_s) {
+    const std::int64_t end = rt::monotonic_now_ns() + static_cast<std::int64_t>(limit_s * 1e9);
+    while (!pred()) {
+      if (rt::monotonic_now_ns() > end) return false;
+      pump();
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    pump();
+    return true;
+  }
+  void sleep(double s) {
+    (void)wait([] { return false; }, s);
+  }
+
+  [[nodiscard]] WatchdogStatus status() const;
+  [[nodiscard]] State state() const { return static_cast<State>(status().state); }
+  [[nodiscard]] bool relay() const { return car_.active(Lines::relay); }
+  [[nodiscard]] bool brake() const { return car_.active(Lines::brake); }
+  [[nodiscard]] bool drive_power() const { return hw_.drive_power(); }
+
+  // From whatever state: link and control healthy, reset if needed, arm into Ready.
+  bool to_ready();
+  bool set_go(bool on);
+  bool leave_ready();  // trips with the dash e-stop (released again), so to_ready re-arms
+  bool to_driving();   // to_ready, then the 5 s ready delay and a fresh GO
+  void press_stop_button(bool pressed) { (void)base_gpio_.drive(0, !pressed); }
+  void press(std::size_t line, bool pressed) { (void)car_.drive(line, !pressed); }
+  bool type(const std::string& keys) { return base_.type(keys); }
+
+  void signal_control(int sig) { control_.signal(sig); }
+  void restart_control();
+  void kill_watchdog() { watchdog_.signal(SIGKILL); }
+  void restart_watchdog();  // and the control stand-in, which maps the new segment
+  UdpProxy& proxy() { return *proxy_; }
+  [[nodiscard]] std::string log_tail() const;
+
+ private:
+  void start_watchdog();
+  void clear_stop();
+
+  BenchPaths paths_;
+  std::filesystem::path dir_;
+  std::string key_, log_, car_gpio_, base_gpio_name_, shm_name_;
+  int watchdog_port_;
+  drivers::gpio::GpioParams car_params_, base_params_;
+  drivers::gpio::SimHardware car_, base_gpio_;
+  sim::SafetyHardware hw_;
+  std::unique_ptr<UdpProxy> proxy_;
+  std::optional<ipc::ShmObject<SafetyShm>> shm_;
+  Child watchdog_, control_, base_;
+  bool go_ = false;
+  bool reported_ = false;
+};
+
+}  // namespace fsae::safety::test
