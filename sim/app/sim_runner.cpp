@@ -63,7 +63,8 @@ double number(const std::vector<std::string>& w, std::size_t i, const char* what
 constexpr const char* kCtlHelp =
     "commands: arm SECONDS | arm down | arm up | pedal on|off | estop press|release | pause | "
     "resume | teleport EAST NORTH HEADING_DEG | gps-outage SECONDS | gps-glitch SECONDS EAST "
-    "NORTH | lidar-error ERR1 ERR2 WARN1 WARN2 | status | quit";
+    "NORTH | lidar-error ERR1 ERR2 WARN1 WARN2 | lowlevel-fault sensor|driver on|off | status | "
+    "quit";
 
 }  // namespace
 
@@ -90,7 +91,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   std::fprintf(truth,
                "time_s,east_m,north_m,up_m,lat_deg,lon_deg,heading_deg,vx_mps,vy_mps,"
                "yaw_rate_radps,steer_rad,throttle_frac,brake_frac,drive_power,brake_interlock,"
-               "ebrake_latched,watchdog_tripped,paused\n");
+               "ebrake_latched,watchdog_tripped,alarm,paused\n");
 
   // The lidar thread: its own TCP client, its own copy of the recent truth.
   std::mutex truth_mutex;
@@ -186,6 +187,13 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
         }
         std::lock_guard lock(inject_mutex);
         injections.push_back(r);
+      } else if (c == "lowlevel-fault" && w.size() == 3 && (w[1] == "sensor" || w[1] == "driver") &&
+                 (w[2] == "on" || w[2] == "off")) {
+        if (w[1] == "sensor") {
+          world.lowlevel_sensor_fault(w[2] == "on");
+        } else {
+          world.lowlevel_driver_fault(w[2] == "on");
+        }
       } else if (c == "status") {
         const TruthRow t = world.truth_row();
         nlohmann::json j = {{"time_s", t.time_s},
@@ -271,10 +279,10 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
     for (const TruthRow& t : rows) {
       std::fprintf(
           truth,
-          "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d\n",
+          "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d,%d\n",
           t.time_s, t.east_m, t.north_m, t.up_m, t.lat_deg, t.lon_deg, t.heading_deg, t.vx_mps,
           t.vy_mps, t.yaw_rate_radps, t.steer_rad, t.throttle_frac, t.brake_frac, t.drive_power,
-          t.brake_interlock, t.ebrake_latched, t.watchdog_tripped, t.paused);
+          t.brake_interlock, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused);
     }
   });
   lidar_stop.store(true);

@@ -143,6 +143,7 @@ TruthRow SimWorld::truth_row() const {
   r.brake_interlock = safety_.brake_applied();
   r.ebrake_latched = lowlevel_.emergency_brake();
   r.watchdog_tripped = safety_.watchdog_tripped();
+  r.alarm = safety_.alarm();
   r.paused = paused_;
   return r;
 }

@@ -36,7 +36,7 @@ struct TruthRow {  // one line of the truth CSV
   double vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;
   double steer_rad = 0, throttle_frac = 0, brake_frac = 0;
   bool drive_power = false, brake_interlock = false, ebrake_latched = false;
-  bool watchdog_tripped = false, paused = false;
+  bool watchdog_tripped = false, alarm = false, paused = false;
 };
 
 class SimWorld {
@@ -66,6 +66,8 @@ class SimWorld {
   void gps_outage(double duration_s);
   void gps_glitch(double duration_s, double east_m, double north_m);
   void lidar_error(const IbeoRegisters& registers);
+  void lowlevel_sensor_fault(bool on) { lowlevel_.set_steering_sensor_fault(on); }
+  void lowlevel_driver_fault(bool on) { lowlevel_.set_steering_driver_fault(on); }
 
   [[nodiscard]] TruthRow truth_row() const;
   // The rows taken every kTruthPeriodNs of simulated time since the last call (so a late

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -193,6 +194,9 @@ TEST_F(FsaeSim, LowLevelResetsOnOpenAcksAndLatchesOnSilence) {
   ASSERT_GE(errors.size(), 2u);
   EXPECT_EQ(errors[0], 5);
   EXPECT_EQ(errors[1], 1);
+  EXPECT_EQ(ctl({"lowlevel-fault", "sensor", "on"}), "ok");
+  for (int i = 0; i < 10; ++i) pump(50);
+  EXPECT_NE(std::find(errors.begin(), errors.end(), 6), errors.end());  // ER6 via ctl
 }
 
 TEST_F(FsaeSim, ImuIsConfiguredByOurConfiguratorAndStreams) {
@@ -302,6 +306,7 @@ TEST_F(FsaeSim, SafetyLinesOnTheGpioBankAndTheControlSocket) {
   EXPECT_EQ(ctl({"teleport", "0", "x", "0"}).rfind("error: north_m 'x' is not a number", 0), 0u);
   EXPECT_EQ(ctl({"warp"}).rfind("error: unknown command 'warp'", 0), 0u);
   EXPECT_EQ(ctl({"arm", "-1"}).rfind("error", 0), 0u);
+  EXPECT_EQ(ctl({"lowlevel-fault", "wheel", "on"}).rfind("error: unknown command", 0), 0u);
 }
 
 TEST_F(FsaeSim, TruthCsvAtOneHundredHertz) {
