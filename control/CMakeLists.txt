@@ -26,5 +26,8 @@ fsae_library(fsae_control
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(fsae_control SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
+# Host-side tools on the library (fsae-map).
+add_subdirectory(tools)
+
 # The fsae-control process: its main and the jobs it runs.
 add_subdirectory(app)

@@ -31,3 +31,12 @@ fsae_test(control_tests
 target_compile_options(control_map_tests PRIVATE -Wno-restrict)
 target_compile_options(control_tests PRIVATE -Wno-restrict)
 add_subdirectory(bench)
+
+# fsae-map run as a process.
+fsae_test(control_cli_tests
+  SOURCES fsae_map_cli_test.cpp
+  DEPS fsae::fsae_control
+  LABELS integration)
+target_compile_options(control_cli_tests PRIVATE -Wno-restrict)
+target_compile_definitions(control_cli_tests PRIVATE FSAE_MAP_BIN="$<TARGET_FILE:fsae-map>")
+add_dependencies(control_cli_tests fsae-map)
