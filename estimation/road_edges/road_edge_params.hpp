@@ -24,11 +24,17 @@ struct RoadEdgeParams {
   double break_sigmas;
   int break_window_points;
   int break_confirm_points;
+  int resume_points;
+  int fold_points;
+  double min_slope_change;
+  double crossing_search_m;
   double allowed_variation_m;
   int min_points;
   double kf_q_pos;
   double kf_q_vel;
   double kf_r_pos_m;
+  double gate_m;
+  int reacquire_scans;
   double kf_init_left_m;
   double kf_init_right_m;
   double stale_after_s;

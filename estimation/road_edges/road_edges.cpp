@@ -127,17 +127,63 @@ std::size_t RoadEdgeDetector::grow(std::size_t n, std::size_t seed_begin, Side s
         off += off_line(j) ? 1 : 0;
       }
       if (off < params_.break_confirm_points) continue;
+      // A fold, not an edge: the road's crown crossed obliquely (in a bend the crown runs
+      // beside the car), where the surface turns to a new slope and stays as smooth as road.
+      LineFit beyond;
+      std::ptrdiff_t fold_end = i;
+      for (int k = 0; k < params_.fold_points && inside(fold_end); fold_end += di, ++k) {
+        beyond.add(work_[static_cast<std::size_t>(fold_end)].lateral_m,
+                   work_[static_cast<std::size_t>(fold_end)].height_m);
+      }
+      const double road_sigma =
+          std::max(params_.break_residual_m / params_.break_sigmas, fit.residual_rms());
+      if (beyond.count() >= params_.fold_points &&
+          std::fabs(beyond.slope()) < params_.seed_max_slope &&
+          beyond.residual_rms() <= 2.0 * road_sigma) {
+        fit = beyond;  // the road goes on along its new slope
+        kept_count = 0;
+        for (std::ptrdiff_t m = i; m != fold_end; m += di) {
+          kept[(kept_head + kept_count++) % kept.size()] = static_cast<std::size_t>(m);
+        }
+        last_inlier = static_cast<std::size_t>(fold_end - di);
+        i = fold_end - di;
+        continue;
+      }
       in_break = true;
-      const double edge = sign * 0.5 * (work_[last_inlier].lateral_m + p.lateral_m);
+      double edge_lateral = 0.5 * (work_[last_inlier].lateral_m + p.lateral_m);
+      // A verge that tilts away from the road's camber leaves the line gradually and is seen
+      // late; where the verge's own line (through the points from here on) is smooth and has
+      // a slope of its own, it meets the road's line at the edge.
+      LineFit verge;
+      for (std::ptrdiff_t j = i, k = 0; k < params_.break_window_points && inside(j);
+           j += di, ++k) {
+        verge.add(work_[static_cast<std::size_t>(j)].lateral_m,
+                  work_[static_cast<std::size_t>(j)].height_m);
+      }
+      const double dslope = verge.slope() - fit.slope();
+      const double road_rms =
+          std::max(params_.break_residual_m / params_.break_sigmas, fit.residual_rms());
+      if (verge.count() >= 4 && std::fabs(dslope) >= params_.min_slope_change &&
+          verge.residual_rms() <= params_.break_sigmas * road_rms) {
+        const double cross = (fit.intercept() - verge.intercept()) / dslope;
+        if (sign * (edge_lateral - cross) >= 0 &&
+            sign * (edge_lateral - cross) <= params_.crossing_search_m) {
+          edge_lateral = cross;  // only ever inwards of where the break was seen
+        }
+      }
+      const double edge = sign * edge_lateral;
       if (edge >= params_.min_lateral_m && edge <= params_.max_lateral_m &&
           p.forward_m <= params_.max_forward_m && found < kMaxBreaks) {
-        breaks[found++] = {edge, p.forward_m};
+        breaks[found++] = {edge, p.forward_m, false};
       }
       continue;
     }
     // On the road line. After a break, the road has resumed once enough points in a row are
     // back on it (a pothole, a puddle), and a later break is another candidate.
-    if (in_break && ++on_run < params_.break_confirm_points) continue;
+    if (in_break) {
+      if (++on_run < params_.resume_points) continue;
+      if (found > 0) breaks[found - 1].resumed = true;  // an obstacle or a hole, not the edge
+    }
     in_break = false;
     keep(static_cast<std::size_t>(i));
     last_inlier = static_cast<std::size_t>(i);
@@ -193,20 +239,35 @@ RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
       std::array<Break, kMaxBreaks> breaks{};
       const std::size_t count = grow(n, seed, side, breaks);
       if (count == 0) continue;
-      Break chosen_break = breaks[0];
+      // The first break the road does not resume after is the edge (the others were obstacles
+      // or holes on the road), unless it is implausibly far from the tracked edge and another
+      // lies near it (the paper's use of the filter's prior).
+      std::size_t pick = 0;
+      while (pick + 1 < count && breaks[pick].resumed) ++pick;
       if (t.last_detect_ns >= 0 &&
-          std::fabs(chosen_break.distance_m - t.pos) > params_.allowed_variation_m) {
-        // The nearest break is implausibly far from the tracked edge: a later one near it wins.
-        for (std::size_t k = 1; k < count; ++k) {
+          std::fabs(breaks[pick].distance_m - t.pos) > params_.allowed_variation_m) {
+        for (std::size_t k = 0; k < count; ++k) {
           if (std::fabs(breaks[k].distance_m - t.pos) <= params_.allowed_variation_m) {
-            chosen_break = breaks[k];
+            pick = k;
             break;
           }
         }
       }
+      const Break chosen_break = breaks[pick];
       const double chosen = chosen_break.distance_m;
       t.forward_m = chosen_break.forward_m;
-      if (t.last_detect_ns < 0) {  // first sight: start the filter at the measurement
+      // Gate the measurement on the track: a verge at road level for a stretch is seen late
+      // now and then, and one such scan must not drag the edge out. Persistent disagreement is
+      // a real change (the road widens): the track restarts at the measurement.
+      const double gate = std::max(
+          params_.gate_m, 3.0 * std::sqrt(t.p00 + params_.kf_r_pos_m * params_.kf_r_pos_m));
+      const bool restart = t.last_detect_ns < 0 || t.rejected >= params_.reacquire_scans;
+      if (!restart && std::fabs(chosen - t.pos) > gate) {
+        ++t.rejected;
+        continue;
+      }
+      t.rejected = 0;
+      if (restart) {  // first sight, or a track lost to persistent disagreement
         t.pos = chosen;
         t.vel = 0;
         t.p00 = params_.kf_r_pos_m * params_.kf_r_pos_m;

@@ -12,9 +12,11 @@
 //     test uses the line through the last fit_window_points road points. A point
 //     whose residual from the line exceeds max(break_residual_m, break_sigmas x RMS) leaves the
 //     road; break_confirm_points such points among break_window_points mark a break (the edge
-//     lies halfway between the last road point and the first off one). Grass scatters the points, a
-//     curb steps them: both break the line. Growth stops at |slope| > cutoff_slope or
-//     max_lateral_m.
+//     lies halfway between the last road point and the first off one, or, for a smooth verge
+//     tilting away from the camber, where its own line crosses the road's). Where the road's
+//     line resumes after a break (resume_points in a row), the break was an obstacle or a hole.
+//     Grass scatters the points, a curb steps them: both break the line. Growth stops at |slope| >
+//     cutoff_slope or max_lateral_m.
 //  4. The tracked edge (a Kalman filter of lateral position and velocity, paper eq. 6) is the
 //     prior: a first break more than allowed_variation_m from it gives way to a later break
 //     nearer it, as the paper's heuristics did with correlation peaks and dips.
@@ -85,11 +87,13 @@ class RoadEdgeDetector {
     std::int64_t last_detect_ns = -1;
     int layer = -1;
     double forward_m = 0;
+    int rejected = 0;  // consecutive measurements outside the gate
     bool detected = false;
   };
   struct Break {
     double distance_m;  // outwards from the lidar
     double forward_m;
+    bool resumed;  // the road's line went on beyond it: an obstacle or a hole, not the edge
   };
   enum class Side { left, right };
 

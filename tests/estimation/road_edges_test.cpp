@@ -34,6 +34,7 @@ struct Road {
   double left_edge_m = 3.5;   // lateral, left positive
   double right_edge_m = 3.0;  // distance to the right
   double cross_fall = 0.02;   // the surface falls 2 % from the crown to each side
+  double crown_m = 0;         // the crown's lateral position (in a bend it runs beside the car)
   bool curbs = false;         // 0.12 m curbs, else grass
   double grass_rough_m = 0.03;
   // A patch of broken surface across [patch_from_m, patch_to_m] on the left (a pothole).
@@ -43,8 +44,8 @@ struct Road {
     const double d = std::fabs(lateral);
     const double edge = lateral >= 0 ? left_edge_m : right_edge_m;
     if (lateral > patch_from_m && lateral < patch_to_m) return -0.1;
-    if (d <= edge) return -cross_fall * d;
-    const double base = -cross_fall * edge;
+    if (d <= edge) return -cross_fall * std::fabs(lateral - crown_m);
+    const double base = -cross_fall * std::fabs(std::copysign(edge, lateral) - crown_m);
     if (curbs) return base + 0.12;
     // Grass: random tufts 2 cm wide (seeded by the tuft's index, so a ray sees one surface).
     return base + grass_rough_m * tuft_noise(std::llround(lateral / 0.02));
@@ -121,6 +122,19 @@ TEST(RoadEdges, CurbedEdgesAreFoundWithinCentimetres) {
   EXPECT_NEAR(e.right.distance_m, 3.0, 0.08);
 }
 
+TEST(RoadEdges, ACrownBesideTheCarIsAFoldNotAnEdge) {
+  // In a bend the scan line crosses the crown away from the centre: growing left from the seed
+  // meets the fall beyond the crown, which stays as smooth as road on its new slope.
+  RoadEdgeDetector d(params());
+  Road road;
+  road.crown_m = 1.2;
+  road.curbs = true;
+  const RoadEdges e = detect(d, road, 0);
+  ASSERT_TRUE(e.left.detected_this_scan && e.right.detected_this_scan);
+  EXPECT_NEAR(e.left.distance_m, 3.5, 0.08);
+  EXPECT_NEAR(e.right.distance_m, 3.0, 0.08);
+}
+
 TEST(RoadEdges, VehicleRollIsCompensated) {
   // 3 deg of roll moves the ground points 1.2 m x sin 3 deg = 6 cm sideways if ignored.
   const Road road;
@@ -148,7 +162,7 @@ TEST(RoadEdges, NextLayerIsUsedWhenTheLowestHasNoPoints) {
   EXPECT_NEAR(e.left.distance_m, 3.5, 0.1);
 }
 
-TEST(RoadEdges, ABreakFarFromTheTrackedEdgeGivesWayToTheOneNearIt) {
+TEST(RoadEdges, APotholeIsNotTheEdgeBecauseTheRoadResumesBeyondIt) {
   RoadEdgeDetector d(params());
   Road road;
   for (int i = 0; i < 5; ++i) (void)detect(d, road, i * 80 * kMs);  // track the 3.5 m edge
@@ -157,9 +171,10 @@ TEST(RoadEdges, ABreakFarFromTheTrackedEdgeGivesWayToTheOneNearIt) {
   const RoadEdges e = detect(d, road, 400 * kMs);
   EXPECT_NEAR(e.left.distance_m, 3.5, 0.1) << "the pothole is not the edge";
 
-  RoadEdgeDetector fresh(params());  // with no track yet the nearest break is all there is
+  // With no track yet, the road resuming beyond the pothole is what tells it from the edge.
+  RoadEdgeDetector fresh(params());
   const RoadEdges first = detect(fresh, road, 0);
-  EXPECT_NEAR(first.left.distance_m, 1.5, 0.15);
+  EXPECT_NEAR(first.left.distance_m, 3.5, 0.1);
 }
 
 TEST(RoadEdges, EdgeGoesStaleWhenNotSeenForStaleAfterS) {

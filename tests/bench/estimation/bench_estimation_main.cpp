@@ -139,7 +139,7 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
 struct EdgeFigures {
   std::vector<double> err_m;
   std::vector<double> scan_us;
-  std::size_t scans = 0, detections = 0;
+  std::size_t scans = 0, detections = 0, hidden = 0;
 };
 
 EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, double speed_mps,
@@ -169,9 +169,13 @@ EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, doubl
     if (static_cast<double>(in.time_ns) * 1e-9 < 3.0) return;  // moving, filters settled
     for (const auto* side : {&e.left, &e.right}) {
       if (!side->detected_this_scan) continue;
-      double left = 0, right = 0;
-      true_edges(drive.world(), side->forward_m, left, right);
-      f.err_m.push_back(side->distance_m - (side == &e.left ? left : right));
+      const TrueEdges truth = true_edges(drive.world(), side->forward_m);
+      const bool left = side == &e.left;
+      if (!(left ? truth.left_visible : truth.right_visible)) {
+        ++f.hidden;
+        continue;
+      }
+      f.err_m.push_back(side->distance_m - (left ? truth.left_m : truth.right_m));
       ++f.detections;
     }
   };

@@ -129,7 +129,27 @@ void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
   }
 }
 
-void true_edges(const sim::SimWorld& world, double forward_m, double& left_m, double& right_m) {
+namespace {
+
+bool hidden_by_obstacle(const sim::Scenario& scenario, double e0, double n0, double e1, double n1) {
+  for (const sim::Obstacle& o : scenario.obstacles) {
+    const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
+    for (int k = 1; k < 100; ++k) {  // the line of sight, sampled every 1 %
+      const double f = k / 100.0;
+      const double de = e0 + f * (e1 - e0) - o.east_m, dn = n0 + f * (n1 - n0) - o.north_m;
+      const double along = c * de + sn * dn, across = -sn * de + c * dn;
+      if (std::fabs(along) <= 0.5 * o.length_m + 0.2 &&
+          std::fabs(across) <= 0.5 * o.width_m + 0.2) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+TrueEdges true_edges(const sim::SimWorld& world, double forward_m) {
   const sim::VehicleState& s = world.vehicle().state();
   const sim::LidarParams& lp = world.scenario().lidar;
   const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
@@ -147,8 +167,12 @@ void true_edges(const sim::SimWorld& world, double forward_m, double& left_m, do
   const double right_e = ce - seg.right_m * ne, right_n = cn - seg.right_m * nn;
   // Lateral coordinates in the car's frame (left positive) relative to the lidar.
   const double car_left_e = -sn, car_left_n = c;
-  left_m = (left_e - le) * car_left_e + (left_n - ln) * car_left_n;
-  right_m = -((right_e - le) * car_left_e + (right_n - ln) * car_left_n);
+  TrueEdges t;
+  t.left_m = (left_e - le) * car_left_e + (left_n - ln) * car_left_n;
+  t.right_m = -((right_e - le) * car_left_e + (right_n - ln) * car_left_n);
+  t.left_visible = !hidden_by_obstacle(world.scenario(), le, ln, left_e, left_n);
+  t.right_visible = !hidden_by_obstacle(world.scenario(), le, ln, right_e, right_n);
+  return t;
 }
 
 }  // namespace fsae::bench

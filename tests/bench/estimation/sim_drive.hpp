@@ -64,7 +64,13 @@ class SimDrive {
 };
 
 // The true edges of the road at a point `forward_m` ahead of the lidar, measured perpendicular
-// to the car: distances to the left and to the right edge.
-void true_edges(const sim::SimWorld& world, double forward_m, double& left_m, double& right_m);
+// to the car: distances to the left and to the right edge, and whether the lidar can see each
+// (an obstacle between them, such as a car parked against the kerb, hides the edge: no lidar
+// can measure it there, so the benchmark does not score it).
+struct TrueEdges {
+  double left_m = 0, right_m = 0;
+  bool left_visible = true, right_visible = true;
+};
+TrueEdges true_edges(const sim::SimWorld& world, double forward_m);
 
 }  // namespace fsae::bench
