@@ -78,6 +78,16 @@ Truth SimWorld::make_truth() const {
   t.north_m = s.y_m;
   const auto w = scenario_.track.empty() ? TrackWhere{} : scenario_.track.locate(s.x_m, s.y_m);
   t.up_m = scenario_.track.empty() ? 0.0 : scenario_.track.height_m(w, s.x_m, s.y_m);
+  // On the crowned road the car leans with the cross-fall: the surface falls away from the
+  // centre line, so left of it the left wheels sit lower (roll negative in x-forward, y-left,
+  // z-up). The IMU sees this; the planar vehicle model does not.
+  if (!scenario_.track.empty() && std::abs(w.offset_m) <= w.half_width_m) {
+    const double fall = std::atan(scenario_.track.surface().cross_fall);
+    const double across = w.offset_m >= 0 ? -fall : fall;
+    const double rel = s.yaw_rad - w.heading_rad;  // car heading relative to the road
+    t.roll_rad = across * std::cos(rel);
+    t.pitch_rad = across * std::sin(rel);
+  }
   t.yaw_rad = s.yaw_rad;
   const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
   t.ve_mps = s.vx_mps * c - s.vy_mps * sn;

@@ -167,6 +167,19 @@ TEST(SimWorld, TruthRowsEveryTenMillisecondsEvenWhenSteppedInOneGo) {
   }
 }
 
+TEST(SimWorld, TheCarLeansWithTheRoadsCrossFall) {
+  Host h("grass-road");                   // 2.5 % cross-fall, road along north at east = 0
+  h.world.teleport(2.0, 10.0, M_PI / 2);  // 2 m right of the centre line
+  h.world.step_to(h.world.now_ns() + kMs);
+  EXPECT_NEAR(h.world.truth().latest().roll_rad, std::atan(0.025), 1e-9);  // right side low
+  h.world.teleport(-2.0, 10.0, M_PI / 2);
+  h.world.step_to(h.world.now_ns() + kMs);
+  EXPECT_NEAR(h.world.truth().latest().roll_rad, -std::atan(0.025), 1e-9);
+  h.world.teleport(-20.0, 10.0, M_PI / 2);  // on the grass: level
+  h.world.step_to(h.world.now_ns() + kMs);
+  EXPECT_EQ(h.world.truth().latest().roll_rad, 0.0);
+}
+
 TEST(SimWorld, RunsFasterThanRealTime) {
   Host h("curb-road", true);
   const auto t0 = std::chrono::steady_clock::now();
