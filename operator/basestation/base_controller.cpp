@@ -10,8 +10,12 @@ const char* to_string(Pending p) noexcept {
       return "none";
     case Pending::go:
       return "go";
+    case Pending::no_go:
+      return "no_go";
     case Pending::arm:
       return "arm";
+    case Pending::disarm:
+      return "disarm";
     case Pending::reset:
       return "reset";
     case Pending::mode:
@@ -49,8 +53,14 @@ void BaseController::key(char c, std::int64_t now_ns) noexcept {
     case 'G':
       next = Pending::go;
       break;
+    case 'N':
+      next = Pending::no_go;
+      break;
     case 'A':
       next = Pending::arm;
+      break;
+    case 'D':
+      next = Pending::disarm;
       break;
     case 'R':
       next = Pending::reset;
@@ -78,10 +88,16 @@ void BaseController::confirm(std::int64_t now_ns) noexcept {
   if (stopped_ && p != Pending::clear_stop && p != Pending::quit) return;
   switch (p) {
     case Pending::go:
-      go_ = !go_;
+      go_ = true;
+      break;
+    case Pending::no_go:
+      go_ = false;
       break;
     case Pending::arm:
-      arm_enable_ = !arm_enable_;
+      arm_enable_ = true;
+      break;
+    case Pending::disarm:
+      arm_enable_ = false;
       break;
     case Pending::reset:
       reset_until_ns_ = now_ns + config_.reset_pulse_ns;

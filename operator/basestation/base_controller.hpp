@@ -6,9 +6,11 @@
 // at once: from then on only STOP datagrams go out, never a heartbeat, until the operator
 // clears it. GO, arm permission, reset, mode and clearing a STOP are deliberate: an upper-case
 // letter, then 'y' within the confirmation timeout; any other key cancels.
-//   G y  toggle GO        A y  toggle arm permission     R y  reset (a pulse on the reset flag)
-//   H y  toggle human-on-board mode                      C y  clear STOP (GO and arm off)
+//   G y  GO on         N y  GO off (no-go)        R y  reset (a pulse on the reset flag)
+//   A y  arm permission on       D y  arm permission off (disarm)
+//   H y  toggle human-on-board mode                 C y  clear STOP (GO and arm off)
 //   Q y  quit (sends STOP first)
+// On/off commands rather than toggles: repeating one is harmless, whatever came before.
 
 #include <cstdint>
 
@@ -22,7 +24,7 @@ struct ControllerConfig {
 
 enum class Send : std::uint8_t { nothing = 0, heartbeat = 1, stop = 2 };
 
-enum class Pending : std::uint8_t { none, go, arm, reset, mode, clear_stop, quit };
+enum class Pending : std::uint8_t { none, go, no_go, arm, disarm, reset, mode, clear_stop, quit };
 [[nodiscard]] const char* to_string(Pending p) noexcept;
 
 class BaseController {

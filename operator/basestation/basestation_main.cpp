@@ -167,8 +167,9 @@ int main(int argc, char** argv) {
   std::string keygen_path;
   keygen_cmd->add_option("file", keygen_path, "Where to write the key")->required();
   app.footer(
-      "Keys: space or s = STOP;  G y = GO on/off;  A y = arm permission on/off;  R y = reset;\n"
-      "      H y = human-on-board mode on/off;  C y = clear STOP;  Q y = quit (sends STOP).");
+      "Keys: space or s = STOP;  G y / N y = GO on / off;  A y / D y = arm permission on / off;\n"
+      "      R y = reset;  H y = human-on-board mode on/off;  C y = clear STOP;  Q y = quit\n"
+      "      (sends STOP first).");
   CLI11_PARSE(app, argc, argv);
 
   basestation::BaseParams params{};

@@ -78,9 +78,23 @@ TEST(SafetyBaseController, CommandsNeedTheLetterThenY) {
   c.key('y', kMs);
   EXPECT_TRUE(c.go());
   EXPECT_EQ(c.flags(kMs), f::arm_enable | f::go);
-  c.key('G', 0);
+  c.key('G', 0);  // on is on: repeating it changes nothing
+  c.key('y', kMs);
+  EXPECT_TRUE(c.go());
+  c.key('N', 0);
   c.key('y', kMs);
   EXPECT_FALSE(c.go());
+  c.key('N', 0);
+  c.key('y', kMs);
+  EXPECT_FALSE(c.go());
+  c.key('A', 0);
+  c.key('y', kMs);
+  EXPECT_TRUE(c.arm_enable());
+  c.key('D', 0);
+  c.key('y', kMs);
+  EXPECT_FALSE(c.arm_enable());
+  c.key('A', 0);
+  c.key('y', kMs);
   c.key('H', 0);
   c.key('y', kMs);
   EXPECT_TRUE(c.human_on_board());
@@ -133,6 +147,8 @@ TEST(SafetyBaseController, WhileStoppedOnlyClearAndQuitWork) {
   EXPECT_STREQ(to_string(Pending::quit), "quit");
   EXPECT_STREQ(to_string(Pending::clear_stop), "clear_stop");
   EXPECT_STREQ(to_string(Pending::none), "none");
+  EXPECT_STREQ(to_string(Pending::no_go), "no_go");
+  EXPECT_STREQ(to_string(Pending::disarm), "disarm");
 }
 
 TEST(SafetyStatusLine, ShowsStateTripLinkAndRtt) {

@@ -2,6 +2,7 @@
 // watchdog's segment and writes ControlHeartbeat at 1 kHz, the counter +1 each time.
 // SIGUSR1 freezes the counter (a stuck loop that still runs); SIGUSR2 lets it advance again.
 //   safety_control_standin SHM_NAME [EMERGENCY_CODE]
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -30,6 +31,12 @@ int main(int argc, char** argv) {
   }
   ::signal(SIGUSR1, freeze);
   ::signal(SIGUSR2, thaw);
+  // The control loop it stands for runs SCHED_FIFO 80 (rt/loop_params.cpp); on a busy machine
+  // a SCHED_OTHER writer misses the 30 ms heartbeat timeout and the watchdog rightly trips.
+  // Without permission it stays SCHED_OTHER.
+  sched_param sp{};
+  sp.sched_priority = 80;
+  (void)::sched_setscheduler(0, SCHED_FIFO, &sp);
   try {
     auto shm =
         fsae::ipc::ShmObject<fsae::safety::SafetyShm>::attach(argv[1], std::chrono::seconds(5));

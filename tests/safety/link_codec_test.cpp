@@ -54,6 +54,18 @@ TEST(SafetyCodec, RoundTripKeepsEveryField) {
   EXPECT_EQ(out.status.dropped, 0x7172737475767778ULL);
 }
 
+TEST(SafetyCodec, EncodeWritesEveryByteWhateverTheBufferHeld) {
+  const LinkKey key = test_key();
+  Bytes dirty;
+  dirty.fill(0xFF);
+  encode(sample(), key, dirty);
+  Bytes clean{};
+  encode(sample(), key, clean);
+  EXPECT_EQ(dirty, clean);
+  Datagram out;
+  EXPECT_EQ(decode(dirty, key, out), DecodeResult::ok);
+}
+
 TEST(SafetyCodec, LengthIsCheckedFirst) {
   const LinkKey key = test_key();
   Bytes b{};

@@ -130,9 +130,8 @@ WatchdogStatus Bench::status() const {
 }
 
 bool Bench::set_go(bool on) {
-  if (go_ == on) return true;
   go_ = on;
-  return type("Gy");
+  return type(on ? "Gy" : "Ny");
 }
 
 void Bench::clear_stop() {
@@ -144,6 +143,12 @@ void Bench::clear_stop() {
 }
 
 bool Bench::to_ready() {
+  const auto fail = [&](const char* where) {
+    std::fprintf(stderr, "to_ready: %s (state %d, causes 0x%x, arm step %d, arm fault %d)\n", where,
+                 static_cast<int>(state()), status().causes, static_cast<int>(status().arm_step),
+                 static_cast<int>(status().last_arm_fault));
+    return false;
+  };
   proxy_->set_fault(Fault::none);
   press(Lines::arm, false);
   press(Lines::throttle, false);
@@ -153,27 +158,24 @@ bool Bench::to_ready() {
   sleep(0.02);
   if ((status().causes & cause_bit(TripReason::base_stop)) != 0) clear_stop();
   if (state() != State::off) {
-    if (!wait([&] { return status().causes == 0; }, 2.0)) return false;
+    if (!wait([&] { return status().causes == 0; }, 2.0)) return fail("causes before reset");
     (void)type("Ry");
-    if (!wait([&] { return state() == State::off; }, 2.0)) return false;
+    if (!wait([&] { return state() == State::off; }, 2.0)) return fail("reset");
     sleep(0.55);  // let the 0.5 s reset pulse end, so the next reset is a fresh edge
   }
   if (!wait([&] { return status().causes == 0 && state() == State::off; }, 3.0)) {
-    if (!reported_)
-      std::fprintf(stderr, "to_ready: causes 0x%x state %d\n%s\n", status().causes,
-                   static_cast<int>(state()), log_tail().c_str());
-    reported_ = true;
-    return false;
+    return fail("causes in Off");
   }
   sleep(0.03);
   press(Lines::arm, true);
   if (!wait([&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; },
             2.0)) {
     press(Lines::arm, false);
-    return false;
+    return fail("arming");
   }
   press(Lines::arm, false);
-  return wait([&] { return state() == State::ready && drive_power(); }, 2.0);
+  if (!wait([&] { return state() == State::ready && drive_power(); }, 2.0)) return fail("ready");
+  return true;
 }
 
 bool Bench::leave_ready() {
@@ -186,7 +188,13 @@ bool Bench::leave_ready() {
 bool Bench::to_driving() {
   if (!set_go(false) || !to_ready()) return false;
   sleep(5.05);  // the rule's 5 s in Ready
-  return set_go(true) && wait([&] { return state() == State::driving && !brake(); }, 2.0);
+  const bool ok = set_go(true) && wait([&] { return state() == State::driving && !brake(); }, 2.0);
+  if (!ok) {
+    std::fprintf(stderr, "to_driving: state %d causes 0x%x rejected_go %u trip %d\n",
+                 static_cast<int>(state()), status().causes, status().rejected_go,
+                 static_cast<int>(status().trip_reason));
+  }
+  return ok;
 }
 
 std::string Bench::log_tail() const {

@@ -85,7 +85,6 @@ class Bench {
   std::optional<ipc::ShmObject<SafetyShm>> shm_;
   Child watchdog_, control_, base_;
   bool go_ = false;
-  bool reported_ = false;
 };
 
 }  // namespace fsae::safety::test

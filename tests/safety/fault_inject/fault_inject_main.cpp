@@ -316,6 +316,8 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog", paths.watchdog_bin)->required();
   app.add_option("--basestation", paths.basestation_bin)->required();
   app.add_option("--standin", paths.standin_bin)->required();
+  bool stop_only = false;
+  app.add_flag("--stop-only", stop_only, "Only the base-station STOP row (debugging)");
   CLI11_PARSE(app, argc, argv);
   if (!crypto_init()) return 1;
   const int n = quick ? 3 : trials;
@@ -330,6 +332,7 @@ int main(int argc, char** argv) {
       rows.push_back(std::move(r));
     };
     add(base_stop(b, quick ? 2 : n));
+    if (stop_only) throw std::runtime_error("--stop-only: done");
     add(heartbeat_loss(b, n, "link: loss (all heartbeats)", Fault::drop_all, 0));
     // Longer than watchdog.link_max_age_s (0.25 s): every datagram arrives stale.
     add(heartbeat_loss(b, n, "link: delay (300 ms on every datagram)", Fault::delay, 300));
