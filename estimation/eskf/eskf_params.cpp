@@ -16,7 +16,7 @@ const config::Section<EskfParams>& eskf_section() {
                        "Age of a GPS fix when its last byte arrives"),
           config::real("horizon_delay_s", &P::horizon_delay_s, "s", 0.0, 1.0, 0.15,
                        "The filter runs this far behind now, so late fixes fuse at their time"),
-          config::real("accel_noise_mps2", &P::accel_noise_mps2, "m/s^2", 1e-4, 10.0, 0.35,
+          config::real("accel_noise_mps2", &P::accel_noise_mps2, "m/s^2", 1e-4, 10.0, 0.2,
                        "Accelerometer white noise plus unmodelled vibration"),
           config::real("gyro_noise_radps", &P::gyro_noise_radps, "rad/s", 1e-6, 1.0, 0.004,
                        "Gyro white noise"),
@@ -27,14 +27,24 @@ const config::Section<EskfParams>& eskf_section() {
           config::flag("estimate_heading_bias", &P::estimate_heading_bias, true,
                        "Estimate the IMU's magnetic heading error (wander under disturbance)"),
           config::real("heading_bias_rw_deg", &P::heading_bias_rw_deg, "deg/sqrt(s)", 1e-6, 10.0,
-                       0.1, "Random walk of the magnetic heading error"),
-          config::real("imu_heading_sigma_deg", &P::imu_heading_sigma_deg, "deg", 0.01, 90.0, 2.6,
-                       "IMU heading noise about its bias (paper: 2.6 mean deviation)"),
+                       0.03, "Random walk of the magnetic heading error"),
+          // The paper measured 2.6° of mean deviation, but that error wanders over tens of
+          // seconds: fused five times a second at its marginal sigma, the same error would be
+          // counted many times over. Measured on the simulator (fsae-bench-estimation): 6° gives
+          // 0.9° RMS moving and 1.4° at standstill, 2.6° gives 1.2° and 2.9°.
+          config::real("imu_heading_sigma_deg", &P::imu_heading_sigma_deg, "deg", 0.01, 90.0, 6.0,
+                       "IMU heading noise about its bias, allowing for its correlation"),
           config::real("imu_heading_interval_s", &P::imu_heading_interval_s, "s", 0.0, 10.0, 0.2,
                        "Fuse the IMU heading at most this often (its errors are correlated)"),
-          config::real("gps_vel_sigma_mps", &P::gps_vel_sigma_mps, "m/s", 0.001, 10.0, 0.15,
+          config::real("gps_vel_sigma_mps", &P::gps_vel_sigma_mps, "m/s", 0.001, 10.0, 0.1,
                        "GPS velocity noise per axis"),
-          config::real("gps_uere_m", &P::gps_uere_m, "m", 0.01, 50.0, 1.5,
+          // A consumer fix's error is mostly a bias correlated over minutes (the paper: 1.5 m
+          // mean deviation over 40 minutes), which no filter can remove. Believing each fix to
+          // its marginal ~1.5 m makes the estimate follow that wander at 5 Hz; a large sigma
+          // leaves the short term to the IMU and the GPS velocity, and the bias is followed only
+          // slowly. Measured on the simulator: 10 m per HDOP halves the high-frequency error of
+          // 1.5 m per HDOP (0.115 m against 0.21 m RMS) at the same total error.
+          config::real("gps_uere_m", &P::gps_uere_m, "m", 0.01, 50.0, 10.0,
                        "Position sigma per unit HDOP when the receiver sends no GST"),
           config::real("gps_pos_sigma_floor_m", &P::gps_pos_sigma_floor_m, "m", 0.001, 50.0, 0.3,
                        "Smallest position sigma believed for a non-RTK fix"),
