@@ -161,6 +161,20 @@ TEST_F(FsaeSim, GpsOnItsPtyTakesPmtk220AndDecodesNearTruth) {
   const auto [te, tn] = truth_position();
   EXPECT_NEAR(e, te, 6.0);  // consumer profile: ~1.2 m per axis
   EXPECT_NEAR(n, tn, 6.0);
+  // An outage from the control socket: the receiver reports no fix.
+  ASSERT_EQ(ctl({"gps-outage", "5"}), "ok");
+  int invalid = 0;
+  const std::int64_t end2 = rt::monotonic_now_ns() + 1'000'000'000;
+  while (rt::monotonic_now_ns() < end2) {
+    const auto rr = link->read_blocking(buf, 100);
+    if (rr.status != drivers::ReadStatus::kData) continue;
+    parser.feed(std::span(buf, rr.bytes), [&](const auto& m) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(m)>, drivers::nmea::Rmc>) {
+        if (!m.valid && !m.has_position) ++invalid;
+      }
+    });
+  }
+  EXPECT_GT(invalid, 3);
 }
 
 TEST_F(FsaeSim, LowLevelResetsOnOpenAcksAndLatchesOnSilence) {
@@ -267,7 +281,24 @@ TEST_F(FsaeSim, LidarServesScansOverTcpAndTakesTheFrequencyCommand) {
   scans = 0;
   run(1000);
   EXPECT_EQ(replies, 1);
-  EXPECT_GT(scans, 30);  // 50 Hz
+  EXPECT_GT(scans, 30);                                                         // 50 Hz
+  ASSERT_EQ(ctl({"lidar-error", "0", "1", "0", "1.5"}).rfind("error", 0), 0u);  // not whole
+  ASSERT_EQ(ctl({"lidar-error", "0", "1", "0", "0x10"}), "ok");  // hex reads naturally
+  int warnings = 0;
+  std::vector<std::uint8_t> buf(65536);
+  const std::int64_t end = rt::monotonic_now_ns() + 500'000'000;
+  while (rt::monotonic_now_ns() < end && warnings == 0) {
+    const auto rr = link.read_blocking(buf, 50);
+    if (rr.status != drivers::ReadStatus::kData) continue;
+    parser.feed(std::span(buf.data(), rr.bytes), [&](const auto& m) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(m)>, drivers::ibeo::IbeoErrorWarning>) {
+        EXPECT_EQ(m.error_register_2, 1);  // "no scan data"
+        EXPECT_EQ(m.warning_register_2, 16);
+        ++warnings;
+      }
+    });
+  }
+  EXPECT_EQ(warnings, 1);
 }
 
 TEST_F(FsaeSim, SafetyLinesOnTheGpioBankAndTheControlSocket) {
