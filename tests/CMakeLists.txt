@@ -5,8 +5,15 @@ add_subdirectory(ipc)
 add_subdirectory(rt)
 add_subdirectory(drivers)
 add_subdirectory(fuzz)
-add_subdirectory(bench)
+# Benchmarks print figures from optimised code; sanitizer builds would only build them slowly.
+if(NOT FSAE_SANITIZED)
+  add_subdirectory(bench)
+endif()
 add_subdirectory(sim)
 add_subdirectory(safety)
-add_subdirectory(estimation)
-add_subdirectory(control)
+# TSan looks for data races, and these libraries are pure and single-threaded (style.md §1):
+# their tests run in the Release and ASan+UBSan builds, not again under TSan (CI time).
+if(NOT FSAE_BUILD_TYPE_UPPER STREQUAL "TSAN")
+  add_subdirectory(estimation)
+  add_subdirectory(control)
+endif()
