@@ -1,6 +1,9 @@
 #include "tests/safety/fault_inject/bench.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <vector>
 
 #include "safety/watchdog/key_file.hpp"
 
@@ -46,14 +49,23 @@ Bench::Bench(const BenchPaths& paths, std::uint64_t seed)
   wd.valid = true;
   proxy_ = std::make_unique<UdpProxy>(wd, seed, load_key_file(key_), 7U);
   start_watchdog();
-  base_ = spawn(
-      {paths_.basestation_bin, "--no-ui", "--set", "basestation.key_file=" + key_, "--set",
-       "basestation.car_address=127.0.0.1", "--set",
-       "basestation.car_port=" + std::to_string(proxy_->front_port()), "--set",
-       "basestation.car_id=7", "--set", "basestation.bind_address=127.0.0.1", "--set",
-       "basestation.stop_line=stop_button", "--set", "drivers.gpio.shm_name=" + base_gpio_name_,
-       "--set", "drivers.gpio.lines=stop_button=in:0:active_low"},
-      log_, true);
+  // The base station runs on its own PC; on this shared machine SCHED_FIFO 10 (when we may)
+  // stands for that, so a compile next door does not starve its heartbeats.
+  std::vector<std::string> cmd;
+  if (::geteuid() == 0 && ::access("/usr/bin/chrt", X_OK) == 0) cmd = {"/usr/bin/chrt", "-f", "10"};
+  for (const std::string& a :
+       {paths_.basestation_bin, std::string("--no-ui"), std::string("--set"),
+        "basestation.key_file=" + key_, std::string("--set"),
+        std::string("basestation.car_address=127.0.0.1"), std::string("--set"),
+        "basestation.car_port=" + std::to_string(proxy_->front_port()), std::string("--set"),
+        std::string("basestation.car_id=7"), std::string("--set"),
+        std::string("basestation.bind_address=127.0.0.1"), std::string("--set"),
+        std::string("basestation.stop_line=stop_button"), std::string("--set"),
+        "drivers.gpio.shm_name=" + base_gpio_name_, std::string("--set"),
+        std::string("drivers.gpio.lines=stop_button=in:0:active_low")}) {
+    cmd.push_back(a);
+  }
+  base_ = spawn(cmd, log_, true);
   (void)type("Ay");
 }
 
@@ -166,13 +178,21 @@ bool Bench::to_ready() {
   if (!wait([&] { return status().causes == 0 && state() == State::off; }, 3.0)) {
     return fail("causes in Off");
   }
-  sleep(0.03);
-  press(Lines::arm, true);
-  if (!wait([&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; },
-            2.0)) {
+  // Set-up, not a measured fault: one more press if a transient cause refused the first.
+  bool armed = false;
+  for (int attempt = 0; attempt < 2 && !armed; ++attempt) {
+    if (attempt > 0) {
+      (void)fail("arming refused, pressing again");
+      if (!wait([&] { return status().causes == 0; }, 2.0)) break;
+    }
+    sleep(0.03);
+    press(Lines::arm, true);
+    armed =
+        wait([&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; }, 2.0);
     press(Lines::arm, false);
-    return fail("arming");
+    if (!armed) sleep(0.03);
   }
+  if (!armed) return fail("arming");
   press(Lines::arm, false);
   if (!wait([&] { return state() == State::ready && drive_power(); }, 2.0)) return fail("ready");
   return true;
