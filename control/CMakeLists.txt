@@ -1,9 +1,5 @@
 # control/: maps, trajectory, PIDs and supervision (issue 7). Pure: no I/O, time passed in,
 # except the map files in control/map (host side, *_blocking).
-# Debian ships GeographicLib's Find module outside CMake's default path; this scope only.
-list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
-find_package(GeographicLib REQUIRED)
-
 fsae_library(fsae_control
   SOURCES
     map/geo.cpp
@@ -22,9 +18,8 @@ fsae_library(fsae_control
     supervision/supervisor.cpp
     control_params.cpp
     control_step.cpp
-  DEPS fsae::fsae_config ${GeographicLib_LIBRARIES}
+  DEPS fsae::fsae_config fsae::fsae_estimation
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
-target_include_directories(fsae_control SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 # Host-side tools on the library (fsae-map).
 add_subdirectory(tools)

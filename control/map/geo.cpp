@@ -1,37 +1,24 @@
 #include "control/map/geo.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "estimation/frames/legacy_projection.hpp"
 
 namespace fsae::control::map {
 
-namespace {
-// The original's EARTH_RADIUS (Control.h), used only by the legacy projection.
-constexpr double kLegacyEarthRadius_m = 6'371'000.0;
-constexpr double kMetresPerDegree = kLegacyEarthRadius_m * 2.0 * std::numbers::pi / 360.0;
-// Below this the bogus cosine makes the east axis degenerate (e.g. near |lat| = 33 or 45 deg).
-constexpr double kMinLegacyCos = 1e-3;
-}  // namespace
-
 LocalFrame::LocalFrame(const Datum& datum)
-    : frame_(datum.lat_deg, datum.lon_deg, datum.alt_m), alt_m_(datum.alt_m) {}
+    : frame_(estimation::Geodetic{datum.lat_deg, datum.lon_deg, datum.alt_m}) {}
 
 EnuPoint LocalFrame::to_enu(const GeoPoint& p) const {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-  frame_.Forward(p.lat_deg, p.lon_deg, alt_m_, x, y, z);
-  return {x, y};
+  const estimation::Enu e = frame_.to_enu({p.lat_deg, p.lon_deg, frame_.datum().alt_m});
+  return {e.east_m, e.north_m};
 }
 
 GeoPoint LocalFrame::to_geo(const EnuPoint& p) const {
-  double lat = 0.0;
-  double lon = 0.0;
-  double h = 0.0;
   // z = 0 puts the point on the tangent plane; the horizontal error this adds is d^3/R^2,
   // 2.5e-8 m at 1 km.
-  frame_.Reverse(p.east_m, p.north_m, 0.0, lat, lon, h);
-  return {lat, lon};
+  const estimation::Geodetic g = frame_.to_geodetic({p.east_m, p.north_m, 0.0});
+  return {g.lat_deg, g.lon_deg};
 }
 
 bool valid_geo(const GeoPoint& p) {
@@ -44,16 +31,15 @@ double range_m(const EnuPoint& p) {
 }
 
 std::optional<GeoPoint> legacy_xy_to_geo(const GeoPoint& datum, double x_m, double y_m) {
-  const double lat = y_m / kMetresPerDegree + datum.lat_deg;
-  // Control::XYToLatLong: the cosine of the point's own latitude, degrees read as radians.
-  const double c = std::cos(std::abs(lat));
-  if (std::abs(c) < kMinLegacyCos) return std::nullopt;
-  return GeoPoint{lat, x_m / (kMetresPerDegree * c) + datum.lon_deg};
+  const auto g = estimation::try_legacy_to_geodetic({x_m, y_m}, {datum.lat_deg, datum.lon_deg, 0});
+  if (!g) return std::nullopt;
+  return GeoPoint{g->lat_deg, g->lon_deg};
 }
 
 EnuPoint legacy_geo_to_xy(const GeoPoint& datum, const GeoPoint& p) {
-  return {kMetresPerDegree * std::cos(std::abs(p.lat_deg)) * (p.lon_deg - datum.lon_deg),
-          kMetresPerDegree * (p.lat_deg - datum.lat_deg)};
+  const estimation::LegacyXy xy =
+      estimation::legacy_to_xy({p.lat_deg, p.lon_deg, 0}, {datum.lat_deg, datum.lon_deg, 0});
+  return {xy.x_m, xy.y_m};
 }
 
 }  // namespace fsae::control::map

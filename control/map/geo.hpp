@@ -1,16 +1,17 @@
 #pragma once
-// Lat/lon <-> local ENU metres at a map datum (GeographicLib LocalCartesian), and the original
-// car's flat projection, kept only to import its old files. Host-side; kept small and local to
-// control/map until the frames of estimation/ and control/ are unified.
+// The map's types over estimation/frames, which holds the one implementation of the map frame
+// (GeographicLib LocalCartesian) and of the original car's flat projection (for importing its
+// old files only).
 
-#include <GeographicLib/LocalCartesian.hpp>
 #include <optional>
 
 #include "control/map/map_types.hpp"
+#include "estimation/frames/geo_frame.hpp"
 
 namespace fsae::control::map {
 
 // WGS-84 tangent plane at the datum; points are taken at the datum's altitude (a 2-D map).
+// Throws std::invalid_argument for a datum out of range.
 class LocalFrame {
  public:
   explicit LocalFrame(const Datum& datum);
@@ -18,18 +19,15 @@ class LocalFrame {
   [[nodiscard]] GeoPoint to_geo(const EnuPoint& p) const;
 
  private:
-  GeographicLib::LocalCartesian frame_;
-  double alt_m_;
+  estimation::GeoFrame frame_;
 };
 
 // Finite, |lat| <= 90, |lon| <= 180.
 [[nodiscard]] bool valid_geo(const GeoPoint& p);
 [[nodiscard]] double range_m(const EnuPoint& p);
 
-// The original's equirectangular projection (research/original-system.md §0.2): R = 6371 km and
-// the latitude in degrees passed to cos() as if it were radians. Old `.wyp` x values were made
-// with it, so only its exact inverse recovers their longitudes. Empty when the inverse is
-// undefined (cos of the bogus angle near zero).
+// The original's equirectangular projection (estimation/frames/legacy_projection.hpp). Empty
+// when its inverse is undefined (cos of the bogus angle near zero).
 [[nodiscard]] std::optional<GeoPoint> legacy_xy_to_geo(const GeoPoint& datum, double x_m,
                                                        double y_m);
 [[nodiscard]] EnuPoint legacy_geo_to_xy(const GeoPoint& datum, const GeoPoint& p);

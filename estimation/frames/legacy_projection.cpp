@@ -22,17 +22,24 @@ LegacyXy legacy_to_xy(const Geodetic& point, const Geodetic& datum) noexcept {
           kMetresPerDegree * (point.lat_deg - datum.lat_deg)};
 }
 
-Geodetic legacy_to_geodetic(const LegacyXy& xy, const Geodetic& datum) {
+std::optional<Geodetic> try_legacy_to_geodetic(const LegacyXy& xy, const Geodetic& datum) noexcept {
   Geodetic g;
   g.lat_deg = xy.y_m / kMetresPerDegree + datum.lat_deg;
   const double factor = legacy_east_factor(g.lat_deg);
-  if (std::fabs(factor) < 1e-9) {
-    throw std::invalid_argument("legacy map point at latitude " + std::to_string(g.lat_deg) +
-                                " deg: the original projection collapsed east to 0 there");
-  }
+  if (!(std::fabs(factor) >= kLegacyMinCos)) return std::nullopt;
   g.lon_deg = xy.x_m / (kMetresPerDegree * factor) + datum.lon_deg;
   g.alt_m = datum.alt_m;
   return g;
+}
+
+Geodetic legacy_to_geodetic(const LegacyXy& xy, const Geodetic& datum) {
+  const std::optional<Geodetic> g = try_legacy_to_geodetic(xy, datum);
+  if (!g) {
+    throw std::invalid_argument("legacy map point at latitude " +
+                                std::to_string(xy.y_m / kMetresPerDegree + datum.lat_deg) +
+                                " deg: the original projection collapsed east to 0 there");
+  }
+  return *g;
 }
 
 }  // namespace fsae::estimation

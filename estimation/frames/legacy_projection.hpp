@@ -7,6 +7,8 @@
 // against cos(31.98°) = 0.848: 0.4 % off; elsewhere the east axis may even flip). Never use it
 // for anything new: GeoFrame is the map frame.
 
+#include <optional>
+
 #include "estimation/frames/geo_frame.hpp"
 
 namespace fsae::estimation {
@@ -20,8 +22,13 @@ struct LegacyXy {
 
 [[nodiscard]] LegacyXy legacy_to_xy(const Geodetic& point, const Geodetic& datum) noexcept;
 
-// The inverse. Throws std::invalid_argument when the factor cos(|lat|) is zero there, where
-// the original wrote x = 0 for every longitude and nothing can be recovered.
+// The inverse; empty where the factor |cos(|lat|)| is below kLegacyMinCos: near its zeros
+// (|lat| near 33, 45 or 58 "degrees") the original wrote almost the same x for every longitude,
+// and dividing by it would turn centimetres of rounding into kilometres.
+inline constexpr double kLegacyMinCos = 1e-3;
+[[nodiscard]] std::optional<Geodetic> try_legacy_to_geodetic(const LegacyXy& xy,
+                                                             const Geodetic& datum) noexcept;
+// The same, throwing std::invalid_argument naming the latitude where it is empty.
 [[nodiscard]] Geodetic legacy_to_geodetic(const LegacyXy& xy, const Geodetic& datum);
 
 }  // namespace fsae::estimation
