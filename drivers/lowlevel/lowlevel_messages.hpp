@@ -51,7 +51,8 @@ struct Booted {
   std::int64_t rx_time_ns = 0;
 };
 
-// One status block. The firmware prints it every 500 ms as three lines and a blank line:
+// One status block. The firmware prints it every second (original-system.md §2.4) as three lines
+// and a blank line:
 //   "Servo value: 2010.  Accelerate value: 50.  Servo on: 0"
 //   "Steer target: 509.  Steer value: 509.  Steering PWM: 0."
 //   "Emergency brake: 0"
