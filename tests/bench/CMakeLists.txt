@@ -5,3 +5,4 @@ fsae_executable(fsae-bench-ring
   DEPS fsae::fsae_ipc fsae::fsae_config Boost::headers CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 add_subdirectory(parsers)
 add_subdirectory(estimation)
+add_subdirectory(drive)

@@ -21,8 +21,8 @@ drivers::xsens::XsensParams imu_params() {
 
 }  // namespace
 
-SimDrive::SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule)
-    : world_(scenario, sim::safety_hardware_section().defaults(), true),
+SimDrive::SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule, bool with_lidar)
+    : world_(scenario, sim::safety_hardware_section().defaults(), with_lidar),
       schedule_(std::move(schedule)),
       frame_({scenario.datum_lat_deg, scenario.datum_lon_deg, scenario.datum_alt_m}),
       gps_(frame_),
@@ -41,7 +41,18 @@ double SimDrive::target_speed(double t_s) const {
   return v;
 }
 
-void SimDrive::drive(std::int64_t now_ns) {
+void SimDrive::drive(std::int64_t now_ns, const DriveEvents& events) {
+  drivers::lowlevel::ActuatorCommand cmd;
+  if (!events.driver || !events.driver(now_ns, cmd)) cmd = ghost_command(now_ns);
+  std::array<char, drivers::lowlevel::kMaxFrameBytes> frame{};
+  const drivers::lowlevel::EncodeResult r = drivers::lowlevel::encode_frame(cmd, frame);
+  if (r.ok()) {
+    world_.receive(sim::Device::lowlevel,
+                   {reinterpret_cast<const std::uint8_t*>(frame.data()), r.size});
+  }
+}
+
+drivers::lowlevel::ActuatorCommand SimDrive::ghost_command(std::int64_t now_ns) const {
   const sim::VehicleState& s = world_.vehicle().state();
   const sim::Track& track = world_.scenario().track;
   const double v = std::hypot(s.vx_mps, s.vy_mps);
@@ -66,12 +77,7 @@ void SimDrive::drive(std::int64_t now_ns) {
   } else {
     cmd.brake_cmd = std::clamp(static_cast<int>(std::lround(-80.0 * err)), 0, 255);
   }
-  std::array<char, drivers::lowlevel::kMaxFrameBytes> frame{};
-  const drivers::lowlevel::EncodeResult r = drivers::lowlevel::encode_frame(cmd, frame);
-  if (r.ok()) {
-    world_.receive(sim::Device::lowlevel,
-                   {reinterpret_cast<const std::uint8_t*>(frame.data()), r.size});
-  }
+  return cmd;
 }
 
 void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
@@ -81,7 +87,7 @@ void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
     // hardware watchdog opens the relay otherwise).
     if (t % 10'000'000 == 0) alive_ = !alive_;
     world_.set_supervisor_lines({true, false, false, alive_});
-    if (t % 50'000'000 == 0) drive(t);
+    if (t % 50'000'000 == 0) drive(t, events);
     while (const auto f = configurator_.poll(t)) world_.receive(sim::Device::imu, f->span());
     world_.step_to(t);
 

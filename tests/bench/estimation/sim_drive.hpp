@@ -13,6 +13,7 @@
 
 #include "drivers/ibeo/ibeo_params.hpp"
 #include "drivers/ibeo/ibeo_parser.hpp"
+#include "drivers/lowlevel/lowlevel_encoder.hpp"
 #include "drivers/nmea/nmea_parser.hpp"
 #include "drivers/xsens/xsens_configurator.hpp"
 #include "drivers/xsens/xsens_parser.hpp"
@@ -27,6 +28,9 @@ namespace fsae::bench {
 using SpeedSchedule = std::vector<std::pair<double, double>>;
 
 struct DriveEvents {
+  // The driver: called every 50 ms (the original host's period) with the command to send; when
+  // it returns false, or is not set, the ghost driver drives.
+  std::function<bool(std::int64_t now_ns, drivers::lowlevel::ActuatorCommand& out)> driver;
   std::function<void(const estimation::GpsInput&, const sim::GpsFixRecord&)> on_gps;
   std::function<void(const estimation::ImuInput&)> on_imu;
   std::function<void(const drivers::ibeo::IbeoScan&)> on_scan;
@@ -35,7 +39,8 @@ struct DriveEvents {
 
 class SimDrive {
  public:
-  SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule);
+  // with_lidar: ray cast the IBEO's scans (about 3 ms each); without, the run is ~100x faster.
+  SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule, bool with_lidar = true);
 
   // Runs 1 ms ticks up to end_ns, calling the events as the decoded messages arrive.
   void run_until(std::int64_t end_ns, const DriveEvents& events);
@@ -47,7 +52,8 @@ class SimDrive {
   [[nodiscard]] bool imu_configured() const { return configurator_.done(); }
 
  private:
-  void drive(std::int64_t now_ns);
+  void drive(std::int64_t now_ns, const DriveEvents& events);
+  [[nodiscard]] drivers::lowlevel::ActuatorCommand ghost_command(std::int64_t now_ns) const;
   [[nodiscard]] double target_speed(double t_s) const;
 
   sim::SimWorld world_;

@@ -1,0 +1,325 @@
+// fsae-bench-drive: the whole mission on the simulated car, in-process and faster than real
+// time. A lap is recorded by driving it (the ghost driver on the true pose; waypoints every
+// 5.5 m from OUR fused position, as the original recorded them), then the estimation and
+// control libraries drive it alone: the simulated devices' bytes decoded by our drivers, the
+// ESKF's estimate into control_step, its command to the simulated Arduino on its own protocol.
+//
+//   fsae-bench-drive [--quick] [--json] [--scenarios DIR]
+// Prints, per scenario, controller and GPS profile: the paper's metric (mean over waypoints of
+// the driven path's closest approach, and the closest of them; paper: 0.80 m and 0.10 m) on the
+// fused position as the paper measured it and on the true position, cross-track RMS and maximum
+// against the map, lap time, peak lateral acceleration, fence-post clearance and the control
+// step's compute time. --json ends with one line of the figures. Nothing is asserted.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/cli.hpp"
+#include "control/control_params.hpp"
+#include "control/control_step.hpp"
+#include "control/map/geo.hpp"
+#include "control/map/recorder.hpp"
+#include "estimation/eskf/eskf.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "tests/bench/estimation/series.hpp"
+#include "tests/bench/estimation/sim_drive.hpp"
+
+namespace fsae::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace cm = control::map;
+
+struct Settings {
+  estimation::EskfParams eskf;
+  control::ControlParams control;
+  double record_speed_mps = 5.0;
+};
+
+// The estimator as fsae-control runs it: every IMU sample and fix, one estimate per call.
+class Navigator {
+ public:
+  explicit Navigator(const Settings& s, const sim::Scenario& scenario)
+      : eskf_(tuned(s, scenario)) {}
+  void attach(DriveEvents& ev) {
+    ev.on_imu = [this](const estimation::ImuInput& in) { eskf_.on_imu(in); };
+    ev.on_gps = [this](const estimation::GpsInput& f, const sim::GpsFixRecord&) {
+      eskf_.on_gps(f);
+    };
+  }
+  [[nodiscard]] estimation::NavEstimate estimate(std::int64_t t) const { return eskf_.estimate(t); }
+
+ private:
+  static estimation::EskfParams tuned(const Settings& s, const sim::Scenario& scenario) {
+    estimation::EskfParams p = s.eskf;
+    p.wheelbase_m = scenario.vehicle.wheelbase_m;
+    p.antenna_from_rear_axle_m = scenario.vehicle.wheelbase_m - scenario.vehicle.cg_to_front_m;
+    return p;
+  }
+  estimation::Eskf eskf_;
+};
+
+// The scenario's datum frame and the map's (its datum is where recording started).
+struct Frames {
+  estimation::GeoFrame scenario;
+  cm::LocalFrame map;
+  [[nodiscard]] cm::EnuPoint to_map(double east_m, double north_m) const {
+    const estimation::Geodetic g = scenario.to_geodetic({east_m, north_m, 0});
+    return map.to_enu({g.lat_deg, g.lon_deg});
+  }
+};
+
+std::unique_ptr<cm::Map> record_lap(const sim::Scenario& scenario, const Settings& s) {
+  SimDrive drive(scenario, {{0, 0}, {2.0, s.record_speed_mps}}, false);
+  Navigator nav(s, scenario);
+  DriveEvents ev;
+  nav.attach(ev);
+  cm::MapRecorder recorder(s.control.recording);
+  bool started = false;
+  const double lap_m = scenario.track.length_m();
+  double driven = 0, last_e = 0, last_n = 0;
+  bool done = false;
+  ev.every_10ms = [&](std::int64_t t) {
+    if (done) return;
+    const estimation::NavEstimate e = nav.estimate(t);
+    if (e.stale() || static_cast<double>(t) * 1e-9 < 4.0) return;
+    const estimation::Geodetic g = drive.frame().to_geodetic({e.east_m, e.north_m, 0});
+    if (!started) {
+      started = recorder.start({g.lat_deg, g.lon_deg}).ok();
+      last_e = e.east_m, last_n = e.north_m;
+      return;
+    }
+    (void)recorder.update({g.lat_deg, g.lon_deg});
+    driven += std::hypot(e.east_m - last_e, e.north_m - last_n);
+    last_e = e.east_m, last_n = e.north_m;
+    if (driven >= lap_m - 0.5 * s.control.recording.spacing_m) done = true;
+  };
+  const double end_s = 8.0 + lap_m / s.record_speed_mps * 1.2;
+  drive.run_until(static_cast<std::int64_t>(end_s * 1e9), ev);
+  recorder.stop();
+  auto m = std::make_unique<cm::Map>(recorder.map());
+  m->closed = scenario.track.closed();
+  // An operator's fence post beside the route (a hazard marked by the road), 1.5 m beyond the
+  // fence distance from the middle waypoint's line: driving past must not come within the
+  // fence distance (or the run stops in an emergency and the lap is not finished).
+  if (m->waypoint_count >= 3 && m->fence_count < m->fence_posts.size()) {
+    const std::size_t i = m->waypoint_count / 2;
+    const cm::EnuPoint a = m->waypoints[i - 1].pos, b = m->waypoints[i + 1].pos;
+    const double dx = b.east_m - a.east_m, dy = b.north_m - a.north_m, len = std::hypot(dx, dy);
+    const double off = s.control.supervision.fence_distance_m + 1.5;
+    m->fence_posts[m->fence_count++] = {m->waypoints[i].pos.east_m + off * dy / len,
+                                        m->waypoints[i].pos.north_m - off * dx / len};
+  }
+  return m;
+}
+
+struct DriveFigures {
+  double paper_mean_fused = NAN, paper_closest_fused = NAN;
+  double paper_mean_true = NAN, paper_closest_true = NAN;
+  double xtrack_rms = NAN, xtrack_max = NAN;
+  double lap_s = NAN, peak_lat_g = 0, fence_clearance_m = INFINITY;
+  std::vector<double> step_us;
+  bool finished = false;
+  std::size_t waypoints = 0;
+};
+
+double distance_to_route(const cm::Map& m, const cm::EnuPoint& p) {
+  const auto r = m.route();
+  double best = INFINITY;
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i + 1 < n || (m.closed && i < n); ++i) {
+    const cm::EnuPoint a = r[i].pos, b = r[(i + 1) % n].pos;
+    const double dx = b.east_m - a.east_m, dy = b.north_m - a.north_m;
+    const double len2 = dx * dx + dy * dy;
+    double u = len2 > 0 ? ((p.east_m - a.east_m) * dx + (p.north_m - a.north_m) * dy) / len2 : 0;
+    u = std::clamp(u, 0.0, 1.0);
+    best = std::min(best, std::hypot(p.east_m - a.east_m - u * dx, p.north_m - a.north_m - u * dy));
+  }
+  return best;
+}
+
+DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const cm::Map& recorded,
+                       control::LateralController lateral, double time_limit_s) {
+  control::ControlConfig cfg;
+  (void)control::make_control_config(s.control, cfg);
+  cfg.lateral = lateral;
+  auto prepared = std::make_unique<control::PreparedMap>();
+  control::prepare_map(recorded, cfg.speed, *prepared);
+  Frames frames{
+      estimation::GeoFrame({scenario.datum_lat_deg, scenario.datum_lon_deg, scenario.datum_alt_m}),
+      cm::LocalFrame(recorded.datum)};
+  SimDrive drive(scenario, {{0, 0}}, false);
+  Navigator nav(s, scenario);
+  DriveEvents ev;
+  nav.attach(ev);
+  control::ControlState state;
+  control::ControlOutput out;
+  DriveFigures f;
+  f.waypoints = recorded.waypoint_count;
+  std::vector<double> closest_fused(recorded.waypoint_count, INFINITY), closest_true(closest_fused);
+  double xt2 = 0;
+  std::size_t xn = 0;
+  std::int64_t engaged_at = -1;
+  ev.every_10ms = [&](std::int64_t t) {
+    const estimation::NavEstimate e = nav.estimate(t);
+    control::ControlInput in;
+    in.now_ns = t;
+    in.estimate.stamp_ns = t;
+    in.estimate.position = frames.to_map(e.east_m, e.north_m);
+    in.estimate.heading_rad = e.heading_rad;
+    in.estimate.speed_mps = e.speed_mps;
+    in.estimate.stale = e.stale();
+    in.sensors = {e.gps_stale, e.imu_stale, false};
+    in.gate.driving_allowed = true;
+    in.engage = static_cast<double>(t) * 1e-9 >= 6.0 && !f.finished;
+    const auto t0 = Clock::now();
+    out = control::control_step(cfg, *prepared, state, in);
+    f.step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    if (out.mode != control::ControlMode::following) return;
+    if (engaged_at < 0) engaged_at = t;
+    const sim::VehicleState& v = drive.world().vehicle().state();
+    const cm::EnuPoint truth = frames.to_map(v.x_m, v.y_m);
+    for (std::size_t i = 0; i < recorded.waypoint_count; ++i) {
+      const cm::EnuPoint w = recorded.waypoints[i].pos;
+      closest_fused[i] =
+          std::min(closest_fused[i], std::hypot(in.estimate.position.east_m - w.east_m,
+                                                in.estimate.position.north_m - w.north_m));
+      closest_true[i] =
+          std::min(closest_true[i], std::hypot(truth.east_m - w.east_m, truth.north_m - w.north_m));
+    }
+    const double d = distance_to_route(recorded, truth);
+    xt2 += d * d;
+    ++xn;
+    f.xtrack_max = std::isnan(f.xtrack_max) ? d : std::max(f.xtrack_max, d);
+    f.peak_lat_g = std::max(f.peak_lat_g, std::fabs(v.ay_body_mps2) / 9.80665);
+    for (std::size_t k = 0; k < recorded.fence_count; ++k) {
+      const cm::EnuPoint p = recorded.fence_posts[k];
+      f.fence_clearance_m = std::min(
+          f.fence_clearance_m, std::hypot(truth.east_m - p.east_m, truth.north_m - p.north_m));
+    }
+    if (out.laps >= 1 || out.finished) {
+      f.finished = true;
+      f.lap_s = static_cast<double>(t - engaged_at) * 1e-9;
+    }
+  };
+  ev.driver = [&](std::int64_t, drivers::lowlevel::ActuatorCommand& cmd) {
+    // Control's normalised command in the Arduino's raw units: steering -128..127 (+ right),
+    // throttle or brake 0..255.
+    cmd.steer_cmd =
+        std::clamp(static_cast<int>(std::lround(out.command.steering * 127.0)), -128, 127);
+    cmd.throttle_cmd =
+        std::clamp(static_cast<int>(std::lround(out.command.throttle * 255.0)), 0, 255);
+    cmd.brake_cmd = std::clamp(static_cast<int>(std::lround(out.command.brake * 255.0)), 0, 255);
+    if (cmd.brake_cmd > 0) cmd.throttle_cmd = 0;
+    return true;
+  };
+  drive.run_until(static_cast<std::int64_t>(time_limit_s * 1e9), ev);
+  if (xn > 0) f.xtrack_rms = std::sqrt(xt2 / static_cast<double>(xn));
+  auto finite_mean = [](const std::vector<double>& v, double& mean, double& low) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (const double x : v) {
+      if (std::isfinite(x)) sum += x, ++n, low = std::isnan(low) ? x : std::min(low, x);
+    }
+    mean = n ? sum / static_cast<double>(n) : NAN;
+  };
+  finite_mean(closest_fused, f.paper_mean_fused, f.paper_closest_fused);
+  finite_mean(closest_true, f.paper_mean_true, f.paper_closest_true);
+  return f;
+}
+
+const char* name_of(control::LateralController c) {
+  return c == control::LateralController::stanley ? "Stanley" : "heading PID";
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  CLI::App app{"Closed-loop drive on the simulated car"};
+  bool quick = false, json = false;
+  std::string scenarios = "config/scenarios";
+  app.add_flag("--quick", quick, "The paper loop only, heading PID and Stanley, consumer GPS");
+  app.add_flag("--json", json, "End with one line of JSON figures");
+  app.add_option("--scenarios", scenarios, "Folder of the scenario files");
+  fsae::config::CliOptions config_options;
+  fsae::config::add_config_options(app, config_options);
+  CLI11_PARSE(app, argc, argv);
+  Settings settings;
+  fsae::config::Loader loader;
+  loader.bind(estimation::eskf_section(), settings.eskf);
+  control::bind_control_params(loader, settings.control);
+  if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
+
+  nlohmann::json summary;
+  std::vector<double> all_steps;
+  std::printf("%-11s %-11s %-8s %7s %7s %7s %7s %7s %7s %7s %6s %7s\n", "scenario", "controller",
+              "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "lap_s", "lat_g", "fence",
+              "wpts");
+  const std::vector<std::string> names = quick
+                                             ? std::vector<std::string>{"paper-loop"}
+                                             : std::vector<std::string>{"paper-loop", "autocross"};
+  for (const std::string& name : names) {
+    for (const bool rtk : {false, true}) {
+      if (quick && rtk) continue;
+      sim::Scenario scenario = sim::load_scenario(scenarios + "/" + name + ".toml");
+      scenario.gps = rtk ? sim::rtk_gps_profile() : sim::gps_profile_section().defaults();
+      std::fprintf(stderr, "fsae-bench-drive: %s, %s GPS: recording a lap\n", name.c_str(),
+                   rtk ? "RTK" : "consumer");
+      const std::unique_ptr<cm::Map> recorded = record_lap(scenario, settings);
+      const double limit_s = 10.0 + scenario.track.length_m() / 2.0;
+      for (const auto lateral :
+           {control::LateralController::heading_pid, control::LateralController::stanley}) {
+        const DriveFigures f = drive_lap(scenario, settings, *recorded, lateral, limit_s);
+        all_steps.insert(all_steps.end(), f.step_us.begin(), f.step_us.end());
+        std::printf("%-11s %-11s %-8s %7.2f %7.2f %7.2f %7.3f %7.2f %7.1f %7.2f %6.2f %7zu%s\n",
+                    name.c_str(), name_of(lateral), rtk ? "RTK" : "consumer", f.paper_mean_fused,
+                    f.paper_closest_fused, f.paper_mean_true, f.xtrack_rms, f.xtrack_max, f.lap_s,
+                    f.peak_lat_g, f.fence_clearance_m, f.waypoints,
+                    f.finished ? "" : "  (lap not finished)");
+        if (name == "paper-loop" && lateral == control::LateralController::heading_pid) {
+          if (!rtk) {
+            summary["paper_metric_mean_m"] = f.paper_mean_fused;
+            summary["paper_metric_closest_m"] = f.paper_closest_fused;
+            summary["xtrack_rms_true_m_consumer"] = f.xtrack_rms;
+          } else {
+            summary["xtrack_rms_true_m_rtk"] = f.xtrack_rms;
+          }
+        }
+        if (std::isfinite(f.fence_clearance_m)) {
+          const double prev = summary.value("fence_min_clearance_m", INFINITY);
+          summary["fence_min_clearance_m"] = std::min(prev, f.fence_clearance_m);
+        }
+      }
+    }
+  }
+  summary["fence_distance_m"] = settings.control.supervision.fence_distance_m;
+  summary["control_step_us_p99"] = percentile(all_steps, 0.99);
+  std::printf(
+      "\npm_fus/pm_min: the paper's metric on the fused position (paper 0.80 m mean, 0.10 m "
+      "closest; target mean <= 0.30 m); pm_true: on the true position; xt_*: true "
+      "cross-track against the map (targets RMS <= 0.5 m consumer, <= 0.10 m RTK); fence: "
+      "closest true approach to the map's fence post (m, fence distance %.2f); control step p99 "
+      "%.2f us (target <= 20)\n",
+      settings.control.supervision.fence_distance_m, percentile(all_steps, 0.99));
+  if (json) std::printf("%s\n", summary.dump().c_str());
+  return 0;
+}
+
+}  // namespace fsae::bench
+
+int main(int argc, char** argv) {
+  try {
+    return fsae::bench::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-bench-drive: %s\n", e.what());
+    return 1;
+  }
+}
