@@ -2,26 +2,31 @@
 
 #include <sodium.h>
 
+#include <utility>
+
 namespace fsae::safety {
 namespace {
 
 static_assert(crypto_auth_BYTES == kMacBytes, "crypto_auth is HMAC-SHA-512-256: 32-byte tag");
 static_assert(crypto_auth_KEYBYTES == kKeyBytes);
 
+// Little-endian field access, unrolled at compile time (one statement per byte).
 template <typename T>
 void put(std::uint8_t* p, T v) noexcept {
-  auto u = static_cast<std::uint64_t>(v);
-  for (std::size_t i = 0; i < sizeof(T); ++i) {
-    p[i] = static_cast<std::uint8_t>(u >> (8 * i));
+  const auto u = static_cast<std::uint64_t>(v);
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((p[I] = static_cast<std::uint8_t>(u >> (8 * I))), ...);
   }
+  (std::make_index_sequence<sizeof(T)>{});
 }
 
 template <typename T>
 T get(const std::uint8_t* p) noexcept {
   std::uint64_t u = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) {
-    u |= static_cast<std::uint64_t>(p[i]) << (8 * i);
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((u |= static_cast<std::uint64_t>(p[I]) << (8 * I)), ...);
   }
+  (std::make_index_sequence<sizeof(T)>{});
   return static_cast<T>(u);
 }
 

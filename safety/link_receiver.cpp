@@ -74,12 +74,13 @@ RxResult LinkReceiver::check_sequence(const Datagram& d, std::int64_t now_ns) no
   if (d.sequence <= last_seq_) {
     const std::uint64_t back = last_seq_ - d.sequence;
     if (back >= kWindow) return RxResult::replay;
-    return (seen_bits_ >> back) & 1U ? RxResult::replay : RxResult::reorder;
+    return seen_.test(back) ? RxResult::replay : RxResult::reorder;
   }
   // A late STOP is still honoured: stopping is always safe.
   if (d.type == MessageType::heartbeat && stale(d, now_ns)) return RxResult::stale;
   const std::uint64_t ahead = d.sequence - last_seq_;
-  seen_bits_ = ahead >= kWindow ? 1U : (seen_bits_ << ahead) | 1U;
+  seen_ <<= ahead;
+  seen_.set(0);
   quality_lost_ += ahead - 1;
   last_seq_ = d.sequence;
   adopt(d, now_ns);
@@ -93,14 +94,15 @@ bool LinkReceiver::stale(const Datagram& d, std::int64_t now_ns) const noexcept 
 
 void LinkReceiver::adopt(const Datagram& d, std::int64_t now_ns) noexcept {
   if (!have_session_ || d.session_id != session_) {
-    if (have_session_) {
-      retired_[retired_next_] = session_;
-      retired_next_ = (retired_next_ + 1) % kRetiredSessions;
-    }
+    // Before the first adoption session_ is 0, which matches no datagram: retiring it is
+    // harmless, and it is the first slot to be reused.
+    retired_[retired_next_] = session_;
+    retired_next_ = (retired_next_ + 1) % kRetiredSessions;
     have_session_ = true;
     session_ = d.session_id;
     last_seq_ = d.sequence;
-    seen_bits_ = 1;
+    seen_.reset();
+    seen_.set(0);
     quality_ok_ = 0;
     quality_lost_ = 0;
   }

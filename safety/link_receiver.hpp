@@ -18,6 +18,7 @@
 // An offset-tracking estimate of the sender's clock would let a delay grow with clock drift.
 
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <span>
 
@@ -111,7 +112,9 @@ class LinkReceiver {
   bool have_session_ = false;
   std::uint64_t session_ = 0;
   std::uint64_t last_seq_ = 0;
-  std::uint64_t seen_bits_ = 0;  // bit i: last_seq_ - i was accepted
+  // Bit i: last_seq_ - i was accepted. A bitset, so shifts by the window or more are defined
+  // (all clear) and test() past the window cannot be reached unnoticed (it throws).
+  std::bitset<kWindow> seen_;
   std::array<std::uint64_t, kRetiredSessions> retired_{};
   std::size_t retired_next_ = 0;
   std::uint64_t quality_ok_ = 0;
