@@ -32,11 +32,15 @@ const Section<SteeringParams>& steering_section() {
       "control.steering",
       {text("controller", &P::controller, "heading_pid", {"heading_pid", "stanley"},
             "Lateral controller: the paper's heading PID or Stanley"),
-       real("kp", &P::kp, "1/rad", 0, 20, 1.5, "Heading PID: steering per radian of error"),
+       // Measured with fsae-bench-drive (RTK, paper loop / autocross, true cross-track RMS):
+       // kp 1.5 0.25 / 0.24 m, 2.5 0.09 / 0.09 m, 3 0.08 / 0.07 m, 4 unstable.
+       real("kp", &P::kp, "1/rad", 0, 20, 2.5, "Heading PID: steering per radian of error"),
        real("ki", &P::ki, "1/(rad s)", 0, 20, 0.05, "Heading PID: integral gain"),
        real("kd", &P::kd, "s/rad", 0, 5, 0.1, "Heading PID: gain on the heading rate"),
-       // The sim's steering servo: 0.9 rad/s over a 0.42 rad lock (sim/vehicle), ~2.1 locks/s.
-       real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 2.0,
+       // The sim's steering servo slews 0.9 rad/s over a 0.42 rad lock (sim/vehicle), ~2.1
+       // locks/s; a command limited to that as well only adds a second lag on top of the
+       // servo's own (fsae-bench-drive: 0.25 m against 0.09 m RMS with kp 2.5), so twice it.
+       real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 4.0,
             "Largest change of normalised steering per second (0 = none)"),
        real("max_steer_angle_deg", &P::max_steer_angle_deg, "deg", 5, 45, 24,
             "Road-wheel angle at full lock")}};
