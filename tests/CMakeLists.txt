@@ -1,19 +1,30 @@
 # Tests carry a CTest label: "unit" for fast tests of one part, "integration" for slower suites
 # that run processes, threads or sockets together. Benchmarks are built here but are not tests.
-add_subdirectory(config)
+# TSan looks for data races, so its build compiles only the tests that run threads, processes
+# or shared memory (ipc, rt, transports, readers, GPIO, the safety and simulator processes);
+# the pure, single-threaded parts (config, the parsers and their fuzz replays, the simulator's
+# models, estimation, control) are tested by the Release and ASan+UBSan builds (CI time).
+set(FSAE_TSAN OFF)
+if(FSAE_BUILD_TYPE_UPPER STREQUAL "TSAN")
+  set(FSAE_TSAN ON)
+endif()
+
+if(NOT FSAE_TSAN)
+  add_subdirectory(config)
+endif()
 add_subdirectory(ipc)
 add_subdirectory(rt)
 add_subdirectory(drivers)
-add_subdirectory(fuzz)
+if(NOT FSAE_TSAN)
+  add_subdirectory(fuzz)
+endif()
 # Benchmarks print figures from optimised code; sanitizer builds would only build them slowly.
 if(NOT FSAE_SANITIZED)
   add_subdirectory(bench)
 endif()
 add_subdirectory(sim)
 add_subdirectory(safety)
-# TSan looks for data races, and these libraries are pure and single-threaded (style.md §1):
-# their tests run in the Release and ASan+UBSan builds, not again under TSan (CI time).
-if(NOT FSAE_BUILD_TYPE_UPPER STREQUAL "TSAN")
+if(NOT FSAE_TSAN)
   add_subdirectory(estimation)
   add_subdirectory(control)
 endif()
