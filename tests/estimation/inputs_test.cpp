@@ -13,14 +13,15 @@
 #include "estimation/angles.hpp"
 #include "estimation/from_drivers/gps_fix_assembler.hpp"
 #include "estimation/from_drivers/sensor_adapters.hpp"
+#include "tests/support/shared_files.hpp"
 
 namespace fsae::estimation {
 namespace {
 
-constexpr const char* kCapture = "../shared/captures/qstarz-bt-q818.nmea";
+const std::string kCapture = fsae::test::shared_file("captures/qstarz-bt-q818.nmea");
 
 TEST(GpsFixAssembler, EveryEpochOfTheQstarzCaptureBecomesOneFix) {
-  if (!std::filesystem::exists(kCapture)) GTEST_SKIP() << kCapture << " not found";
+  if (kCapture.empty()) GTEST_SKIP() << "captures/qstarz-bt-q818.nmea not found";
   std::ifstream in(kCapture, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();

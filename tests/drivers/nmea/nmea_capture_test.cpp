@@ -13,12 +13,13 @@
 
 #include "drivers/stream_decoder.hpp"
 #include "tests/drivers/nmea/nmea_test_util.hpp"
+#include "tests/support/shared_files.hpp"
 
 namespace fsae::drivers::nmea::test {
 namespace {
 
-// Relative to the test's working directory, the project root.
-const char* const kCapture = "../shared/captures/qstarz-bt-q818.nmea";
+// The real capture from the paper's GPS model, in the team's shared folder.
+const std::string kCapture = fsae::test::shared_file("captures/qstarz-bt-q818.nmea");
 constexpr double kMpsPerKnot = 1852.0 / 3600.0;
 constexpr std::int64_t kSecond = 1'000'000'000;
 constexpr std::int64_t k145243 = (14 * 3600 + 52 * 60 + 43) * kSecond;
@@ -29,9 +30,8 @@ std::string load() {
 }
 
 TEST(NmeaCapture, QstarzBtQ818EveryFix) {
-  if (!std::filesystem::exists(kCapture)) {
-    GTEST_SKIP() << "capture " << kCapture << " not found (run from the project root with "
-                 << "/work/shared/captures present)";
+  if (kCapture.empty()) {
+    GTEST_SKIP() << "captures/qstarz-bt-q818.nmea not found in ../shared or /work/shared";
   }
   const std::string text = load();
   Parser parser;
@@ -81,7 +81,7 @@ TEST(NmeaCapture, QstarzBtQ818EveryFix) {
 }
 
 TEST(NmeaCapture, DecoderGivesTheDocumentedFirstRmc) {
-  if (!std::filesystem::exists(kCapture)) GTEST_SKIP() << "capture " << kCapture << " not found";
+  if (kCapture.empty()) GTEST_SKIP() << "capture captures/qstarz-bt-q818.nmea not found";
   const std::string text = load();
   auto decoder = make_nmea_decoder();
   std::vector<std::string> rmc_lines;
