@@ -19,16 +19,20 @@ TEST(PeriodicLoop, RunsTheRequestedCyclesOnAbsoluteReleases) {
   std::atomic<bool> stop{false};
   const std::int64_t first = monotonic_now_ns() + kPeriodNs;
   std::int64_t last_release = 0;
+  std::int64_t overruns_before_last = 0;
   bool phase_kept = true;
   run_periodic_blocking(acc, first, 200, stop, [&](const CycleContext& c) {
     if ((c.release_ns - first) % kPeriodNs != 0) phase_kept = false;
     if (c.wake_ns < c.release_ns) phase_kept = false;  // never woken early
     last_release = c.release_ns;
+    // Releases skipped up to here moved this one; the last cycle's own overrun (counted after
+    // its work) moves nothing that follows.
+    overruns_before_last = acc.counters().overruns;
   });
   EXPECT_EQ(acc.counters().cycles, 200);
   EXPECT_TRUE(phase_kept);
   // Skipped releases stretch the run but every cycle's release is on the grid.
-  EXPECT_EQ(last_release, first + (199 + acc.counters().overruns) * kPeriodNs);
+  EXPECT_EQ(last_release, first + (199 + overruns_before_last) * kPeriodNs);
 }
 
 TEST(PeriodicLoop, WorkLongerThanThePeriodIsCountedNotBurst) {
