@@ -29,6 +29,7 @@
 #include "control/map/recorder.hpp"
 #include "estimation/eskf/eskf.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "tests/bench/drive/path_distance.hpp"
 #include "tests/bench/estimation/series.hpp"
 #include "tests/bench/estimation/sim_drive.hpp"
 
@@ -77,7 +78,15 @@ struct Frames {
   }
 };
 
-std::unique_ptr<cm::Map> record_lap(const sim::Scenario& scenario, const Settings& s) {
+// A recorded lap: the map, and the true path the car drove while it was recorded (in the
+// map's frame, every 0.2 m), which is what following the map means: drive where the car was
+// driven. The map's own positions carry the GPS error of the recording.
+struct Recording {
+  std::unique_ptr<cm::Map> map;
+  std::vector<cm::EnuPoint> true_path;
+};
+
+Recording record_lap(const sim::Scenario& scenario, const Settings& s) {
   SimDrive drive(scenario, {{0, 0}, {2.0, s.record_speed_mps}}, false);
   Navigator nav(s, scenario);
   DriveEvents ev;
@@ -87,6 +96,14 @@ std::unique_ptr<cm::Map> record_lap(const sim::Scenario& scenario, const Setting
   const double lap_m = scenario.track.length_m();
   double driven = 0, last_e = 0, last_n = 0;
   bool done = false;
+  std::vector<std::pair<double, double>> truth;  // the scenario's ENU
+  auto keep_truth = [&] {
+    const sim::VehicleState& v = drive.world().vehicle().state();
+    if (truth.empty() ||
+        std::hypot(v.x_m - truth.back().first, v.y_m - truth.back().second) >= 0.2) {
+      truth.emplace_back(v.x_m, v.y_m);
+    }
+  };
   ev.every_10ms = [&](std::int64_t t) {
     if (done) return;
     const estimation::NavEstimate e = nav.estimate(t);
@@ -95,9 +112,11 @@ std::unique_ptr<cm::Map> record_lap(const sim::Scenario& scenario, const Setting
     if (!started) {
       started = recorder.start({g.lat_deg, g.lon_deg}).ok();
       last_e = e.east_m, last_n = e.north_m;
+      if (started) keep_truth();
       return;
     }
     (void)recorder.update({g.lat_deg, g.lon_deg});
+    keep_truth();
     driven += std::hypot(e.east_m - last_e, e.north_m - last_n);
     last_e = e.east_m, last_n = e.north_m;
     if (driven >= lap_m - 0.5 * s.control.recording.spacing_m) done = true;
@@ -118,36 +137,28 @@ std::unique_ptr<cm::Map> record_lap(const sim::Scenario& scenario, const Setting
     m->fence_posts[m->fence_count++] = {m->waypoints[i].pos.east_m + off * dy / len,
                                         m->waypoints[i].pos.north_m - off * dx / len};
   }
-  return m;
+  Recording r{std::move(m), {}};
+  const Frames frames{drive.frame(), cm::LocalFrame(r.map->datum)};
+  for (const auto& [east_m, north_m] : truth) r.true_path.push_back(frames.to_map(east_m, north_m));
+  return r;
 }
 
 struct DriveFigures {
   double paper_mean_fused = NAN, paper_closest_fused = NAN;
   double paper_mean_true = NAN, paper_closest_true = NAN;
-  double xtrack_rms = NAN, xtrack_max = NAN;
+  double xtrack_rms = NAN, xtrack_max = NAN;  // true position against the true recorded path
+  double xtrack_map_rms = NAN;                // true position against the map's chords
   double lap_s = NAN, peak_lat_g = 0, fence_clearance_m = INFINITY;
   std::vector<double> step_us;
   bool finished = false;
   std::size_t waypoints = 0;
 };
 
-double distance_to_route(const cm::Map& m, const cm::EnuPoint& p) {
-  const auto r = m.route();
-  double best = INFINITY;
-  const std::size_t n = r.size();
-  for (std::size_t i = 0; i + 1 < n || (m.closed && i < n); ++i) {
-    const cm::EnuPoint a = r[i].pos, b = r[(i + 1) % n].pos;
-    const double dx = b.east_m - a.east_m, dy = b.north_m - a.north_m;
-    const double len2 = dx * dx + dy * dy;
-    double u = len2 > 0 ? ((p.east_m - a.east_m) * dx + (p.north_m - a.north_m) * dy) / len2 : 0;
-    u = std::clamp(u, 0.0, 1.0);
-    best = std::min(best, std::hypot(p.east_m - a.east_m - u * dx, p.north_m - a.north_m - u * dy));
-  }
-  return best;
-}
-
-DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const cm::Map& recorded,
+DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const Recording& rec,
                        control::LateralController lateral, double time_limit_s) {
+  const cm::Map& recorded = *rec.map;
+  std::vector<cm::EnuPoint> chords;
+  for (const cm::Waypoint& w : recorded.route()) chords.push_back(w.pos);
   control::ControlConfig cfg;
   (void)control::make_control_config(s.control, cfg);
   cfg.lateral = lateral;
@@ -165,7 +176,7 @@ DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const c
   DriveFigures f;
   f.waypoints = recorded.waypoint_count;
   std::vector<double> closest_fused(recorded.waypoint_count, INFINITY), closest_true(closest_fused);
-  double xt2 = 0;
+  double xt2 = 0, xm2 = 0;
   std::size_t xn = 0;
   std::int64_t engaged_at = -1;
   ev.every_10ms = [&](std::int64_t t) {
@@ -195,8 +206,10 @@ DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const c
       closest_true[i] =
           std::min(closest_true[i], std::hypot(truth.east_m - w.east_m, truth.north_m - w.north_m));
     }
-    const double d = distance_to_route(recorded, truth);
+    const double d = distance_to_polyline(rec.true_path, recorded.closed, truth);
+    const double dm = distance_to_polyline(chords, recorded.closed, truth);
     xt2 += d * d;
+    xm2 += dm * dm;
     ++xn;
     f.xtrack_max = std::isnan(f.xtrack_max) ? d : std::max(f.xtrack_max, d);
     f.peak_lat_g = std::max(f.peak_lat_g, std::fabs(v.ay_body_mps2) / 9.80665);
@@ -222,7 +235,10 @@ DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const c
     return true;
   };
   drive.run_until(static_cast<std::int64_t>(time_limit_s * 1e9), ev);
-  if (xn > 0) f.xtrack_rms = std::sqrt(xt2 / static_cast<double>(xn));
+  if (xn > 0) {
+    f.xtrack_rms = std::sqrt(xt2 / static_cast<double>(xn));
+    f.xtrack_map_rms = std::sqrt(xm2 / static_cast<double>(xn));
+  }
   auto finite_mean = [](const std::vector<double>& v, double& mean, double& low) {
     double sum = 0;
     std::size_t n = 0;
@@ -260,9 +276,13 @@ int run(int argc, char** argv) {
 
   nlohmann::json summary;
   std::vector<double> all_steps;
-  std::printf("%-11s %-11s %-8s %7s %7s %7s %7s %7s %7s %7s %6s %7s\n", "scenario", "controller",
-              "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "lap_s", "lat_g", "fence",
-              "wpts");
+  std::printf("%-11s %-11s %-8s %6s %6s %7s %6s %6s %6s %6s %6s %6s %7s %5s\n", "scenario",
+              "controller", "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "xt_map",
+              "lap_s", "lat_g", "fence", "step_us", "wpts");
+  // The JSON's figures are the configured controller's, the worst of both scenarios (the
+  // paper's metric: on the paper's loop with the consumer GPS, as the paper measured it).
+  control::ControlConfig configured;
+  (void)control::make_control_config(settings.control, configured);
   const std::vector<std::string> names = quick
                                              ? std::vector<std::string>{"paper-loop"}
                                              : std::vector<std::string>{"paper-loop", "autocross"};
@@ -273,25 +293,27 @@ int run(int argc, char** argv) {
       scenario.gps = rtk ? sim::rtk_gps_profile() : sim::gps_profile_section().defaults();
       std::fprintf(stderr, "fsae-bench-drive: %s, %s GPS: recording a lap\n", name.c_str(),
                    rtk ? "RTK" : "consumer");
-      const std::unique_ptr<cm::Map> recorded = record_lap(scenario, settings);
+      const Recording recorded = record_lap(scenario, settings);
       const double limit_s = 10.0 + scenario.track.length_m() / 2.0;
       for (const auto lateral :
            {control::LateralController::heading_pid, control::LateralController::stanley}) {
-        const DriveFigures f = drive_lap(scenario, settings, *recorded, lateral, limit_s);
+        const DriveFigures f = drive_lap(scenario, settings, recorded, lateral, limit_s);
         all_steps.insert(all_steps.end(), f.step_us.begin(), f.step_us.end());
-        std::printf("%-11s %-11s %-8s %7.2f %7.2f %7.2f %7.3f %7.2f %7.1f %7.2f %6.2f %7zu%s\n",
-                    name.c_str(), name_of(lateral), rtk ? "RTK" : "consumer", f.paper_mean_fused,
-                    f.paper_closest_fused, f.paper_mean_true, f.xtrack_rms, f.xtrack_max, f.lap_s,
-                    f.peak_lat_g, f.fence_clearance_m, f.waypoints,
-                    f.finished ? "" : "  (lap not finished)");
-        if (name == "paper-loop" && lateral == control::LateralController::heading_pid) {
-          if (!rtk) {
+        std::printf(
+            "%-11s %-11s %-8s %6.2f %6.2f %7.2f %6.3f %6.2f %6.2f %6.1f %6.2f %6.2f %7.2f %5zu%s\n",
+            name.c_str(), name_of(lateral), rtk ? "RTK" : "consumer", f.paper_mean_fused,
+            f.paper_closest_fused, f.paper_mean_true, f.xtrack_rms, f.xtrack_max, f.xtrack_map_rms,
+            f.lap_s, f.peak_lat_g, f.fence_clearance_m, percentile(f.step_us, 0.99), f.waypoints,
+            f.finished ? "" : "  (lap not finished)");
+        if (lateral == configured.lateral) {
+          if (name == "paper-loop" && !rtk) {
             summary["paper_metric_mean_m"] = f.paper_mean_fused;
             summary["paper_metric_closest_m"] = f.paper_closest_fused;
-            summary["xtrack_rms_true_m_consumer"] = f.xtrack_rms;
-          } else {
-            summary["xtrack_rms_true_m_rtk"] = f.xtrack_rms;
           }
+          const char* key = rtk ? "xtrack_rms_true_m_rtk" : "xtrack_rms_true_m_consumer";
+          // An unfinished lap has no figure worth keeping: report it as not met.
+          const double x = f.finished ? f.xtrack_rms : INFINITY;
+          summary[key] = std::max(summary.value(key, 0.0), x);
         }
         if (std::isfinite(f.fence_clearance_m)) {
           const double prev = summary.value("fence_min_clearance_m", INFINITY);
@@ -304,9 +326,11 @@ int run(int argc, char** argv) {
   summary["control_step_us_p99"] = percentile(all_steps, 0.99);
   std::printf(
       "\npm_fus/pm_min: the paper's metric on the fused position (paper 0.80 m mean, 0.10 m "
-      "closest; target mean <= 0.30 m); pm_true: on the true position; xt_*: true "
-      "cross-track against the map (targets RMS <= 0.5 m consumer, <= 0.10 m RTK); fence: "
-      "closest true approach to the map's fence post (m, fence distance %.2f); control step p99 "
+      "closest; target mean <= 0.30 m); pm_true: on the true position; xt_rms/xt_max: true "
+      "position against the true path driven while recording (targets RMS <= 0.5 m consumer, "
+      "<= 0.10 m RTK); xt_map: true position against the map's waypoint chords (RMS, for "
+      "comparison: the map holds the recording's GPS error); fence: closest true approach to "
+      "the map's fence post (m, fence distance %.2f); step_us: control step p99; all runs p99 "
       "%.2f us (target <= 20)\n",
       settings.control.supervision.fence_distance_m, percentile(all_steps, 0.99));
   if (json) std::printf("%s\n", summary.dump().c_str());
