@@ -4,6 +4,7 @@
 // watchdog's segment (safety/watchdog/safety_shm.hpp); this header has no IPC dependency so
 // the control process and the tests can use the types alone.
 
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -25,7 +26,8 @@ static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on c
 
 // Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
 struct WatchdogStatus {
-  static constexpr std::uint32_t kVersion = 2;
+  static constexpr std::uint32_t kVersion = 3;
+  static constexpr std::size_t kLinkResults = 12;  // safety::kRxResultCount (asserted there)
   std::uint32_t version;
   std::int32_t watchdog_pid;
   std::int64_t stamp_ns;
@@ -51,8 +53,12 @@ struct WatchdogStatus {
   std::uint64_t link_accepted;
   std::uint64_t link_dropped;
   std::int64_t state_since_ns;  // the cycle that entered the current state (its outputs too)
+  // Arrival (CLOCK_MONOTONIC) of the newest valid base heartbeat: the heartbeat timeout runs
+  // from here; 0 before the first.
+  std::int64_t last_heartbeat_ns;
+  std::uint64_t link_by_result[kLinkResults];  // datagrams per safety::RxResult, accepted or not
 };
 static_assert(std::is_trivially_copyable_v<WatchdogStatus>);
-static_assert(sizeof(WatchdogStatus) == 88, "shared layout: bump kVersion on change");
+static_assert(sizeof(WatchdogStatus) == 192, "shared layout: bump kVersion on change");
 
 }  // namespace fsae::safety

@@ -51,8 +51,11 @@ CauseSet Supervisor::persistent_causes(const SupervisorInputs& in) noexcept {
   const std::int64_t now = in.now_ns;
   CauseSet causes = 0;
   if (in.base.stop) causes |= cause_bit(TripReason::base_stop);
+  // Expired from the instant the timeout has passed since the heartbeat arrived, so the
+  // first cycle at or after that instant trips (issue 5: after the timeout, never earlier,
+  // and within timeout + 2 periods: waiting one cycle more would spend a whole period).
   s_.base_link_fresh =
-      in.base.heartbeat_seen && now - in.base.last_heartbeat_ns <= config_.base_timeout_ns;
+      in.base.heartbeat_seen && now - in.base.last_heartbeat_ns < config_.base_timeout_ns;
   // In Off the mode is the one requested; from arming on it is latched (only Off may change it).
   const Mode mode = s_.state == State::off ? in.base.requested_mode : s_.mode;
   if (mode == Mode::driverless && !s_.base_link_fresh) {

@@ -48,7 +48,7 @@ enum class ControlProcess : std::uint8_t { unknown = 0, running = 1, stopped = 2
 
 struct BaseInputs {
   bool heartbeat_seen = false;         // a valid heartbeat has arrived since start
-  std::int64_t last_heartbeat_ns = 0;  // when the newest valid heartbeat arrived
+  std::int64_t last_heartbeat_ns = 0;  // when the newest valid heartbeat arrived (not a cycle)
   bool stop = false;                   // the newest valid base message was a STOP
   bool go = false;                     // levels carried by the newest valid heartbeat
   bool arm_enable = false;

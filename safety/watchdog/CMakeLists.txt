@@ -7,6 +7,7 @@ fsae_library(fsae_watchdog_io
     process_probe.cpp
     watchdog_params.cpp
     watchdog.cpp
+    watchdog_loop.cpp
   DEPS fsae::fsae_safety fsae::fsae_drivers fsae::fsae_ipc fsae::fsae_rt
   PRIVATE_DEPS PkgConfig::SODIUM)
 

@@ -9,6 +9,9 @@
 namespace fsae::safety {
 namespace gpio = drivers::gpio;
 
+static_assert(WatchdogStatus::kLinkResults == static_cast<std::size_t>(kRxResultCount),
+              "WatchdogStatus::link_by_result has one slot per RxResult");
+
 namespace {
 
 gpio::LineSpec find_line(const std::vector<gpio::LineSpec>& specs, const std::string& name,
@@ -50,6 +53,7 @@ Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& par
       shm_(shm),
       log_(log),
       max_datagrams_(params.max_datagrams_per_cycle),
+      receive_budget_(params.max_datagrams_per_cycle),
       default_mode_(params.default_mode == "human_on_board" ? Mode::human_on_board
                                                             : Mode::driverless),
       self_pid_(::getpid()) {
@@ -80,8 +84,15 @@ Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& par
   estop_ = request(chip, estop, consumer, false);
 }
 
+void Watchdog::receive(std::int64_t now_ns) noexcept {
+  if (receive_budget_ <= 0) return;
+  const int before = receive_budget_;
+  read_link(now_ns);
+  if (receive_budget_ == before) --receive_budget_;  // a wake-up that found nothing
+}
+
 void Watchdog::read_link(std::int64_t now_ns) noexcept {
-  for (int i = 0; i < max_datagrams_; ++i) {
+  for (; receive_budget_ > 0; --receive_budget_) {
     UdpPeer from;
     std::size_t length = 0;
     if (!socket_.try_receive(rx_buf_, from, length)) break;
@@ -196,6 +207,12 @@ void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexce
       receiver_.counters().of(RxResult::heartbeat) + receiver_.counters().of(RxResult::stop);
   st.link_dropped = receiver_.counters().dropped();
   st.state_since_ns = s.state_since_ns;
+  const BaseInputs base = receiver_.base_inputs();
+  st.last_heartbeat_ns = base.heartbeat_seen ? base.last_heartbeat_ns : 0;
+  const LinkCounters& lc = receiver_.counters();
+  for (std::size_t i = 0; i < WatchdogStatus::kLinkResults; ++i) {
+    st.link_by_result[i] = lc.by_result[i];
+  }
   shm_.watchdog.store(st);
 }
 
@@ -227,6 +244,7 @@ void Watchdog::cycle(std::int64_t now_ns) noexcept {
   ++counters_.cycles;
   publish(now_ns, out);
   reply(now_ns);
+  receive_budget_ = max_datagrams_;
   const SupervisorState& s = supervisor_.state();
   if (log_ != nullptr && s.state != last_state_) {
     (void)log_->try_log(rt::LogLevel::kWarn, "state {} -> {} (trip reason {}, causes {:#x})",

@@ -39,6 +39,16 @@ class Watchdog {
            UdpSocket& socket, drivers::gpio::GpioChip& chip, SafetyShm& shm,
            rt::RtLog* log = nullptr);
 
+  // Takes the datagrams waiting now (between cycles), stamped with their arrival time
+  // `now_ns`: the heartbeat timeout runs from the arrival, not from the next cycle, which
+  // would add up to a period to every trip (issue 5: trip before timeout + 2 periods).
+  // Reads at most max_datagrams_per_cycle per cycle interval all calls together, and uses up
+  // at least one of them per call, so a flood or a socket that keeps polling readable cannot
+  // keep the loop from its next release. Allocation-free, non-blocking.
+  void receive(std::int64_t now_ns) noexcept;
+  [[nodiscard]] bool receive_budget_left() const noexcept { return receive_budget_ > 0; }
+
+  // One supervisor step at `now_ns` (the cycle's wake-up); reads what receive() left.
   void cycle(std::int64_t now_ns) noexcept;
 
   // Relay open, brake applied: for a clean exit (the hardware watchdog covers an unclean one).
@@ -68,6 +78,7 @@ class Watchdog {
   rt::RtLog* log_;
   ProcessProbe probe_;
   int max_datagrams_;
+  int receive_budget_;  // datagrams that may still be read before the next cycle ends
   Mode default_mode_;
   pid_t self_pid_;
   drivers::gpio::LineHandle relay_, brake_, alarm_, alive_, arm_, throttle_, estop_;

@@ -16,12 +16,12 @@
 #include "config/cli.hpp"
 #include "drivers/gpio/gpio_params.hpp"
 #include "ipc/shm_segment.hpp"
-#include "rt/periodic_loop.hpp"
 #include "rt/rt_log_drain.hpp"
 #include "rt/rt_thread.hpp"
 #include "safety/safety_params.hpp"
 #include "safety/watchdog/key_file.hpp"
 #include "safety/watchdog/watchdog.hpp"
+#include "safety/watchdog/watchdog_loop.hpp"
 
 namespace {
 
@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
             (void)rt_log.try_log(rt::LogLevel::kWarn, "an RT set-up step failed; running without");
           }
         }
-        rt::run_periodic_blocking(accounting, rt::monotonic_now_ns(), -1, g_stop,
-                                  [&](const rt::CycleContext& c) { watchdog.cycle(c.wake_ns); });
+        safety::run_watchdog_loop_blocking(watchdog, socket.fd(), accounting,
+                                           rt::monotonic_now_ns(), g_stop);
       });
       thread.join();
     }

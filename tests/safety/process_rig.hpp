@@ -22,6 +22,7 @@
 #include "safety/watchdog/key_file.hpp"
 #include "safety/watchdog/safety_shm.hpp"
 #include "safety/watchdog/udp_socket.hpp"
+#include "tests/safety/fast_arming.hpp"
 #include "tests/safety/processes.hpp"
 #include "tests/safety/watchdog_rig.hpp"
 
@@ -99,19 +100,9 @@ struct ProcessRig {
                                   "--set",
                                   "watchdog.lock_memory=false",
                                   "--set",
-                                  "drivers.gpio.shm_name=" + car_gpio,
-                                  "--set",
-                                  "safety.arm_debounce_s=0.01",
-                                  "--set",
-                                  "safety.arm_hold_s=0.05",
-                                  "--set",
-                                  "safety.relay_settle_s=0.01",
-                                  "--set",
-                                  "safety.arm_confirm_s=0.05",
-                                  "--set",
-                                  "safety.arm_settle_s=0.05",
-                                  "--set",
-                                  "safety.release_settle_s=0.05"};
+                                  "drivers.gpio.shm_name=" + car_gpio};
+    const std::vector<std::string> fast = fast_arming_args();
+    a.insert(a.end(), fast.begin(), fast.end());
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }

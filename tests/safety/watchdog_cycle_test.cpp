@@ -1,7 +1,12 @@
 // Watchdog::cycle against real loopback UDP, the simulated GPIO bank and the real segment.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+
 #include "rt/alloc_guard.hpp"
+#include "safety/watchdog/watchdog_loop.hpp"
+#include "tests/safety/processes.hpp"
 #include "tests/safety/watchdog_rig.hpp"
 
 namespace fsae::safety::test {
@@ -87,18 +92,108 @@ TEST(SafetyWatchdog, FrozenControlCounterTrips) {
 
 TEST(SafetyWatchdog, HeartbeatLossTripsAfterTheTimeout) {
   WatchdogRig r;
-  r.to_driving();
-  for (int i = 0; i < 50; ++i) {  // 250 ms with no base datagram
+  r.to_driving();  // its last cycle read a heartbeat sent in the same instant
+  const std::int64_t last = r.now;
+  for (int i = 0; i < 49; ++i) {  // 245 ms with no base datagram
     r.now += 5 * kMs;
     r.write_control();
     r.wd->cycle(r.now);
   }
   EXPECT_EQ(r.state(), State::driving);
-  r.now += 5 * kMs;
+  r.now += 5 * kMs;  // 250 ms: the timeout has passed, this cycle trips
   r.write_control();
   r.wd->cycle(r.now);
   EXPECT_EQ(r.state(), State::emergency);
   EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_link_lost);
+  EXPECT_EQ(r.wd->supervisor().state().state_since_ns - last, 250 * kMs);
+}
+
+// A heartbeat taken between cycles counts from its arrival: the trip comes at the first cycle
+// at or after arrival + 250 ms, not one cycle after the cycle that would have read it.
+TEST(SafetyWatchdog, HeartbeatTimeoutRunsFromTheArrivalNotTheNextCycle) {
+  WatchdogRig r;
+  r.to_driving();
+  const std::int64_t arrival = r.now + 1'300'000;  // 1.3 ms after that cycle
+  r.heartbeat(r.base_flags);
+  r.wd->receive(arrival);
+  EXPECT_EQ(r.wd->link().base_inputs().last_heartbeat_ns, arrival);
+  const auto cycle_at = [&](std::int64_t t) {
+    r.now = t;
+    r.write_control();
+    r.wd->cycle(r.now);
+  };
+  for (std::int64_t t = r.now + 5 * kMs; t < arrival + 250 * kMs; t += 5 * kMs) cycle_at(t);
+  cycle_at(arrival + 250 * kMs - 1);  // 1 ns under the timeout: never earlier
+  EXPECT_EQ(r.state(), State::driving);
+  cycle_at(arrival + 250 * kMs);  // exactly the timeout after the arrival
+  EXPECT_EQ(r.state(), State::emergency);
+  EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_link_lost);
+  WatchdogStatus st{};
+  ASSERT_TRUE(r.shm->watchdog.try_load(st));
+  EXPECT_EQ(st.last_heartbeat_ns, arrival);
+  EXPECT_EQ(st.state_since_ns, arrival + 250 * kMs);
+  EXPECT_EQ(st.link_by_result[static_cast<std::size_t>(RxResult::heartbeat)],
+            r.wd->link().counters().of(RxResult::heartbeat));
+}
+
+// Between two cycles at most max_datagrams_per_cycle (64) datagrams are read, and a wake-up
+// that finds none uses one up too, so nothing can keep the loop from its release.
+TEST(SafetyWatchdog, ReceiveBetweenCyclesIsBoundedPerInterval) {
+  WatchdogRig r;
+  r.cycle(5 * kMs);
+  Bytes junk{};
+  junk.fill(0x22);
+  for (int i = 0; i < 70; ++i) r.send(junk);
+  r.wd->receive(r.now + kMs);
+  EXPECT_EQ(r.wd->link().counters().of(RxResult::bad_mac), 64U);
+  EXPECT_FALSE(r.wd->receive_budget_left());
+  r.now += 5 * kMs;
+  r.write_control();
+  r.wd->cycle(r.now);  // the budget was spent: the rest waits for the next interval
+  EXPECT_EQ(r.wd->link().counters().of(RxResult::bad_mac), 64U);
+  EXPECT_TRUE(r.wd->receive_budget_left());
+  r.now += 5 * kMs;
+  r.write_control();
+  r.wd->cycle(r.now);
+  EXPECT_EQ(r.wd->link().counters().of(RxResult::bad_mac), 70U);
+  for (int i = 0; i < 64; ++i) r.wd->receive(r.now + kMs);  // nothing waiting
+  EXPECT_FALSE(r.wd->receive_budget_left());
+}
+
+// The real loop in a thread on real time: a heartbeat sent while it waits between cycles is
+// stamped with its arrival, which is never before it was sent.
+TEST(SafetyWatchdog, LoopTakesDatagramsAsTheyArrive) {
+  WatchdogRig r;
+  std::atomic<bool> stop{false};
+  rt::LoopAccounting accounting(5 * kMs, 1000);
+  std::thread loop([&] {
+    run_watchdog_loop_blocking(*r.wd, r.car_socket.fd(), accounting, rt::monotonic_now_ns(), stop);
+  });
+  const auto status = [&] {
+    WatchdogStatus st{};
+    (void)r.shm->watchdog.try_load(st);
+    return st;
+  };
+  // Only heartbeats sent after the base learned the car's session can be accepted.
+  std::int64_t first_synced_ns = 0;
+  const bool accepted = wait_until([&] {
+    r.now = rt::monotonic_now_ns();
+    r.write_control();
+    if (status().last_heartbeat_ns != 0) return true;
+    (void)r.pump_status();  // the first heartbeat is unsynced; its reply syncs the next
+    if (first_synced_ns == 0 && r.base.car().received) first_synced_ns = rt::monotonic_now_ns();
+    r.heartbeat(flags::arm_enable);
+    std::this_thread::sleep_for(std::chrono::milliseconds(7));
+    return false;
+  });
+  stop = true;
+  loop.join();
+  ASSERT_TRUE(accepted);
+  const WatchdogStatus st = status();
+  ASSERT_NE(first_synced_ns, 0);
+  EXPECT_GE(st.last_heartbeat_ns, first_synced_ns);
+  EXPECT_GT(st.cycles, 0U);
+  EXPECT_GE(r.wd->link().counters().of(RxResult::heartbeat), 1U);
 }
 
 TEST(SafetyWatchdog, GarbageAndOversizedDatagramsAreCounted) {
@@ -152,6 +247,7 @@ TEST(SafetyWatchdog, CycleIsAllocationFree) {
     r.now += 5 * kMs;
     r.write_control();
     (void)r.base_socket.send_to(r.car_addr, b);
+    r.wd->receive(r.now - kMs);
     r.wd->cycle(r.now);
   }
   const rt::HeapCalls used = rt::thread_heap_calls() - before;

@@ -16,21 +16,11 @@
 #include "safety/watchdog/safety_shm.hpp"
 #include "safety/watchdog/udp_socket.hpp"
 #include "safety/watchdog/watchdog.hpp"
+#include "tests/safety/fast_arming.hpp"
 #include "tests/safety/link_rig.hpp"
 #include "tests/safety/sim_lines.hpp"
 
 namespace fsae::safety::test {
-
-inline SupervisorConfig fast_config() {
-  SafetyParams p = safety_section().defaults();
-  p.arm_debounce_s = 0.01;
-  p.arm_hold_s = 0.05;
-  p.relay_settle_s = 0.01;
-  p.arm_confirm_s = 0.05;
-  p.arm_settle_s = 0.05;
-  p.release_settle_s = 0.05;
-  return to_supervisor_config(p);  // ready delay stays 5 s: the rule's floor
-}
 
 struct WatchdogRig {
   std::string gpio_name = unique_name("gpio");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "safety/watchdog/key_file.hpp"
+#include "tests/safety/fast_arming.hpp"
 
 namespace fsae::safety::test {
 namespace {
@@ -83,32 +84,22 @@ Bench::~Bench() {
 }
 
 void Bench::start_watchdog() {
-  watchdog_ = spawn({paths_.watchdog_bin,
-                     "--set",
-                     "watchdog.key_file=" + key_,
-                     "--set",
-                     "watchdog.port=" + std::to_string(watchdog_port_),
-                     "--set",
-                     "watchdog.bind_address=127.0.0.1",
-                     "--set",
-                     "watchdog.car_id=7",
-                     "--set",
-                     "watchdog.shm_name=" + shm_name_,
-                     "--set",
-                     "drivers.gpio.shm_name=" + car_gpio_,
-                     "--set",
-                     "safety.arm_debounce_s=0.01",
-                     "--set",
-                     "safety.arm_hold_s=0.05",
-                     "--set",
-                     "safety.relay_settle_s=0.01",
-                     "--set",
-                     "safety.arm_confirm_s=0.05",
-                     "--set",
-                     "safety.arm_settle_s=0.05",
-                     "--set",
-                     "safety.release_settle_s=0.05"},
-                    log_);
+  std::vector<std::string> cmd = {paths_.watchdog_bin,
+                                  "--set",
+                                  "watchdog.key_file=" + key_,
+                                  "--set",
+                                  "watchdog.port=" + std::to_string(watchdog_port_),
+                                  "--set",
+                                  "watchdog.bind_address=127.0.0.1",
+                                  "--set",
+                                  "watchdog.car_id=7",
+                                  "--set",
+                                  "watchdog.shm_name=" + shm_name_,
+                                  "--set",
+                                  "drivers.gpio.shm_name=" + car_gpio_};
+  const std::vector<std::string> fast = fast_arming_args();
+  cmd.insert(cmd.end(), fast.begin(), fast.end());
+  watchdog_ = spawn(cmd, log_);
   shm_.reset();
   shm_.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name_, std::chrono::seconds(5)));
   control_.kill_and_reap();
@@ -154,11 +145,21 @@ void Bench::clear_stop() {
   go_ = false;
 }
 
+std::string Bench::describe() const {
+  const WatchdogStatus s = status();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "state %s, trip %s, causes 0x%x, arm step %s, arm fault %s",
+                to_string(static_cast<State>(s.state)),
+                to_string(static_cast<TripReason>(s.trip_reason)), s.causes,
+                to_string(static_cast<ArmStep>(s.arm_step)),
+                to_string(static_cast<ArmFault>(s.last_arm_fault)));
+  return buf;
+}
+
 bool Bench::to_ready() {
   const auto fail = [&](const char* where) {
-    std::fprintf(stderr, "to_ready: %s (state %d, causes 0x%x, arm step %d, arm fault %d)\n", where,
-                 static_cast<int>(state()), status().causes, static_cast<int>(status().arm_step),
-                 static_cast<int>(status().last_arm_fault));
+    setup_error_ = std::string(where) + " (" + describe() + ")";
+    std::fprintf(stderr, "to_ready: %s\n", setup_error_.c_str());
     return false;
   };
   proxy_->set_fault(Fault::none);
@@ -198,6 +199,14 @@ bool Bench::to_ready() {
   return true;
 }
 
+bool Bench::settle_in_ready(double s) {
+  sleep(s);
+  if (state() == State::ready) return true;
+  setup_error_ = "left Ready before the fault (" + describe() + ")";
+  std::fprintf(stderr, "settle_in_ready: %s\n", setup_error_.c_str());
+  return false;
+}
+
 bool Bench::leave_ready() {
   press(Lines::estop, true);
   const bool ok = wait([&] { return state() == State::emergency; }, 1.0);
@@ -210,9 +219,8 @@ bool Bench::to_driving() {
   sleep(5.05);  // the rule's 5 s in Ready
   const bool ok = set_go(true) && wait([&] { return state() == State::driving && !brake(); }, 2.0);
   if (!ok) {
-    std::fprintf(stderr, "to_driving: state %d causes 0x%x rejected_go %u trip %d\n",
-                 static_cast<int>(state()), status().causes, status().rejected_go,
-                 static_cast<int>(status().trip_reason));
+    setup_error_ = "driving (" + describe() + ")";
+    std::fprintf(stderr, "to_driving: %s\n", setup_error_.c_str());
   }
   return ok;
 }

@@ -54,8 +54,14 @@ class Bench {
   [[nodiscard]] bool brake() const { return car_.active(Lines::brake); }
   [[nodiscard]] bool drive_power() const { return hw_.drive_power(); }
 
-  // From whatever state: link and control healthy, reset if needed, arm into Ready.
+  // From whatever state: link and control healthy, reset if needed, arm into Ready. On
+  // failure setup_error() says where and what the watchdog reported.
   bool to_ready();
+  [[nodiscard]] const std::string& setup_error() const { return setup_error_; }
+  // "state emergency, trip control_frozen, causes 0x0": for notes.
+  [[nodiscard]] std::string describe() const;
+  // Set-up's last step: stays s in Ready, and says so if something tripped the car meanwhile.
+  bool settle_in_ready(double s);
   bool set_go(bool on);
   bool leave_ready();  // trips with the dash e-stop (released again), so to_ready re-arms
   bool to_driving();   // to_ready, then the 5 s ready delay and a fresh GO
@@ -85,6 +91,7 @@ class Bench {
   std::optional<ipc::ShmObject<SafetyShm>> shm_;
   Child watchdog_, control_, base_;
   bool go_ = false;
+  std::string setup_error_;
 };
 
 }  // namespace fsae::safety::test

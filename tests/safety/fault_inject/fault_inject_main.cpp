@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "safety/link_receiver.hpp"
 #include "tests/safety/fault_inject/bench.hpp"
 
 namespace {
@@ -23,13 +24,34 @@ using fsae::rt::monotonic_now_ns;
 
 struct Row {
   std::string fault, expected;
-  std::vector<double> ms;  // reaction times; empty for "refused / dropped" rows
+  std::vector<double> ms;        // reaction times; empty for "refused / dropped" rows
+  std::vector<double> lower_ms;  // lower bounds of the same reactions (checked against min_ms)
+  std::vector<double> rx_ms;     // heartbeat rows: the watchdog's arrival stamp - the send
   int trials = 0;
   double limit_ms = NAN;
   double min_ms = NAN;  // "never earlier than"
   bool pass = true;
   std::string note;
+  int setup_retries = 0;
+  std::string setup_log;  // what each failed set-up saw
 };
+
+// Set-up (arming into Ready or Driving, and the moments before the fault) is not what a row
+// measures. A set-up that fails, e.g. a trip because the VM stalled the stand-in for 30 ms
+// (RESULTS.md), is tried again, at most kSetupRetries times per row; every retry is counted
+// in the row and printed with what the watchdog said, and a trial whose set-up still fails
+// is a failed trial.
+constexpr int kSetupRetries = 10;
+
+template <class Step>
+bool set_up(Bench& b, Row& r, Step step) {
+  while (!step()) {
+    ++r.setup_retries;
+    r.setup_log += "\n    set-up retry " + std::to_string(r.setup_retries) + ": " + b.setup_error();
+    if (r.setup_retries > kSetupRetries) return false;
+  }
+  return true;
+}
 
 Row make_row(std::string fault, std::string expected, double limit_ms = NAN, double min_ms = NAN) {
   Row r;
@@ -40,11 +62,12 @@ Row make_row(std::string fault, std::string expected, double limit_ms = NAN, dou
   return r;
 }
 
+// Nearest-rank percentile; q = 0 is the minimum.
 double pct(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(rank > 0 ? rank - 1 : 0, v.size() - 1)];
 }
 
 void finish(Row& r) {
@@ -53,8 +76,22 @@ void finish(Row& r) {
     if (!std::isnan(r.limit_ms) && m > r.limit_ms) r.pass = false;
     if (!std::isnan(r.min_ms) && m < r.min_ms) r.pass = false;
   }
-  std::printf("  %-44s trials %4d  p50 %7.2f  max %7.2f ms  %s %s\n", r.fault.c_str(), r.trials,
-              pct(r.ms, 0.5), pct(r.ms, 1.0), r.pass ? "pass" : "FAIL", r.note.c_str());
+  for (double m : r.lower_ms) {
+    if (!std::isnan(r.min_ms) && m < r.min_ms) r.pass = false;
+  }
+  if (!r.lower_ms.empty()) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[min %.2f ms; receive path p99 %.3f max %.3f ms]",
+                  pct(r.lower_ms, 0.0), pct(r.rx_ms, 0.99), pct(r.rx_ms, 1.0));
+    r.note += r.note.empty() ? buf : std::string(" ") + buf;
+  }
+  if (r.setup_retries > 0) {
+    r.note += (r.note.empty() ? "" : " ") + std::string("[set-up retried ") +
+              std::to_string(r.setup_retries) + "x]";
+  }
+  std::printf("  %-44s trials %4d  p50 %7.2f  max %7.2f ms  %s %s%s\n", r.fault.c_str(), r.trials,
+              pct(r.ms, 0.5), pct(r.ms, 1.0), r.pass ? "pass" : "FAIL", r.note.c_str(),
+              r.setup_log.c_str());
   std::fflush(stdout);
 }
 
@@ -86,7 +123,7 @@ bool tripped_for(Bench& b, TripReason reason) {
 Row base_stop(Bench& b, int n) {
   Row r = make_row("base-station STOP (GPIO button)", "brake interlock asserted", 20.0);
   for (int i = 0; i < n; ++i) {
-    if (!b.to_driving()) {
+    if (!set_up(b, r, [&] { return b.to_driving(); })) {
       record(r, NAN, false, "could not reach Driving");
       continue;
     }
@@ -102,21 +139,31 @@ Row base_stop(Bench& b, int n) {
 Row heartbeat_loss(Bench& b, int n, const char* name, Fault fault, int delay_ms) {
   Row r = make_row(name, "trip after 250 ms, before 260 ms (timeout + 2 periods)", 260.0, 250.0);
   for (int i = 0; i < n; ++i) {
-    if (!b.to_ready()) {
+    if (!set_up(b, r, [&] { return b.to_ready() && b.settle_in_ready(0.1); })) {
       record(r, NAN, false, "could not reach Ready");
       continue;
     }
-    b.sleep(0.1);
     b.proxy().set_fault(fault, 1.0, delay_ms);
     if (!b.wait([&] { return !b.relay(); }, 2.0)) {
       record(r, NAN, false, "no trip");
       continue;
     }
-    // From the last heartbeat that reached the watchdog in time to the watchdog cycle that
-    // tripped (and wrote the relay): the limit is in watchdog periods, so this excludes our
-    // own polling delay, which stress-ng inflates.
-    const double ms = ms_between(b.proxy().last_forward_ns(), b.status().state_since_ns);
-    record(r, ms, tripped_for(b, TripReason::base_link_lost), "wrong trip reason");
+    // From the last valid heartbeat entering the watchdog's socket to the watchdog cycle
+    // that tripped (it opens the relay in the same cycle, microseconds later). The target is
+    // in watchdog periods, so our own polling of the line, which stress-ng inflates, is left
+    // out. The heartbeat entered the socket while the proxy's sendto ran: the reported time
+    // is from before the call (never short), the "never earlier" check from after it.
+    const WatchdogStatus st = b.status();
+    const std::int64_t sent_ns = b.proxy().last_forward_ns();
+    if (st.last_heartbeat_ns < sent_ns) {
+      // The last one forwarded was not the last one accepted: the start would be wrong.
+      record(r, NAN, false, "last forwarded heartbeat not accepted");
+    } else {
+      r.lower_ms.push_back(ms_between(b.proxy().last_forward_done_ns(), st.state_since_ns));
+      r.rx_ms.push_back(ms_between(sent_ns, st.last_heartbeat_ns));
+      record(r, ms_between(sent_ns, st.state_since_ns), tripped_for(b, TripReason::base_link_lost),
+             "wrong trip reason");
+    }
     b.proxy().set_fault(Fault::none);
   }
   return r;
@@ -125,7 +172,7 @@ Row heartbeat_loss(Bench& b, int n, const char* name, Fault fault, int delay_ms)
 Row control_fault(Bench& b, int n, const char* name, int sig, TripReason reason) {
   Row r = make_row(name, std::string("trip (") + to_string(reason) + ")", 50.0);
   for (int i = 0; i < n; ++i) {
-    if (!b.to_ready()) {
+    if (!set_up(b, r, [&] { return b.to_ready(); })) {
       record(r, NAN, false, "could not reach Ready");
       continue;
     }
@@ -143,7 +190,7 @@ Row control_fault(Bench& b, int n, const char* name, int sig, TripReason reason)
 Row watchdog_kill(Bench& b, int n) {
   Row r = make_row("SIGKILL of the watchdog", "hardware watchdog cuts drive power", 110.0);
   for (int i = 0; i < n; ++i) {
-    if (!b.to_ready()) {
+    if (!set_up(b, r, [&] { return b.to_ready(); })) {
       record(r, NAN, false, "could not reach Ready");
       continue;
     }
@@ -157,15 +204,37 @@ Row watchdog_kill(Bench& b, int n) {
   return r;
 }
 
-// A link fault that must change nothing: every injected datagram dropped and counted.
+// The drop classes (link_receiver.hpp) each injected datagram of a fault must land in.
+std::vector<RxResult> expected_drops(Fault fault) {
+  switch (fault) {
+    case Fault::corrupt:
+      return {RxResult::bad_mac};  // the MAC covers every byte but itself; same length
+    case Fault::duplicate:
+    case Fault::replay:
+      return {RxResult::replay};
+    case Fault::reorder:
+      return {RxResult::reorder};
+    case Fault::insert:
+      return {RxResult::truncated, RxResult::oversized, RxResult::bad_mac};
+    case Fault::masquerade:
+      return {RxResult::bad_mac, RxResult::wrong_type};  // another key; our status reflected
+    case Fault::wrong_car:
+      return {RxResult::wrong_car};
+    default:
+      return {};
+  }
+}
+
+// A link fault that must change nothing: every injected datagram dropped and counted in its
+// class, no other drop (a genuine heartbeat lost as well would be a side effect of the fault
+// that the row must not hide), no forged datagram accepted, still Ready.
 Row link_drop(Bench& b, Fault fault, double seconds, std::uint64_t& forged_accepted) {
   Row r =
       make_row(std::string("link: ") + to_string(fault), "dropped and counted, no state change");
-  if (!b.to_ready()) {
+  if (!set_up(b, r, [&] { return b.to_ready() && b.settle_in_ready(0.1); })) {
     record(r, NAN, false, "could not reach Ready");
     return r;
   }
-  b.sleep(0.1);
   const WatchdogStatus s0 = b.status();
   b.proxy().set_fault(fault, 0.3);
   b.sleep(seconds);
@@ -180,13 +249,31 @@ Row link_drop(Bench& b, Fault fault, double seconds, std::uint64_t& forged_accep
   // Every acceptance beyond the genuine datagrams would be a forged one getting through.
   const std::uint64_t forged = accepted > genuine + after ? accepted - genuine - after : 0;
   forged_accepted += forged;
+  const std::vector<RxResult> classes = expected_drops(fault);
+  std::uint64_t in_class = 0;
+  std::string other;
+  for (int i = static_cast<int>(RxResult::truncated); i < kRxResultCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const std::uint64_t n = s1.link_by_result[k] - s0.link_by_result[k];
+    if (n == 0) continue;
+    const auto result = static_cast<RxResult>(i);
+    if (std::find(classes.begin(), classes.end(), result) != classes.end()) {
+      in_class += n;
+    } else {
+      other += " " + std::to_string(n) + " " + to_string(result);
+    }
+  }
   r.trials = static_cast<int>(injected);
-  r.pass = b.state() == State::ready && forged == 0 && dropped >= injected && injected > 0;
-  char note[128];
-  std::snprintf(note, sizeof note, "(%llu injected, %llu dropped, %llu forged accepted)",
+  const bool ready = b.state() == State::ready;
+  r.pass = ready && forged == 0 && injected > 0 && in_class == injected && dropped == injected;
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "(%llu injected, %llu dropped: %llu as expected,%s other; %llu forged accepted)",
                 static_cast<unsigned long long>(injected), static_cast<unsigned long long>(dropped),
+                static_cast<unsigned long long>(in_class), other.empty() ? " no" : other.c_str(),
                 static_cast<unsigned long long>(forged));
   r.note = note;
+  if (!ready) r.note += " [" + b.describe() + "]";
   return r;
 }
 
@@ -197,7 +284,7 @@ Row heartbeat_gap(Bench& b, int n, int hold_ms, bool expect_trip) {
                 expect_trip ? "over" : "under");
   Row r = make_row(name, expect_trip ? "trip" : "no trip");
   for (int i = 0; i < n; ++i) {
-    if (!b.to_ready()) {
+    if (!set_up(b, r, [&] { return b.to_ready(); })) {
       record(r, NAN, false, "could not reach Ready");
       continue;
     }
@@ -220,7 +307,7 @@ Row control_freeze(Bench& b, int n, int freeze_ms, bool expect_trip) {
                 expect_trip ? "over" : "under");
   Row r = make_row(name, expect_trip ? "trip" : "no trip");
   for (int i = 0; i < n; ++i) {
-    if (!b.to_ready()) {
+    if (!set_up(b, r, [&] { return b.to_ready(); })) {
       record(r, NAN, false, "could not reach Ready");
       continue;
     }
@@ -318,6 +405,11 @@ int main(int argc, char** argv) {
   app.add_option("--standin", paths.standin_bin)->required();
   bool stop_only = false;
   app.add_flag("--stop-only", stop_only, "Only the base-station STOP row (debugging)");
+  bool link_only = false;
+  app.add_flag("--link-only", link_only, "Only the dropped-datagram link rows (debugging)");
+  int max_lost = UdpProxy::kDefaultMaxLostInARow;
+  app.add_option("--max-lost-in-a-row", max_lost,
+                 "Genuine heartbeats a corruption may destroy in a row (-1: no cap)");
   CLI11_PARSE(app, argc, argv);
   if (!crypto_init()) return 1;
   const int n = quick ? 3 : trials;
@@ -331,15 +423,23 @@ int main(int argc, char** argv) {
       finish(r);
       rows.push_back(std::move(r));
     };
+    b.proxy().set_max_lost_in_a_row(max_lost);
+    const auto link_rows = [&] {
+      for (Fault f : {Fault::corrupt, Fault::duplicate, Fault::reorder, Fault::insert,
+                      Fault::masquerade, Fault::wrong_car, Fault::replay}) {
+        add(link_drop(b, f, quick ? 1.0 : 5.0, forged));
+      }
+    };
+    if (link_only) {
+      link_rows();
+      throw std::runtime_error("--link-only: done");
+    }
     add(base_stop(b, quick ? 2 : n));
     if (stop_only) throw std::runtime_error("--stop-only: done");
     add(heartbeat_loss(b, n, "link: loss (all heartbeats)", Fault::drop_all, 0));
     // Longer than watchdog.link_max_age_s (0.25 s): every datagram arrives stale.
     add(heartbeat_loss(b, n, "link: delay (300 ms on every datagram)", Fault::delay, 300));
-    for (Fault f : {Fault::corrupt, Fault::duplicate, Fault::reorder, Fault::insert,
-                    Fault::masquerade, Fault::wrong_car, Fault::replay}) {
-      add(link_drop(b, f, quick ? 1.0 : 5.0, forged));
-    }
+    link_rows();
     add(control_fault(b, n, "control process SIGKILL", SIGKILL, TripReason::control_dead));
     add(control_fault(b, n, "control process SIGSTOP", SIGSTOP, TripReason::control_stopped));
     add(control_fault(b, n, "control heartbeat frozen", SIGUSR1, TripReason::control_frozen));
@@ -401,7 +501,9 @@ int main(int argc, char** argv) {
                            {"p99_ms", num(pct(r.ms, 0.99))},
                            {"max_ms", num(pct(r.ms, 1.0))},
                            {"limit_ms", num(r.limit_ms)},
-                           {"pass", r.pass}});
+                           {"pass", r.pass},
+                           {"setup_retries", r.setup_retries},
+                           {"note", r.note}});
   }
   std::printf("forged, replayed or reordered datagrams accepted: %llu\n",
               static_cast<unsigned long long>(forged));

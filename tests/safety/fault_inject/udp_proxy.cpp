@@ -54,16 +54,21 @@ void UdpProxy::set_fault(Fault f, double probability, int delay_ms) {
   injected_ = 0;
   genuine_ = 0;
   held_.clear();
+  delayed_.clear();  // what a delay fault still holds is lost with it, not delivered later
+  lost_in_a_row_ = 0;
 }
 
 bool UdpProxy::chance() {
   return std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < probability_;
 }
 
-void UdpProxy::to_car(const std::uint8_t* data, std::size_t len, bool genuine, std::int64_t now) {
+void UdpProxy::to_car(const std::uint8_t* data, std::size_t len, bool genuine, std::int64_t) {
+  const std::int64_t before = rt::monotonic_now_ns();
   if (back_.send_to(watchdog_, std::span(data, len)) && genuine) {
-    last_forward_ns_ = now;
+    last_forward_done_ns_ = rt::monotonic_now_ns();
+    last_forward_ns_ = before;
     ++genuine_;
+    lost_in_a_row_ = 0;
   }
 }
 
@@ -80,7 +85,9 @@ void UdpProxy::from_base(const std::uint8_t* data, std::size_t len, std::int64_t
       if (!chance()) to_car(data, len, true, now);
       break;
     case Fault::corrupt:
-      if (chance() && !bytes.empty()) {
+      if ((max_lost_in_a_row_ < 0 || lost_in_a_row_ < max_lost_in_a_row_) && chance() &&
+          !bytes.empty()) {
+        ++lost_in_a_row_;
         const auto bit = std::uniform_int_distribution<std::size_t>(0, len * 8 - 1)(rng_);
         bytes[bit / 8] = static_cast<std::uint8_t>(bytes[bit / 8] ^ (1U << (bit % 8)));
         ++injected_;

@@ -44,8 +44,18 @@ class UdpProxy {
   [[nodiscard]] std::uint64_t injected() const noexcept { return injected_.load(); }
   // Genuine base datagrams forwarded unaltered since the last set_fault.
   [[nodiscard]] std::uint64_t genuine() const noexcept { return genuine_.load(); }
-  // CLOCK_MONOTONIC of the last genuine base datagram forwarded unaltered to the watchdog.
+  // The last genuine base datagram forwarded unaltered to the watchdog entered its socket
+  // between these two CLOCK_MONOTONIC times (just before sendto, just after it returned).
   [[nodiscard]] std::int64_t last_forward_ns() const noexcept { return last_forward_ns_.load(); }
+  [[nodiscard]] std::int64_t last_forward_done_ns() const noexcept {
+    return last_forward_done_ns_.load();
+  }
+  // Faults that destroy genuine heartbeats (corruption) destroy at most this many in a row:
+  // two leave a 150 ms gap, well under the 250 ms timeout, so the row tests the drop and not
+  // a heartbeat loss. Uncapped, 30 % corruption at 20 Hz loses 4 or more in a row about once
+  // in 5 s, which trips the car (rightly) and makes the next heartbeat stale.
+  static constexpr int kDefaultMaxLostInARow = 2;
+  void set_max_lost_in_a_row(int n) noexcept { max_lost_in_a_row_ = n; }
 
  private:
   void run();
@@ -67,6 +77,9 @@ class UdpProxy {
   std::atomic<std::uint64_t> injected_{0};
   std::atomic<std::uint64_t> genuine_{0};
   std::atomic<std::int64_t> last_forward_ns_{0};
+  std::atomic<std::int64_t> last_forward_done_ns_{0};
+  std::atomic<int> max_lost_in_a_row_{kDefaultMaxLostInARow};  // negative: no cap
+  int lost_in_a_row_ = 0;
   std::vector<std::uint8_t> held_;
   struct Delayed {
     std::int64_t due_ns;
