@@ -35,7 +35,7 @@ fsae_strict_warnings(safety_control_standin)
 set_target_properties(safety_control_standin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 fsae_test(safety_process_tests
-  SOURCES process_test.cpp
+  SOURCES process_test.cpp basestation_button_test.cpp
   DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
   LABELS integration
   TIMEOUT 90)
