@@ -21,8 +21,8 @@ bool finite_estimate(const Estimate& e) {
          std::isfinite(e.heading_rad) && std::isfinite(e.speed_mps);
 }
 
-void start_run(ControlState& s, const Estimate& e) {
-  trajectory::start_progress(s.progress, e.position);
+void start_run(const ControlConfig& c, const map::Map& m, ControlState& s, const Estimate& e) {
+  trajectory::start_progress(m, c.progress, s.progress, e.position, e.heading_rad);
   s.heading_pid = {};
   s.stanley = {};
   s.stanley.output = s.steering;
@@ -94,7 +94,7 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
     s.latched_reasons = 0;
   }
   if (rising && s.mode != ControlMode::emergency && causes == 0 && m.waypoint_count > 0) {
-    start_run(s, e);
+    start_run(c, m, s, e);
   }
   const bool engaged = s.mode == ControlMode::following || s.mode == ControlMode::stopping;
   // Holding still needs its inputs: a stale link could lose the brake command. A fence post

@@ -1,5 +1,6 @@
 #include "control/trajectory/progress.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/controllers/angle.hpp"
@@ -34,9 +35,40 @@ void start_progress(ProgressState& s, const map::EnuPoint& car) {
   s.start = car;
 }
 
+// A car started on a lap stands roughly along it; 45 degrees tells the segment it is on from
+// the one coming back the other way in a hairpin (180 degrees) or crossing it (90).
+constexpr double kStartAlignCos = 0.7071;
+
+void start_progress(const map::Map& m, const ProgressConfig& c, ProgressState& s,
+                    const map::EnuPoint& car, double heading_rad) {
+  start_progress(s, car);
+  const std::size_t n = m.waypoint_count;
+  if (!m.closed || n < 2) return;
+  const map::EnuPoint forward{std::sin(heading_rad), std::cos(heading_rad)};
+  double best_m = c.pass_capture_m;
+  for (std::size_t i = 0; i < n; ++i) {
+    const map::EnuPoint a = m.waypoints[i].pos, b = m.waypoints[(i + 1) % n].pos;
+    const double de = b.east_m - a.east_m, dn = b.north_m - a.north_m;
+    const double len2 = de * de + dn * dn;
+    if (len2 <= 0.0 ||
+        de * forward.east_m + dn * forward.north_m <= kStartAlignCos * std::sqrt(len2)) {
+      continue;
+    }
+    double u = ((car.east_m - a.east_m) * de + (car.north_m - a.north_m) * dn) / len2;
+    u = std::clamp(u, 0.0, 1.0);
+    const double d = distance_m(car, {a.east_m + u * de, a.north_m + u * dn});
+    if (d < best_m) best_m = d, s.next = (i + 1) % n;
+  }
+  s.first = s.next;
+}
+
 map::EnuPoint previous_point(const map::Map& m, const ProgressState& s) {
   if (s.next > 0) return m.waypoints[s.next - 1].pos;
-  if (m.closed && s.laps > 0 && m.waypoint_count > 0) return m.waypoints[m.waypoint_count - 1].pos;
+  // Heading for the first waypoint on a lap, having come round from the last one (a later lap,
+  // or a run that started elsewhere on the lap).
+  if (m.closed && (s.laps > 0 || s.first != 0) && m.waypoint_count > 0) {
+    return m.waypoints[m.waypoint_count - 1].pos;
+  }
   return s.start;
 }
 
@@ -58,11 +90,11 @@ void update_progress(const map::Map& m, const ProgressConfig& c, ProgressState& 
       ++s.next;
     } else if (m.closed) {
       s.next = 0;
-      ++s.laps;
     } else {
       s.finished = true;
       return;
     }
+    if (s.next == s.first) ++s.laps;
   }
 }
 

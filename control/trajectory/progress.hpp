@@ -29,15 +29,27 @@ struct ProgressState {
   bool finished = false;
   // Where the car was when the run started: the "previous waypoint" of the first one.
   map::EnuPoint start{};
+  // The waypoint the run started heading for; on a lap map a lap is counted each time the car
+  // comes back to it.
+  std::size_t first = 0;
   std::uint32_t reached_in_radius = 0;
   std::uint32_t passed_outside_radius = 0;
 };
 
 void start_progress(ProgressState& s, const map::EnuPoint& car);
 
+// The start of a run on a map: an open map is driven from its first waypoint. On a lap map the
+// car may stand anywhere on the lap (after recording it, where the recording stopped, often a
+// little beyond the first waypoint): the run heads for the end of the route segment nearest
+// the car among those within pass_capture_m running within 45 degrees of its heading, so the
+// car drives on round the lap instead of turning back for a waypoint just behind it. Off the
+// route, or with no such segment, it heads for the first waypoint.
+void start_progress(const map::Map& m, const ProgressConfig& c, ProgressState& s,
+                    const map::EnuPoint& car, double heading_rad);
+
 // Advances past every waypoint the car has reached or passed (at most the map's length per
-// call). After the last waypoint an open map is finished; a closed one wraps to the first and
-// counts a lap.
+// call). After the last waypoint an open map is finished; a closed one wraps to the first, and
+// counts a lap on coming back to the waypoint the run started heading for.
 void update_progress(const map::Map& m, const ProgressConfig& c, ProgressState& s,
                      const map::EnuPoint& car);
 

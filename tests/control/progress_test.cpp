@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "control/controllers/angle.hpp"
 #include "tests/control/kinematic_car.hpp"
@@ -102,6 +103,52 @@ TEST(ControlProgress, OpenMapFinishesClosedMapCountsLaps) {
   EXPECT_EQ(s.laps, 1U);
   EXPECT_EQ(s.next, 2U);
   EXPECT_EQ(previous_point(*lap, s).east_m, 10.0);
+}
+
+// After recording a lap the car stands where the recording stopped, a little past the first
+// waypoint: the run must drive on round the lap, not turn back for the waypoint behind it.
+TEST(ControlProgress, ARunOnALapStartsAtTheSegmentTheCarIsOn) {
+  auto lap = route({{0, 10}, {10, 10}, {10, 0}, {0, 0}}, true);
+  const double east = std::numbers::pi / 2, west = 3 * std::numbers::pi / 2;
+  ProgressState s;
+  start_progress(*lap, kConfig, s, {2.65, 10}, east);
+  EXPECT_EQ(s.next, 1U);
+  EXPECT_EQ(previous_point(*lap, s).east_m, 0.0);
+  // Facing the other way, the segment under the car runs backwards, the one 7.35 m away runs
+  // square to the car, and the one running its way is 10 m off, beyond the 8 m capture: so the
+  // first waypoint it is.
+  start_progress(*lap, kConfig, s, {2.65, 10}, west);
+  EXPECT_EQ(s.next, 0U);
+  // 45 degrees (written again here) off the segment's direction, just inside and just outside.
+  const double deg = std::numbers::pi / 180;
+  start_progress(*lap, kConfig, s, {2.65, 10}, east - 44.9 * deg);
+  EXPECT_EQ(s.next, 1U);
+  start_progress(*lap, kConfig, s, {2.65, 10}, east - 45.1 * deg);
+  EXPECT_EQ(s.next, 0U);
+  // The capture distance (8 m, written again here), just inside and just outside.
+  start_progress(*lap, kConfig, s, {5, 10 + 7.99}, east);
+  EXPECT_EQ(s.next, 1U);
+  start_progress(*lap, kConfig, s, {5, 10 + 8.01}, east);
+  EXPECT_EQ(s.next, 0U);
+  // An open map is driven from its start, wherever the car stands.
+  auto open = route({{0, 10}, {10, 10}, {10, 0}});
+  start_progress(*open, kConfig, s, {2.65, 10}, east);
+  EXPECT_EQ(s.next, 0U);
+}
+
+TEST(ControlProgress, ALapStartedMidwayCountsOnComingBackToItsFirstWaypoint) {
+  auto lap = route({{0, 10}, {10, 10}, {10, 0}, {0, 0}}, true);
+  ProgressState s;
+  start_progress(*lap, kConfig, s, {2.65, 10}, std::numbers::pi / 2);
+  for (const EnuPoint p : {EnuPoint{10, 10}, EnuPoint{10, 0}, EnuPoint{0, 0}}) {
+    update_progress(*lap, kConfig, s, p);
+  }
+  EXPECT_EQ(s.next, 0U);
+  EXPECT_EQ(s.laps, 0U) << "wrapping to the first waypoint is not yet a lap";
+  EXPECT_EQ(previous_point(*lap, s).north_m, 0.0) << "coming from the last waypoint";
+  update_progress(*lap, kConfig, s, {0, 10});
+  EXPECT_EQ(s.next, 1U);
+  EXPECT_EQ(s.laps, 1U);
 }
 
 TEST(ControlProgress, EmptyMapIsFinished) {

@@ -86,9 +86,13 @@ struct Recording {
   std::vector<cm::EnuPoint> true_path;
 };
 
-Recording record_lap(const sim::Scenario& scenario, const Settings& s) {
-  SimDrive drive(scenario, {{0, 0}, {2.0, s.record_speed_mps}}, false);
-  Navigator nav(s, scenario);
+// The ghost drives one lap at the recording speed from the start line while the recorder takes
+// our fused position, then stops the car where the lap ends (back at the start on a lap). The
+// world goes on from there for the drive: the GPS error the drive sees is the recording's,
+// continued, not a replay of the same sequence (a second world from the same seed would repeat
+// the recording's bias at the same times and hide most of what a map recorded earlier costs).
+Recording record_lap(SimDrive& drive, Navigator& nav, const sim::Scenario& scenario,
+                     const Settings& s) {
   DriveEvents ev;
   nav.attach(ev);
   cm::MapRecorder recorder(s.control.recording);
@@ -121,8 +125,18 @@ Recording record_lap(const sim::Scenario& scenario, const Settings& s) {
     last_e = e.east_m, last_n = e.north_m;
     if (driven >= lap_m - 0.5 * s.control.recording.spacing_m) done = true;
   };
+  ev.driver = [&](std::int64_t, drivers::lowlevel::ActuatorCommand& cmd) {
+    if (!done) return false;  // the ghost drives
+    cmd = {};
+    cmd.brake_cmd = 160;
+    return true;
+  };
   const double end_s = 8.0 + lap_m / s.record_speed_mps * 1.2;
-  drive.run_until(static_cast<std::int64_t>(end_s * 1e9), ev);
+  for (double t_s = 0.1; t_s < end_s + 10.0; t_s += 0.1) {
+    drive.run_until(static_cast<std::int64_t>(t_s * 1e9), ev);
+    const sim::VehicleState& v = drive.world().vehicle().state();
+    if (done && std::hypot(v.vx_mps, v.vy_mps) < 0.01) break;
+  }
   recorder.stop();
   auto m = std::make_unique<cm::Map>(recorder.map());
   m->closed = scenario.track.closed();
@@ -154,7 +168,9 @@ struct DriveFigures {
   std::size_t waypoints = 0;
 };
 
-DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const Recording& rec,
+// Control drives the recorded map from where the recording stopped, engaged 2 s later (the
+// operator loads the map and starts the run).
+DriveFigures drive_lap(SimDrive& drive, Navigator& nav, const Settings& s, const Recording& rec,
                        control::LateralController lateral, double time_limit_s) {
   const cm::Map& recorded = *rec.map;
   std::vector<cm::EnuPoint> chords;
@@ -164,11 +180,8 @@ DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const R
   cfg.lateral = lateral;
   auto prepared = std::make_unique<control::PreparedMap>();
   control::prepare_map(recorded, cfg.speed, *prepared);
-  Frames frames{
-      estimation::GeoFrame({scenario.datum_lat_deg, scenario.datum_lon_deg, scenario.datum_alt_m}),
-      cm::LocalFrame(recorded.datum)};
-  SimDrive drive(scenario, {{0, 0}}, false);
-  Navigator nav(s, scenario);
+  const Frames frames{drive.frame(), cm::LocalFrame(recorded.datum)};
+  const std::int64_t start_ns = drive.world().now_ns();
   DriveEvents ev;
   nav.attach(ev);
   control::ControlState state;
@@ -190,7 +203,7 @@ DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const R
     in.estimate.stale = e.stale();
     in.sensors = {e.gps_stale, e.imu_stale, false};
     in.gate.driving_allowed = true;
-    in.engage = static_cast<double>(t) * 1e-9 >= 6.0 && !f.finished;
+    in.engage = t - start_ns >= 2'000'000'000 && !f.finished;
     const auto t0 = Clock::now();
     out = control::control_step(cfg, *prepared, state, in);
     f.step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
@@ -234,7 +247,7 @@ DriveFigures drive_lap(const sim::Scenario& scenario, const Settings& s, const R
     if (cmd.brake_cmd > 0) cmd.throttle_cmd = 0;
     return true;
   };
-  drive.run_until(static_cast<std::int64_t>(time_limit_s * 1e9), ev);
+  drive.run_until(start_ns + static_cast<std::int64_t>(time_limit_s * 1e9), ev);
   if (xn > 0) {
     f.xtrack_rms = std::sqrt(xt2 / static_cast<double>(xn));
     f.xtrack_map_rms = std::sqrt(xm2 / static_cast<double>(xn));
@@ -293,11 +306,14 @@ int run(int argc, char** argv) {
       scenario.gps = rtk ? sim::rtk_gps_profile() : sim::gps_profile_section().defaults();
       std::fprintf(stderr, "fsae-bench-drive: %s, %s GPS: recording a lap\n", name.c_str(),
                    rtk ? "RTK" : "consumer");
-      const Recording recorded = record_lap(scenario, settings);
       const double limit_s = 10.0 + scenario.track.length_m() / 2.0;
       for (const auto lateral :
            {control::LateralController::heading_pid, control::LateralController::stanley}) {
-        const DriveFigures f = drive_lap(scenario, settings, recorded, lateral, limit_s);
+        // Each controller gets the same mission: the world and the recording are deterministic.
+        SimDrive drive(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, false);
+        Navigator nav(settings, scenario);
+        const Recording recorded = record_lap(drive, nav, scenario, settings);
+        const DriveFigures f = drive_lap(drive, nav, settings, recorded, lateral, limit_s);
         all_steps.insert(all_steps.end(), f.step_us.begin(), f.step_us.end());
         std::printf(
             "%-11s %-11s %-8s %6.2f %6.2f %7.2f %6.3f %6.2f %6.2f %6.1f %6.2f %6.2f %7.2f %5zu%s\n",
