@@ -29,6 +29,12 @@ function(fsae_executable name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   fsae_strict_warnings(${name})
+  if(FSAE_SANITIZED)
+    # A main parses its command line once and calls into the libraries, so optimising it buys no
+    # test time, while CLI11's header-only App made each main the slowest compile of the TSan
+    # build (12-21 s at -O1, 2026-12-14). The libraries it links keep the build type's -O level.
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
 endfunction()
 
 # fsae_test(NAME SOURCES... DEPS ... LABELS unit|integration [PREFIX p] [TIMEOUT s]) : a GoogleTest binary registered
@@ -38,6 +44,16 @@ function(fsae_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   fsae_strict_warnings(${name})
+  # gtest.h and gmock.h are parsed once per build into one precompiled header that every test
+  # binary reuses: about 2 s of each of the ~100 test sources' compile time (measured
+  # 2026-12-14). A test source whose flags make the header unusable compiles it as text.
+  if(NOT TARGET fsae_gtest_pch)
+    add_library(fsae_gtest_pch OBJECT ${PROJECT_SOURCE_DIR}/tests/support/gtest_pch.cpp)
+    target_link_libraries(fsae_gtest_pch PRIVATE GTest::gtest GTest::gmock)
+    fsae_strict_warnings(fsae_gtest_pch)
+    target_precompile_headers(fsae_gtest_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  endif()
+  target_precompile_headers(${name} REUSE_FROM fsae_gtest_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
