@@ -45,10 +45,11 @@ const config::Section<RoadEdgeParams>& road_edge_section() {
           config::integer("fold_points", &P::fold_points, "points", 3, 64, 20,
                           "Points past a break that, smooth as road on a new slope, make it the "
                           "crown crossed obliquely rather than an edge"),
-          config::real("min_slope_change", &P::min_slope_change, "", 0.0, 1.0, 0.01,
-                       "A smooth verge tilting away by at least this is located by the crossing"),
-          config::real("crossing_search_m", &P::crossing_search_m, "m", 0.0, 5.0, 0.5,
-                       "How far inwards of the seen break the crossing may put the edge"),
+          // Beyond the paper: the edge is placed by a change point (change_point.hpp) between
+          // the road points before the break and this many verge points after it; 12 points
+          // are about 0.7 m of verge at 14 m range and 0.25 deg (grass-road, 2026-12-14).
+          config::integer("verge_points", &P::verge_points, "points", 4, 48, 12,
+                          "Points past the break that the edge's change point sees as verge"),
           config::real("allowed_variation_m", &P::allowed_variation_m, "m", 0.05, 10.0, 1.5,
                        "A break this far from the tracked edge gives way to one nearer it"),
           config::integer("min_points", &P::min_points, "points", 3, 1000, 20,

@@ -26,8 +26,7 @@ struct RoadEdgeParams {
   int break_confirm_points;
   int resume_points;
   int fold_points;
-  double min_slope_change;
-  double crossing_search_m;
+  int verge_points;
   double allowed_variation_m;
   int min_points;
   double kf_q_pos;

@@ -4,9 +4,15 @@
 #include <cmath>
 
 #include "estimation/angles.hpp"
+#include "estimation/road_edges/change_point.hpp"
 #include "estimation/road_edges/line_fit.hpp"
 
 namespace fsae::estimation {
+
+namespace {
+// Fewest points on either side of a change-point split: a line through fewer says little.
+constexpr std::size_t kMinChangePointPart = 4;
+}  // namespace
 
 RoadEdgeDetector::RoadEdgeDetector(const RoadEdgeParams& params)
     : params_(params),
@@ -150,27 +156,28 @@ std::size_t RoadEdgeDetector::grow(std::size_t n, std::size_t seed_begin, Side s
         continue;
       }
       in_break = true;
+      // The break is seen at the first point clear of the road's line; the edge itself is where
+      // the surface changes, at or inwards of it (change_point.hpp), among the road points
+      // before it and the verge points after.
+      std::array<double, kMaxChangePointRun> xs{}, ys{};
+      std::size_t m = 0, k_break = 0;
+      const auto back = static_cast<std::ptrdiff_t>(params_.fit_window_points);
+      const std::ptrdiff_t inner_end = right ? static_cast<std::ptrdiff_t>(seed_begin)
+                                             : static_cast<std::ptrdiff_t>(seed_begin + s - 1);
+      std::ptrdiff_t j = i - back * di;
+      if ((j - inner_end) * di < 0) j = inner_end;  // not inwards of the seed
+      const std::ptrdiff_t last = i + params_.verge_points * di;
+      for (; inside(j) && m < xs.size(); j += di) {
+        if (j == i) k_break = m;
+        const Planar& q = work_[static_cast<std::size_t>(j)];
+        xs[m] = sign * q.lateral_m, ys[m] = q.height_m;
+        ++m;
+        if (j == last) break;
+      }
+      const std::size_t k = most_likely_split(xs, ys, m, 0, k_break, kMinChangePointPart,
+                                              params_.break_residual_m / params_.break_sigmas);
       double edge_lateral = 0.5 * (work_[last_inlier].lateral_m + p.lateral_m);
-      // A verge that tilts away from the road's camber leaves the line gradually and is seen
-      // late; where the verge's own line (through the points from here on) is smooth and has
-      // a slope of its own, it meets the road's line at the edge.
-      LineFit verge;
-      for (std::ptrdiff_t j = i, k = 0; k < params_.break_window_points && inside(j);
-           j += di, ++k) {
-        verge.add(work_[static_cast<std::size_t>(j)].lateral_m,
-                  work_[static_cast<std::size_t>(j)].height_m);
-      }
-      const double dslope = verge.slope() - fit.slope();
-      const double road_rms =
-          std::max(params_.break_residual_m / params_.break_sigmas, fit.residual_rms());
-      if (verge.count() >= 4 && std::fabs(dslope) >= params_.min_slope_change &&
-          verge.residual_rms() <= params_.break_sigmas * road_rms) {
-        const double cross = (fit.intercept() - verge.intercept()) / dslope;
-        if (sign * (edge_lateral - cross) >= 0 &&
-            sign * (edge_lateral - cross) <= params_.crossing_search_m) {
-          edge_lateral = cross;  // only ever inwards of where the break was seen
-        }
-      }
+      if (k < m && k > 0) edge_lateral = sign * 0.5 * (xs[k - 1] + xs[k]);
       const double edge = sign * edge_lateral;
       if (edge >= params_.min_lateral_m && edge <= params_.max_lateral_m &&
           p.forward_m <= params_.max_forward_m && found < kMaxBreaks) {
@@ -256,14 +263,20 @@ RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
       const Break chosen_break = breaks[pick];
       const double chosen = chosen_break.distance_m;
       t.forward_m = chosen_break.forward_m;
+      t.measured_m = chosen;
       // Gate the measurement on the track: a verge at road level for a stretch is seen late
       // now and then, and one such scan must not drag the edge out. Persistent disagreement is
       // a real change (the road widens): the track restarts at the measurement.
       const double gate = std::max(
           params_.gate_m, 3.0 * std::sqrt(t.p00 + params_.kf_r_pos_m * params_.kf_r_pos_m));
-      const bool restart = t.last_detect_ns < 0 || t.rejected >= params_.reacquire_scans;
+      // Only disagreement that agrees with itself is a new edge: gated-out measurements that
+      // scatter (grass at road level read late, a break on a bin) must not restart the track.
+      const bool agrees = t.rejected > 0 && std::fabs(chosen - t.rejected_m) <= params_.gate_m;
+      const bool restart =
+          t.last_detect_ns < 0 || (agrees && t.rejected >= params_.reacquire_scans);
       if (!restart && std::fabs(chosen - t.pos) > gate) {
-        ++t.rejected;
+        t.rejected = agrees ? t.rejected + 1 : 1;
+        t.rejected_m = chosen;
         continue;
       }
       t.rejected = 0;
@@ -300,6 +313,7 @@ EdgeEstimate RoadEdgeDetector::to_estimate(const Tracker& t, std::int64_t now_ns
             now_ns - t.last_detect_ns > static_cast<std::int64_t>(params_.stale_after_s * 1e9);
   e.layer = t.layer;
   e.forward_m = t.forward_m;
+  e.measured_m = t.measured_m;
   return e;
 }
 

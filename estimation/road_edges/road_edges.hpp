@@ -11,15 +11,19 @@
 //  3. The fit grows point by point to each side separately (roads have cross-fall); the break
 //     test uses the line through the last fit_window_points road points. A point
 //     whose residual from the line exceeds max(break_residual_m, break_sigmas x RMS) leaves the
-//     road; break_confirm_points such points among break_window_points mark a break (the edge
-//     lies halfway between the last road point and the first off one, or, for a smooth verge
-//     tilting away from the camber, where its own line crosses the road's). Where the road's
+//     road; break_confirm_points such points among break_window_points mark a break. The edge
+//     is then placed by a change point (change_point.hpp) over the road points before the
+//     break and verge_points after it: the split into two lines, each with its own scatter,
+//     that is the most likely, so a verge that leaves the road's line gradually (grass near
+//     the road's level, a smooth verge tilting away) is located where its surface begins, not
+//     where it first clears the threshold. Where the road's
 //     line resumes after a break (resume_points in a row), the break was an obstacle or a hole.
 //     Grass scatters the points, a curb steps them: both break the line. Growth stops at |slope| >
 //     cutoff_slope or max_lateral_m.
 //  4. The tracked edge (a Kalman filter of lateral position and velocity, paper eq. 6) is the
 //     prior: a first break more than allowed_variation_m from it gives way to a later break
-//     nearer it, as the paper's heuristics did with correlation peaks and dips.
+//     nearer it, as the paper's heuristics did with correlation peaks and dips. A track restarts
+//     only on reacquire_scans gated-out detections that agree with each other.
 // Pure, allocation-free after construction, time passed in.
 
 #include <array>
@@ -51,6 +55,7 @@ struct EdgeEstimate {
   double sigma_m = 0;
   double lateral_velocity_mps = 0;  // the edge moving outwards positive
   double forward_m = 0;             // how far ahead the last detection lay
+  double measured_m = 0;            // the last detection itself, before the filter
   bool detected_this_scan = false;
   bool stale = true;  // not detected within stale_after_s (or never)
   int layer = -1;     // the layer of the last detection
@@ -87,7 +92,9 @@ class RoadEdgeDetector {
     std::int64_t last_detect_ns = -1;
     int layer = -1;
     double forward_m = 0;
-    int rejected = 0;  // consecutive measurements outside the gate
+    double measured_m = 0;
+    int rejected = 0;       // consecutive measurements outside the gate that agree with each other
+    double rejected_m = 0;  // the last of them
     bool detected = false;
   };
   struct Break {

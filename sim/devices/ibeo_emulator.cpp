@@ -253,7 +253,7 @@ void IbeoEmulator::poll(std::int64_t now_ns, const TruthHistory& truth, std::str
 void IbeoEmulator::emit_scan(std::int64_t start_ns, std::int64_t end_ns, const Truth& t,
                              std::string& out) {
   const double resolution = p_.resolution_deg * scan_hz() / 12.5;
-  caster_.scan({t.east_m, t.north_m, t.yaw_rad}, resolution, rng_, hits_);
+  caster_.scan({t.east_m, t.north_m, t.yaw_rad, t.pitch_rad, t.roll_rad}, resolution, rng_, hits_);
   const std::size_t n = std::min<std::size_t>(hits_.size(), 65535);
   std::string s;
   le16(s, scan_number_++);
@@ -294,7 +294,7 @@ void IbeoEmulator::emit_objects(std::int64_t start_ns, const Truth& t, std::stri
     if (h.obstacle >= 0) seen[static_cast<std::size_t>(h.obstacle)] = true;
   }
   double le = 0, ln = 0, lu = 0;
-  caster_.origin({t.east_m, t.north_m, t.yaw_rad}, le, ln, lu);
+  caster_.origin({t.east_m, t.north_m, t.yaw_rad, t.pitch_rad, t.roll_rad}, le, ln, lu);
   const double yaw = t.yaw_rad + p_.mount_yaw_deg * kDeg;
   const double c = std::cos(yaw), s = std::sin(yaw);
   const auto to_lidar = [&](double e, double n, double& x, double& y) {

@@ -18,12 +18,23 @@ LidarRaycaster::LidarRaycaster(const LidarParams& params, const Track& track,
                                std::vector<Obstacle> obstacles)
     : p_(params), track_(track), obstacles_(std::move(obstacles)) {}
 
+void body_to_enu(const CarPose& car, double bx, double by, double bz, double& e, double& n,
+                 double& u) {
+  const double cy = std::cos(car.yaw_rad), sy = std::sin(car.yaw_rad);
+  const double cp = std::cos(car.pitch_rad), sp = std::sin(car.pitch_rad);
+  const double cr = std::cos(car.roll_rad), sr = std::sin(car.roll_rad);
+  e = cy * cp * bx + (cy * sp * sr - sy * cr) * by + (cy * sp * cr + sy * sr) * bz;
+  n = sy * cp * bx + (sy * sp * sr + cy * cr) * by + (sy * sp * cr - cy * sr) * bz;
+  u = -sp * bx + cp * sr * by + cp * cr * bz;
+}
+
 void LidarRaycaster::origin(const CarPose& car, double& e, double& n, double& u) const {
-  const double c = std::cos(car.yaw_rad), s = std::sin(car.yaw_rad);
-  e = car.east_m + c * p_.mount_x_m - s * p_.mount_y_m;
-  n = car.north_m + s * p_.mount_x_m + c * p_.mount_y_m;
+  double de = 0, dn = 0, du = 0;
+  body_to_enu(car, p_.mount_x_m, p_.mount_y_m, p_.mount_z_m, de, dn, du);
   const auto w = track_.locate(car.east_m, car.north_m);
-  u = track_.height_m(w, car.east_m, car.north_m) + p_.mount_z_m;
+  e = car.east_m + de;
+  n = car.north_m + dn;
+  u = track_.height_m(w, car.east_m, car.north_m) + du;
 }
 
 bool LidarRaycaster::cast(double e, double n, double u, double de, double dn, double du,
@@ -109,7 +120,7 @@ void LidarRaycaster::scan(const CarPose& car, double resolution_deg, Rng& rng,
   double e = 0, n = 0, u = 0;
   origin(car, e, n, u);
   const double pitch = p_.mount_pitch_deg * kDeg;
-  const double yaw0 = car.yaw_rad + p_.mount_yaw_deg * kDeg;
+  const double mount_yaw = p_.mount_yaw_deg * kDeg;
   const auto steps =
       static_cast<int>(std::floor((p_.start_angle_deg - p_.end_angle_deg) / resolution_deg + 1e-9));
   for (int i = 0; i <= steps; ++i) {
@@ -121,10 +132,13 @@ void LidarRaycaster::scan(const CarPose& car, double resolution_deg, Rng& rng,
       const double lz = std::sin(el);
       const double mx = lx * std::cos(pitch) + lz * std::sin(pitch);
       const double mz = lz * std::cos(pitch) - lx * std::sin(pitch);
-      const double de = mx * std::cos(yaw0) - ly * std::sin(yaw0);
-      const double dn = mx * std::sin(yaw0) + ly * std::cos(yaw0);
+      // The mount's yaw on the body, then the body's attitude.
+      const double bx = mx * std::cos(mount_yaw) - ly * std::sin(mount_yaw);
+      const double by = mx * std::sin(mount_yaw) + ly * std::cos(mount_yaw);
+      double de = 0, dn = 0, du = 0;
+      body_to_enu(car, bx, by, mz, de, dn, du);
       LidarHit hit;
-      if (!cast(e, n, u, de, dn, mz, hit)) continue;
+      if (!cast(e, n, u, de, dn, du, hit)) continue;
       hit.layer = layer;
       hit.angle_rad = a;
       hit.range_m = std::max(p_.range_min_m, hit.range_m + gaussian(rng, p_.range_noise_m));

@@ -25,9 +25,17 @@ struct LidarHit {
   int obstacle = -1;  // index into the scenario's obstacles
 };
 
+// The body's attitude as the truth (and so the IMU) has it: x forward, y left, z up,
+// enu_from_body = Rz(yaw) Ry(pitch) Rx(roll). The lidar is bolted to the same body, so the
+// roll and pitch the IMU reports on a cambered road tilt its scan planes too.
 struct CarPose {
   double east_m = 0, north_m = 0, yaw_rad = 0;
+  double pitch_rad = 0, roll_rad = 0;
 };
+
+// A body-frame vector in ENU: Rz(yaw) Ry(pitch) Rx(roll), as the IMU emulator's.
+void body_to_enu(const CarPose& car, double bx, double by, double bz, double& e, double& n,
+                 double& u);
 
 inline constexpr int kLidarLayers = 4;
 inline constexpr double kLayerElevationDeg[kLidarLayers] = {-1.2, -0.4, 0.4, 1.2};

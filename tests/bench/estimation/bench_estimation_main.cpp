@@ -136,8 +136,14 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
   return f;
 }
 
+struct EdgeRow {
+  double t_s, estimate_m, measured_m, true_m, forward_m;
+  int left, layer;
+};
+
 struct EdgeFigures {
   std::vector<double> err_m;
+  std::vector<EdgeRow> rows;
   std::vector<double> scan_us;
   std::size_t scans = 0, detections = 0, hidden = 0;
 };
@@ -167,15 +173,22 @@ EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, doubl
     f.scan_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     ++f.scans;
     if (static_cast<double>(in.time_ns) * 1e-9 < 3.0) return;  // moving, filters settled
+    // The scan was cast at the pose of the middle of its rotation (sent when it ends).
+    const std::int64_t mid_ns =
+        (scan.start_time_unix_ns + scan.end_time_unix_ns) / 2 - scenario.utc_start_ns;
+    const sim::Truth& pose = drive.world().truth().at_or_before(mid_ns);
     for (const auto* side : {&e.left, &e.right}) {
       if (!side->detected_this_scan) continue;
-      const TrueEdges truth = true_edges(drive.world(), side->forward_m);
+      const TrueEdges truth = true_edges(drive.world(), pose, side->forward_m);
       const bool left = side == &e.left;
       if (!(left ? truth.left_visible : truth.right_visible)) {
         ++f.hidden;
         continue;
       }
       f.err_m.push_back(side->distance_m - (left ? truth.left_m : truth.right_m));
+      f.rows.push_back({static_cast<double>(in.time_ns) * 1e-9, side->distance_m, side->measured_m,
+                        left ? truth.left_m : truth.right_m, side->forward_m, left ? 1 : 0,
+                        side->layer});
       ++f.detections;
     }
   };
@@ -217,6 +230,8 @@ int run(int argc, char** argv) {
   app.add_flag("--quick", quick, "Shorter drives (a smoke test)");
   app.add_flag("--json", json, "End with one line of JSON figures");
   app.add_option("--scenarios", scenarios, "Folder of the scenario files");
+  std::string csv_dir;
+  app.add_option("--csv-dir", csv_dir, "Write the figures' series as CSV files into this folder");
   // The estimators' parameters come from config (--config, --set); only the vehicle geometry
   // (wheelbase, where the GPS sits) is taken from each scenario's car.
   fsae::config::CliOptions config_options;
@@ -267,6 +282,16 @@ int run(int argc, char** argv) {
   const EdgeFigures curb =
       run_edges(sim::load_scenario(scenarios + "/curb-road.toml"), params, 5.0, edge_s);
   const MeanSd g = mean_sd(grass.err_m), c = mean_sd(curb.err_m);
+  if (!csv_dir.empty()) {
+    for (const auto& [name, ef] : {std::pair{"grass", &grass}, std::pair{"curb", &curb}}) {
+      std::FILE* out = std::fopen((csv_dir + "/edges_" + name + ".csv").c_str(), "w");
+      std::fprintf(out, "t_s,left,estimate_m,measured_m,true_m,forward_m,layer\n");
+      for (const EdgeRow& r : ef->rows)
+        std::fprintf(out, "%.3f,%d,%.4f,%.4f,%.4f,%.3f,%d\n", r.t_s, r.left, r.estimate_m,
+                     r.measured_m, r.true_m, r.forward_m, r.layer);
+      std::fclose(out);
+    }
+  }
   std::printf(
       "\nRoad-edge lateral error (m), detected - true (paper: 0.06 +- 0.31 grassed, "
       "0.10 +- 0.16 curbed)\n");

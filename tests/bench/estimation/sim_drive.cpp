@@ -7,6 +7,7 @@
 #include "drivers/lowlevel/lowlevel_encoder.hpp"
 #include "drivers/xsens/xsens_params.hpp"
 #include "estimation/from_drivers/sensor_adapters.hpp"
+#include "sim/devices/lidar_raycast.hpp"
 
 namespace fsae::bench {
 namespace {
@@ -155,27 +156,37 @@ bool hidden_by_obstacle(const sim::Scenario& scenario, double e0, double n0, dou
 
 }  // namespace
 
-TrueEdges true_edges(const sim::SimWorld& world, double forward_m) {
-  const sim::VehicleState& s = world.vehicle().state();
+TrueEdges true_edges(const sim::SimWorld& world, const sim::Truth& pose, double forward_m) {
   const sim::LidarParams& lp = world.scenario().lidar;
-  const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
-  // The lidar, then the point `forward_m` ahead of it along the car's axis.
-  const double le = s.x_m + c * lp.mount_x_m - sn * lp.mount_y_m;
-  const double ln = s.y_m + sn * lp.mount_x_m + c * lp.mount_y_m;
-  const double pe = le + c * forward_m, pn = ln + sn * forward_m;
+  const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
+  // The lidar (on the body as it rolls with the camber), then the point `forward_m` ahead of
+  // it along the car's axis.
+  double de = 0, dn = 0, du = 0;
+  sim::body_to_enu({pose.east_m, pose.north_m, pose.yaw_rad, pose.pitch_rad, pose.roll_rad},
+                   lp.mount_x_m, lp.mount_y_m, lp.mount_z_m, de, dn, du);
+  const double le = pose.east_m + de, ln = pose.north_m + dn;
   const sim::Track& track = world.scenario().track;
-  const sim::TrackWhere w = track.locate(pe, pn);
-  const sim::TrackPoint& seg = track.points()[w.segment];
-  // The road's left normal there; edges are offset from the centre line along it.
-  const double ne = -std::sin(w.heading_rad), nn = std::cos(w.heading_rad);
-  const double ce = pe - w.offset_m * ne, cn = pn - w.offset_m * nn;
-  const double left_e = ce + seg.left_m * ne, left_n = cn + seg.left_m * nn;
-  const double right_e = ce - seg.right_m * ne, right_n = cn - seg.right_m * nn;
-  // Lateral coordinates in the car's frame (left positive) relative to the lidar.
-  const double car_left_e = -sn, car_left_n = c;
+  // Each edge where the car's lateral line `forward_m` ahead crosses it: Newton's method on
+  // the signed offset from the centre line, which changes with the lateral position at the
+  // cosine of the road's heading relative to the car (in a bend the road's normal there is not
+  // the car's lateral, so the edge offset along the road's normal would read short).
+  const auto crossing = [&](double side, double& e, double& n) {
+    double lat = side * 3.0;
+    for (int k = 0; k < 6; ++k) {
+      e = le + c * forward_m - sn * lat, n = ln + sn * forward_m + c * lat;
+      const sim::TrackWhere w = track.locate(e, n);
+      const sim::TrackPoint& seg = track.points()[w.segment];
+      const double half = side > 0 ? seg.left_m : seg.right_m;
+      const double slope = std::max(0.2, std::cos(pose.yaw_rad - w.heading_rad));
+      lat -= (w.offset_m - side * half) / slope;
+    }
+    e = le + c * forward_m - sn * lat, n = ln + sn * forward_m + c * lat;
+    return side * lat;
+  };
   TrueEdges t;
-  t.left_m = (left_e - le) * car_left_e + (left_n - ln) * car_left_n;
-  t.right_m = -((right_e - le) * car_left_e + (right_n - ln) * car_left_n);
+  double left_e = 0, left_n = 0, right_e = 0, right_n = 0;
+  t.left_m = crossing(1.0, left_e, left_n);
+  t.right_m = crossing(-1.0, right_e, right_n);
   t.left_visible = !hidden_by_obstacle(world.scenario(), le, ln, left_e, left_n);
   t.right_visible = !hidden_by_obstacle(world.scenario(), le, ln, right_e, right_n);
   return t;

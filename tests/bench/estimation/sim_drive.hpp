@@ -77,6 +77,7 @@ struct TrueEdges {
   double left_m = 0, right_m = 0;
   bool left_visible = true, right_visible = true;
 };
-TrueEdges true_edges(const sim::SimWorld& world, double forward_m);
+// `pose` is the car's true pose when the scan was taken (the middle of its rotation).
+TrueEdges true_edges(const sim::SimWorld& world, const sim::Truth& pose, double forward_m);
 
 }  // namespace fsae::bench
