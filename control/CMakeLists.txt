@@ -13,6 +13,7 @@ fsae_library(fsae_control
     trajectory/progress.cpp
     trajectory/speed_profile.cpp
     trajectory/reference.cpp
+    trajectory/route_curve.cpp
     controllers/pid.cpp
     controllers/stanley.cpp
     supervision/supervisor.cpp

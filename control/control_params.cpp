@@ -21,7 +21,10 @@ const Section<TrajectoryParams>& trajectory_section() {
        // The original spline ran through the next 3 waypoints (Control::GetInterpolatedVector).
        integer("spline_waypoints", &P::spline_waypoints, "", 1, 7, 3,
                "Waypoints ahead of the car the trajectory spline passes through"),
-       real("lookahead_m", &P::lookahead_m, "m", 0.05, 10, 1.0,
+       // fsae-bench-drive (2026-12-14, heading PID kp 2, true cross-track RMS with RTK, paper loop
+       // / autocross): 0.25 m 0.069 / 0.077, 0.5 m 0.073 / 0.077, 1 m 0.087 / 0.078, 2 m 0.19 /
+       // 0.12: the bearing further along the spline cuts the turns.
+       real("lookahead_m", &P::lookahead_m, "m", 0.05, 10, 0.5,
             "Distance along the spline at which the required bearing is taken")}};
   return s;
 }
@@ -30,11 +33,16 @@ const Section<SteeringParams>& steering_section() {
   using P = SteeringParams;
   static const Section<P> s{
       "control.steering",
-      {text("controller", &P::controller, "heading_pid", {"heading_pid", "stanley"},
+      // fsae-bench-drive (2026-12-14), both tuned: Stanley 0.03-0.04 m true cross-track RMS
+      // with RTK on both laps, the heading PID 0.07-0.08 m; with the consumer GPS both are
+      // within 0.03 m of each other (the GPS's drift dominates).
+      {text("controller", &P::controller, "stanley", {"heading_pid", "stanley"},
             "Lateral controller: the paper's heading PID or Stanley"),
-       // Measured with fsae-bench-drive (RTK, paper loop / autocross, true cross-track RMS):
-       // kp 1.5 0.25 / 0.24 m, 2.5 0.09 / 0.09 m, 3 0.08 / 0.07 m, 4 unstable.
-       real("kp", &P::kp, "1/rad", 0, 20, 2.5, "Heading PID: steering per radian of error"),
+       // fsae-bench-drive (2026-12-14; RTK, paper loop / autocross, true cross-track RMS against
+       // the path driven while recording, look-ahead 0.5 m): kp 1.5 0.12 / 0.16 m, 1.75 0.072 /
+       // 0.105, 2 0.073 / 0.077, 2.5 0.107 / 0.078, 3 0.128 / 0.096. (Against the map's chords,
+       // an earlier figure, kp 2.5 had looked best.)
+       real("kp", &P::kp, "1/rad", 0, 20, 2.0, "Heading PID: steering per radian of error"),
        real("ki", &P::ki, "1/(rad s)", 0, 20, 0.05, "Heading PID: integral gain"),
        real("kd", &P::kd, "s/rad", 0, 5, 0.1, "Heading PID: gain on the heading rate"),
        // The sim's steering servo slews 0.9 rad/s over a 0.42 rad lock (sim/vehicle), ~2.1
@@ -51,12 +59,34 @@ const Section<StanleyParams>& stanley_section() {
   using P = StanleyParams;
   static const Section<P> s{
       "control.stanley",
-      {real("gain_per_s", &P::gain_per_s, "1/s", 0, 20, 1.0, "Cross-track gain k"),
+      // Tuned with fsae-bench-drive (2026-12-14; true cross-track RMS, RTK paper loop /
+      // autocross, heading gain 0.7): k 2 0.034 / 0.053 m, 2.5 0.029 / 0.040, 3 0.032 / 0.034,
+      // 4 unstable on the autocross with the consumer GPS (its fixes' steps). Softening 0.5..4
+      // m/s moved the RMS by under 0.01 m.
+      {real("gain_per_s", &P::gain_per_s, "1/s", 0, 20, 2.5, "Cross-track gain k"),
        real("softening_mps", &P::softening_mps, "m/s", 0.1, 10, 1.0,
             "Speed added in the cross-track term so it stays finite at standstill"),
        // sim/vehicle: cg_to_front_m 0.86.
        real("front_axle_m", &P::front_axle_m, "m", 0, 3, 0.86,
-            "Front axle ahead of the estimate's reference point")}};
+            "Front axle ahead of the estimate's reference point"),
+       // Measured as above (k 3): 0.7 0.032 / 0.034 m, 1 (Hoffmann's) 0.103 / 0.069, 1.3 0.18 /
+       // 0.13: the full heading term with the simulated servo's slew and lag overshoots in
+       // every turn.
+       real("heading_gain", &P::heading_gain, "", 0, 3, 0.7,
+            "Weight of the heading error (1 = Hoffmann's Stanley)"),
+       // Measured as above (k 3, heading gain 1): 0.05 s and 0.15 s made it 0.002-0.008 m worse;
+       // the servo's slew already damps the yaw.
+       real("yaw_rate_gain_s", &P::yaw_rate_gain_s, "s", 0, 2, 0.0,
+            "Road-wheel angle per rad/s of yaw rate beyond the path's (damping; 0 = none)"),
+       // sim/vehicle: wheelbase_m 1.6.
+       real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5, 1.6,
+            "Wheelbase, for the curvature feed-forward atan(wheelbase x curvature)"),
+       // The heading term at the front axle already is the curve's steady steer (the front
+       // wheel's velocity is along the path there), so the feed-forward counts the curve twice:
+       // measured gain 1 0.75 / 0.64 m, 0.3 0.18 / 0.13, 0 0.10 / 0.07 (k 3, heading gain 1).
+       // Kept for a reference point further back, where it is not redundant.
+       real("feedforward_gain", &P::feedforward_gain, "", 0, 2, 0.0,
+            "Weight of the curvature feed-forward (0 = none)")}};
   return s;
 }
 
@@ -169,8 +199,10 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
                                                    : LateralController::heading_pid;
   out.steering = {p.steering.kp, p.steering.ki, p.steering.kd,
                   -1.0,          1.0,           p.steering.rate_limit_per_s};
-  out.stanley = {p.stanley.gain_per_s, p.stanley.softening_mps,
-                 p.steering.max_steer_angle_deg * deg, p.steering.rate_limit_per_s};
+  out.stanley = {
+      p.stanley.gain_per_s,        p.stanley.softening_mps,   p.steering.max_steer_angle_deg * deg,
+      p.steering.rate_limit_per_s, p.stanley.heading_gain,    p.stanley.yaw_rate_gain_s,
+      p.stanley.wheelbase_m,       p.stanley.feedforward_gain};
   out.front_axle_m = p.stanley.front_axle_m;
   out.throttle = {p.throttle.kp, p.throttle.ki,  p.throttle.kd,
                   0.0,           p.throttle.max, p.throttle.rate_limit_per_s};

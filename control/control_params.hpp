@@ -35,6 +35,10 @@ struct StanleyParams {
   double gain_per_s;
   double softening_mps;
   double front_axle_m;
+  double heading_gain;
+  double yaw_rate_gain_s;
+  double wheelbase_m;
+  double feedforward_gain;
 };
 
 struct ThrottleParams {

@@ -51,8 +51,9 @@ double stop_brake(const ControlConfig& c, ControlState& s, const Estimate& e, do
 double lateral(const ControlConfig& c, ControlState& s, const trajectory::Reference& r,
                const Estimate& e, double dt_s) {
   if (c.lateral == LateralController::stanley) {
-    return controllers::stanley_step(c.stanley, s.stanley, r.segment_heading_rad, e.heading_rad,
-                                     r.cross_track_m, e.speed_mps, dt_s);
+    const controllers::StanleyInput in{r.path_heading_rad, r.path_curvature_1pm, e.heading_rad,
+                                       e.yaw_rate_radps,   r.cross_track_m,      e.speed_mps};
+    return controllers::stanley_step(c.stanley, s.stanley, in, dt_s);
   }
   return controllers::heading_pid_step(c.steering, s.heading_pid, r.bearing_rad, e.heading_rad,
                                        dt_s);

@@ -39,6 +39,8 @@ struct Estimate {
   double heading_rad = 0.0;  // compass
   double speed_mps = 0.0;
   bool stale = true;  // the estimator's own verdict
+  // Compass: clockwise (turning right) positive. Last, so the fields before it keep their places.
+  double yaw_rate_radps = 0.0;
 };
 
 struct ControlInput {

@@ -1,7 +1,10 @@
 #pragma once
-// Stanley lateral control (Hoffmann et al., ACC 2007): steer by the heading error to the path
-// plus atan(k e / (v_soft + v)) of the front axle's cross-track error e. Selectable instead of
-// the heading PID in [control.steering].
+// Stanley lateral control (Hoffmann et al. 2007, "Autonomous automobile trajectory tracking for
+// off-road driving"): the heading error plus atan(k e / (v_soft + v)) for the front axle's
+// cross-track error e, with the paper's two additions for a real car: a yaw-rate damping term
+// (the measured yaw rate against the rate the path's curvature asks for at this speed) and the
+// curvature's steady-state steer, atan(wheelbase x curvature), fed forward, without which a
+// constant curve is held only by a standing cross-track error.
 
 namespace fsae::control::controllers {
 
@@ -10,17 +13,33 @@ struct StanleyConfig {
   double softening_mps;        // keeps the cross-track term finite at standstill
   double max_steer_angle_rad;  // road-wheel angle at full lock, to normalise to -1..1
   double rate_limit_per_s;     // normalised steering change per second; 0 = none
+  double heading_gain;         // weight of the heading error (1 = Hoffmann's)
+  double yaw_rate_gain_s;      // road-wheel rad per rad/s of yaw rate beyond the path's; 0 = none
+  double wheelbase_m;          // for the curvature feed-forward
+  double feedforward_gain;     // weight of atan(wheelbase x curvature); 0 = none
+};
+
+// Compass convention throughout: headings clockwise from north, curvature and yaw rate
+// positive turning right, cross-track positive when the front axle is left of the path.
+struct StanleyInput {
+  double path_heading_rad = 0.0;
+  double path_curvature_1pm = 0.0;
+  double heading_rad = 0.0;
+  double yaw_rate_radps = 0.0;
+  double cross_track_m = 0.0;
+  double speed_mps = 0.0;
 };
 
 struct StanleyState {
   double output = 0.0;
+  // The terms of the last step, road-wheel radians, for logging.
   double heading_term_rad = 0.0;
   double cross_track_term_rad = 0.0;
+  double yaw_damping_term_rad = 0.0;
+  double feedforward_term_rad = 0.0;
 };
 
-// heading error = wrap(path_heading - heading) (compass, positive = turn right); cross_track_m
-// positive = front axle left of the path. Returns normalised steering, -1 left .. +1 right.
-double stanley_step(const StanleyConfig& c, StanleyState& s, double path_heading_rad,
-                    double heading_rad, double cross_track_m, double speed_mps, double dt_s);
+// Returns normalised steering, -1 left .. +1 right; a non-finite input holds the last output.
+double stanley_step(const StanleyConfig& c, StanleyState& s, const StanleyInput& in, double dt_s);
 
 }  // namespace fsae::control::controllers

@@ -39,16 +39,13 @@ Reference compute_reference(const map::Map& m, const ReferenceConfig& c, const P
     // The car sits on the next waypoint and nothing follows it: keep the way to it.
     r.bearing_rad = bearing_of(next.east_m - car.east_m, next.north_m - car.north_m);
   }
-  const map::EnuPoint from = previous_point(m, s);
-  const double se = next.east_m - from.east_m;
-  const double sn = next.north_m - from.north_m;
-  const double len = std::hypot(se, sn);
-  if (len > 1e-6) {
-    r.segment_heading_rad = bearing_of(se, sn);
-    // 2-D cross (segment x offset) > 0 when the point is to the left (counter-clockwise).
-    r.cross_track_m = (se * (axle.north_m - from.north_m) - sn * (axle.east_m - from.east_m)) / len;
+  const RoutePoint on_route = nearest_on_route(m, s, axle);
+  if (on_route.valid) {
+    r.path_heading_rad = on_route.heading_rad;
+    r.path_curvature_1pm = on_route.curvature_1pm;
+    r.cross_track_m = on_route.cross_track_m;
   } else {
-    r.segment_heading_rad = r.bearing_rad;
+    r.path_heading_rad = r.bearing_rad;
   }
   r.valid = true;
   return r;

@@ -1,12 +1,14 @@
 #pragma once
 // What the controllers follow, recomputed at every position update (paper §5): a pseudo-time
 // spline from the car through the next few waypoints, the bearing along it a short look-ahead
-// from the car, and the car's offset from the straight segment it is on (for Stanley).
+// from the car; and, for Stanley, the nearest point of the route's own curve (route_curve.hpp)
+// to the front axle: its heading, curvature and the axle's offset from it.
 
 #include <cstddef>
 
 #include "control/map/map_types.hpp"
 #include "control/trajectory/progress.hpp"
+#include "control/trajectory/route_curve.hpp"
 #include "control/trajectory/spline.hpp"
 
 namespace fsae::control::trajectory {
@@ -25,9 +27,10 @@ struct Reference {
   // Signed curvature of the spline at the look-ahead (1/m, positive = right).
   double curvature_1pm = 0.0;
   double distance_to_next_m = 0.0;
-  // The segment from the previous waypoint (or start) to the next one.
-  double segment_heading_rad = 0.0;  // compass
-  // Of the point given as `axle`: positive = left of the segment (so steer right to correct).
+  // The route's curve at the point nearest to `axle`.
+  double path_heading_rad = 0.0;    // compass
+  double path_curvature_1pm = 0.0;  // positive = right
+  // Of the point given as `axle`: positive = left of the route (so steer right to correct).
   double cross_track_m = 0.0;
 };
 

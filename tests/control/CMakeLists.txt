@@ -19,6 +19,7 @@ fsae_test(control_tests
     speed_profile_test.cpp
     pid_test.cpp
     stanley_test.cpp
+    route_curve_test.cpp
     control_params_test.cpp
     control_step_test.cpp
     closed_loop_test.cpp

@@ -14,10 +14,11 @@ TEST(ControlParams, DefaultsAreTheDocumentedFigures) {
   EXPECT_DOUBLE_EQ(p.trajectory.waypoint_radius_m, 2.5);
   EXPECT_DOUBLE_EQ(p.supervision.fence_distance_m, 2.75);
   EXPECT_EQ(p.trajectory.spline_waypoints, 3);
-  EXPECT_EQ(p.steering.controller, "heading_pid");
+  // Stanley: the better of the two in fsae-bench-drive (control_params.cpp has the figures).
+  EXPECT_EQ(p.steering.controller, "stanley");
   ControlConfig c;
   ASSERT_TRUE(make_control_config(p, c).ok());
-  EXPECT_EQ(c.lateral, LateralController::heading_pid);
+  EXPECT_EQ(c.lateral, LateralController::stanley);
   EXPECT_DOUBLE_EQ(c.steering.out_min, -1.0);
   EXPECT_DOUBLE_EQ(c.throttle.out_min, 0.0);
 }
@@ -27,14 +28,14 @@ TEST(ControlParams, LoadsFromTomlAndRejectsBadValues) {
   config::Loader loader;
   bind_control_params(loader, p);
   loader.load_string(
-      "[control.steering]\ncontroller = \"stanley\"\n[control.trajectory]\nwaypoint_radius_m = "
+      "[control.steering]\ncontroller = \"heading_pid\"\n[control.trajectory]\nwaypoint_radius_m = "
       "3.0\n",
       "car.toml");
-  EXPECT_EQ(p.steering.controller, "stanley");
+  EXPECT_EQ(p.steering.controller, "heading_pid");
   EXPECT_DOUBLE_EQ(p.trajectory.waypoint_radius_m, 3.0);
   ControlConfig c;
   ASSERT_TRUE(make_control_config(p, c).ok());
-  EXPECT_EQ(c.lateral, LateralController::stanley);
+  EXPECT_EQ(c.lateral, LateralController::heading_pid);
 
   EXPECT_THROW(loader.load_string("[control.steering]\ncontroller = \"mpc\"\n", "x.toml"),
                config::ConfigError);

@@ -200,6 +200,7 @@ DriveFigures drive_lap(SimDrive& drive, Navigator& nav, const Settings& s, const
     in.estimate.position = frames.to_map(e.east_m, e.north_m);
     in.estimate.heading_rad = e.heading_rad;
     in.estimate.speed_mps = e.speed_mps;
+    in.estimate.yaw_rate_radps = e.yaw_rate_radps;
     in.estimate.stale = e.stale();
     in.sensors = {e.gps_stale, e.imu_stale, false};
     in.gate.driving_allowed = true;
@@ -287,7 +288,7 @@ int run(int argc, char** argv) {
   control::bind_control_params(loader, settings.control);
   if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
 
-  nlohmann::json summary;
+  nlohmann::json summary = nlohmann::json::object();
   std::vector<double> all_steps;
   std::printf("%-11s %-11s %-8s %6s %6s %7s %6s %6s %6s %6s %6s %6s %7s %5s\n", "scenario",
               "controller", "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "xt_map",
@@ -329,7 +330,7 @@ int run(int argc, char** argv) {
           const char* key = rtk ? "xtrack_rms_true_m_rtk" : "xtrack_rms_true_m_consumer";
           // An unfinished lap has no figure worth keeping: report it as not met.
           const double x = f.finished ? f.xtrack_rms : INFINITY;
-          summary[key] = std::max(summary.value(key, 0.0), x);
+          summary[key] = summary.contains(key) ? std::max(summary[key].get<double>(), x) : x;
         }
         if (std::isfinite(f.fence_clearance_m)) {
           const double prev = summary.value("fence_min_clearance_m", INFINITY);
