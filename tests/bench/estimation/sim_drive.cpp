@@ -127,8 +127,11 @@ void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
 
     world_.take_output(sim::Device::lidar, buf_);
     ibeo_.feed(bytes_of(buf_), [&](const auto& m) {
-      if constexpr (std::is_same_v<std::remove_cvref_t<decltype(m)>, drivers::ibeo::IbeoScan>) {
+      using T = std::remove_cvref_t<decltype(m)>;
+      if constexpr (std::is_same_v<T, drivers::ibeo::IbeoScan>) {
         if (events.on_scan) events.on_scan(m);
+      } else if constexpr (std::is_same_v<T, drivers::ibeo::IbeoObjectList>) {
+        if (events.on_objects) events.on_objects(m);
       }
     });
     world_.take_output(sim::Device::lowlevel, buf_);  // ACKs and status: not needed here

@@ -34,6 +34,8 @@ struct DriveEvents {
   std::function<void(const estimation::GpsInput&, const sim::GpsFixRecord&)> on_gps;
   std::function<void(const estimation::ImuInput&)> on_imu;
   std::function<void(const drivers::ibeo::IbeoScan&)> on_scan;
+  // The IBEO's object list after each scan (with_lidar only).
+  std::function<void(const drivers::ibeo::IbeoObjectList&)> on_objects;
   std::function<void(std::int64_t now_ns)> every_10ms;
 };
 
