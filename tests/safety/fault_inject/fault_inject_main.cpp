@@ -138,6 +138,7 @@ Row base_stop(Bench& b, int n) {
 
 Row heartbeat_loss(Bench& b, int n, const char* name, Fault fault, int delay_ms) {
   Row r = make_row(name, "trip after 250 ms, before 260 ms (timeout + 2 periods)", 260.0, 250.0);
+  int taken_inside_sendto = 0;
   for (int i = 0; i < n; ++i) {
     if (!set_up(b, r, [&] { return b.to_ready() && b.settle_in_ready(0.1); })) {
       record(r, NAN, false, "could not reach Ready");
@@ -151,21 +152,29 @@ Row heartbeat_loss(Bench& b, int n, const char* name, Fault fault, int delay_ms)
     // From the last valid heartbeat entering the watchdog's socket to the watchdog cycle
     // that tripped (it opens the relay in the same cycle, microseconds later). The target is
     // in watchdog periods, so our own polling of the line, which stress-ng inflates, is left
-    // out. The heartbeat entered the socket while the proxy's sendto ran: the reported time
-    // is from before the call (never short), the "never earlier" check from after it.
+    // out. The heartbeat entered the socket while the proxy's sendto ran, so:
+    //  - the reported time is from before the call: never shorter than the real one;
+    //  - "never earlier" is checked from the latest moment it can have entered, the earlier
+    //    of the proxy's return from sendto and the watchdog's own arrival stamp (read after
+    //    ppoll saw the datagram; the FIFO 90 watchdog often takes it before the SCHED_OTHER
+    //    proxy is back from sendto, 2026-12-14 full run: a trip 249.96 ms after that return);
+    //  - a stamp before the send began would be a watchdog believing an arrival too early.
     const WatchdogStatus st = b.status();
     const std::int64_t sent_ns = b.proxy().last_forward_ns();
+    const std::int64_t entered_by_ns =
+        std::min(b.proxy().last_forward_done_ns(), st.last_heartbeat_ns);
+    if (st.last_heartbeat_ns < b.proxy().last_forward_done_ns()) ++taken_inside_sendto;
     if (st.last_heartbeat_ns < sent_ns) {
-      // The last one forwarded was not the last one accepted: the start would be wrong.
-      record(r, NAN, false, "last forwarded heartbeat not accepted");
+      record(r, NAN, false, "heartbeat stamped before it was sent, or not the last accepted");
     } else {
-      r.lower_ms.push_back(ms_between(b.proxy().last_forward_done_ns(), st.state_since_ns));
+      r.lower_ms.push_back(ms_between(entered_by_ns, st.state_since_ns));
       r.rx_ms.push_back(ms_between(sent_ns, st.last_heartbeat_ns));
       record(r, ms_between(sent_ns, st.state_since_ns), tripped_for(b, TripReason::base_link_lost),
              "wrong trip reason");
     }
     b.proxy().set_fault(Fault::none);
   }
+  r.note = "[" + std::to_string(taken_inside_sendto) + " stamped before sendto returned]";
   return r;
 }
 
