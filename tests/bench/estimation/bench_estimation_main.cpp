@@ -25,6 +25,7 @@
 #include "estimation/paper_filter/paper_filter.hpp"
 #include "estimation/road_edges/road_edges.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "tests/bench/estimation/figure_csv.hpp"
 #include "tests/bench/estimation/series.hpp"
 #include "tests/bench/estimation/sim_drive.hpp"
 
@@ -49,6 +50,8 @@ struct Params {
 struct NavFigures {
   BinnedRms gps_course, imu, paper, ours;  // heading errors, deg
   std::vector<Sample2> raw_pos, paper_pos, ours_pos;
+  std::vector<TrackRow> track;  // every 10 ms, for the paper's Figure 13
+  std::vector<GpsRow> gps;
   std::vector<double> step_us;
   double duration_s = 0;
 };
@@ -105,6 +108,7 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
                        fix.speed_mps * std::sin(h.heading_rad),
                        fix.speed_mps * std::cos(h.heading_rad));
     const double t_s = static_cast<double>(rec.epoch_ns) * 1e-9;
+    f.gps.push_back({t_s, rec.east_m, rec.north_m, rec.true_east_m, rec.true_north_m});
     if (t_s > 20)
       f.raw_pos.push_back({t_s, rec.east_m - rec.true_east_m, rec.north_m - rec.true_north_m});
     const sim::Truth& at_epoch = drive.world().truth().at_or_before(rec.epoch_ns);
@@ -117,8 +121,15 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
   };
   ev.every_10ms = [&](std::int64_t t) {
     const double t_s = static_cast<double>(t) * 1e-9;
-    if (t_s <= 20 || !have_imu) return;  // after start-up and the filters' convergence
     const sim::VehicleState& s = drive.world().vehicle().state();
+    {
+      const estimation::NavEstimate e = eskf.estimate(t);
+      const estimation::PaperFilterOutput p = paper.estimate(t);
+      f.track.push_back({t_s, s.x_m, s.y_m, e.not_initialised ? NAN : e.east_m,
+                         e.not_initialised ? NAN : e.north_m, p.initialised ? p.east_m : NAN,
+                         p.initialised ? p.north_m : NAN});
+    }
+    if (t_s <= 20 || !have_imu) return;  // after start-up and the filters' convergence
     const double truth_h = compass_from_yaw(s.yaw_rad);
     const double speed = std::hypot(s.vx_mps, s.vy_mps);
     const estimation::NavEstimate e = eskf.estimate(t);
@@ -144,12 +155,16 @@ struct EdgeRow {
 struct EdgeFigures {
   std::vector<double> err_m;
   std::vector<EdgeRow> rows;
+  // One scan's lowest layer and the edges found in it (the paper's Figure 7).
+  std::vector<estimation::LidarScanPoint> sample_points;
+  double sample_t_s = NAN, sample_left_m = NAN, sample_right_m = NAN;
   std::vector<double> scan_us;
   std::size_t scans = 0, detections = 0, hidden = 0;
 };
 
 EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, double speed_mps,
                       double end_s) {
+  const double sample_s = end_s / 2;  // the scan drawn for Figure 7
   SimDrive drive(scenario, {{0, 0}, {1.0, speed_mps}});
   estimation::RoadEdgeParams rp = params.edges;
   rp.mount_pitch_deg = scenario.lidar.mount_pitch_deg;
@@ -173,6 +188,15 @@ EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, doubl
     f.scan_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     ++f.scans;
     if (static_cast<double>(in.time_ns) * 1e-9 < 3.0) return;  // moving, filters settled
+    if (f.sample_points.empty() && static_cast<double>(in.time_ns) * 1e-9 >= sample_s &&
+        e.left.detected_this_scan && e.right.detected_this_scan) {
+      for (const estimation::LidarScanPoint& p : in.points) {
+        if (p.layer == e.left.layer && p.echo == 0) f.sample_points.push_back(p);
+      }
+      f.sample_t_s = static_cast<double>(in.time_ns) * 1e-9;
+      f.sample_left_m = e.left.distance_m;
+      f.sample_right_m = e.right.distance_m;
+    }
     // The scan was cast at the pose of the middle of its rotation (sent when it ends).
     const std::int64_t mid_ns =
         (scan.start_time_unix_ns + scan.end_time_unix_ns) / 2 - scenario.utc_start_ns;
@@ -256,6 +280,10 @@ int run(int argc, char** argv) {
       "  ours: %.2f deg above 2 m/s (target <= 1.0), %.2f deg at standstill (target <= 2.0)\n",
       moving, standstill);
 
+  if (!csv_dir.empty()) {
+    write_heading_csv(csv_dir, {&nav.gps_course, &nav.imu, &nav.paper, &nav.ours});
+    write_track_csv(csv_dir, nav.track, nav.gps);
+  }
   const PositionFigures raw = position_figures(nav.raw_pos, 30);
   const PositionFigures pap = position_figures(nav.paper_pos, 30);
   const PositionFigures our = position_figures(nav.ours_pos, 30);
@@ -284,12 +312,14 @@ int run(int argc, char** argv) {
   const MeanSd g = mean_sd(grass.err_m), c = mean_sd(curb.err_m);
   if (!csv_dir.empty()) {
     for (const auto& [name, ef] : {std::pair{"grass", &grass}, std::pair{"curb", &curb}}) {
-      std::FILE* out = std::fopen((csv_dir + "/edges_" + name + ".csv").c_str(), "w");
-      std::fprintf(out, "t_s,left,estimate_m,measured_m,true_m,forward_m,layer\n");
-      for (const EdgeRow& r : ef->rows)
-        std::fprintf(out, "%.3f,%d,%.4f,%.4f,%.4f,%.3f,%d\n", r.t_s, r.left, r.estimate_m,
+      const CsvFile out(csv_dir + "/edges_" + name + ".csv",
+                        "t_s,left,estimate_m,measured_m,true_m,forward_m,layer");
+      for (const EdgeRow& r : ef->rows) {
+        std::fprintf(out.get(), "%.3f,%d,%.4f,%.4f,%.4f,%.3f,%d\n", r.t_s, r.left, r.estimate_m,
                      r.measured_m, r.true_m, r.forward_m, r.layer);
-      std::fclose(out);
+      }
+      write_scan_csv(csv_dir + "/scan_" + name + ".csv", ef->sample_points, ef->sample_t_s,
+                     ef->sample_left_m, ef->sample_right_m);
     }
   }
   std::printf(
@@ -310,7 +340,8 @@ int run(int argc, char** argv) {
       "<= 20); road edges per scan p50 %.1f us, p99 %.1f us (target <= 500)\n",
       percentile(nav.step_us, 0.5), step_p99, percentile(scan_us, 0.5), scan_p99);
   if (json) {
-    const nlohmann::json j = {
+    // In the order (nlohmann::json would sort the keys).
+    const nlohmann::ordered_json j = {
         {"heading_rms_deg_moving", moving}, {"heading_rms_deg_standstill", standstill},
         {"pos_hf_rms_ratio", hf_ratio},     {"pos_total_rms_over_bias_rms", total_over_bias},
         {"edge_grass_mean_m", g.mean},      {"edge_grass_sd_m", g.sd},

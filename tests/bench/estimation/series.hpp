@@ -34,6 +34,15 @@ struct Sample2 {
   double t_s, e, n;
 };
 
+// Positions for the paper's Figure 13 (ENU, m): the truth, our filter, the paper's (NaN before
+// each is initialised), and each GPS fix with the truth at its epoch.
+struct TrackRow {
+  double t_s, true_e, true_n, ours_e, ours_n, paper_e, paper_n;
+};
+struct GpsRow {
+  double t_s, gps_e, gps_n, true_e, true_n;
+};
+
 // RMS of the 2-D error, and of the error minus its centred moving mean over window_s.
 struct PositionFigures {
   double total_rms = 0, hf_rms = 0, lf_rms = 0;
