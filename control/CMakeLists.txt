@@ -14,6 +14,7 @@ fsae_library(fsae_control
     trajectory/speed_profile.cpp
     trajectory/reference.cpp
     trajectory/route_curve.cpp
+    localisation/landmark_offset.cpp
     controllers/pid.cpp
     controllers/stanley.cpp
     supervision/supervisor.cpp

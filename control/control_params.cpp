@@ -158,6 +158,26 @@ const Section<map::RecorderConfig>& recording_section() {
   return s;
 }
 
+const Section<localisation::LandmarkOffsetConfig>& landmarks_section() {
+  using P = localisation::LandmarkOffsetConfig;
+  static const Section<P> s{
+      "control.landmarks",
+      {// The autocross's cones stand 4.6 m apart across the track: under half of that a
+       // sighting cannot match the cone opposite.
+       real("gate_m", &P::gate_m, "m", 0.1, 10, 2.0,
+            "A landmark sighting further than this from every recorded one is not matched"),
+       // The lidar's object centres are exact to 1 cm in the simulator; what remains is the
+       // fused heading (0.5 deg at 15 m: 0.13 m) and the pose's timing.
+       real("sighting_sigma_m", &P::sighting_sigma_m, "m", 0.01, 5, 0.2,
+            "Position error of one landmark sighting"),
+       // sim/devices/gps_profile.cpp: the consumer bias's correlation time.
+       real("drift_time_s", &P::drift_time_s, "s", 1, 3600, 120,
+            "Correlation time of the GPS error the map-relative offset follows"),
+       real("max_offset_m", &P::max_offset_m, "m", 0.1, 50, 5,
+            "A larger map-relative offset is refused (a wrong landmark map)")}};
+  return s;
+}
+
 void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(trajectory_section(), p.trajectory);
   loader.bind(steering_section(), p.steering);
@@ -167,13 +187,15 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(brake_section(), p.brake);
   loader.bind(supervision_section(), p.supervision);
   loader.bind(recording_section(), p.recording);
+  loader.bind(landmarks_section(), p.landmarks);
 }
 
 ControlParams default_control_params() {
   return {trajectory_section().defaults(),  steering_section().defaults(),
           stanley_section().defaults(),     speed_section().defaults(),
           throttle_section().defaults(),    brake_section().defaults(),
-          supervision_section().defaults(), recording_section().defaults()};
+          supervision_section().defaults(), recording_section().defaults(),
+          landmarks_section().defaults()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {

@@ -7,6 +7,7 @@
 #include "config/params.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
+#include "control/localisation/landmark_offset.hpp"
 #include "control/map/recorder.hpp"
 #include "control/supervision/supervisor.hpp"
 #include "control/trajectory/progress.hpp"
@@ -68,6 +69,7 @@ const config::Section<ThrottleParams>& throttle_section();
 const config::Section<BrakeParams>& brake_section();
 const config::Section<supervision::SupervisionConfig>& supervision_section();
 const config::Section<map::RecorderConfig>& recording_section();
+const config::Section<localisation::LandmarkOffsetConfig>& landmarks_section();
 
 // Every [control.*] table in one place, so an executable binds them with one call.
 struct ControlParams {
@@ -79,6 +81,7 @@ struct ControlParams {
   BrakeParams brake;
   supervision::SupervisionConfig supervision;
   map::RecorderConfig recording;
+  localisation::LandmarkOffsetConfig landmarks;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).

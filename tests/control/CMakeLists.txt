@@ -20,6 +20,7 @@ fsae_test(control_tests
     pid_test.cpp
     stanley_test.cpp
     route_curve_test.cpp
+    landmark_offset_test.cpp
     control_params_test.cpp
     control_step_test.cpp
     closed_loop_test.cpp

@@ -25,6 +25,7 @@
 #include "config/cli.hpp"
 #include "control/control_params.hpp"
 #include "control/control_step.hpp"
+#include "control/localisation/landmark_offset.hpp"
 #include "control/map/geo.hpp"
 #include "control/map/recorder.hpp"
 #include "estimation/eskf/eskf.hpp"
@@ -78,6 +79,42 @@ struct Frames {
   }
 };
 
+// Sightings further than this are not used: a heading error of 0.5 deg already moves a cone at
+// 15 m by 0.13 m (estimation/objects uses 15 m for its posts too).
+constexpr double kLandmarkRangeM = 15.0;
+
+// The IBEO's objects (cones here) in the map frame, placed by the fused pose at `at` (the
+// estimate's reference point, the lidar mount_forward_m ahead of it on the car's axis).
+void place_objects(const drivers::ibeo::IbeoObjectList& list, const cm::EnuPoint& at,
+                   double heading_rad, double mount_forward_m, double max_range_m,
+                   std::vector<cm::EnuPoint>& out) {
+  out.clear();
+  const double fe = std::sin(heading_rad), fn = std::cos(heading_rad);  // forward
+  for (std::size_t i = 0; i < std::min<std::size_t>(list.object_count, list.objects.size()); ++i) {
+    const drivers::ibeo::IbeoObject& o = list.objects[i];
+    const double x = mount_forward_m + o.reference_x_m, y = o.reference_y_m;  // y: left
+    if (std::hypot(o.reference_x_m, o.reference_y_m) > max_range_m) continue;
+    out.push_back({at.east_m + x * fe - y * fn, at.north_m + x * fn + y * fe});
+  }
+}
+
+// The fused pose carried back from the estimate at `e.time_ns` to when the lidar saw the
+// objects (its scan's start plus the object's relative time, on the IBEO's UTC clock), so a
+// sighting is placed where the car was, not ~40 ms further on (0.4 m at 10 m/s).
+struct SightingPose {
+  cm::EnuPoint at;
+  double heading_rad;
+};
+SightingPose pose_at_sighting(const estimation::NavEstimate& e, const Frames& frames,
+                              const drivers::ibeo::IbeoObjectList& list,
+                              std::int64_t utc_at_zero_ns) {
+  std::int64_t seen_ns = list.scan_start_time_unix_ns - utc_at_zero_ns;
+  if (list.object_count > 0) seen_ns += std::int64_t{list.objects[0].relative_time_ms} * 1'000'000;
+  const double back_s = static_cast<double>(e.time_ns - seen_ns) * 1e-9;
+  return {frames.to_map(e.east_m - e.v_east_mps * back_s, e.north_m - e.v_north_mps * back_s),
+          e.heading_rad - e.yaw_rate_radps * back_s};
+}
+
 // A recorded lap: the map, and the true path the car drove while it was recorded (in the
 // map's frame, every 0.2 m), which is what following the map means: drive where the car was
 // driven. The map's own positions carry the GPS error of the recording.
@@ -125,6 +162,28 @@ Recording record_lap(SimDrive& drive, Navigator& nav, const sim::Scenario& scena
     last_e = e.east_m, last_n = e.north_m;
     if (driven >= lap_m - 0.5 * s.control.recording.spacing_m) done = true;
   };
+  // Landmarks: each sighting merged into a running mean within 1 m (the cones stand 4.6 m
+  // apart), in the map's frame as the recording's fused pose places it, like the waypoints.
+  struct Landmark {
+    double sum_e = 0, sum_n = 0;
+    int hits = 0;
+  };
+  std::vector<Landmark> landmarks;
+  std::vector<cm::EnuPoint> seen;
+  ev.on_objects = [&](const drivers::ibeo::IbeoObjectList& list) {
+    if (!started || done) return;
+    const estimation::NavEstimate e = nav.estimate(drive.world().now_ns());
+    const Frames f{drive.frame(), cm::LocalFrame(recorder.map().datum)};
+    const SightingPose at = pose_at_sighting(e, f, list, scenario.utc_start_ns);
+    place_objects(list, at.at, at.heading_rad, scenario.lidar.mount_x_m, kLandmarkRangeM, seen);
+    for (const cm::EnuPoint& p : seen) {
+      auto it = std::find_if(landmarks.begin(), landmarks.end(), [&](const Landmark& l) {
+        return std::hypot(l.sum_e / l.hits - p.east_m, l.sum_n / l.hits - p.north_m) < 1.0;
+      });
+      if (it == landmarks.end()) it = landmarks.insert(landmarks.end(), Landmark{});
+      it->sum_e += p.east_m, it->sum_n += p.north_m, ++it->hits;
+    }
+  };
   ev.driver = [&](std::int64_t, drivers::lowlevel::ActuatorCommand& cmd) {
     if (!done) return false;  // the ghost drives
     cmd = {};
@@ -140,6 +199,12 @@ Recording record_lap(SimDrive& drive, Navigator& nav, const sim::Scenario& scena
   recorder.stop();
   auto m = std::make_unique<cm::Map>(recorder.map());
   m->closed = scenario.track.closed();
+  for (const Landmark& l : landmarks) {
+    // Seen in three scans at least (a quarter of a second), as detected posts are.
+    if (l.hits >= 3 && m->detected_count < m->detected_posts.size()) {
+      m->detected_posts[m->detected_count++] = {l.sum_e / l.hits, l.sum_n / l.hits};
+    }
+  }
   // An operator's fence post beside the route (a hazard marked by the road), 1.5 m beyond the
   // fence distance from the middle waypoint's line: driving past must not come within the
   // fence distance (or the run stops in an emergency and the lap is not finished).
@@ -171,7 +236,7 @@ struct DriveFigures {
 // Control drives the recorded map from where the recording stopped, engaged 2 s later (the
 // operator loads the map and starts the run).
 DriveFigures drive_lap(SimDrive& drive, Navigator& nav, const Settings& s, const Recording& rec,
-                       control::LateralController lateral, double time_limit_s) {
+                       control::LateralController lateral, bool landmarks_on, double time_limit_s) {
   const cm::Map& recorded = *rec.map;
   std::vector<cm::EnuPoint> chords;
   for (const cm::Waypoint& w : recorded.route()) chords.push_back(w.pos);
@@ -192,12 +257,29 @@ DriveFigures drive_lap(SimDrive& drive, Navigator& nav, const Settings& s, const
   double xt2 = 0, xm2 = 0;
   std::size_t xn = 0;
   std::int64_t engaged_at = -1;
+  // The map-relative correction from the landmarks recorded with the map (none on the paper
+  // loop, whose lines the lidar does not see: the fused position is used as it is).
+  control::localisation::LandmarkOffsetState offset;
+  std::vector<cm::EnuPoint> seen;
+  ev.on_objects = [&](const drivers::ibeo::IbeoObjectList& list) {
+    if (!landmarks_on || recorded.detected_count == 0) return;
+    const std::int64_t t = drive.world().now_ns();
+    const estimation::NavEstimate e = nav.estimate(t);
+    if (e.stale()) return;
+    const sim::Scenario& scenario = drive.world().scenario();
+    const SightingPose p = pose_at_sighting(e, frames, list, scenario.utc_start_ns);
+    place_objects(list, p.at, p.heading_rad, scenario.lidar.mount_x_m, kLandmarkRangeM, seen);
+    (void)control::localisation::landmark_offset_update(
+        s.control.landmarks, offset, recorded.detected(), seen, e.pos_sigma_m, t);
+  };
   ev.every_10ms = [&](std::int64_t t) {
     const estimation::NavEstimate e = nav.estimate(t);
     control::ControlInput in;
     in.now_ns = t;
     in.estimate.stamp_ns = t;
     in.estimate.position = frames.to_map(e.east_m, e.north_m);
+    in.estimate.position.east_m += offset.offset.east_m;
+    in.estimate.position.north_m += offset.offset.north_m;
     in.estimate.heading_rad = e.heading_rad;
     in.estimate.speed_mps = e.speed_mps;
     in.estimate.yaw_rate_radps = e.yaw_rate_radps;
@@ -278,6 +360,10 @@ int run(int argc, char** argv) {
   std::string scenarios = "config/scenarios";
   app.add_flag("--quick", quick, "The paper loop only, heading PID and Stanley, consumer GPS");
   app.add_flag("--json", json, "End with one line of JSON figures");
+  bool no_landmarks = false;
+  app.add_flag("--no-landmarks", no_landmarks,
+               "No lidar: the map holds no landmarks and the fused position is used as it is "
+               "(about 60 times faster)");
   app.add_option("--scenarios", scenarios, "Folder of the scenario files");
   fsae::config::CliOptions config_options;
   fsae::config::add_config_options(app, config_options);
@@ -288,6 +374,7 @@ int run(int argc, char** argv) {
   control::bind_control_params(loader, settings.control);
   if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
 
+  const bool landmarks = !no_landmarks;
   nlohmann::json summary = nlohmann::json::object();
   std::vector<double> all_steps;
   std::printf("%-11s %-11s %-8s %6s %6s %7s %6s %6s %6s %6s %6s %6s %7s %5s\n", "scenario",
@@ -311,10 +398,11 @@ int run(int argc, char** argv) {
       for (const auto lateral :
            {control::LateralController::heading_pid, control::LateralController::stanley}) {
         // Each controller gets the same mission: the world and the recording are deterministic.
-        SimDrive drive(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, false);
+        SimDrive drive(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, landmarks);
         Navigator nav(settings, scenario);
         const Recording recorded = record_lap(drive, nav, scenario, settings);
-        const DriveFigures f = drive_lap(drive, nav, settings, recorded, lateral, limit_s);
+        const DriveFigures f =
+            drive_lap(drive, nav, settings, recorded, lateral, landmarks, limit_s);
         all_steps.insert(all_steps.end(), f.step_us.begin(), f.step_us.end());
         std::printf(
             "%-11s %-11s %-8s %6.2f %6.2f %7.2f %6.3f %6.2f %6.2f %6.1f %6.2f %6.2f %7.2f %5zu%s\n",
