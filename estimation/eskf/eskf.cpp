@@ -315,19 +315,26 @@ void Eskf::fuse_fix(const GpsInput& fix, std::int64_t meas_ns) noexcept {
     }
   }
   {
-    // Lateral velocity of the antenna: its kinematic slip, nothing more. This is what makes
-    // the heading observable from GPS velocity while driving.
+    // Lateral velocity of the antenna (rightwards): what the turn gives it, nothing more. This
+    // is what makes the heading observable from GPS velocity while driving. In a steady turn
+    // at yaw rate r the rear axle slides outwards by the rear tyres' slip, m v^2 r l_f /
+    // (L C_r), and a point l_a ahead of it moves r l_a inwards: v_lat = r (l_a - k v^2). The
+    // yaw rate is the gyro's at the fix's time; the steering feedback, reported at arrival,
+    // is 0.1 s late, and the kinematic slip alone leaves the tyres' part (0.2 m/s at 7 m/s and
+    // 0.7 rad/s on the simulated car) to bias the heading in every turn.
     const double sh = std::sin(x_.heading), ch = std::cos(x_.heading);
     const double v_fwd = sh * x_.v_east + ch * x_.v_north;
     if (v_fwd >= params_.min_course_speed_mps) {
-      const double slip = std::atan(params_.antenna_from_rear_axle_m * std::tan(fix.steer_rad) /
-                                    params_.wheelbase_m);
+      const double rate = heading_rate(last_processed_) - x_.gyro_bias;
+      const double lever_m =
+          params_.antenna_from_rear_axle_m - params_.nhc_tyre_compliance_s2pm * v_fwd * v_fwd;
       const double v_lat = ch * x_.v_east - sh * x_.v_north;
       Eigen::Matrix<double, 1, kStates> h = Eigen::Matrix<double, 1, kStates>::Zero();
       h(0, kVe) = ch;
       h(0, kVn) = -sh;
       h(0, kPsi) = -v_fwd;
-      const Eigen::Matrix<double, 1, 1> nu(v_fwd * std::tan(slip) - v_lat);
+      h(0, kBg) = -lever_m;  // the predicted lateral velocity falls as the bias estimate rises
+      const Eigen::Matrix<double, 1, 1> nu(rate * lever_m - v_lat);
       const Eigen::Matrix<double, 1, 1> r(params_.nhc_sigma_mps * params_.nhc_sigma_mps);
       (void)update<1>(h, nu, r, params_.gate_heading_chi2);
     }

@@ -18,8 +18,12 @@ const config::Section<EskfParams>& eskf_section() {
                        "The filter runs this far behind now, so late fixes fuse at their time"),
           config::real("accel_noise_mps2", &P::accel_noise_mps2, "m/s^2", 1e-4, 10.0, 0.2,
                        "Accelerometer white noise plus unmodelled vibration"),
-          config::real("gyro_noise_radps", &P::gyro_noise_radps, "rad/s", 1e-6, 1.0, 0.004,
-                       "Gyro white noise"),
+          // A legacy MTi's datasheet gyro noise, 0.05 deg/s/sqrt(Hz) = 0.00087 (the simulated
+          // IMU's too), rounded up. 0.004 overstated it: measured on the simulator
+          // (2026-12-14), the heading RMS moving and at standstill 0.39 and 0.66 deg against
+          // 0.40 and 1.01 deg.
+          config::real("gyro_noise_radps", &P::gyro_noise_radps, "rad/s/sqrt(Hz)", 1e-6, 1.0, 0.001,
+                       "Gyro white noise density"),
           config::real("gyro_bias_rw", &P::gyro_bias_rw, "rad/s/sqrt(s)", 1e-8, 0.1, 2e-4,
                        "Gyro bias random walk"),
           config::real("accel_bias_rw", &P::accel_bias_rw, "m/s^2/sqrt(s)", 1e-8, 1.0, 2e-3,
@@ -52,8 +56,16 @@ const config::Section<EskfParams>& eskf_section() {
                        "Position sigma of an RTK fixed solution (fix quality 4) without GST"),
           config::real("nhc_sigma_mps", &P::nhc_sigma_mps, "m/s", 0.001, 10.0, 0.15,
                        "Lateral-velocity constraint: sideslip beyond the kinematic slip"),
+          // k = m l_f / (L C_r): the simulated car's 325 kg, CG 0.86 m behind the front axle,
+          // 1.6 m wheelbase and 26 kN/rad rear cornering stiffness (sim/vehicle/
+          // vehicle_params.cpp) give 0.0067 s^2/m. On the real car: from the steering angle
+          // against lateral acceleration on a steady circle.
+          config::real("nhc_tyre_compliance_s2pm", &P::nhc_tyre_compliance_s2pm, "s^2/m", 0.0, 0.1,
+                       0.0067,
+                       "Rear tyres' slip per lateral acceleration, m l_f / (L C_r), for the "
+                       "lateral-velocity constraint"),
           config::real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5.0, 1.6,
-                       "Wheelbase, for the antenna's kinematic slip in turns"),
+                       "Wheelbase: the antenna must lie between the axles"),
           config::real("antenna_from_rear_axle_m", &P::antenna_from_rear_axle_m, "m", 0.0, 5.0, 0.8,
                        "GPS antenna ahead of the rear axle"),
           // Chi-square at 99.9 %: 13.8 for 2 degrees of freedom, 10.8 for 1.

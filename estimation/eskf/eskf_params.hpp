@@ -23,6 +23,7 @@ struct EskfParams {
   double gps_pos_sigma_floor_m;
   double rtk_pos_sigma_m;
   double nhc_sigma_mps;
+  double nhc_tyre_compliance_s2pm;
   double wheelbase_m;
   double antenna_from_rear_axle_m;
   double gate_pos_chi2;
