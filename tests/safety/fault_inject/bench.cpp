@@ -118,11 +118,20 @@ void Bench::restart_control() {
 }
 
 void Bench::pump() {
+  // A hardware watchdog is retriggered by every edge of the alive line, however seldom this
+  // process looks. Sampling the level would miss the toggles while this SCHED_OTHER process
+  // is starved for longer than the 100 ms timeout, and the simulated hardware would cut drive
+  // power although the watchdog kept toggling: so any change since the last look is an edge.
+  const std::uint64_t changes = car_.state(Lines::alive).changes;
+  if (changes != alive_changes_) {
+    alive_changes_ = changes;
+    alive_edge_level_ = !alive_edge_level_;
+  }
   sim::SupervisorLines l;
   l.trip_relay_closed = car_.active(Lines::relay);
   l.brake_interlock = car_.active(Lines::brake);
   l.alarm = car_.active(Lines::alarm);
-  l.alive_level = car_.level(Lines::alive);
+  l.alive_level = alive_edge_level_;
   hw_.step(rt::monotonic_now_ns(), l);
 }
 
@@ -147,12 +156,15 @@ void Bench::clear_stop() {
 
 std::string Bench::describe() const {
   const WatchdogStatus s = status();
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "state %s, trip %s, causes 0x%x, arm step %s, arm fault %s",
-                to_string(static_cast<State>(s.state)),
-                to_string(static_cast<TripReason>(s.trip_reason)), s.causes,
-                to_string(static_cast<ArmStep>(s.arm_step)),
-                to_string(static_cast<ArmFault>(s.last_arm_fault)));
+  char buf[200];
+  std::snprintf(
+      buf, sizeof buf,
+      "state %s, trip %s, causes 0x%x, arm step %s, arm fault %s, drive power %s, "
+      "hardware watchdog trips %llu",
+      to_string(static_cast<State>(s.state)), to_string(static_cast<TripReason>(s.trip_reason)),
+      s.causes, to_string(static_cast<ArmStep>(s.arm_step)),
+      to_string(static_cast<ArmFault>(s.last_arm_fault)), hw_.drive_power() ? "on" : "off",
+      static_cast<unsigned long long>(hw_.watchdog_trips()));
   return buf;
 }
 
@@ -167,7 +179,9 @@ bool Bench::to_ready() {
   press(Lines::throttle, false);
   press(Lines::estop, false);
   press_stop_button(false);
-  if (state() == State::ready) return true;
+  if (state() == State::ready && drive_power()) return true;
+  // Ready with the simulated hardware watchdog tripped: the relay must open to clear it.
+  if (state() == State::ready && !leave_ready()) return fail("leaving Ready without power");
   sleep(0.02);
   if ((status().causes & cause_bit(TripReason::base_stop)) != 0) clear_stop();
   if (state() != State::off) {
@@ -179,20 +193,13 @@ bool Bench::to_ready() {
   if (!wait([&] { return status().causes == 0 && state() == State::off; }, 3.0)) {
     return fail("causes in Off");
   }
-  // Set-up, not a measured fault: one more press if a transient cause refused the first.
-  bool armed = false;
-  for (int attempt = 0; attempt < 2 && !armed; ++attempt) {
-    if (attempt > 0) {
-      (void)fail("arming refused, pressing again");
-      if (!wait([&] { return status().causes == 0; }, 2.0)) break;
-    }
-    sleep(0.03);
-    press(Lines::arm, true);
-    armed =
-        wait([&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; }, 2.0);
-    press(Lines::arm, false);
-    if (!armed) sleep(0.03);
-  }
+  // A press refused or aborted by a transient cause fails the set-up; the row retries it and
+  // counts the retry (fault_inject_main.cpp, set_up()).
+  sleep(0.03);
+  press(Lines::arm, true);
+  const bool armed =
+      wait([&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; }, 2.0);
+  press(Lines::arm, false);
   if (!armed) return fail("arming");
   press(Lines::arm, false);
   if (!wait([&] { return state() == State::ready && drive_power(); }, 2.0)) return fail("ready");

@@ -92,6 +92,9 @@ class Bench {
   Child watchdog_, control_, base_;
   bool go_ = false;
   std::string setup_error_;
+  std::uint64_t alive_changes_ = 0;  // the alive line's change count at the last pump
+  bool alive_edge_level_ = false;    // what the hardware model is shown: flips at each look
+                                     // that found the line changed
 };
 
 }  // namespace fsae::safety::test
