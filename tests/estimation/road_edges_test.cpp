@@ -177,6 +177,30 @@ TEST(RoadEdges, APotholeIsNotTheEdgeBecauseTheRoadResumesBeyondIt) {
   EXPECT_NEAR(first.left.distance_m, 3.5, 0.1);
 }
 
+TEST(RoadEdges, OnlyAgreeingDetectionsFarFromTheTrackRestartIt) {
+  const RoadEdgeParams p = params();
+  ASSERT_EQ(p.reacquire_scans, 4) << "the sequences below are written for 4";
+  RoadEdgeDetector d(p);
+  Road road;
+  std::int64_t t = 0;
+  for (int i = 0; i < 5; ++i, t += 80 * kMs) (void)detect(d, road, t);  // track 3.5 m
+  // Far from the track and from each other (a bin on the verge, grass read late): 6 scans,
+  // more than reacquire_scans, none restarts the track.
+  for (int i = 0; i < 6; ++i, t += 80 * kMs) {
+    road.left_edge_m = i % 2 == 0 ? 4.5 : 5.3;
+    const RoadEdges e = detect(d, road, t);
+    EXPECT_FALSE(e.left.detected_this_scan) << "scan " << i;
+    EXPECT_NEAR(e.left.distance_m, 3.5, 0.1) << "scan " << i;
+  }
+  // The road really widens: agreeing detections take the track there within reacquire_scans
+  // and one (by a restart, or by the gate that has widened while nothing was fused).
+  road.left_edge_m = 4.5;
+  RoadEdges e;
+  for (int i = 0; i < 5; ++i, t += 80 * kMs) e = detect(d, road, t);
+  EXPECT_TRUE(e.left.detected_this_scan);
+  EXPECT_NEAR(e.left.distance_m, 4.5, 0.08);
+}
+
 TEST(RoadEdges, EdgeGoesStaleWhenNotSeenForStaleAfterS) {
   RoadEdgeDetector d(params());
   (void)detect(d, Road{}, 0);
