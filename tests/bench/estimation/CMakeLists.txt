@@ -6,5 +6,5 @@ fsae_library(fsae_bench_sim_drive
 
 # fsae-bench-estimation: the estimators on the in-process simulated car (issue 6).
 fsae_executable(fsae-bench-estimation
-  SOURCES bench_estimation_main.cpp figure_csv.cpp
+  SOURCES bench_estimation_main.cpp figure_csv.cpp summary.cpp
   DEPS fsae::fsae_bench_sim_drive fsae::fsae_config CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -28,6 +28,7 @@
 #include "tests/bench/estimation/figure_csv.hpp"
 #include "tests/bench/estimation/series.hpp"
 #include "tests/bench/estimation/sim_drive.hpp"
+#include "tests/bench/estimation/summary.hpp"
 
 namespace fsae::bench {
 namespace {
@@ -296,6 +297,7 @@ int run(int argc, char** argv) {
   // The GPS's slow bias: the 30 s moving mean of its error (its white noise averages out
   // over 150 fixes), the part no filter can remove.
   const double bias_rms = raw.lf_rms;
+  const double raw_mean_dev = mean_deviation_from_mean(nav.raw_pos);
   const double hf_ratio = our.hf_rms / raw.hf_rms;
   const double total_over_bias = our.total_rms / bias_rms;
   std::printf(
@@ -339,6 +341,27 @@ int run(int argc, char** argv) {
       "\nCompute: filter step (IMU predict + estimate) p50 %.2f us, p99 %.2f us (target "
       "<= 20); road edges per scan p50 %.1f us, p99 %.1f us (target <= 500)\n",
       percentile(nav.step_us, 0.5), step_p99, percentile(scan_us, 0.5), scan_p99);
+  // The paper's IMU "mean deviation" (2.6 deg) and GPS "mean deviation from the average
+  // position" (1.5 m over 40 min) are the same statistics of the simulated sensors here: a
+  // check that the simulator's noise is the paper's.
+  const double imu_rms = rms_over(nav.imu, 0, kSpeedBins);
+  print_summary({
+      {"heading RMS >= 2 m/s (deg)", format("%.2f", moving), "<= 1.0",
+       "Figure 2 bars only; its IMU 2.6 mean dev. (sim IMU RMS " + format("%.2f)", imu_rms)},
+      {"heading RMS at standstill (deg)", format("%.2f", standstill), "<= 2.0",
+       "= IMU at rest (no GPS weight < 0.25 m/s): 2.6"},
+      {"raw GPS mean deviation from mean (m)", format("%.2f", raw_mean_dev),
+       format("(this %.0f s run)", nav_s - 20), "1.5 over 40 min (tests/sim checks 40 min)"},
+      {"position HF RMS, ours / raw GPS", format("%.3f", hf_ratio), "<= 0.2",
+       "Figure 13: \"substantially smoother\", no number"},
+      {"position total RMS / GPS bias RMS", format("%.3f", total_over_bias), "<= 1.1", "none"},
+      {"road edge grassed, mean +- sd (m)", format("%.3f +- %.3f", g.mean, g.sd),
+       "|m| <= 0.05, sd <= 0.10", "0.06 +- 0.31"},
+      {"road edge curbed, mean +- sd (m)", format("%.3f +- %.3f", c.mean, c.sd),
+       "|m| <= 0.05, sd <= 0.10", "0.10 +- 0.16"},
+      {"filter step p99 (us)", format("%.1f", step_p99), "<= 20", "none (\"low loading\")"},
+      {"road edges per scan p99 (us)", format("%.1f", scan_p99), "<= 500", "none"},
+  });
   if (json) {
     // In the issue's order (nlohmann::json would sort the keys).
     const nlohmann::ordered_json j = {

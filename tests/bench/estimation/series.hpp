@@ -71,6 +71,18 @@ inline PositionFigures position_figures(const std::vector<Sample2>& s, double wi
   return f;
 }
 
+// Mean distance of the error from its own mean: the paper's "mean deviation from the average
+// position" of its GPS (1.5 m over a 40 minute test).
+inline double mean_deviation_from_mean(const std::vector<Sample2>& s) {
+  if (s.empty()) return NAN;
+  double me = 0, mn = 0;
+  for (const Sample2& x : s) me += x.e, mn += x.n;
+  me /= static_cast<double>(s.size()), mn /= static_cast<double>(s.size());
+  double d = 0;
+  for (const Sample2& x : s) d += std::hypot(x.e - me, x.n - mn);
+  return d / static_cast<double>(s.size());
+}
+
 inline double percentile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
