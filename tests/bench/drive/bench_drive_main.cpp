@@ -1,15 +1,19 @@
 // fsae-bench-drive: the whole mission on the simulated car, in-process and faster than real
 // time. A lap is recorded by driving it (the ghost driver on the true pose; waypoints every
-// 5.5 m from OUR fused position, as the original recorded them), then the estimation and
-// control libraries drive it alone: the simulated devices' bytes decoded by our drivers, the
-// ESKF's estimate into control_step, its command to the simulated Arduino on its own protocol.
+// 5.5 m from OUR fused position, as the original recorded them, and the cones our lidar sees
+// as landmarks), the car is stopped, and in the same world the estimation and control
+// libraries drive it alone: the simulated devices' bytes decoded by our drivers, the ESKF's
+// estimate (corrected by the landmarks, control/localisation) into control_step, its command
+// to the simulated Arduino on its own protocol.
 //
-//   fsae-bench-drive [--quick] [--json] [--scenarios DIR]
+//   fsae-bench-drive [--quick] [--json] [--no-landmarks] [--scenarios DIR]
 // Prints, per scenario, controller and GPS profile: the paper's metric (mean over waypoints of
 // the driven path's closest approach, and the closest of them; paper: 0.80 m and 0.10 m) on the
-// fused position as the paper measured it and on the true position, cross-track RMS and maximum
-// against the map, lap time, peak lateral acceleration, fence-post clearance and the control
-// step's compute time. --json ends with one line of the figures. Nothing is asserted.
+// fused position as the paper measured it and on the true position, true cross-track RMS and
+// maximum against the true path driven while recording (and RMS against the map's chords),
+// lap time, peak lateral acceleration, fence-post clearance and the control step's p99.
+// --json ends with one line of the figures (the configured controller's, the worse
+// scenario). Nothing is asserted.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -31,6 +35,7 @@
 #include "estimation/eskf/eskf.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "tests/bench/drive/path_distance.hpp"
+#include "tests/bench/drive/sightings.hpp"
 #include "tests/bench/estimation/series.hpp"
 #include "tests/bench/estimation/sim_drive.hpp"
 
@@ -68,52 +73,6 @@ class Navigator {
   }
   estimation::Eskf eskf_;
 };
-
-// The scenario's datum frame and the map's (its datum is where recording started).
-struct Frames {
-  estimation::GeoFrame scenario;
-  cm::LocalFrame map;
-  [[nodiscard]] cm::EnuPoint to_map(double east_m, double north_m) const {
-    const estimation::Geodetic g = scenario.to_geodetic({east_m, north_m, 0});
-    return map.to_enu({g.lat_deg, g.lon_deg});
-  }
-};
-
-// Sightings further than this are not used: a heading error of 0.5 deg already moves a cone at
-// 15 m by 0.13 m (estimation/objects uses 15 m for its posts too).
-constexpr double kLandmarkRangeM = 15.0;
-
-// The IBEO's objects (cones here) in the map frame, placed by the fused pose at `at` (the
-// estimate's reference point, the lidar mount_forward_m ahead of it on the car's axis).
-void place_objects(const drivers::ibeo::IbeoObjectList& list, const cm::EnuPoint& at,
-                   double heading_rad, double mount_forward_m, double max_range_m,
-                   std::vector<cm::EnuPoint>& out) {
-  out.clear();
-  const double fe = std::sin(heading_rad), fn = std::cos(heading_rad);  // forward
-  for (std::size_t i = 0; i < std::min<std::size_t>(list.object_count, list.objects.size()); ++i) {
-    const drivers::ibeo::IbeoObject& o = list.objects[i];
-    const double x = mount_forward_m + o.reference_x_m, y = o.reference_y_m;  // y: left
-    if (std::hypot(o.reference_x_m, o.reference_y_m) > max_range_m) continue;
-    out.push_back({at.east_m + x * fe - y * fn, at.north_m + x * fn + y * fe});
-  }
-}
-
-// The fused pose carried back from the estimate at `e.time_ns` to when the lidar saw the
-// objects (its scan's start plus the object's relative time, on the IBEO's UTC clock), so a
-// sighting is placed where the car was, not ~40 ms further on (0.4 m at 10 m/s).
-struct SightingPose {
-  cm::EnuPoint at;
-  double heading_rad;
-};
-SightingPose pose_at_sighting(const estimation::NavEstimate& e, const Frames& frames,
-                              const drivers::ibeo::IbeoObjectList& list,
-                              std::int64_t utc_at_zero_ns) {
-  std::int64_t seen_ns = list.scan_start_time_unix_ns - utc_at_zero_ns;
-  if (list.object_count > 0) seen_ns += std::int64_t{list.objects[0].relative_time_ms} * 1'000'000;
-  const double back_s = static_cast<double>(e.time_ns - seen_ns) * 1e-9;
-  return {frames.to_map(e.east_m - e.v_east_mps * back_s, e.north_m - e.v_north_mps * back_s),
-          e.heading_rad - e.yaw_rate_radps * back_s};
-}
 
 // A recorded lap: the map, and the true path the car drove while it was recorded (in the
 // map's frame, every 0.2 m), which is what following the map means: drive where the car was
