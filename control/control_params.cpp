@@ -72,7 +72,9 @@ const Section<StanleyParams>& stanley_section() {
        // Measured as above (k 3): 0.7 0.032 / 0.034 m, 1 (Hoffmann's) 0.103 / 0.069, 1.3 0.18 /
        // 0.13: the full heading term with the simulated servo's slew and lag overshoots in
        // every turn.
-       real("heading_gain", &P::heading_gain, "", 0, 3, 0.7,
+       // Again after the ESKF's better heading (commit a4a0351; --no-landmarks, k 2.5): 0.6
+       // 0.068 / 0.079 m, 0.7 0.048 / 0.059, 0.8 0.044 / 0.047, 1 0.081 / 0.059.
+       real("heading_gain", &P::heading_gain, "", 0, 3, 0.8,
             "Weight of the heading error (1 = Hoffmann's Stanley)"),
        // Measured as above (k 3, heading gain 1): 0.05 s and 0.15 s made it 0.002-0.008 m worse;
        // the servo's slew already damps the yaw.
