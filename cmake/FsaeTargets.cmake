@@ -44,16 +44,6 @@ function(fsae_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   fsae_strict_warnings(${name})
-  # gtest.h and gmock.h are parsed once per build into one precompiled header that every test
-  # binary reuses: about 2 s of each of the ~100 test sources' compile time (measured
-  # 2026-12-14). A test source whose flags make the header unusable compiles it as text.
-  if(NOT TARGET fsae_gtest_pch)
-    add_library(fsae_gtest_pch OBJECT ${PROJECT_SOURCE_DIR}/tests/support/gtest_pch.cpp)
-    target_link_libraries(fsae_gtest_pch PRIVATE GTest::gtest GTest::gmock)
-    fsae_strict_warnings(fsae_gtest_pch)
-    target_precompile_headers(fsae_gtest_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
-  endif()
-  target_precompile_headers(${name} REUSE_FROM fsae_gtest_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
