@@ -1,8 +1,8 @@
 # Build types beyond CMake's own: Asan (AddressSanitizer + UndefinedBehaviorSanitizer) and Tsan.
 # ASan+UBSan compiles at -O0: instrumented -O1 code took 2.5-3.5x longer to compile (spsc_ring_test
 # 13.2 s against 3.6 s, rt_log 13.1 s against 5.6 s, measured 2026-12-14) and the ASan build was
-# the longest step of CI (665 s of 26 min), while its tests ran in 41 s. TSan keeps -O1: its
-# instrumentation at -O0 slows the thread stress tests far more than it saves in compile time.
+# the longest step of CI (665 s of 26 min), while its tests ran in 41 s (51 s at -O0). TSan keeps
+# -O1, so its thread stress tests still do real work in CI time; -O0 there was not measured.
 set(_fsae_san_common "-g -fno-omit-frame-pointer")
 set(CMAKE_CXX_FLAGS_ASAN "-O0 ${_fsae_san_common} -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     CACHE STRING "C++ flags for the ASan+UBSan build" FORCE)
