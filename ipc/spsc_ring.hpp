@@ -2,21 +2,33 @@
 // Wait-free single-producer single-consumer ring, usable between threads or between processes.
 //
 // Design sources (research/realtime.md §2):
-// - rigtorp/SPSCQueue: each side keeps a cached copy of the other side's index and reloads it
-//   (acquire) only when the ring looks full or empty, so in steady state the two cores do not
-//   bounce each other's index cache lines on every operation (§2.1).
+// - rigtorp/SPSCQueue: the producer keeps a cached copy of the consumer's index and reloads it
+//   (acquire) only when the ring looks full, so in steady state it never reads the line the
+//   consumer writes on every pop (§2.1).
+// - FastForward (Giacomoni et al., PPoPP 2008) and Vyukov's bounded queue: the consumer learns
+//   that an item is ready from a stamp inside the item's own slot, not from the producer's
+//   index. The slot's line has to reach the consumer's core anyway, so an item costs one line
+//   transfer rather than two. A cached copy of the producer's index (rigtorp's consumer side,
+//   this ring's first layout) saves nothing when the consumer keeps up: the ring is then empty
+//   at every pop, so the cache is stale every time. Measured with scripts/bench-ring on a
+//   4096-slot ring against boost::lockfree::spsc_queue, that layout ran 1.02x (8-byte items)
+//   and 1.24x (64-byte) boost's throughput; this one runs 1.8-2.1x and 1.55-1.7x, with round
+//   trips 0.6x and 0.7x boost's. The price is the stamp: 8 bytes a slot, and in strict
+//   push/pop alternation 29 instructions a pair against boost's 25 (8-byte items).
 // - Linux kfifo: power-of-two capacity and free-running counters; used = write - read, so no
 //   slack slot is needed and exactly Capacity items fit (§2.6). 64-bit counters never wrap in
-//   practice (2^64 items at 1e9 items/s is 584 years).
+//   practice (2^64 items at 1e9 items/s is 584 years), so a slot's stamp never repeats either.
 // - liblsl PR #91 / uORB: when full, the producer drops the NEWEST item and counts it; it never
 //   pops, because a producer that pops becomes a second consumer and breaks SPSC (§2.2, §3.4).
 // - rigtorp issue #33: to live in shared memory the object must hold no pointers; slots are
 //   therefore an inline array with a compile-time capacity (§2.1).
 //
 // Thread contract: exactly one thread (or process) calls try_push and exactly one calls
-// try_pop. drops(), size_approx() and capacity() may be called from anywhere.
+// try_pop. drops(), size_approx(), pushed() and capacity() may be called from anywhere.
 
+#include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -40,7 +52,7 @@ class SpscRing {
 
  public:
   // Bump when the in-memory layout changes, so ShmObject refuses to attach across versions.
-  static constexpr std::uint32_t kLayoutVersion = 1;
+  static constexpr std::uint32_t kLayoutVersion = 2;  // 2: per-slot stamps
   using value_type = T;
 
   SpscRing() noexcept {
@@ -77,33 +89,46 @@ class SpscRing {
         return false;
       }
     }
-    fill(slots_[write & kMask]);
-    producer_.write_index.store(write + 1, std::memory_order_release);  // publishes the slot
+    Slot& slot = slots_[write & kMask];
+    fill(slot.item);
+    slot.stamp.store(write + 1, std::memory_order_release);  // publishes the item
+    // The index after the stamp: nobody reads it on the fast path (only monitors do), so its
+    // line stays in this core's cache. Stored between the item and the stamp it halved the
+    // throughput of 8-byte items (scripts/bench-ring): the two stores to the slot's line then
+    // no longer follow each other.
+    producer_.write_index.store(write + 1, std::memory_order_release);
     return true;
   }
 
   // Consumer only. Returns false when the ring is empty; `out` is then unchanged.
   [[nodiscard]] bool try_pop(T& out) noexcept {
     const std::uint64_t read = consumer_.read_index.load(std::memory_order_relaxed);
-    if (read == consumer_.write_index_cache) {
-      // Looks empty: refresh. Acquire pairs with the producer's release in try_push.
-      consumer_.write_index_cache = producer_.write_index.load(std::memory_order_acquire);
-      if (read == consumer_.write_index_cache) {
-        return false;
-      }
+    const Slot& slot = slots_[read & kMask];
+    // Acquire pairs with the producer's release of the stamp: the item is complete. A stamp of
+    // an earlier lap (read + 1 - k * Capacity) or 0 (never written) means not yet.
+    if (slot.stamp.load(std::memory_order_acquire) != read + 1) {
+      return false;
     }
-    out = slots_[read & kMask];
+    out = slot.item;
     consumer_.read_index.store(read + 1, std::memory_order_release);  // frees the slot
     return true;
   }
 
-  // Items queued at some instant during the call; exact when both sides are idle.
+  // Items queued at some instant during the call; exact when both sides are idle. Any thread.
   [[nodiscard]] std::size_t size_approx() const noexcept {
-    // Read index first: the write index only grows, so write >= read holds for these values.
-    const std::uint64_t read = consumer_.read_index.load(std::memory_order_acquire);
+    // A caller preempted between its two loads would pair an old read index with a newer
+    // write index and see items that were never queued together. So the read index is loaded
+    // on both sides of the write index: if it did not move, the pair held at one instant.
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      const std::uint64_t read = consumer_.read_index.load(std::memory_order_acquire);
+      const std::uint64_t write = producer_.write_index.load(std::memory_order_acquire);
+      if (consumer_.read_index.load(std::memory_order_acquire) == read) {
+        return queued(write, read);
+      }
+    }
+    // The consumer kept moving: the write index first, then the read index, is a lower bound.
     const std::uint64_t write = producer_.write_index.load(std::memory_order_acquire);
-    const std::uint64_t used = write - read;
-    return used > Capacity ? Capacity : static_cast<std::size_t>(used);
+    return queued(write, consumer_.read_index.load(std::memory_order_acquire));
   }
 
   [[nodiscard]] static constexpr std::size_t capacity() noexcept { return Capacity; }
@@ -113,7 +138,8 @@ class SpscRing {
     return drops_.load(std::memory_order_relaxed);
   }
 
-  // Items ever accepted by try_push; with drops() this lets a monitor compute a loss rate.
+  // Items ever accepted by try_push (the last one may be counted a moment after a consumer
+  // has taken it); with drops() this lets a monitor compute a loss rate.
   [[nodiscard]] std::uint64_t pushed() const noexcept {
     return producer_.write_index.load(std::memory_order_relaxed);
   }
@@ -121,9 +147,31 @@ class SpscRing {
  private:
   static constexpr std::uint64_t kMask = Capacity - 1;
 
-  // Each side's own index shares a line with that side's private cache of the other index:
-  // the line is written by one core only. The other core reads it only on a cache miss of its
-  // own copy (full/empty), which is exactly when it needs the fresh value.
+  // The consumer may take an item between the producer's stamp and its index store, so for a
+  // moment read can be one ahead of write: that is an empty ring, not a wrapped-around one.
+  static std::size_t queued(std::uint64_t write, std::uint64_t read) noexcept {
+    return write <= read
+               ? 0
+               : static_cast<std::size_t>(std::min<std::uint64_t>(write - read, Capacity));
+  }
+
+  // A slot is the item and the stamp that publishes it: index + 1 of the item last written
+  // here, 0 before the first. Slots up to a cache line are aligned to the next power of two so
+  // that none straddles a line, and still pack several to a line (which is what makes small
+  // items cheap); larger slots are padded to whole lines so that no two share one. Measured:
+  // 64-byte items in 72-byte slots that straddle lines ran about 10 % slower than in 128-byte ones.
+  static constexpr std::size_t kSlotBytes = sizeof(std::atomic<std::uint64_t>) + sizeof(T);
+  static constexpr std::size_t kSlotAlign = std::max(
+      alignof(T), kSlotBytes >= kCacheLineBytes ? kCacheLineBytes : std::bit_ceil(kSlotBytes));
+  struct alignas(kSlotAlign) Slot {
+    std::atomic<std::uint64_t> stamp{0};
+    T item{};
+  };
+
+  // Each index has a line of its own side: the line is written by one core only. The
+  // producer's index is read only by monitors (pushed, size_approx); the consumer's by the
+  // producer, and only when its cached copy says the ring is full, which is exactly when it
+  // needs the fresh value.
   struct alignas(kCacheLineBytes) ProducerSide {
     std::atomic<std::uint64_t> write_index{0};
     // Producer-private: the consumer's read index as last seen, plus Capacity. Kept as the
@@ -133,14 +181,15 @@ class SpscRing {
   };
   struct alignas(kCacheLineBytes) ConsumerSide {
     std::atomic<std::uint64_t> read_index{0};
-    std::uint64_t write_index_cache{0};  // consumer-private
   };
 
+  // The slots first: at offset 0 a slot's address is this + index * sizeof(Slot), one
+  // instruction fewer on each side than with an offset to add (callgrind, scripts/bench-ring).
+  alignas(kCacheLineBytes) Slot slots_[Capacity]{};
   ProducerSide producer_;
   ConsumerSide consumer_;
   // Own line: monitors polling drops() must not steal the producer's hot line.
   alignas(kCacheLineBytes) std::atomic<std::uint64_t> drops_{0};
-  alignas(kCacheLineBytes) T slots_[Capacity]{};
 };
 
 }  // namespace fsae::ipc

@@ -100,11 +100,15 @@ PayloadResult run_payload(const Options& opt, const RunConfig& config) {
   using BoostLarge = BoostQueue<T, kLargeRing>;
   const std::uint64_t items = items_for<T>(opt);
   PayloadResult r;
-  auto keep = [&](std::vector<double>& into, const Measurement& m) {
-    r.all_ok = r.all_ok && m.ok;
-    r.all_pinned = r.all_pinned && m.pinned;
-    if (m.ok) {
-      into.push_back(m.value);
+  // A round's pair is kept only when both runs succeeded, so ours[i] and boost[i] always ran
+  // back to back and their ratio is a paired comparison.
+  auto keep = [&](std::vector<double>& ours, std::vector<double>& boost, const Measurement& o,
+                  const Measurement& b) {
+    r.all_ok = r.all_ok && o.ok && b.ok;
+    r.all_pinned = r.all_pinned && o.pinned && b.pinned;
+    if (o.ok && b.ok) {
+      ours.push_back(o.value);
+      boost.push_back(b.value);
     }
   };
   // One untimed warm-up of each, so page faults and frequency ramp-up are not in round 1.
@@ -112,12 +116,14 @@ PayloadResult run_payload(const Options& opt, const RunConfig& config) {
   (void)measure_throughput<BoostQueue<T>, T>(items / 10, config);
   // Alternate ours/boost within every round so drift on a shared machine hits both alike.
   for (int round = 0; round < opt.rounds; ++round) {
-    keep(r.ours_mops, measure_throughput<OursQueue<T>, T>(items, config));
-    keep(r.boost_mops, measure_throughput<BoostQueue<T>, T>(items, config));
-    keep(r.ours_large_mops, measure_throughput<OursLarge, T>(items, config));
-    keep(r.boost_large_mops, measure_throughput<BoostLarge, T>(items, config));
-    keep(r.ours_rtt_ns, measure_round_trip<OursQueue<T>, T>(opt.trips, config));
-    keep(r.boost_rtt_ns, measure_round_trip<BoostQueue<T>, T>(opt.trips, config));
+    const Measurement ours = measure_throughput<OursQueue<T>, T>(items, config);
+    keep(r.ours_mops, r.boost_mops, ours, measure_throughput<BoostQueue<T>, T>(items, config));
+    const Measurement ours_large = measure_throughput<OursLarge, T>(items, config);
+    keep(r.ours_large_mops, r.boost_large_mops, ours_large,
+         measure_throughput<BoostLarge, T>(items, config));
+    const Measurement ours_rtt = measure_round_trip<OursQueue<T>, T>(opt.trips, config);
+    keep(r.ours_rtt_ns, r.boost_rtt_ns, ours_rtt,
+         measure_round_trip<BoostQueue<T>, T>(opt.trips, config));
     std::fprintf(stderr, "  payload %zu B round %d/%d done\n", sizeof(T), round + 1, opt.rounds);
   }
   return r;
@@ -127,11 +133,28 @@ double ratio(double ours, double boost) {
   return boost > 0 ? ours / boost : 0.0;
 }
 
-void print_row(const char* what, const Spread& ours, const Spread& boost, const char* unit,
-               const char* target) {
-  std::printf("  %-16s ours %8.1f [%7.1f..%7.1f]  boost %8.1f [%7.1f..%7.1f] %-6s ratio %.2f  %s\n",
-              what, ours.median, ours.min, ours.max, boost.median, boost.min, boost.max, unit,
-              ratio(ours.median, boost.median), target);
+// Ratios of the runs that ran back to back. This VM's speed changes in phases (round trips of
+// both queues jump from about 150 ns to 500-1000 ns for several rounds while the host moves
+// its vCPUs), so the medians of the two queues can come from different phases; the ratio of
+// each round's pair cannot.
+std::vector<double> paired_ratios(const std::vector<double>& ours,
+                                  const std::vector<double>& boost) {
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < ours.size() && i < boost.size(); ++i) {
+    ratios.push_back(ratio(ours[i], boost[i]));
+  }
+  return ratios;
+}
+
+void print_row(const char* what, const std::vector<double>& ours_runs,
+               const std::vector<double>& boost_runs, const char* unit, const char* target) {
+  const Spread ours = spread_of(ours_runs), boost = spread_of(boost_runs);
+  const Spread paired = spread_of(paired_ratios(ours_runs, boost_runs));
+  std::printf(
+      "  %-16s ours %8.1f [%7.1f..%7.1f]  boost %8.1f [%7.1f..%7.1f] %-6s ratio %.2f "
+      "[%.2f..%.2f]  %s\n",
+      what, ours.median, ours.min, ours.max, boost.median, boost.min, boost.max, unit,
+      paired.median, paired.min, paired.max, target);
 }
 
 int run_comparison(const Options& opt) {
@@ -151,22 +174,22 @@ int run_comparison(const Options& opt) {
                          {"cpus", opt.cpus},
                          {"hardware_concurrency", std::thread::hardware_concurrency()}};
   bool ok = true;
-  std::printf("median [min..max] over %d rounds, ratio = ours / boost of the medians\n",
-              opt.rounds);
+  std::printf(
+      "median [min..max] over %d rounds; ratio = median [min..max] of each round's ours / boost\n",
+      opt.rounds);
   auto pair_json = [](const std::vector<double>& ours, const std::vector<double>& boost) {
-    const Spread o = spread_of(ours), b = spread_of(boost);
-    return nlohmann::json{{"ours", to_json(o, ours)},
-                          {"boost", to_json(b, boost)},
-                          {"ratio", ratio(o.median, b.median)}};
+    const std::vector<double> ratios = paired_ratios(ours, boost);
+    return nlohmann::json{{"ours", to_json(spread_of(ours), ours)},
+                          {"boost", to_json(spread_of(boost), boost)},
+                          {"ratio", spread_of(ratios).median},
+                          {"paired_ratio", to_json(spread_of(ratios), ratios)}};
   };
   auto report = [&](const char* key, const PayloadResult& r) {
     std::printf("payload %s bytes%s\n", key, r.all_pinned ? "" : " (WARNING: pinning failed)");
-    print_row("throughput 4096", spread_of(r.ours_mops), spread_of(r.boost_mops), "Mops/s",
+    print_row("throughput 4096", r.ours_mops, r.boost_mops, "Mops/s", "(target >= 1.50)");
+    print_row("throughput 2^20", r.ours_large_mops, r.boost_large_mops, "Mops/s",
               "(target >= 1.50)");
-    print_row("throughput 2^20", spread_of(r.ours_large_mops), spread_of(r.boost_large_mops),
-              "Mops/s", "(target >= 1.50)");
-    print_row("round trip", spread_of(r.ours_rtt_ns), spread_of(r.boost_rtt_ns), "ns",
-              "(target <= 1.00)");
+    print_row("round trip", r.ours_rtt_ns, r.boost_rtt_ns, "ns", "(target <= 1.00)");
     json["payloads"][key] = {
         {"throughput_mops", pair_json(r.ours_mops, r.boost_mops)},
         {"throughput_large_mops", pair_json(r.ours_large_mops, r.boost_large_mops)},

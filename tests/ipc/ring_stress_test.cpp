@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -94,7 +95,8 @@ TEST(ipc_RingStress, LosslessSixtyFourByteItemsKeepOrderAndChecksums) {
 }
 
 // Capacity 2: the producer sees "full" and the consumer "empty" almost every time, so the
-// cached-index refresh paths are exercised millions of times.
+// producer's refresh of its cached read index and the consumer's stale-stamp check are
+// exercised millions of times.
 TEST(ipc_RingStress, TinyRingCrossesFullAndEmptyConstantly) {
   run_lossless<2>(1'000'000 / kStressScale);
 }
@@ -151,6 +153,63 @@ TEST(ipc_RingStress, LossyProducerCountsEveryRefusedPush) {
   EXPECT_EQ(tally.received + ring->drops(), attempts);
   EXPECT_EQ(ring->pushed(), tally.received);
   RecordProperty("drops", static_cast<int>(refused));
+}
+
+// A third thread watches while exactly one item is ever in flight: the producer pushes the next
+// item only after the consumer has taken the previous one. The producer publishes its index
+// after the item's stamp, so the consumer can be one ahead of that index for a moment; the
+// monitor must then see an empty ring, never a wrapped-around "full" one, and pushed() must
+// never go backwards.
+TEST(ipc_RingStress, MonitorSeesAtMostTheOneItemInFlight) {
+  const std::uint64_t items = 400'000 / kStressScale;
+  auto ring = std::make_unique<SpscRing<std::uint64_t, 64>>();
+  std::atomic<std::uint64_t> taken{0};
+  std::atomic<bool> stop{false};
+  std::atomic<bool> timed_out{false};
+  std::size_t max_size = 0;
+  std::uint64_t pushed_went_back = 0;
+  std::thread monitor([&] {
+    std::uint64_t last_pushed = 0;
+    while (!stop.load(std::memory_order_relaxed)) {
+      max_size = std::max(max_size, ring->size_approx());
+      const std::uint64_t now = ring->pushed();
+      pushed_went_back += now < last_pushed ? 1 : 0;
+      last_pushed = now;
+    }
+  });
+  std::thread producer([&] {
+    const Deadline deadline(kBudget);
+    for (std::uint64_t seq = 0; seq < items && !timed_out; ++seq) {
+      while (taken.load(std::memory_order_acquire) < seq) {
+        if (deadline.expired()) {
+          timed_out = true;
+          return;
+        }
+      }
+      EXPECT_TRUE(ring->try_push(seq));
+    }
+  });
+  const Deadline deadline(kBudget);
+  std::uint64_t out_of_order = 0;
+  for (std::uint64_t seq = 0; seq < items && !timed_out;) {
+    std::uint64_t out = 0;
+    if (ring->try_pop(out)) {
+      out_of_order += out == seq ? 0 : 1;
+      taken.store(++seq, std::memory_order_release);
+    } else if (deadline.expired()) {
+      timed_out = true;
+    }
+  }
+  producer.join();
+  stop = true;
+  monitor.join();
+
+  EXPECT_FALSE(timed_out) << "stress run exceeded its time limit";
+  EXPECT_EQ(out_of_order, 0u);
+  EXPECT_LE(max_size, 1u) << "size_approx() reported more than the one item ever queued";
+  EXPECT_EQ(pushed_went_back, 0u);
+  EXPECT_EQ(ring->pushed(), items);
+  EXPECT_EQ(ring->size_approx(), 0u);
 }
 
 }  // namespace

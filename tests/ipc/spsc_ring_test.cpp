@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <random>
@@ -24,9 +25,12 @@ using test_support::make_item;
 static_assert(std::is_standard_layout_v<SpscRing<std::uint64_t, 8>>);
 static_assert(std::is_trivially_destructible_v<SpscRing<std::uint64_t, 8>>);
 static_assert(alignof(SpscRing<std::uint64_t, 8>) == 128);
-// producer line + consumer line + drops line + 8 x 8-byte slots padded to a line.
+// producer line + consumer line + drops line + 8 slots of stamp and item (16 bytes each).
 static_assert(sizeof(SpscRing<std::uint64_t, 8>) == std::size_t{4} * 128);
-static_assert(sizeof(SpscRing<Item, 64>) == std::size_t{3} * 128 + std::size_t{64} * 64);
+// A 64-byte item and its stamp outgrow a line, so each slot is padded to a whole line.
+static_assert(sizeof(SpscRing<Item, 64>) == std::size_t{3} * 128 + std::size_t{64} * 128);
+// A 24-byte slot is aligned to 32 bytes so that none straddles a line.
+static_assert(sizeof(SpscRing<std::array<std::uint64_t, 2>, 8>) == std::size_t{3} * 128 + 8 * 32);
 static_assert(SpscRing<std::uint64_t, 8>::capacity() == 8);
 
 TEST(ipc_SpscRing, StartsEmpty) {
