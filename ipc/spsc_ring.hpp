@@ -14,7 +14,7 @@
 //   4096-slot ring against boost::lockfree::spsc_queue, that layout ran 1.02x (8-byte items)
 //   and 1.24x (64-byte) boost's throughput; this one runs 1.8-2.1x and 1.55-1.7x, with round
 //   trips 0.6x and 0.7x boost's. The price is the stamp: 8 bytes a slot, and in strict
-//   push/pop alternation 29 instructions a pair against boost's 25 (8-byte items).
+//   push/pop alternation 27 instructions a pair against boost's 25 (8-byte items).
 // - Linux kfifo: power-of-two capacity and free-running counters; used = write - read, so no
 //   slack slot is needed and exactly Capacity items fit (§2.6). 64-bit counters never wrap in
 //   practice (2^64 items at 1e9 items/s is 584 years), so a slot's stamp never repeats either.
@@ -79,7 +79,7 @@ class SpscRing {
   template <class Fill>
   [[nodiscard]] bool try_push_with(Fill&& fill) noexcept {
     const std::uint64_t write = producer_.write_index.load(std::memory_order_relaxed);
-    if (write == producer_.write_limit) {
+    if (write == producer_.write_limit) [[unlikely]] {
       // Looks full: refresh from the consumer's index. Acquire pairs with the consumer's
       // release in try_pop, so its read of the slot we are about to reuse is finished.
       producer_.write_limit = consumer_.read_index.load(std::memory_order_acquire) + Capacity;
@@ -89,28 +89,32 @@ class SpscRing {
         return false;
       }
     }
+    // `next` before the slot's address: so written, GCC 12 forms it with one lea instead of
+    // a mov and an add (two instructions fewer per push+pop, callgrind).
+    const std::uint64_t next = write + 1;
     Slot& slot = slots_[write & kMask];
     fill(slot.item);
-    slot.stamp.store(write + 1, std::memory_order_release);  // publishes the item
+    slot.stamp.store(next, std::memory_order_release);  // publishes the item
     // The index after the stamp: nobody reads it on the fast path (only monitors do), so its
     // line stays in this core's cache. Stored between the item and the stamp it halved the
     // throughput of 8-byte items (scripts/bench-ring): the two stores to the slot's line then
     // no longer follow each other.
-    producer_.write_index.store(write + 1, std::memory_order_release);
+    producer_.write_index.store(next, std::memory_order_release);
     return true;
   }
 
   // Consumer only. Returns false when the ring is empty; `out` is then unchanged.
   [[nodiscard]] bool try_pop(T& out) noexcept {
     const std::uint64_t read = consumer_.read_index.load(std::memory_order_relaxed);
+    const std::uint64_t next = read + 1;
     const Slot& slot = slots_[read & kMask];
     // Acquire pairs with the producer's release of the stamp: the item is complete. A stamp of
     // an earlier lap (read + 1 - k * Capacity) or 0 (never written) means not yet.
-    if (slot.stamp.load(std::memory_order_acquire) != read + 1) {
+    if (slot.stamp.load(std::memory_order_acquire) != next) {
       return false;
     }
     out = slot.item;
-    consumer_.read_index.store(read + 1, std::memory_order_release);  // frees the slot
+    consumer_.read_index.store(next, std::memory_order_release);  // frees the slot
     return true;
   }
 
