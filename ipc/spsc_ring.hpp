@@ -1,7 +1,7 @@
 #pragma once
 // Wait-free single-producer single-consumer ring, usable between threads or between processes.
 //
-// Design sources (research/realtime.md §2):
+// Design sources (research/realtime.md §2, except the FastForward paper and Vyukov's queue):
 // - rigtorp/SPSCQueue: the producer keeps a cached copy of the consumer's index and reloads it
 //   (acquire) only when the ring looks full, so in steady state it never reads the line the
 //   consumer writes on every pop (§2.1).
