@@ -1,6 +1,6 @@
 fsae_library(fsae_control_app
   SOURCES loop_only_job.cpp loop_only_params.cpp
-  DEPS fsae::fsae_rt fsae::fsae_config nlohmann_json::nlohmann_json)
+  DEPS fsae::fsae_rt fsae::fsae_ipc fsae::fsae_config nlohmann_json::nlohmann_json)
 
 fsae_executable(fsae-control
   SOURCES fsae_control_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>

@@ -1,6 +1,7 @@
 // fsae-control: the real-time control process. For now it runs the loop machinery alone
-// (--loop-only), which measures wake-up jitter and deadline misses; sensors, fusion and control
-// join the loop with the drivers, estimation and control issues.
+// (--loop-only), which measures wake-up jitter and deadline misses and, given the watchdog's
+// segment (--safety-shm), writes the control heartbeat the watchdog supervises. Sensors,
+// fusion and control are not wired into the process yet (the benchmarks wire them in-process).
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "config/cli.hpp"
 #include "control/app/loop_only_job.hpp"
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   fsae::config::add_config_options(app, config_options);
   bool loop_only = false;
   std::string rate_hz, duration_s, load_us, cpu, priority, report_json, histogram_file;
+  std::string safety_shm;
   app.add_flag("--loop-only", loop_only, "Run the loop machinery with no sensors (jitter test)");
   app.add_option("--rate-hz", rate_hz, "Same as --set loop.rate_hz=R");
   app.add_option("--duration-s", duration_s, "Same as --set loop_only.duration_s=D");
@@ -55,6 +58,9 @@ int main(int argc, char** argv) {
   app.add_option("--report-json", report_json, "Write the loop report here");
   app.add_option("--histogram-file", histogram_file,
                  "Write the wake-up latency histogram here (cyclictest --histfile layout)");
+  app.add_option("--safety-shm", safety_shm,
+                 "Attach to the watchdog's segment (e.g. /fsae_safety, waiting up to 5 s for it) "
+                 "and write the control heartbeat every cycle");
   CLI11_PARSE(app, argc, argv);
 
   auto logger = spdlog::stderr_color_mt("fsae-control");
@@ -94,9 +100,15 @@ int main(int argc, char** argv) {
     fsae::rt::RtLog rt_log;
     fsae::rt::RtLogDrain drain(rt_log, logger);
     fsae::control::LoopOnlyJob loop_job(loop, job);
+    std::optional<fsae::safety::ControlHeartbeatWriter> heartbeat;
+    if (!safety_shm.empty()) {
+      heartbeat.emplace(safety_shm);
+      logger->info("writing the control heartbeat into {}", safety_shm);
+    }
     logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
                  loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu, job.synthetic_load_us);
-    fsae::control::LoopOnlyResult result = loop_job.run_blocking(rt_log, g_stop);
+    fsae::control::LoopOnlyResult result =
+        loop_job.run_blocking(rt_log, g_stop, heartbeat ? &*heartbeat : nullptr);
     result.setup.steps.insert(result.setup.steps.begin(), housekeeping);
     drain.stop();
     for (const auto& step : result.setup.steps) {

@@ -42,7 +42,8 @@ LoopOnlyJob::LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job)
   }
 }
 
-LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested) {
+LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
+                                         safety::ControlHeartbeatWriter* heartbeat) {
   LoopOnlyResult result;
   result.rate_hz = loop_.rate_hz;
   const rt::RtThreadConfig thread_config = rt::to_thread_config(loop_);
@@ -80,6 +81,10 @@ LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>
         warm = true;
       }
       spin_for(cycle.wake_ns, load_ns);
+      if (heartbeat != nullptr) {
+        const std::int64_t now_ns = rt::monotonic_now_ns();
+        heartbeat->beat_rt(now_ns, now_ns - cycle.wake_ns);
+      }
       const std::int64_t misses = accounting_.counters().deadline_misses;
       if (misses != logged_misses) {
         (void)log.try_log(rt::LogLevel::kWarn, "deadline miss #{}: cycle {} overran its period",

@@ -1,6 +1,8 @@
 #pragma once
 // `fsae-control --loop-only`: the real loop machinery (RT thread, absolute-time releases,
 // statistics, RT logging) with no sensors, for measuring wake-up jitter and deadline misses.
+// Given the watchdog's segment, the loop also writes the control heartbeat every cycle, so the
+// watchdog supervises the real process (killed, stopped, or its loop no longer cycling).
 
 #include <atomic>
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include "rt/periodic_loop.hpp"
 #include "rt/rt_log.hpp"
 #include "rt/thread_setup.hpp"
+#include "safety/watchdog/heartbeat_writer.hpp"
 
 namespace fsae::control {
 
@@ -35,7 +38,9 @@ class LoopOnlyJob {
 
   // Runs the loop on its own RT thread until the duration passes or stop_requested is set.
   // Blocks. Throws std::runtime_error when require_rt is set and a set-up step failed.
-  LoopOnlyResult run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested);
+  // `heartbeat`, when given, beats once per cycle after the cycle's work.
+  LoopOnlyResult run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
+                              safety::ControlHeartbeatWriter* heartbeat = nullptr);
 
   // The pooled wake-up latency histogram of the last run (for --histogram-file).
   [[nodiscard]] const rt::LatencyHistogram& wake_latency() const {

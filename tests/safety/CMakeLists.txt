@@ -42,6 +42,8 @@ fsae_test(safety_process_tests
 target_compile_definitions(safety_process_tests PRIVATE
   FSAE_WATCHDOG_BIN="$<TARGET_FILE:fsae-watchdog>"
   FSAE_BASESTATION_BIN="$<TARGET_FILE:fsae-basestation>"
-  FSAE_STANDIN_BIN="$<TARGET_FILE:safety_control_standin>")
-add_dependencies(safety_process_tests fsae-watchdog fsae-basestation safety_control_standin)
+  FSAE_STANDIN_BIN="$<TARGET_FILE:safety_control_standin>"
+  FSAE_CONTROL_BIN="$<TARGET_FILE:fsae-control>")
+add_dependencies(safety_process_tests fsae-watchdog fsae-basestation safety_control_standin
+  fsae-control)
 add_subdirectory(fault_inject)

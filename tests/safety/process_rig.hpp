@@ -1,7 +1,8 @@
 #pragma once
-// Real processes on loopback: fsae-watchdog and fsae-basestation (the built binaries), a
-// control-heartbeat stand-in (a forked child writing the segment at 1 kHz), and this test as
-// the safety hardware (the simulated GPIO banks of the car and of the base-station PC).
+// Real processes on loopback: fsae-watchdog and fsae-basestation (the built binaries), the
+// control heartbeat from either a stand-in (a child writing the segment at 1 kHz, which can
+// also freeze its counter) or fsae-control's own loop, and this test as the safety hardware
+// (the simulated GPIO banks of the car and of the base-station PC).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -125,10 +126,15 @@ struct ProcessRig {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
-  void start_all() {
+  enum class Control { standin, fsae_control };
+  void start_all(Control which = Control::standin) {
     watchdog = spawn(watchdog_args(), log);
     shm.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
-    control = spawn_control_standin(FSAE_STANDIN_BIN, shm_name, log);
+    control = which == Control::standin
+                  ? spawn_control_standin(FSAE_STANDIN_BIN, shm_name, log)
+                  : spawn({FSAE_CONTROL_BIN, "--loop-only", "--rate-hz", "1000", "--duration-s",
+                           "3600", "--safety-shm", shm_name},
+                          log);
     base = spawn(base_args({"--set", "basestation.stop_line=stop_button", "--no-ui"}), log, true);
     (void)base.type("Ay");  // arm permission
   }

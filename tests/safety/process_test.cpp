@@ -68,6 +68,24 @@ TEST(SafetyProcess, KilledStoppedAndFrozenControlAreToldApart) {
   }
 }
 
+// The real control process, not the stand-in: its loop's heartbeat lets the car arm, and its
+// death or a stop trips for that reason.
+TEST(SafetyProcess, FsaeControlLoopHeartbeatArmsAndItsDeathOrStopTrips) {
+  for (const auto& [signal, reason] : {std::pair{SIGKILL, TripReason::control_dead},
+                                       std::pair{SIGSTOP, TripReason::control_stopped}}) {
+    ProcessRig r;
+    r.start_all(ProcessRig::Control::fsae_control);
+    ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
+    EXPECT_EQ(static_cast<ControlProcess>(r.status().control_process), ControlProcess::running);
+    const std::int64_t t0 = rt::monotonic_now_ns();
+    r.control.signal(signal);
+    ASSERT_TRUE(wait_until([&] { return !r.car.active(Lines::relay); })) << r.log_text();
+    std::printf("fsae-control %s -> trip relay open: %.2f ms\n", to_string(reason), ms_since(t0));
+    EXPECT_EQ(static_cast<TripReason>(r.status().trip_reason), reason);
+    if (signal == SIGSTOP) r.control.signal(SIGCONT);
+  }
+}
+
 TEST(SafetyProcess, BasestationDeathTripsAfterTheHeartbeatTimeoutNotBefore) {
   ProcessRig r;
   r.start_all();

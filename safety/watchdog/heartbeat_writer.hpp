@@ -1,0 +1,50 @@
+#pragma once
+// The control loop's side of the watchdog's segment: one ControlHeartbeat per cycle, and the
+// watchdog's status to gate on. Attaching happens before the loop (it may wait for the
+// watchdog to create the segment); beating is one seqlock store, fit for the RT loop.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "ipc/shm_segment.hpp"
+#include "safety/watchdog/safety_shm.hpp"
+
+namespace fsae::safety {
+
+class ControlHeartbeatWriter {
+ public:
+  // Throws ipc::ShmError naming the segment when it does not appear within `wait_for` or has
+  // another layout (a watchdog of another version).
+  explicit ControlHeartbeatWriter(const std::string& shm_name,
+                                  std::chrono::milliseconds wait_for = std::chrono::seconds(5))
+      : shm_(ipc::ShmObject<SafetyShm>::attach(shm_name, wait_for)) {
+    heartbeat_.version = ControlHeartbeat::kVersion;
+    heartbeat_.pid = static_cast<std::int32_t>(::getpid());
+  }
+
+  // RT: once per loop cycle. The counter advancing is what tells the watchdog the loop runs.
+  void beat_rt(std::int64_t now_ns, std::int64_t cycle_time_ns,
+               std::uint32_t emergency_code = 0) noexcept {
+    ++heartbeat_.counter;
+    heartbeat_.stamp_ns = now_ns;
+    heartbeat_.cycle_time_ns = cycle_time_ns;
+    heartbeat_.emergency_code = emergency_code;
+    shm_->control.store(heartbeat_);
+  }
+
+  // RT: the watchdog's latest status; false when no consistent copy could be read.
+  [[nodiscard]] bool try_status_rt(WatchdogStatus& out) const noexcept {
+    return shm_->watchdog.try_load(out);
+  }
+
+  [[nodiscard]] std::uint64_t beats() const noexcept { return heartbeat_.counter; }
+
+ private:
+  ipc::ShmObject<SafetyShm> shm_;
+  ControlHeartbeat heartbeat_{};
+};
+
+}  // namespace fsae::safety
