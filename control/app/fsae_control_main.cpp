@@ -8,6 +8,8 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +19,7 @@
 
 #include "config/cli.hpp"
 #include "control/app/loop_only_job.hpp"
+#include "control/app/safety_link_params.hpp"
 #include "rt/histogram_file.hpp"
 #include "rt/rt_log_drain.hpp"
 
@@ -58,17 +61,17 @@ int main(int argc, char** argv) {
   app.add_option("--report-json", report_json, "Write the loop report here");
   app.add_option("--histogram-file", histogram_file,
                  "Write the wake-up latency histogram here (cyclictest --histfile layout)");
-  app.add_option("--safety-shm", safety_shm,
-                 "Attach to the watchdog's segment (e.g. /fsae_safety, waiting up to 5 s for it) "
-                 "and write the control heartbeat every cycle");
+  app.add_option("--safety-shm", safety_shm, "Same as --set safety_link.shm_name=NAME");
   CLI11_PARSE(app, argc, argv);
 
   auto logger = spdlog::stderr_color_mt("fsae-control");
   fsae::config::Loader loader;
   fsae::rt::LoopParams loop{};
   fsae::control::LoopOnlyParams job{};
+  fsae::control::SafetyLinkParams safety_link{};
   loader.bind(fsae::rt::loop_section(), loop);
   loader.bind(fsae::control::loop_only_section(), job);
+  loader.bind(fsae::control::safety_link_section(), safety_link);
   // The shortcut flags are overrides like --set, applied after it, with the same checks.
   const auto shortcut = [&](const std::string& key, const std::string& value) {
     if (!value.empty()) config_options.overrides.push_back(key + "=" + value);
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
   shortcut("loop_only.synthetic_load_us", load_us);
   shortcut("loop.cpu", cpu);
   shortcut("loop.fifo_priority", priority);
+  shortcut("safety_link.shm_name", safety_shm);
   try {
     if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
   } catch (const std::exception& e) {
@@ -101,9 +105,10 @@ int main(int argc, char** argv) {
     fsae::rt::RtLogDrain drain(rt_log, logger);
     fsae::control::LoopOnlyJob loop_job(loop, job);
     std::optional<fsae::safety::ControlHeartbeatWriter> heartbeat;
-    if (!safety_shm.empty()) {
-      heartbeat.emplace(safety_shm);
-      logger->info("writing the control heartbeat into {}", safety_shm);
+    if (!safety_link.shm_name.empty()) {
+      heartbeat.emplace(safety_link.shm_name,
+                        std::chrono::milliseconds(std::llround(safety_link.attach_wait_s * 1e3)));
+      logger->info("writing the control heartbeat into {}", safety_link.shm_name);
     }
     logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
                  loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu, job.synthetic_load_us);

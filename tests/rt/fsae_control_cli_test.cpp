@@ -109,11 +109,13 @@ TEST(FsaeControlCli, ShippedConfigLoadsAndMatchesTheDefaults) {
   EXPECT_EQ(values_only(shipped.output), values_only(defaults.output));
 }
 
-// No watchdog has created the segment: after its 5 s wait it refuses to run, naming it.
+// No watchdog has created the segment: after its wait it refuses to run, naming it.
 TEST(FsaeControlCli, MissingWatchdogSegmentIsNamedAndRefused) {
   const std::string name = "/fsae_cli_no_watchdog_" + std::to_string(getpid());
-  const ProcessRun r =
-      run_control("--loop-only --duration-s 0.2 --priority 0 --safety-shm " + name);
+  const ProcessRun r = run_control(
+      "--loop-only --duration-s 0.2 --priority 0 --set safety_link.attach_wait_s=0.2 "
+      "--safety-shm " +
+      name);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
 }
