@@ -130,11 +130,8 @@ struct ProcessRig {
   void start_all(Control which = Control::standin) {
     watchdog = spawn(watchdog_args(), log);
     shm.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
-    control = which == Control::standin
-                  ? spawn_control_standin(FSAE_STANDIN_BIN, shm_name, log)
-                  : spawn({FSAE_CONTROL_BIN, "--loop-only", "--rate-hz", "1000", "--duration-s",
-                           "3600", "--safety-shm", shm_name},
-                          log);
+    control = which == Control::standin ? spawn_control_standin(FSAE_STANDIN_BIN, shm_name, log)
+                                        : spawn_fsae_control(FSAE_CONTROL_BIN, shm_name, log);
     base = spawn(base_args({"--set", "basestation.stop_line=stop_button", "--no-ui"}), log, true);
     (void)base.type("Ay");  // arm permission
   }

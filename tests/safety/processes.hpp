@@ -89,6 +89,14 @@ inline Child spawn_control_standin(const std::string& standin_bin, const std::st
   return spawn({standin_bin, shm_name}, log);
 }
 
+// The real control process: its loop (1 kHz, SCHED_FIFO 80 by default) writes the heartbeat.
+inline Child spawn_fsae_control(const std::string& control_bin, const std::string& shm_name,
+                                const std::string& log) {
+  return spawn({control_bin, "--loop-only", "--rate-hz", "1000", "--duration-s", "86400",
+                "--safety-shm", shm_name},
+               log);
+}
+
 template <class Pred>
 bool wait_until(Pred pred, std::chrono::milliseconds limit = std::chrono::milliseconds(3000)) {
   const auto deadline = std::chrono::steady_clock::now() + limit;

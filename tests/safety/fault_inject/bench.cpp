@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "safety/watchdog/key_file.hpp"
@@ -103,7 +104,7 @@ void Bench::start_watchdog() {
   shm_.reset();
   shm_.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name_, std::chrono::seconds(5)));
   control_.kill_and_reap();
-  control_ = spawn_control_standin(paths_.standin_bin, shm_name_, log_);
+  spawn_control();
 }
 
 void Bench::restart_watchdog() {
@@ -114,7 +115,21 @@ void Bench::restart_watchdog() {
 
 void Bench::restart_control() {
   control_.kill_and_reap();
-  control_ = spawn_control_standin(paths_.standin_bin, shm_name_, log_);
+  spawn_control();
+}
+
+void Bench::use_control(ControlWriter writer) {
+  if (writer == ControlWriter::fsae_control && paths_.control_bin.empty()) {
+    throw std::runtime_error("no fsae-control given (--control)");
+  }
+  writer_ = writer;
+  restart_control();
+}
+
+void Bench::spawn_control() {
+  control_ = writer_ == ControlWriter::standin
+                 ? spawn_control_standin(paths_.standin_bin, shm_name_, log_)
+                 : spawn_fsae_control(paths_.control_bin, shm_name_, log_);
 }
 
 void Bench::pump() {

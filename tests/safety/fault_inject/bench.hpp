@@ -1,7 +1,8 @@
 #pragma once
 // The fault-injection bench: fsae-watchdog, fsae-basestation (through the UDP proxy) and a
-// control-heartbeat stand-in as real processes; this process is the safety hardware (the
-// simulated GPIO banks, with sim::SafetyHardware's external watchdog on the alive line).
+// control-heartbeat writer (the stand-in, or fsae-control itself) as real processes; this process
+// is the safety hardware (the simulated GPIO banks, with sim::SafetyHardware's external watchdog on
+// the alive line).
 
 #include <cstdint>
 #include <filesystem>
@@ -23,7 +24,12 @@ struct BenchPaths {
   std::string watchdog_bin;
   std::string basestation_bin;
   std::string standin_bin;
+  std::string control_bin;  // fsae-control; "" = only the stand-in
 };
+
+// Who writes the control heartbeat: the stand-in (which can also freeze its counter on
+// SIGUSR1) or the real fsae-control's loop.
+enum class ControlWriter { standin, fsae_control };
 
 class Bench {
  public:
@@ -71,6 +77,8 @@ class Bench {
 
   void signal_control(int sig) { control_.signal(sig); }
   void restart_control();
+  // Replaces the control process with the given writer (started and writing on return).
+  void use_control(ControlWriter writer);
   void kill_watchdog() { watchdog_.signal(SIGKILL); }
   void restart_watchdog();  // and the control stand-in, which maps the new segment
   UdpProxy& proxy() { return *proxy_; }
@@ -79,6 +87,7 @@ class Bench {
  private:
   void start_watchdog();
   void clear_stop();
+  void spawn_control();
 
   BenchPaths paths_;
   std::filesystem::path dir_;
@@ -90,6 +99,7 @@ class Bench {
   std::unique_ptr<UdpProxy> proxy_;
   std::optional<ipc::ShmObject<SafetyShm>> shm_;
   Child watchdog_, control_, base_;
+  ControlWriter writer_ = ControlWriter::standin;
   bool go_ = false;
   std::string setup_error_;
   std::uint64_t alive_changes_ = 0;  // the alive line's change count at the last pump

@@ -412,8 +412,13 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog", paths.watchdog_bin)->required();
   app.add_option("--basestation", paths.basestation_bin)->required();
   app.add_option("--standin", paths.standin_bin)->required();
+  app.add_option("--control", paths.control_bin,
+                 "fsae-control, for the rows that kill and stop the real control process");
   bool stop_only = false;
   app.add_flag("--stop-only", stop_only, "Only the base-station STOP row (debugging)");
+  bool control_only = false;
+  app.add_flag("--control-only", control_only,
+               "Only the rows that kill and stop the control process (debugging)");
   bool link_only = false;
   app.add_flag("--link-only", link_only, "Only the dropped-datagram link rows (debugging)");
   int max_lost = UdpProxy::kDefaultMaxLostInARow;
@@ -443,43 +448,54 @@ int main(int argc, char** argv) {
       link_rows();
       throw std::runtime_error("--link-only: done");
     }
-    add(base_stop(b, quick ? 2 : n));
-    if (stop_only) throw std::runtime_error("--stop-only: done");
-    add(heartbeat_loss(b, n, "link: loss (all heartbeats)", Fault::drop_all, 0));
-    // Longer than watchdog.link_max_age_s (0.25 s): every datagram arrives stale.
-    add(heartbeat_loss(b, n, "link: delay (300 ms on every datagram)", Fault::delay, 300));
-    link_rows();
+    if (!control_only) {
+      add(base_stop(b, quick ? 2 : n));
+      if (stop_only) throw std::runtime_error("--stop-only: done");
+      add(heartbeat_loss(b, n, "link: loss (all heartbeats)", Fault::drop_all, 0));
+      // Longer than watchdog.link_max_age_s (0.25 s): every datagram arrives stale.
+      add(heartbeat_loss(b, n, "link: delay (300 ms on every datagram)", Fault::delay, 300));
+      link_rows();
+    }
     add(control_fault(b, n, "control process SIGKILL", SIGKILL, TripReason::control_dead));
     add(control_fault(b, n, "control process SIGSTOP", SIGSTOP, TripReason::control_stopped));
-    add(control_fault(b, n, "control heartbeat frozen", SIGUSR1, TripReason::control_frozen));
-    add(watchdog_kill(b, n));
-    add(heartbeat_gap(b, quick ? 2 : 10, 170, false));
-    add(heartbeat_gap(b, quick ? 2 : 10, 270, true));
-    add(control_freeze(b, quick ? 2 : 10, 15, false));
-    add(control_freeze(b, quick ? 2 : 10, 45, true));
-    // CPU starvation next to the watchdog: every CPU busy with stress-ng for this block.
-    const pid_t stress = ::fork();
-    if (stress == 0) {
-      ::execlp("stress-ng", "stress-ng", "--cpu", "0", "--timeout", "600s", "--quiet",
-               static_cast<char*>(nullptr));
-      _exit(127);
+    if (!paths.control_bin.empty()) {
+      // The same faults with fsae-control's own loop writing the heartbeat.
+      b.use_control(ControlWriter::fsae_control);
+      add(control_fault(b, n, "fsae-control SIGKILL", SIGKILL, TripReason::control_dead));
+      add(control_fault(b, n, "fsae-control SIGSTOP", SIGSTOP, TripReason::control_stopped));
+      b.use_control(ControlWriter::standin);  // the frozen rows need the stand-in's freeze
     }
-    b.sleep(0.5);
-    int stress_status = 0;
-    const bool stress_running = ::waitpid(stress, &stress_status, WNOHANG) == 0;
-    Row loss = heartbeat_loss(b, n, "link: loss, under stress-ng --cpu 0", Fault::drop_all, 0);
-    Row kill = control_fault(b, n, "control SIGKILL, under stress-ng --cpu 0", SIGKILL,
-                             TripReason::control_dead);
-    if (stress_running) {
-      ::kill(stress, SIGINT);
-      ::waitpid(stress, nullptr, 0);
-    } else {
-      loss.pass = kill.pass = false;
-      loss.note = kill.note = "(stress-ng did not start)";
+    if (!control_only) {  // with --control-only, straight to the table
+      add(control_fault(b, n, "control heartbeat frozen", SIGUSR1, TripReason::control_frozen));
+      add(watchdog_kill(b, n));
+      add(heartbeat_gap(b, quick ? 2 : 10, 170, false));
+      add(heartbeat_gap(b, quick ? 2 : 10, 270, true));
+      add(control_freeze(b, quick ? 2 : 10, 15, false));
+      add(control_freeze(b, quick ? 2 : 10, 45, true));
+      // CPU starvation next to the watchdog: every CPU busy with stress-ng for this block.
+      const pid_t stress = ::fork();
+      if (stress == 0) {
+        ::execlp("stress-ng", "stress-ng", "--cpu", "0", "--timeout", "600s", "--quiet",
+                 static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      b.sleep(0.5);
+      int stress_status = 0;
+      const bool stress_running = ::waitpid(stress, &stress_status, WNOHANG) == 0;
+      Row loss = heartbeat_loss(b, n, "link: loss, under stress-ng --cpu 0", Fault::drop_all, 0);
+      Row kill = control_fault(b, n, "control SIGKILL, under stress-ng --cpu 0", SIGKILL,
+                               TripReason::control_dead);
+      if (stress_running) {
+        ::kill(stress, SIGINT);
+        ::waitpid(stress, nullptr, 0);
+      } else {
+        loss.pass = kill.pass = false;
+        loss.note = kill.note = "(stress-ng did not start)";
+      }
+      add(loss);
+      add(kill);
+      for (Row& r : interlocks(b)) add(r);
     }
-    add(loss);
-    add(kill);
-    for (Row& r : interlocks(b)) add(r);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fault-inject: %s\n", e.what());
     return 2;
