@@ -12,9 +12,11 @@
 //   this ring's first layout) saves nothing when the consumer keeps up: the ring is then empty
 //   at every pop, so the cache is stale every time. Measured with scripts/bench-ring on a
 //   4096-slot ring against boost::lockfree::spsc_queue, that layout ran 1.02x (8-byte items)
-//   and 1.24x (64-byte) boost's throughput; this one runs 1.8-2.1x and 1.55-1.7x, with round
-//   trips 0.6x and 0.7x boost's. The price is the stamp: 8 bytes a slot, and in strict
-//   push/pop alternation 27 instructions a pair against boost's 25 (8-byte items).
+//   and 1.24x (64-byte) boost's throughput; this one, on the medians of six full runs,
+//   1.54-1.94x and 1.53-1.70x, with round trips 0.6-0.8x boost's (single rounds of the
+//   8-byte ring dip to 1.04x: it runs in a fast or a slow mode, cause unknown). The price is
+//   the stamp: 8 bytes a slot, and in strict push/pop alternation 27 instructions a pair
+//   against boost's 25 (8-byte items).
 // - Linux kfifo: power-of-two capacity and free-running counters; used = write - read, so no
 //   slack slot is needed and exactly Capacity items fit (§2.6). 64-bit counters never wrap in
 //   practice (2^64 items at 1e9 items/s is 584 years), so a slot's stamp never repeats either.
