@@ -1,7 +1,7 @@
 #pragma once
-// The control loop's side of the watchdog's segment: one ControlHeartbeat per cycle, and the
-// watchdog's status to gate on. Attaching happens before the loop (it may wait for the
-// watchdog to create the segment); beating is one seqlock store, fit for the RT loop.
+// The control loop's side of the watchdog's segment: one ControlHeartbeat per cycle. Attaching
+// happens before the loop (it may wait for the watchdog to create the segment); beating is one
+// seqlock store, fit for the RT loop.
 
 #include <unistd.h>
 
@@ -34,13 +34,6 @@ class ControlHeartbeatWriter {
     heartbeat_.emergency_code = emergency_code;
     shm_->control.store(heartbeat_);
   }
-
-  // RT: the watchdog's latest status; false when no consistent copy could be read.
-  [[nodiscard]] bool try_status_rt(WatchdogStatus& out) const noexcept {
-    return shm_->watchdog.try_load(out);
-  }
-
-  [[nodiscard]] std::uint64_t beats() const noexcept { return heartbeat_.counter; }
 
  private:
   ipc::ShmObject<SafetyShm> shm_;

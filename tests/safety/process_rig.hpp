@@ -126,12 +126,12 @@ struct ProcessRig {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
-  enum class Control { standin, fsae_control };
-  void start_all(Control which = Control::standin) {
+  void start_all(ControlWriter writer = ControlWriter::standin) {
     watchdog = spawn(watchdog_args(), log);
     shm.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
-    control = which == Control::standin ? spawn_control_standin(FSAE_STANDIN_BIN, shm_name, log)
-                                        : spawn_fsae_control(FSAE_CONTROL_BIN, shm_name, log);
+    control = spawn_control(writer,
+                            writer == ControlWriter::standin ? FSAE_STANDIN_BIN : FSAE_CONTROL_BIN,
+                            shm_name, log);
     base = spawn(base_args({"--set", "basestation.stop_line=stop_button", "--no-ui"}), log, true);
     (void)base.type("Ay");  // arm permission
   }

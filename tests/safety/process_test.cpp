@@ -74,7 +74,7 @@ TEST(SafetyProcess, FsaeControlLoopHeartbeatArmsAndItsDeathOrStopTrips) {
   for (const auto& [signal, reason] : {std::pair{SIGKILL, TripReason::control_dead},
                                        std::pair{SIGSTOP, TripReason::control_stopped}}) {
     ProcessRig r;
-    r.start_all(ProcessRig::Control::fsae_control);
+    r.start_all(ControlWriter::fsae_control);
     ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
     EXPECT_EQ(static_cast<ControlProcess>(r.status().control_process), ControlProcess::running);
     const std::int64_t t0 = rt::monotonic_now_ns();

@@ -82,19 +82,18 @@ inline Child spawn(const std::vector<std::string>& args, const std::string& log,
   return c;
 }
 
-// The control loop's stand-in (tests/safety/control_standin.cpp), exec'd rather than forked
-// alone: a process with threads may fork only to exec.
-inline Child spawn_control_standin(const std::string& standin_bin, const std::string& shm_name,
-                                   const std::string& log) {
-  return spawn({standin_bin, shm_name}, log);
-}
+// Who writes the control heartbeat: the control loop's stand-in
+// (tests/safety/control_standin.cpp, which can also freeze its counter on SIGUSR1) or the real
+// fsae-control, whose loop (1 kHz, SCHED_FIFO 80 by default) writes it. Exec'd rather than
+// forked alone: a process with threads may fork only to exec.
+enum class ControlWriter { standin, fsae_control };
 
-// The real control process: its loop (1 kHz, SCHED_FIFO 80 by default) writes the heartbeat.
-inline Child spawn_fsae_control(const std::string& control_bin, const std::string& shm_name,
-                                const std::string& log) {
-  return spawn({control_bin, "--loop-only", "--rate-hz", "1000", "--duration-s", "86400",
-                "--safety-shm", shm_name},
-               log);
+inline Child spawn_control(ControlWriter writer, const std::string& bin,
+                           const std::string& shm_name, const std::string& log) {
+  if (writer == ControlWriter::standin) return spawn({bin, shm_name}, log);
+  return spawn(
+      {bin, "--loop-only", "--rate-hz", "1000", "--duration-s", "86400", "--safety-shm", shm_name},
+      log);
 }
 
 template <class Pred>

@@ -127,9 +127,9 @@ void Bench::use_control(ControlWriter writer) {
 }
 
 void Bench::spawn_control() {
-  control_ = writer_ == ControlWriter::standin
-                 ? spawn_control_standin(paths_.standin_bin, shm_name_, log_)
-                 : spawn_fsae_control(paths_.control_bin, shm_name_, log_);
+  control_ = test::spawn_control(
+      writer_, writer_ == ControlWriter::standin ? paths_.standin_bin : paths_.control_bin,
+      shm_name_, log_);
 }
 
 void Bench::pump() {

@@ -27,10 +27,6 @@ struct BenchPaths {
   std::string control_bin;  // fsae-control; "" = only the stand-in
 };
 
-// Who writes the control heartbeat: the stand-in (which can also freeze its counter on
-// SIGUSR1) or the real fsae-control's loop.
-enum class ControlWriter { standin, fsae_control };
-
 class Bench {
  public:
   Bench(const BenchPaths& paths, std::uint64_t seed);
