@@ -29,6 +29,7 @@ option(FSAE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 # Order follows the dependency direction: config and ipc underneath, rt on them, the rest on top.
 add_subdirectory(config)
 add_subdirectory(ipc)
+add_subdirectory(msg)
 add_subdirectory(rt)
 add_subdirectory(drivers)
 if(FSAE_FUZZ)

@@ -20,7 +20,7 @@ fsae_library(fsae_control
     supervision/supervisor.cpp
     control_params.cpp
     control_step.cpp
-  DEPS fsae::fsae_config fsae::fsae_estimation
+  DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # Host-side tools on the library (fsae-map).

@@ -8,7 +8,7 @@ fsae_library(fsae_watchdog_io
     watchdog_params.cpp
     watchdog.cpp
     watchdog_loop.cpp
-  DEPS fsae::fsae_safety fsae::fsae_drivers fsae::fsae_ipc fsae::fsae_rt
+  DEPS fsae::fsae_safety fsae::fsae_msg_segments fsae::fsae_drivers fsae::fsae_ipc fsae::fsae_rt
   PRIVATE_DEPS PkgConfig::SODIUM)
 
 fsae_executable(fsae-watchdog

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "ipc/shm_segment.hpp"
-#include "safety/watchdog/safety_shm.hpp"
+#include "msg/safety_segment.hpp"
 
 namespace fsae::safety {
 
@@ -20,8 +20,8 @@ class ControlHeartbeatWriter {
   // another layout (a watchdog of another version).
   explicit ControlHeartbeatWriter(const std::string& shm_name,
                                   std::chrono::milliseconds wait_for = std::chrono::seconds(5))
-      : shm_(ipc::ShmObject<SafetyShm>::attach(shm_name, wait_for)) {
-    heartbeat_.version = ControlHeartbeat::kVersion;
+      : shm_(ipc::ShmObject<msg::SafetyShm>::attach(shm_name, wait_for)) {
+    heartbeat_.version = msg::ControlHeartbeat::kVersion;
     heartbeat_.pid = static_cast<std::int32_t>(::getpid());
   }
 
@@ -36,8 +36,8 @@ class ControlHeartbeatWriter {
   }
 
  private:
-  ipc::ShmObject<SafetyShm> shm_;
-  ControlHeartbeat heartbeat_{};
+  ipc::ShmObject<msg::SafetyShm> shm_;
+  msg::ControlHeartbeat heartbeat_{};
 };
 
 }  // namespace fsae::safety

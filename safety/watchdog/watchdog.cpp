@@ -9,8 +9,8 @@
 namespace fsae::safety {
 namespace gpio = drivers::gpio;
 
-static_assert(WatchdogStatus::kLinkResults == static_cast<std::size_t>(kRxResultCount),
-              "WatchdogStatus::link_by_result has one slot per RxResult");
+static_assert(msg::WatchdogStatus::kLinkResults == static_cast<std::size_t>(kRxResultCount),
+              "msg::WatchdogStatus::link_by_result has one slot per RxResult");
 
 namespace {
 
@@ -41,7 +41,7 @@ gpio::LineHandle request(gpio::GpioChip& chip, const gpio::LineSpec& spec,
 Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& params,
                    const gpio::GpioParams& gpio_params, const LinkKey& key,
                    std::uint64_t car_session, UdpSocket& socket, gpio::GpioChip& chip,
-                   SafetyShm& shm, rt::RtLog* log)
+                   msg::SafetyShm& shm, rt::RtLog* log)
     : supervisor_(supervisor),
       receiver_(key,
                 LinkReceiverConfig{static_cast<std::uint32_t>(params.car_id),
@@ -109,7 +109,7 @@ void Watchdog::read_link(std::int64_t now_ns) noexcept {
 }
 
 ControlInputs Watchdog::read_control() noexcept {
-  ControlHeartbeat hb;
+  msg::ControlHeartbeat hb;
   if (shm_.control.try_load(hb)) {
     heartbeat_ = hb;
     have_heartbeat_ = true;
@@ -119,7 +119,7 @@ ControlInputs Watchdog::read_control() noexcept {
     ++counters_.heartbeat_load_failures;
   }
   ControlInputs c;
-  c.present = have_heartbeat_ && heartbeat_.version == ControlHeartbeat::kVersion;
+  c.present = have_heartbeat_ && heartbeat_.version == msg::ControlHeartbeat::kVersion;
   process_ = c.present ? probe_.probe(heartbeat_.pid) : ControlProcess::unknown;
   c.process = process_;
   c.counter = heartbeat_.counter;
@@ -181,8 +181,8 @@ StatusBody Watchdog::status_body() const noexcept {
 
 void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexcept {
   const SupervisorState& s = supervisor_.state();
-  WatchdogStatus st{};
-  st.version = WatchdogStatus::kVersion;
+  msg::WatchdogStatus st{};
+  st.version = msg::WatchdogStatus::kVersion;
   st.watchdog_pid = self_pid_;
   st.stamp_ns = now_ns;
   st.cycles = counters_.cycles;
@@ -210,7 +210,7 @@ void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexce
   const BaseInputs base = receiver_.base_inputs();
   st.last_heartbeat_ns = base.heartbeat_seen ? base.last_heartbeat_ns : 0;
   const LinkCounters& lc = receiver_.counters();
-  for (std::size_t i = 0; i < WatchdogStatus::kLinkResults; ++i) {
+  for (std::size_t i = 0; i < msg::WatchdogStatus::kLinkResults; ++i) {
     st.link_by_result[i] = lc.by_result[i];
   }
   shm_.watchdog.store(st);

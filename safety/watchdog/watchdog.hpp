@@ -17,7 +17,7 @@
 #include "safety/link_receiver.hpp"
 #include "safety/supervisor.hpp"
 #include "safety/watchdog/process_probe.hpp"
-#include "safety/watchdog/safety_shm.hpp"
+#include "msg/safety_segment.hpp"
 #include "safety/watchdog/udp_socket.hpp"
 #include "safety/watchdog/watchdog_params.hpp"
 
@@ -36,7 +36,7 @@ class Watchdog {
   // Throws drivers::gpio::GpioError naming a line that is missing from [drivers.gpio].
   Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& params,
            const drivers::gpio::GpioParams& gpio, const LinkKey& key, std::uint64_t car_session,
-           UdpSocket& socket, drivers::gpio::GpioChip& chip, SafetyShm& shm,
+           UdpSocket& socket, drivers::gpio::GpioChip& chip, msg::SafetyShm& shm,
            rt::RtLog* log = nullptr);
 
   // Takes the datagrams waiting now (between cycles), stamped with their arrival time
@@ -74,7 +74,7 @@ class Watchdog {
   CarStatusSender status_sender_;
   UdpSocket& socket_;
   drivers::gpio::GpioChip& chip_;
-  SafetyShm& shm_;
+  msg::SafetyShm& shm_;
   rt::RtLog* log_;
   ProcessProbe probe_;
   int max_datagrams_;
@@ -85,7 +85,7 @@ class Watchdog {
   bool alive_level_ = false;
   bool self_check_ok_ = true;
   bool have_heartbeat_ = false;
-  ControlHeartbeat heartbeat_{};
+  msg::ControlHeartbeat heartbeat_{};
   ControlProcess process_ = ControlProcess::unknown;
   UdpPeer reply_to_;
   bool reply_due_ = false;

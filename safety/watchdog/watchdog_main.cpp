@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     const safety::LinkKey key = safety::load_key_file(params.key_file);
     safety::UdpSocket socket(params.bind_address, params.port);
     auto chip = drivers::gpio::open_chip(gpio_params);
-    auto shm = ipc::ShmObject<safety::SafetyShm>::create(params.shm_name, ipc::IfExists::kReplace);
+    auto shm = ipc::ShmObject<msg::SafetyShm>::create(params.shm_name, ipc::IfExists::kReplace);
     std::uint64_t car_session = 0;
     while (car_session == 0) randombytes_buf(&car_session, sizeof car_session);
 

@@ -12,7 +12,7 @@
 
 #include "ipc/shm_segment.hpp"
 #include "rt/clock.hpp"
-#include "safety/watchdog/safety_shm.hpp"
+#include "msg/safety_segment.hpp"
 
 namespace {
 volatile sig_atomic_t g_frozen = 0;
@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
   (void)::sched_setscheduler(0, SCHED_FIFO, &sp);
   try {
     auto shm =
-        fsae::ipc::ShmObject<fsae::safety::SafetyShm>::attach(argv[1], std::chrono::seconds(5));
-    fsae::safety::ControlHeartbeat hb{};
-    hb.version = fsae::safety::ControlHeartbeat::kVersion;
+        fsae::ipc::ShmObject<fsae::msg::SafetyShm>::attach(argv[1], std::chrono::seconds(5));
+    fsae::msg::ControlHeartbeat hb{};
+    hb.version = fsae::msg::ControlHeartbeat::kVersion;
     hb.pid = ::getpid();
     hb.emergency_code = argc > 2 ? static_cast<std::uint32_t>(std::atoi(argv[2])) : 0U;
     std::int64_t t = fsae::rt::monotonic_now_ns();

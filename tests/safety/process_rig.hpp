@@ -21,7 +21,7 @@
 #include "rt/clock.hpp"
 #include "safety/supervisor.hpp"
 #include "safety/watchdog/key_file.hpp"
-#include "safety/watchdog/safety_shm.hpp"
+#include "msg/safety_segment.hpp"
 #include "safety/watchdog/udp_socket.hpp"
 #include "tests/safety/fast_arming.hpp"
 #include "tests/safety/processes.hpp"
@@ -53,7 +53,7 @@ struct ProcessRig {
   }();
   drivers::gpio::SimHardware base_hw = drivers::gpio::create_sim_hardware(base_gpio_params);
   Child watchdog, control, base;
-  std::optional<ipc::ShmObject<SafetyShm>> shm;
+  std::optional<ipc::ShmObject<msg::SafetyShm>> shm;
 
   ProcessRig() {
     std::filesystem::create_directories(dir);
@@ -128,15 +128,15 @@ struct ProcessRig {
   }
   void start_all(ControlWriter writer = ControlWriter::standin) {
     watchdog = spawn(watchdog_args(), log);
-    shm.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
+    shm.emplace(ipc::ShmObject<msg::SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
     control = spawn_control(writer,
                             writer == ControlWriter::standin ? FSAE_STANDIN_BIN : FSAE_CONTROL_BIN,
                             shm_name, log);
     base = spawn(base_args({"--set", "basestation.stop_line=stop_button", "--no-ui"}), log, true);
     (void)base.type("Ay");  // arm permission
   }
-  WatchdogStatus status() const {
-    WatchdogStatus s{};
+  msg::WatchdogStatus status() const {
+    msg::WatchdogStatus s{};
     (void)(*shm)->watchdog.try_load(s);
     return s;
   }
@@ -144,7 +144,7 @@ struct ProcessRig {
   // Arms on the simulated panel and waits for Ready.
   bool arm_to_ready() {
     if (!wait_until([&] {
-          const WatchdogStatus s = status();
+          const msg::WatchdogStatus s = status();
           return s.cycles > 0 && s.causes == 0;
         })) {
       return false;

@@ -32,7 +32,7 @@ TEST(SafetyProcess, BasestationStopButtonTripsTheWatchdogAndAppliesTheBrake) {
   std::printf("base-station GPIO STOP -> brake interlock asserted: %.2f ms\n", reaction_ms);
   EXPECT_LT(reaction_ms, 1000.0);
   EXPECT_FALSE(r.car.active(Lines::relay));
-  const WatchdogStatus s = r.status();
+  const msg::WatchdogStatus s = r.status();
   EXPECT_EQ(static_cast<State>(s.state), State::emergency);
   EXPECT_EQ(static_cast<TripReason>(s.trip_reason), TripReason::base_stop);
 }

@@ -13,8 +13,8 @@
 
 #include "ipc/shm_segment.hpp"
 #include "rt/clock.hpp"
-#include "safety/shared_state.hpp"
-#include "safety/watchdog/safety_shm.hpp"
+#include "msg/safety_records.hpp"
+#include "msg/safety_segment.hpp"
 #include "safety/watchdog/udp_socket.hpp"
 
 namespace fsae::safety::test {

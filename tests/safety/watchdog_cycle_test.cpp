@@ -48,11 +48,11 @@ TEST(SafetyWatchdog, ArmsOnThePanelDrivesAndStopsOnBaseStop) {
   ASSERT_EQ(r.state(), State::driving);
   EXPECT_TRUE(r.relay());
   EXPECT_FALSE(r.brake());
-  WatchdogStatus st{};
+  msg::WatchdogStatus st{};
   ASSERT_TRUE(r.shm->watchdog.try_load(st));
   EXPECT_EQ(st.state, static_cast<std::uint8_t>(State::driving));
   EXPECT_EQ(st.autonomy_permitted, 1);
-  EXPECT_EQ(st.version, WatchdogStatus::kVersion);
+  EXPECT_EQ(st.version, msg::WatchdogStatus::kVersion);
   r.now += kMs;
   r.write_control();
   r.stop();
@@ -128,7 +128,7 @@ TEST(SafetyWatchdog, HeartbeatTimeoutRunsFromTheArrivalNotTheNextCycle) {
   cycle_at(arrival + 250 * kMs);  // exactly the timeout after the arrival
   EXPECT_EQ(r.state(), State::emergency);
   EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_link_lost);
-  WatchdogStatus st{};
+  msg::WatchdogStatus st{};
   ASSERT_TRUE(r.shm->watchdog.try_load(st));
   EXPECT_EQ(st.last_heartbeat_ns, arrival);
   EXPECT_EQ(st.state_since_ns, arrival + 250 * kMs);
@@ -170,7 +170,7 @@ TEST(SafetyWatchdog, LoopTakesDatagramsAsTheyArrive) {
     run_watchdog_loop_blocking(*r.wd, r.car_socket.fd(), accounting, rt::monotonic_now_ns(), stop);
   });
   const auto status = [&] {
-    WatchdogStatus st{};
+    msg::WatchdogStatus st{};
     (void)r.shm->watchdog.try_load(st);
     return st;
   };
@@ -189,7 +189,7 @@ TEST(SafetyWatchdog, LoopTakesDatagramsAsTheyArrive) {
   stop = true;
   loop.join();
   ASSERT_TRUE(accepted);
-  const WatchdogStatus st = status();
+  const msg::WatchdogStatus st = status();
   ASSERT_NE(first_synced_ns, 0);
   EXPECT_GE(st.last_heartbeat_ns, first_synced_ns);
   EXPECT_GT(st.cycles, 0U);

@@ -13,7 +13,7 @@
 #include "ipc/shm_segment.hpp"
 #include "safety/link_peers.hpp"
 #include "safety/safety_params.hpp"
-#include "safety/watchdog/safety_shm.hpp"
+#include "msg/safety_segment.hpp"
 #include "safety/watchdog/udp_socket.hpp"
 #include "safety/watchdog/watchdog.hpp"
 #include "tests/safety/fast_arming.hpp"
@@ -38,8 +38,8 @@ struct WatchdogRig {
   }();
   drivers::gpio::SimHardware hw = drivers::gpio::create_sim_hardware(gpio);
   drivers::gpio::SimChip chip{gpio_name};
-  ipc::ShmObject<SafetyShm> shm =
-      ipc::ShmObject<SafetyShm>::create(shm_name, ipc::IfExists::kReplace);
+  ipc::ShmObject<msg::SafetyShm> shm =
+      ipc::ShmObject<msg::SafetyShm>::create(shm_name, ipc::IfExists::kReplace);
   LinkKey key = test_key();
   UdpSocket car_socket{"127.0.0.1", 0};
   UdpSocket base_socket{"127.0.0.1", 0};
@@ -68,8 +68,8 @@ struct WatchdogRig {
   }
 
   void write_control() {
-    ControlHeartbeat hb{};
-    hb.version = ControlHeartbeat::kVersion;
+    msg::ControlHeartbeat hb{};
+    hb.version = msg::ControlHeartbeat::kVersion;
     hb.pid = ::getpid();
     hb.counter = ++counter;
     hb.stamp_ns = now;

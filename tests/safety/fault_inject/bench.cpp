@@ -102,7 +102,7 @@ void Bench::start_watchdog() {
   cmd.insert(cmd.end(), fast.begin(), fast.end());
   watchdog_ = spawn(cmd, log_);
   shm_.reset();
-  shm_.emplace(ipc::ShmObject<SafetyShm>::attach(shm_name_, std::chrono::seconds(5)));
+  shm_.emplace(ipc::ShmObject<msg::SafetyShm>::attach(shm_name_, std::chrono::seconds(5)));
   control_.kill_and_reap();
   spawn_control();
 }
@@ -150,8 +150,8 @@ void Bench::pump() {
   hw_.step(rt::monotonic_now_ns(), l);
 }
 
-WatchdogStatus Bench::status() const {
-  WatchdogStatus s{};
+msg::WatchdogStatus Bench::status() const {
+  msg::WatchdogStatus s{};
   (void)(*shm_)->watchdog.try_load(s);
   return s;
 }
@@ -170,7 +170,7 @@ void Bench::clear_stop() {
 }
 
 std::string Bench::describe() const {
-  const WatchdogStatus s = status();
+  const msg::WatchdogStatus s = status();
   char buf[200];
   std::snprintf(
       buf, sizeof buf,

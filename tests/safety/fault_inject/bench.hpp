@@ -50,7 +50,7 @@ class Bench {
     (void)wait([] { return false; }, s);
   }
 
-  [[nodiscard]] WatchdogStatus status() const;
+  [[nodiscard]] msg::WatchdogStatus status() const;
   [[nodiscard]] State state() const { return static_cast<State>(status().state); }
   [[nodiscard]] bool relay() const { return car_.active(Lines::relay); }
   [[nodiscard]] bool brake() const { return car_.active(Lines::brake); }
@@ -93,7 +93,7 @@ class Bench {
   drivers::gpio::SimHardware car_, base_gpio_;
   sim::SafetyHardware hw_;
   std::unique_ptr<UdpProxy> proxy_;
-  std::optional<ipc::ShmObject<SafetyShm>> shm_;
+  std::optional<ipc::ShmObject<msg::SafetyShm>> shm_;
   Child watchdog_, control_, base_;
   ControlWriter writer_ = ControlWriter::standin;
   bool go_ = false;

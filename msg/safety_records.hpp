@@ -1,14 +1,15 @@
 #pragma once
 // The two records the watchdog shares with other processes (design.md §4: trivially copyable,
 // versioned, size-asserted, stamped, units in names). They travel in ipc::Seqlock cells of the
-// watchdog's segment (safety/watchdog/safety_shm.hpp); this header has no IPC dependency so
-// the control process and the tests can use the types alone.
+// watchdog's segment (msg/safety_segment.hpp); this header depends on nothing, so the control
+// process, the operator and the tests can use the types alone. The enums the small fields
+// carry (state, trip reason, arm step...) are the supervisor's, in safety/.
 
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
-namespace fsae::safety {
+namespace fsae::msg {
 
 // Written by the control loop once per cycle, read by the watchdog.
 struct ControlHeartbeat {
@@ -61,4 +62,4 @@ struct WatchdogStatus {
 static_assert(std::is_trivially_copyable_v<WatchdogStatus>);
 static_assert(sizeof(WatchdogStatus) == 192, "shared layout: bump kVersion on change");
 
-}  // namespace fsae::safety
+}  // namespace fsae::msg
