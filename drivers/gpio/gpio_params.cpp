@@ -10,11 +10,14 @@ namespace {
 
 // The safety hardware of the original car (research/original-system.md §2.5, the PIC's pins)
 // plus the watchdog's "alive" toggle (design.md §5). Offsets are the simulated bank's; a real
-// chip needs its own list. Polarities follow the PIC: the brake interlock is active when RA1
-// is low; the dash e-stop, arm button and throttle-pedal switch read low when pressed. The
+// chip needs its own list. The brake is fail-safe (issue 13 item 5): brake_release is active
+// high, so only a live supervisor driving it high releases the brake, and a dead process, a
+// low line or a cut wire apply it (the PIC's interlock was active when RA1 was low, which a
+// dead output also gave, but nothing held the brake once the process died). The dash e-stop,
+// arm button and throttle-pedal switch read low when pressed, as on the PIC. The
 // heartbeat-bypass button's polarity is not in the inventory: active-high here.
 constexpr const char* kDefaultLines =
-    "trip_relay=out:0,brake_interlock=out:1:active_low,alarm=out:2,estop_led=out:3,"
+    "trip_relay=out:0,brake_release=out:1,alarm=out:2,estop_led=out:3,"
     "hb_led=out:4,throttle_led=out:5,brakeil_led=out:6,alive=out:7,"
     "dash_estop=in:8:active_low,arm_button=in:9:active_low,throttle_switch=in:10:active_low,"
     "hb_bypass=in:11";

@@ -74,9 +74,9 @@ Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& par
   const gpio::LineSpec throttle = in(params.throttle_line, "throttle_line");
   const gpio::LineSpec estop = in(params.estop_line, "estop_line");
   const std::string& consumer = gpio_params.consumer;
-  // Safe levels from the moment of the request: relay open, brake applied.
+  // Safe levels from the moment of the request: relay open, brake not released.
   relay_ = request(chip, relay, consumer, false);
-  brake_ = request(chip, brake, consumer, true);
+  brake_ = request(chip, brake, consumer, false);
   alarm_ = request(chip, alarm, consumer, false);
   alive_ = request(chip, alive, consumer, false);
   arm_ = request(chip, arm, consumer, false);
@@ -152,7 +152,7 @@ void Watchdog::write_outputs(const SupervisorOutputs& out) noexcept {
     gpio::LineHandle h;
     bool v;
   } lines[] = {{relay_, out.relay_closed},
-               {brake_, out.brake_applied},
+               {brake_, !out.brake_applied},  // the release line: active = released
                {alarm_, out.alarm},
                {alive_, alive_level_}};
   for (const auto& l : lines) {
@@ -257,7 +257,7 @@ void Watchdog::cycle(std::int64_t now_ns) noexcept {
 
 void Watchdog::make_safe() noexcept {
   (void)chip_.set(relay_, false);
-  (void)chip_.set(brake_, true);
+  (void)chip_.set(brake_, false);
 }
 
 }  // namespace fsae::safety

@@ -80,7 +80,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   auto hw = gpio::create_sim_hardware(o.gpio);
   const auto specs = gpio::parse_line_specs(o.gpio.lines);
   const Line trip = find_line(hw, specs, "trip_relay"),
-             brake = find_line(hw, specs, "brake_interlock");
+             brake = find_line(hw, specs, "brake_release");
   const Line alarm = find_line(hw, specs, "alarm"), alive = find_line(hw, specs, "alive");
   const Line estop = find_line(hw, specs, "dash_estop"), arm = find_line(hw, specs, "arm_button");
   const Line pedal = find_line(hw, specs, "throttle_switch");
@@ -90,7 +90,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   if (!truth) throw std::runtime_error("cannot write " + truth_path.string());
   std::fprintf(truth,
                "time_s,east_m,north_m,up_m,lat_deg,lon_deg,heading_deg,vx_mps,vy_mps,"
-               "yaw_rate_radps,steer_rad,throttle_frac,brake_frac,drive_power,brake_interlock,"
+               "yaw_rate_radps,steer_rad,throttle_frac,brake_frac,drive_power,brake_applied,"
                "ebrake_latched,watchdog_tripped,alarm,paused\n");
 
   // The lidar thread: its own TCP client, its own copy of the recent truth.
@@ -202,7 +202,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
                             {"heading_deg", t.heading_deg},
                             {"speed_mps", t.vx_mps},
                             {"drive_power", t.drive_power},
-                            {"brake_interlock", t.brake_interlock},
+                            {"brake_applied", t.brake_applied},
                             {"ebrake_latched", t.ebrake_latched},
                             {"watchdog_tripped", t.watchdog_tripped},
                             {"paused", t.paused},
@@ -256,8 +256,9 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
       const auto st = hw.state(l.offset);
       return st.requested && hw.active(l.offset);  // nobody driving it: inactive (relay open)
     };
+    // A brake_release line nobody holds active (dead process, cut wire) keeps the brake on.
     world.set_supervisor_lines(
-        {logical(trip), logical(brake), logical(alarm), hw.level(alive.offset)});
+        {logical(trip), !logical(brake), logical(alarm), hw.level(alive.offset)});
     const auto press = [&](const Line& l, bool pressed) {
       (void)hw.drive(l.offset, l.active_low ? !pressed : pressed);
     };
@@ -282,7 +283,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
           "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d,%d\n",
           t.time_s, t.east_m, t.north_m, t.up_m, t.lat_deg, t.lon_deg, t.heading_deg, t.vx_mps,
           t.vy_mps, t.yaw_rate_radps, t.steer_rad, t.throttle_frac, t.brake_frac, t.drive_power,
-          t.brake_interlock, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused);
+          t.brake_applied, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused);
     }
   });
   lidar_stop.store(true);

@@ -29,15 +29,15 @@ void SafetyHardware::step(std::int64_t now_ns, const SupervisorLines& lines) {
       acknowledged_ = false;
     }
   }
-  const bool fresh = seen_toggle_ && now_ns - last_toggle_ns_ <= timeout_ns_;
-  if (seen_toggle_ && !fresh && !tripped_) {
+  fresh_ = seen_toggle_ && now_ns - last_toggle_ns_ <= timeout_ns_;
+  if (seen_toggle_ && !fresh_ && !tripped_) {
     tripped_ = true;
     acknowledged_ = false;
     ++trips_;
   }
   if (tripped_ && !lines.trip_relay_closed) acknowledged_ = true;
-  drive_power_ = lines.trip_relay_closed && fresh && !tripped_;
-  brake_ = lines.brake_interlock;
+  drive_power_ = lines.trip_relay_closed && fresh_ && !tripped_;
+  brake_ = lines.brake_requested || !fresh_ || tripped_;
   alarm_ = lines.alarm || tripped_;
 }
 

@@ -150,7 +150,7 @@ TruthRow SimWorld::truth_row() const {
   r.throttle_frac = s.drive_frac;
   r.brake_frac = s.brake_frac;
   r.drive_power = safety_.drive_power();
-  r.brake_interlock = safety_.brake_applied();
+  r.brake_applied = safety_.brake_applied();
   r.ebrake_latched = lowlevel_.emergency_brake();
   r.watchdog_tripped = safety_.watchdog_tripped();
   r.alarm = safety_.alarm();

@@ -6,7 +6,7 @@
 //
 // step_to(now) runs 1 ms ticks: the safety hardware reads the supervisor's lines, the Arduino
 // runs its loops, the vehicle advances (unless paused) with the Arduino's actuator targets,
-// the brake interlock and the trip relay, the truth history gets a sample, and every device
+// the safety hardware's brake and the trip relay, the truth history gets a sample, and every device
 // appends what it sends to its output buffer (take_*_output()).
 
 #include <cstdint>
@@ -35,7 +35,7 @@ struct TruthRow {  // one line of the truth CSV
   double heading_deg = 0;  // compass
   double vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;
   double steer_rad = 0, throttle_frac = 0, brake_frac = 0;
-  bool drive_power = false, brake_interlock = false, ebrake_latched = false;
+  bool drive_power = false, brake_applied = false, ebrake_latched = false;
   bool watchdog_tripped = false, alarm = false, paused = false;
 };
 

@@ -19,17 +19,17 @@ TEST(SafetyProcess, BasestationStopButtonTripsTheWatchdogAndAppliesTheBrake) {
   r.start_all();
   ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
   EXPECT_TRUE(r.car.active(Lines::relay));
-  EXPECT_TRUE(r.car.active(Lines::brake));
+  EXPECT_TRUE(r.brake());
   std::this_thread::sleep_for(5100ms);  // the rule's 5 s in Ready
   ASSERT_TRUE(r.base.type("Gy"));
   ASSERT_TRUE(wait_until([&] { return r.state() == State::driving; })) << r.log_text();
-  ASSERT_TRUE(wait_until([&] { return !r.car.active(Lines::brake); }));
+  ASSERT_TRUE(wait_until([&] { return !r.brake(); }));
   EXPECT_TRUE(r.car.active(Lines::relay));
   const std::int64_t t0 = rt::monotonic_now_ns();
   (void)r.base_hw.drive(0, false);  // the big red button on the base-station PC
-  ASSERT_TRUE(wait_until([&] { return r.car.active(Lines::brake); }));
+  ASSERT_TRUE(wait_until([&] { return r.brake(); }));
   const double reaction_ms = ms_since(t0);
-  std::printf("base-station GPIO STOP -> brake interlock asserted: %.2f ms\n", reaction_ms);
+  std::printf("base-station GPIO STOP -> brake applied (release line dropped): %.2f ms\n", reaction_ms);
   EXPECT_LT(reaction_ms, 1000.0);
   EXPECT_FALSE(r.car.active(Lines::relay));
   const msg::WatchdogStatus s = r.status();
@@ -107,7 +107,7 @@ TEST(SafetyProcess, WatchdogExitOpensTheRelay) {
   r.watchdog.signal(SIGTERM);
   EXPECT_EQ(r.watchdog.wait_exit(), 0) << r.log_text();
   EXPECT_FALSE(r.car.active(Lines::relay));
-  EXPECT_TRUE(r.car.active(Lines::brake));
+  EXPECT_TRUE(r.brake());
 }
 
 TEST(SafetyProcess, StartUpErrorsAreNamed) {

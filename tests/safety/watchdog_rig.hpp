@@ -110,7 +110,8 @@ struct WatchdogRig {
     (void)pump_status();
   }
   State state() const { return wd->supervisor().state().state; }
-  bool brake() const { return hw.active(Lines::brake); }
+  // The brake is applied unless the release line is active (drivers/gpio/gpio_params.cpp).
+  bool brake() const { return !hw.active(Lines::brake_release); }
   bool relay() const { return hw.active(Lines::relay); }
   void press(std::size_t line, bool pressed) { (void)hw.drive(line, !pressed); }
 

@@ -11,6 +11,7 @@ if(NOT FSAE_TSAN)
       scenario_test.cpp
       ibeo_emulator_test.cpp
       world_test.cpp
+      safety_hardware_test.cpp
       gpsdecode_test.cpp
     DEPS fsae::fsae_sim nlohmann_json::nlohmann_json
     LABELS unit)

@@ -19,34 +19,6 @@ SafetyHardwareParams safety_defaults() {
   return safety_hardware_section().defaults();
 }
 
-TEST(SafetyHardware, WatchdogBoundaryAndLatch) {
-  SafetyHardware hw(safety_defaults());  // 100 ms
-  SupervisorLines lines;
-  lines.trip_relay_closed = true;
-  hw.step(0, lines);
-  EXPECT_FALSE(hw.drive_power());  // default-deny: no toggle seen yet
-  lines.alive_level = true;
-  hw.step(10 * kMs, lines);
-  EXPECT_TRUE(hw.drive_power());
-  hw.step(110 * kMs, lines);  // exactly the timeout since the toggle: still fresh
-  EXPECT_TRUE(hw.drive_power());
-  hw.step(111 * kMs, lines);  // just over
-  EXPECT_FALSE(hw.drive_power());
-  EXPECT_TRUE(hw.watchdog_tripped());
-  EXPECT_TRUE(hw.alarm());
-  lines.alive_level = false;  // toggling again does not clear it ...
-  hw.step(120 * kMs, lines);
-  EXPECT_TRUE(hw.watchdog_tripped());
-  lines.trip_relay_closed = false;  // ... until the supervisor opens the relay
-  hw.step(130 * kMs, lines);
-  lines.alive_level = true;
-  lines.trip_relay_closed = true;
-  hw.step(140 * kMs, lines);
-  EXPECT_FALSE(hw.watchdog_tripped());
-  EXPECT_TRUE(hw.drive_power());
-  EXPECT_EQ(hw.watchdog_trips(), 1u);
-}
-
 struct Host {
   explicit Host(const char* scenario, bool inline_lidar = false)
       : world(load_scenario(std::string("config/scenarios/") + scenario + ".toml"),
@@ -108,16 +80,19 @@ TEST(SimWorld, DrivesOnTheLowLevelLinkAndTheGpsFollows) {
   EXPECT_NEAR(n, row.north_m - row.vx_mps * 0.1, 6.0);
 }
 
-TEST(SimWorld, AliveLineStallCutsDrivePowerAndTheCarCoasts) {
+TEST(SimWorld, AliveLineStallCutsDrivePowerAndBrakesTheCar) {
   Host h("grass-road");
   h.run_to(6000 * kMs, 0, 150, 0);
   const double v = h.world.truth_row().vx_mps;
   ASSERT_GT(v, 3.0);
-  h.run_to(6200 * kMs, 0, 150, 0, false);  // supervisor stops toggling
+  // The supervisor stops toggling but keeps its release line active (a stalled process):
+  // the hardware brakes anyway, it does not coast (issue 13 item 5: it coasted ~61 m).
+  h.run_to(6200 * kMs, 0, 150, 0, false);
   EXPECT_TRUE(h.world.truth_row().watchdog_tripped);
   EXPECT_FALSE(h.world.truth_row().drive_power);
+  EXPECT_TRUE(h.world.truth_row().brake_applied);
   h.run_to(9000 * kMs, 0, 150, 0, false);
-  EXPECT_LT(h.world.truth_row().vx_mps, v);  // no drive: drag and rolling resistance
+  EXPECT_EQ(h.world.truth_row().vx_mps, 0.0);
 }
 
 TEST(SimWorld, LowLevelSilenceLatchesTheArduinoBrakeAndStopsTheCar) {
@@ -134,13 +109,14 @@ TEST(SimWorld, LowLevelSilenceLatchesTheArduinoBrakeAndStopsTheCar) {
   EXPECT_EQ(h.world.truth_row().vx_mps, 0.0);
 }
 
-TEST(SimWorld, BrakeInterlockStopsTheCar) {
+TEST(SimWorld, ReleaseLineDroppedStopsTheCar) {
   Host h("grass-road");
   h.run_to(5000 * kMs, 0, 150, 0);
-  h.lines.brake_interlock = true;
+  EXPECT_FALSE(h.world.truth_row().brake_applied);
+  h.lines.brake_requested = true;
   h.run_to(10000 * kMs, 0, 0, 0);
   EXPECT_EQ(h.world.truth_row().vx_mps, 0.0);
-  EXPECT_TRUE(h.world.truth_row().brake_interlock);
+  EXPECT_TRUE(h.world.truth_row().brake_applied);
 }
 
 TEST(SimWorld, PauseHoldsAndTeleportMoves) {

@@ -26,8 +26,8 @@ TEST(GpioParams, DefaultsDescribeTheSafetyLines) {
   ASSERT_EQ(specs.size(), 12U);
   EXPECT_EQ(specs[0].name, "trip_relay");
   EXPECT_EQ(specs[0].direction, Direction::output);
-  EXPECT_EQ(specs[1].name, "brake_interlock");
-  EXPECT_TRUE(specs[1].active_low);
+  EXPECT_EQ(specs[1].name, "brake_release");  // active high: a dead or cut line brakes
+  EXPECT_FALSE(specs[1].active_low);
   EXPECT_EQ(specs[8].name, "dash_estop");
   EXPECT_EQ(specs[8].direction, Direction::input);
   EXPECT_TRUE(specs[8].active_low);

@@ -152,9 +152,9 @@ TEST(GpioSim, BankFromTheDeclaredConfig) {
   const auto specs = parse_line_specs(p.lines);
   std::vector<LineHandle> handles;
   for (const LineSpec& spec : specs) handles.push_back(chip->request(to_request(spec, "test")));
-  // Every output starts inactive: the trip relay open (low), the active-low interlock high.
+  // Every output starts inactive: the trip relay open, the brake release low (brake applied).
   EXPECT_FALSE(hw.level(*hw.find("trip_relay")));
-  EXPECT_TRUE(hw.level(*hw.find("brake_interlock")));
+  EXPECT_FALSE(hw.level(*hw.find("brake_release")));
   EXPECT_TRUE(hw.drive(*hw.find("arm_button"), false));  // pressed (active low)
   EXPECT_EQ(chip->get(handles[9]), true);
 }

@@ -144,7 +144,7 @@ void Bench::pump() {
   }
   sim::SupervisorLines l;
   l.trip_relay_closed = car_.active(Lines::relay);
-  l.brake_interlock = car_.active(Lines::brake);
+  l.brake_requested = !car_.active(Lines::brake_release);
   l.alarm = car_.active(Lines::alarm);
   l.alive_level = alive_edge_level_;
   hw_.step(rt::monotonic_now_ns(), l);

@@ -53,7 +53,10 @@ class Bench {
   [[nodiscard]] msg::WatchdogStatus status() const;
   [[nodiscard]] State state() const { return static_cast<State>(status().state); }
   [[nodiscard]] bool relay() const { return car_.active(Lines::relay); }
-  [[nodiscard]] bool brake() const { return car_.active(Lines::brake); }
+  // The supervisor's command: the brake_release line not active.
+  [[nodiscard]] bool brake() const { return !car_.active(Lines::brake_release); }
+  // What the simulated hardware did (brakes also on a stale or tripped external watchdog).
+  [[nodiscard]] bool brake_applied() const { return hw_.brake_applied(); }
   [[nodiscard]] bool drive_power() const { return hw_.drive_power(); }
 
   // From whatever state: link and control healthy, reset if needed, arm into Ready. On
@@ -76,6 +79,7 @@ class Bench {
   // Replaces the control process with the given writer (started and writing on return).
   void use_control(ControlWriter writer);
   void kill_watchdog() { watchdog_.signal(SIGKILL); }
+  void signal_watchdog(int sig) { watchdog_.signal(sig); }
   void restart_watchdog();  // and the control stand-in, which maps the new segment
   UdpProxy& proxy() { return *proxy_; }
   [[nodiscard]] std::string log_tail() const;

@@ -21,6 +21,7 @@ namespace {
 using namespace fsae::safety;
 using namespace fsae::safety::test;
 using fsae::rt::monotonic_now_ns;
+namespace msg = fsae::msg;
 
 struct Row {
   std::string fault, expected;
@@ -121,7 +122,7 @@ bool tripped_for(Bench& b, TripReason reason) {
 }
 
 Row base_stop(Bench& b, int n) {
-  Row r = make_row("base-station STOP (GPIO button)", "brake interlock asserted", 20.0);
+  Row r = make_row("base-station STOP (GPIO button)", "brake applied (release line dropped)", 20.0);
   for (int i = 0; i < n; ++i) {
     if (!set_up(b, r, [&] { return b.to_driving(); })) {
       record(r, NAN, false, "could not reach Driving");
@@ -196,20 +197,32 @@ Row control_fault(Bench& b, int n, const char* name, int sig, TripReason reason)
   return r;
 }
 
-Row watchdog_kill(Bench& b, int n) {
-  Row r = make_row("SIGKILL of the watchdog", "hardware watchdog cuts drive power", 110.0);
+// The watchdog process killed or stopped while Driving (brake released, relay closed): the
+// external watchdog must cut drive power and apply the brake at the car (issue 13 item 5:
+// the brake used to follow the process's line and the car coasted ~61 m). Timed from the
+// signal to both at the simulated hardware; limit: its 100 ms timeout + 10 ms, the period of
+// this process's polling and the alive toggle's 5 ms with margin.
+Row watchdog_death(Bench& b, int n, int sig) {
+  Row r = make_row(sig == SIGKILL ? "SIGKILL of the watchdog, Driving"
+                                  : "SIGSTOP of the watchdog, Driving",
+                   "hardware watchdog cuts drive power and applies the brake", 110.0);
   for (int i = 0; i < n; ++i) {
-    if (!set_up(b, r, [&] { return b.to_ready(); })) {
-      record(r, NAN, false, "could not reach Ready");
+    if (!set_up(b, r, [&] { return b.to_driving(); })) {
+      record(r, NAN, false, "could not reach Driving");
+      continue;
+    }
+    if (b.brake_applied() || !b.drive_power()) {
+      record(r, NAN, false, "brake applied or no power before the fault");
       continue;
     }
     const std::int64_t t0 = monotonic_now_ns();
-    b.kill_watchdog();
-    const double ms = react(b, t0, [&] { return !b.drive_power(); });
-    record(r, ms, true, "");
+    b.signal_watchdog(sig);
+    const double ms = react(b, t0, [&] { return b.brake_applied() && !b.drive_power(); });
+    record(r, ms, true, "brake not applied");
+    if (sig == SIGSTOP) b.signal_watchdog(SIGCONT);
     b.restart_watchdog();
   }
-  r.note = "(sim::SafetyHardware, 100 ms)";
+  r.note = "(kill -> brake applied and power cut at sim::SafetyHardware, 100 ms timeout)";
   return r;
 }
 
@@ -419,6 +432,9 @@ int main(int argc, char** argv) {
   bool control_only = false;
   app.add_flag("--control-only", control_only,
                "Only the rows that kill and stop the control process (debugging)");
+  bool watchdog_only = false;
+  app.add_flag("--watchdog-only", watchdog_only,
+               "Only the rows that kill and stop the watchdog (debugging)");
   bool link_only = false;
   app.add_flag("--link-only", link_only, "Only the dropped-datagram link rows (debugging)");
   int max_lost = UdpProxy::kDefaultMaxLostInARow;
@@ -444,6 +460,11 @@ int main(int argc, char** argv) {
         add(link_drop(b, f, quick ? 1.0 : 5.0, forged));
       }
     };
+    if (watchdog_only) {
+      add(watchdog_death(b, quick ? 3 : std::min(n, 20), SIGKILL));
+      add(watchdog_death(b, quick ? 3 : std::min(n, 20), SIGSTOP));
+      throw std::runtime_error("--watchdog-only: done");
+    }
     if (link_only) {
       link_rows();
       throw std::runtime_error("--link-only: done");
@@ -467,7 +488,9 @@ int main(int argc, char** argv) {
     }
     if (!control_only) {  // with --control-only, straight to the table
       add(control_fault(b, n, "control heartbeat frozen", SIGUSR1, TripReason::control_frozen));
-      add(watchdog_kill(b, n));
+      // Each trial waits the 5 s ready delay: 20 in a full run.
+      add(watchdog_death(b, quick ? 3 : std::min(n, 20), SIGKILL));
+      add(watchdog_death(b, quick ? 3 : std::min(n, 20), SIGSTOP));
       add(heartbeat_gap(b, quick ? 2 : 10, 170, false));
       add(heartbeat_gap(b, quick ? 2 : 10, 270, true));
       add(control_freeze(b, quick ? 2 : 10, 15, false));
