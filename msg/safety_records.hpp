@@ -27,7 +27,7 @@ static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on c
 
 // Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
 struct WatchdogStatus {
-  static constexpr std::uint32_t kVersion = 3;
+  static constexpr std::uint32_t kVersion = 4;  // 4: the hardware read-back
   static constexpr std::size_t kLinkResults = 12;  // safety::kRxResultCount (asserted there)
   std::uint32_t version;
   std::int32_t watchdog_pid;
@@ -50,7 +50,12 @@ struct WatchdogStatus {
   std::uint32_t rejected_go;
   std::uint32_t rejected_reset;
   std::uint32_t control_emergency_code;
-  std::uint32_t reserved;
+  // What the safety hardware did, from its sense lines (safety::ReadbackInputs), read this
+  // cycle; readback_wired = 0: no sense lines, the other two mean nothing.
+  std::uint8_t readback_wired;
+  std::uint8_t drive_power_sense;
+  std::uint8_t brake_sense;  // 1 = brake applied
+  std::uint8_t reserved;
   std::uint64_t link_accepted;
   std::uint64_t link_dropped;
   std::int64_t state_since_ns;  // the cycle that entered the current state (its outputs too)
@@ -60,6 +65,10 @@ struct WatchdogStatus {
   std::uint64_t link_by_result[kLinkResults];  // datagrams per safety::RxResult, accepted or not
 };
 static_assert(std::is_trivially_copyable_v<WatchdogStatus>);
+// v4 took the read-back from the reserved word: same size, new layout (kVersion bumped).
 static_assert(sizeof(WatchdogStatus) == 192, "shared layout: bump kVersion on change");
+static_assert(offsetof(WatchdogStatus, readback_wired) == 60 &&
+                  offsetof(WatchdogStatus, link_accepted) == 64,
+              "shared layout v4: bump kVersion on change");
 
 }  // namespace fsae::msg

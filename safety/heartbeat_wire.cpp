@@ -73,7 +73,10 @@ void encode(const Datagram& d, const LinkKey& key,
   put<std::uint8_t>(p + 67, d.status.mode);
   put<std::uint32_t>(p + 68, d.status.causes);
   put<std::uint16_t>(p + 72, d.status.link_quality_permille);
-  put<std::uint16_t>(p + 74, 0U);
+  put<std::uint8_t>(p + 74, static_cast<std::uint8_t>((d.status.readback_wired ? 1U : 0U) |
+                                                      (d.status.drive_power_sense ? 2U : 0U) |
+                                                      (d.status.brake_sense ? 4U : 0U)));
+  put<std::uint8_t>(p + 75, 0U);
   put<std::uint32_t>(p + 76, d.status.control_emergency_code);
   put<std::uint64_t>(p + 80, d.status.dropped);
   crypto_auth(p + kBodyBytes, p, kBodyBytes, key.bytes.data());
@@ -93,7 +96,7 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const LinkKey& key,
                           type <= static_cast<std::uint8_t>(MessageType::status);
   if (get<std::uint32_t>(p) != kMagic || get<std::uint8_t>(p + 4) != kWireVersion || !known_type ||
       (flag_bits & ~flags::all) != 0 || get<std::uint32_t>(p + 12) != 0 ||
-      get<std::uint16_t>(p + 74) != 0) {
+      (get<std::uint8_t>(p + 74) & ~7U) != 0 || get<std::uint8_t>(p + 75) != 0) {
     return DecodeResult::malformed;
   }
   Datagram d;
@@ -114,6 +117,10 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const LinkKey& key,
   d.status.link_quality_permille = get<std::uint16_t>(p + 72);
   d.status.control_emergency_code = get<std::uint32_t>(p + 76);
   d.status.dropped = get<std::uint64_t>(p + 80);
+  const auto readback = get<std::uint8_t>(p + 74);
+  d.status.readback_wired = (readback & 1U) != 0;
+  d.status.drive_power_sense = (readback & 2U) != 0;
+  d.status.brake_sense = (readback & 4U) != 0;
   out = d;
   return DecodeResult::ok;
 }

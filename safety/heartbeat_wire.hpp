@@ -9,7 +9,8 @@
 //    5    1 type                    56    8 echo_send_time_ns (its send time, base clock)
 //    6    2 flags                   64    4 state, trip_reason, arm_step, mode (status)
 //    8    4 car_id                  68    4 causes (status)
-//   12    4 reserved (0)            72    2 link_quality_permille, 2 reserved (status)
+//   12    4 reserved (0)            72    2 link_quality_permille (status)
+//                                   74    1 read-back bits (status), 1 reserved (0)
 //   16    8 session_id (per boot, never 0)  76    4 control_emergency_code (status)
 //   24    8 sequence (strictly up)  80    8 dropped datagrams (status)
 //   32    8 send_time_ns (sender's CLOCK_MONOTONIC)
@@ -30,7 +31,8 @@ inline constexpr std::size_t kMacBytes = 32;
 inline constexpr std::size_t kDatagramBytes = kBodyBytes + kMacBytes;
 inline constexpr std::size_t kKeyBytes = 32;
 inline constexpr std::uint32_t kMagic = 0x42485346;  // "FSHB" little-endian
-inline constexpr std::uint8_t kWireVersion = 1;
+// 2: byte 74 carries the hardware read-back (was reserved, so a version-1 peer refuses it).
+inline constexpr std::uint8_t kWireVersion = 2;
 
 struct LinkKey {
   std::array<std::uint8_t, kKeyBytes> bytes{};
@@ -55,6 +57,10 @@ struct StatusBody {
   std::uint16_t link_quality_permille = 0;
   std::uint32_t control_emergency_code = 0;
   std::uint64_t dropped = 0;
+  // The safety hardware's read-back (safety::ReadbackInputs), byte 74 bits 0..2.
+  bool readback_wired = false;
+  bool drive_power_sense = false;
+  bool brake_sense = false;
 };
 
 struct Datagram {

@@ -36,6 +36,12 @@ const config::Section<SafetyParams>& safety_section() {
           // ADS-DV emergency: siren 15 s (research/safety-supervisors.md §5.3).
           config::real("emergency_alarm_s", &P::emergency_alarm_s, "s", 0.5, 600.0, 15.0,
                        "Alarm sounds this long after entering Emergency"),
+          // Relays and brake valves switch in ~10-20 ms (automotive relay datasheets' operate
+          // time) and fsae-sim's sense lines follow within its 1 ms loop: 100 ms (20 watchdog
+          // periods) covers both and a briefly starved simulator, and still names a power cut
+          // under a Driving car within 0.1 s. The floor keeps a relay's switching from tripping.
+          config::real("readback_debounce_s", &P::readback_debounce_s, "s", 0.02, 1.0, 0.1,
+                       "Relay/brake read-back may disagree with the command this long"),
       }};
   return section;
 }
@@ -51,7 +57,8 @@ SupervisorConfig to_supervisor_config(const SafetyParams& p) noexcept {
                           to_ns(p.relay_settle_s),    to_ns(p.arm_confirm_s),
                           to_ns(p.arm_settle_s),      to_ns(p.release_settle_s),
                           to_ns(p.ready_delay_s),     to_ns(p.base_timeout_s),
-                          to_ns(p.control_timeout_s), to_ns(p.emergency_alarm_s)};
+                          to_ns(p.control_timeout_s), to_ns(p.emergency_alarm_s),
+                          to_ns(p.readback_debounce_s)};
 }
 
 }  // namespace fsae::safety

@@ -20,6 +20,7 @@ struct SafetyParams {
   double base_timeout_s;
   double control_timeout_s;
   double emergency_alarm_s;
+  double readback_debounce_s;
 };
 
 const config::Section<SafetyParams>& safety_section();
@@ -36,6 +37,7 @@ struct SupervisorConfig {
   std::int64_t base_timeout_ns;
   std::int64_t control_timeout_ns;
   std::int64_t emergency_alarm_ns;
+  std::int64_t readback_debounce_ns;
 };
 
 // Rounds each value to the nearest nanosecond.

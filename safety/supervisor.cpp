@@ -83,6 +83,15 @@ CauseSet Supervisor::persistent_causes(const SupervisorInputs& in) noexcept {
   s_.control_emergency_code = c.present ? c.emergency_code : 0;
   if (in.panel.dash_estop) causes |= cause_bit(TripReason::dash_estop);
   if (!in.self_check_ok) causes |= cause_bit(TripReason::self_check);
+  const ReadbackInputs& rb = in.readback;
+  const bool disagrees = rb.wired && (rb.drive_power != s_.commanded_relay_closed ||
+                                      rb.brake_applied != s_.commanded_brake_applied);
+  if (disagrees && !s_.readback_disagrees) s_.readback_disagrees_since_ns = now;
+  s_.readback_disagrees = disagrees;
+  // A relay or valve switching takes a few ms: only a disagreement lasting the debounce counts.
+  if (disagrees && now - s_.readback_disagrees_since_ns >= config_.readback_debounce_ns) {
+    causes |= cause_bit(TripReason::hardware_mismatch);
+  }
   return causes;
 }
 
@@ -114,7 +123,10 @@ SupervisorOutputs Supervisor::step(const SupervisorInputs& in) noexcept {
   }
   s_.prev_go = in.base.go;
   s_.prev_reset = in.base.reset;
-  return outputs(in.now_ns);
+  const SupervisorOutputs out = outputs(in.now_ns);
+  s_.commanded_relay_closed = out.relay_closed;
+  s_.commanded_brake_applied = out.brake_applied;
+  return out;
 }
 
 void Supervisor::step_off(const SupervisorInputs& in, CauseSet causes) noexcept {

@@ -69,11 +69,20 @@ struct PanelInputs {  // the car's own switches, logical (true = pressed / close
   bool dash_estop = false;
 };
 
+// What the safety hardware did, from its sense lines (issue 13 item 5: the external watchdog
+// had cut drive power while the base station still showed "driving").
+struct ReadbackInputs {
+  bool wired = false;         // sense lines configured; false = no read-back check
+  bool drive_power = false;   // power present downstream of the trip relay
+  bool brake_applied = true;  // the brake is applied
+};
+
 struct SupervisorInputs {
   std::int64_t now_ns = 0;  // CLOCK_MONOTONIC; must not go backwards
   BaseInputs base;
   ControlInputs control;
   PanelInputs panel;
+  ReadbackInputs readback;
   bool self_check_ok = true;
 };
 
@@ -102,6 +111,12 @@ struct SupervisorState {
   std::uint64_t last_counter = 0;
   std::int64_t counter_advanced_ns = 0;
   std::uint32_t control_emergency_code = 0;
+  // What the last step commanded, which the read-back is compared with (the hardware follows
+  // the lines written then), and since when it has disagreed.
+  bool commanded_relay_closed = false;
+  bool commanded_brake_applied = true;
+  bool readback_disagrees = false;
+  std::int64_t readback_disagrees_since_ns = 0;
   std::uint32_t trips = 0;
   std::uint32_t arm_aborts = 0;
   std::uint32_t rejected_go = 0;

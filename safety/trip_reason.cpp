@@ -26,6 +26,8 @@ const char* to_string(TripReason reason) noexcept {
       return "self_check";
     case TripReason::arm_enable_dropped:
       return "arm_enable_dropped";
+    case TripReason::hardware_mismatch:
+      return "hardware_mismatch";
   }
   return "unknown";
 }

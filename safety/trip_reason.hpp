@@ -21,8 +21,9 @@ enum class TripReason : std::uint8_t {
   dash_estop = 8,           // the e-stop button on the dash
   self_check = 9,           // the watchdog's own check failed (output readback, ...)
   arm_enable_dropped = 10,  // base station withdrew arming permission while armed
+  hardware_mismatch = 11,   // the relay's or the brake's read-back disagreed past the debounce
 };
-inline constexpr int kTripReasonCount = 11;
+inline constexpr int kTripReasonCount = 12;
 
 [[nodiscard]] const char* to_string(TripReason reason) noexcept;
 

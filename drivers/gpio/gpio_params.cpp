@@ -15,12 +15,15 @@ namespace {
 // low line or a cut wire apply it (the PIC's interlock was active when RA1 was low, which a
 // dead output also gave, but nothing held the brake once the process died). The dash e-stop,
 // arm button and throttle-pedal switch read low when pressed, as on the PIC. The
-// heartbeat-bypass button's polarity is not in the inventory: active-high here.
+// heartbeat-bypass button's polarity is not in the inventory: active-high here. The two sense
+// inputs are the read-back the PIC lacked (issue 13 item 5): drive power after the relay and
+// the brake applied, both active high, so a cut wire reads "no power, brake released" and
+// disagrees with the command in some state (at the latest when arming closes the relay).
 constexpr const char* kDefaultLines =
     "trip_relay=out:0,brake_release=out:1,alarm=out:2,estop_led=out:3,"
     "hb_led=out:4,throttle_led=out:5,brakeil_led=out:6,alive=out:7,"
     "dash_estop=in:8:active_low,arm_button=in:9:active_low,throttle_switch=in:10:active_low,"
-    "hb_bypass=in:11";
+    "hb_bypass=in:11,drive_power_sense=in:12,brake_sense=in:13";
 
 std::vector<std::string_view> split(std::string_view s, char sep) {
   std::vector<std::string_view> out;

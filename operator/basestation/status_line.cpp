@@ -32,6 +32,13 @@ std::string status_line(const safety::CarStatus& car, const BaseController& base
                   cause_names(s.causes).c_str(), s.link_quality_permille / 10U,
                   s.link_quality_permille % 10U, static_cast<double>(car.rtt_ns) / 1e6);
     line = buf;
+    // What the car's safety hardware did (its sense lines), beside what the supervisor says.
+    if (!s.readback_wired) {
+      line += "  hw: -";
+    } else {
+      line += s.drive_power_sense ? "  hw: power on" : "  hw: power off";
+      line += s.brake_sense ? " brake on" : " brake off";
+    }
   }
   line += " | base: ";
   if (base.stopped()) {

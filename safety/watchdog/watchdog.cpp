@@ -73,6 +73,17 @@ Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& par
   const gpio::LineSpec arm = in(params.arm_line, "arm_line");
   const gpio::LineSpec throttle = in(params.throttle_line, "throttle_line");
   const gpio::LineSpec estop = in(params.estop_line, "estop_line");
+  if (params.drive_power_sense_line.empty() != params.brake_sense_line.empty()) {
+    throw gpio::GpioError(
+        "watchdog.drive_power_sense_line and watchdog.brake_sense_line: give both sense lines "
+        "or neither ('" + params.drive_power_sense_line + "', '" + params.brake_sense_line + "')");
+  }
+  sense_wired_ = !params.drive_power_sense_line.empty();
+  gpio::LineSpec power_sense, brake_sense;
+  if (sense_wired_) {
+    power_sense = in(params.drive_power_sense_line, "drive_power_sense_line");
+    brake_sense = in(params.brake_sense_line, "brake_sense_line");
+  }
   const std::string& consumer = gpio_params.consumer;
   // Safe levels from the moment of the request: relay open, brake not released.
   relay_ = request(chip, relay, consumer, false);
@@ -82,6 +93,10 @@ Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& par
   arm_ = request(chip, arm, consumer, false);
   throttle_ = request(chip, throttle, consumer, false);
   estop_ = request(chip, estop, consumer, false);
+  if (sense_wired_) {
+    power_sense_ = request(chip, power_sense, consumer, false);
+    brake_sense_ = request(chip, brake_sense, consumer, false);
+  }
 }
 
 void Watchdog::receive(std::int64_t now_ns) noexcept {
@@ -146,6 +161,16 @@ PanelInputs Watchdog::read_panel() noexcept {
   return p;
 }
 
+ReadbackInputs Watchdog::read_readback() noexcept {
+  ReadbackInputs r;
+  r.wired = sense_wired_;
+  if (!sense_wired_) return r;
+  // An unreadable sense line reads as the hardware doing the unsafe thing: power on, brake off.
+  r.drive_power = read_line(power_sense_, true);
+  r.brake_applied = read_line(brake_sense_, false);
+  return r;
+}
+
 void Watchdog::write_outputs(const SupervisorOutputs& out) noexcept {
   alive_level_ = !alive_level_;
   const struct {
@@ -176,6 +201,9 @@ StatusBody Watchdog::status_body() const noexcept {
   b.link_quality_permille = receiver_.link_quality_permille();
   b.control_emergency_code = s.control_emergency_code;
   b.dropped = receiver_.counters().dropped();
+  b.readback_wired = readback_.wired;
+  b.drive_power_sense = readback_.drive_power;
+  b.brake_sense = readback_.brake_applied;
   return b;
 }
 
@@ -203,6 +231,9 @@ void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexce
   st.rejected_go = s.rejected_go;
   st.rejected_reset = s.rejected_reset;
   st.control_emergency_code = s.control_emergency_code;
+  st.readback_wired = readback_.wired;
+  st.drive_power_sense = readback_.drive_power;
+  st.brake_sense = readback_.brake_applied;
   st.link_accepted =
       receiver_.counters().of(RxResult::heartbeat) + receiver_.counters().of(RxResult::stop);
   st.link_dropped = receiver_.counters().dropped();
@@ -236,6 +267,8 @@ void Watchdog::cycle(std::int64_t now_ns) noexcept {
   if (!in.base.heartbeat_seen) in.base.requested_mode = default_mode_;
   in.control = read_control();
   in.panel = read_panel();
+  readback_ = read_readback();
+  in.readback = readback_;
   in.self_check_ok = self_check_ok_;
   self_check_ok_ = true;  // re-earned every cycle by this cycle's reads and writes
   const SupervisorOutputs out = supervisor_.step(in);

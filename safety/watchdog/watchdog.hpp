@@ -63,6 +63,7 @@ class Watchdog {
   void read_link(std::int64_t now_ns) noexcept;
   ControlInputs read_control() noexcept;
   PanelInputs read_panel() noexcept;
+  ReadbackInputs read_readback() noexcept;
   bool read_line(drivers::gpio::LineHandle h, bool fallback) noexcept;
   void write_outputs(const SupervisorOutputs& out) noexcept;
   void publish(std::int64_t now_ns, const SupervisorOutputs& out) noexcept;
@@ -82,6 +83,9 @@ class Watchdog {
   Mode default_mode_;
   pid_t self_pid_;
   drivers::gpio::LineHandle relay_, brake_, alarm_, alive_, arm_, throttle_, estop_;
+  bool sense_wired_ = false;
+  drivers::gpio::LineHandle power_sense_{}, brake_sense_{};
+  ReadbackInputs readback_;
   bool alive_level_ = false;
   bool self_check_ok_ = true;
   bool have_heartbeat_ = false;

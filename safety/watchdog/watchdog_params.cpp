@@ -51,6 +51,11 @@ const config::Section<WatchdogParams>& watchdog_section() {
                        "[drivers.gpio] line: throttle-pedal switch (active = pressed)"),
           config::text("estop_line", &P::estop_line, "dash_estop", {},
                        "[drivers.gpio] line: dash e-stop (active = pressed)"),
+          // Both or neither: "" for a car without sense wiring (no read-back check).
+          config::text("drive_power_sense_line", &P::drive_power_sense_line, "drive_power_sense",
+                       {}, "[drivers.gpio] input: drive power present after the relay ('' = none)"),
+          config::text("brake_sense_line", &P::brake_sense_line, "brake_sense", {},
+                       "[drivers.gpio] input: brake applied, read back ('' = none)"),
       }};
   return section;
 }

@@ -29,6 +29,8 @@ struct WatchdogParams {
   std::string arm_line;
   std::string throttle_line;
   std::string estop_line;
+  std::string drive_power_sense_line;
+  std::string brake_sense_line;
 };
 
 const config::Section<WatchdogParams>& watchdog_section();

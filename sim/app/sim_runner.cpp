@@ -84,6 +84,9 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   const Line alarm = find_line(hw, specs, "alarm"), alive = find_line(hw, specs, "alive");
   const Line estop = find_line(hw, specs, "dash_estop"), arm = find_line(hw, specs, "arm_button");
   const Line pedal = find_line(hw, specs, "throttle_switch");
+  // The read-back the supervisor checks (issue 13 item 5): what the hardware really did.
+  const Line power_sense = find_line(hw, specs, "drive_power_sense"),
+             brake_sense = find_line(hw, specs, "brake_sense");
   CtlServer ctl((o.run_dir / "ctl.sock").string());
   const auto truth_path = o.run_dir / "truth.csv";
   std::FILE* truth = std::fopen(truth_path.c_str(), "w");
@@ -266,6 +269,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
     press(pedal, panel.pedal);
     press(estop, panel.estop);
     world.step_to(now);
+    press(power_sense, world.safety().drive_power());
+    press(brake_sense, world.safety().brake_applied());
     world.take_output(Device::gps, out);
     gps_tty.write(out);
     world.take_output(Device::imu, out);

@@ -37,7 +37,12 @@ void SafetyHardware::step(std::int64_t now_ns, const SupervisorLines& lines) {
   }
   if (tripped_ && !lines.trip_relay_closed) acknowledged_ = true;
   drive_power_ = lines.trip_relay_closed && fresh_ && !tripped_;
-  brake_ = lines.brake_requested || !fresh_ || tripped_;
+  const bool brake = lines.brake_requested || !fresh_ || tripped_;
+  if (brake && !brake_) {
+    const bool expired = seen_toggle_ && !lines.brake_requested;
+    brake_since_ns_ = expired ? last_toggle_ns_ + timeout_ns_ : now_ns;
+  }
+  brake_ = brake;
   alarm_ = lines.alarm || tripped_;
 }
 

@@ -45,6 +45,10 @@ class SafetyHardware {
 
   [[nodiscard]] bool drive_power() const { return drive_power_; }
   [[nodiscard]] bool brake_applied() const { return brake_; }
+  // When the brake was last applied: for an expired watchdog the instant its timeout ran out
+  // (a real timer acts then, however late this model is stepped), else the step that saw the
+  // release line drop. Meaningful while brake_applied().
+  [[nodiscard]] std::int64_t brake_applied_since_ns() const { return brake_since_ns_; }
   [[nodiscard]] bool alarm() const { return alarm_; }
   // Toggled within the timeout (false before the first toggle).
   [[nodiscard]] bool watchdog_fresh() const { return fresh_; }
@@ -61,6 +65,7 @@ class SafetyHardware {
   bool acknowledged_ = false;
   bool drive_power_ = false;
   bool brake_ = true;
+  std::int64_t brake_since_ns_ = 0;
   bool alarm_ = false;
   std::uint64_t trips_ = 0;
   bool first_ = true;

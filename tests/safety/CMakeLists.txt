@@ -4,6 +4,7 @@ fsae_test(safety_tests
     supervisor_arming_test.cpp
     supervisor_ready_test.cpp
     supervisor_trip_test.cpp
+    supervisor_readback_test.cpp
     trip_reason_test.cpp
     link_codec_test.cpp
     link_receiver_test.cpp
@@ -21,6 +22,7 @@ fsae_test(safety_watchdog_tests
   SOURCES
     watchdog_cycle_test.cpp
     watchdog_io_test.cpp
+    watchdog_readback_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
   LABELS integration

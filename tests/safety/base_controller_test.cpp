@@ -171,6 +171,15 @@ TEST(SafetyStatusLine, ShowsStateTripLinkAndRtt) {
   EXPECT_NE(line.find("link: 98.7%"), std::string::npos) << line;
   EXPECT_NE(line.find("rtt: 1.2 ms"), std::string::npos) << line;
   EXPECT_NE(line.find("base: STOP"), std::string::npos) << line;
+  EXPECT_NE(line.find("hw: -"), std::string::npos) << line;  // no sense lines
+  car.last.status.readback_wired = true;
+  car.last.status.brake_sense = true;
+  EXPECT_NE(status_line(car, c, 100 * kMs, 200 * kMs).find("hw: power off brake on"),
+            std::string::npos);
+  car.last.status.drive_power_sense = true;
+  car.last.status.brake_sense = false;
+  EXPECT_NE(status_line(car, c, 100 * kMs, 200 * kMs).find("hw: power on brake off"),
+            std::string::npos);
   EXPECT_NE(status_line(car, c, 201 * kMs, 200 * kMs).find("no status"), std::string::npos);
   BaseController d(kConfig);
   d.key('A', 0);

@@ -17,7 +17,8 @@ Datagram sample() {
   d.peer_session = 0x2122232425262728ULL;
   d.echo_sequence = 0x3132333435363738ULL;
   d.echo_send_time_ns = 0x4142434445464748LL;
-  d.status = StatusBody{1, 2, 3, 1, 0x51525354, 999, 0x61626364, 0x7172737475767778ULL};
+  d.status = StatusBody{1, 2, 3, 1, 0x51525354, 999, 0x61626364, 0x7172737475767778ULL,
+                        true, false, true};
   return d;
 }
 
@@ -52,6 +53,18 @@ TEST(SafetyCodec, RoundTripKeepsEveryField) {
   EXPECT_EQ(out.status.link_quality_permille, 999);
   EXPECT_EQ(out.status.control_emergency_code, 0x61626364U);
   EXPECT_EQ(out.status.dropped, 0x7172737475767778ULL);
+  EXPECT_EQ(b[74], 0b101);  // read-back: wired, no power, brake applied
+  EXPECT_TRUE(out.status.readback_wired);
+  EXPECT_FALSE(out.status.drive_power_sense);
+  EXPECT_TRUE(out.status.brake_sense);
+  Datagram power = d;
+  power.status.drive_power_sense = true;
+  power.status.brake_sense = false;
+  encode(power, key, b);
+  EXPECT_EQ(b[74], 0b011);
+  ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+  EXPECT_TRUE(out.status.drive_power_sense);
+  EXPECT_FALSE(out.status.brake_sense);
 }
 
 TEST(SafetyCodec, EncodeWritesEveryByteWhateverTheBufferHeld) {
@@ -105,8 +118,9 @@ TEST(SafetyCodec, AuthenticButMalformedIsRefused) {
     std::size_t offset;
     std::uint8_t value;
   };
-  const Edit edits[] = {{0, 'X'},  {4, 2},  {4, 0},  {5, 0},  {5, 4}, {6, 0x10},
-                        {7, 0x80}, {12, 1}, {15, 1}, {74, 1}, {75, 1}};
+  // {4, 1}: a version-1 peer (byte 74 was reserved then); {74, 8}: an unknown read-back bit.
+  const Edit edits[] = {{0, 'X'},  {4, 1},  {4, 0},  {5, 0},  {5, 4}, {6, 0x10},
+                        {7, 0x80}, {12, 1}, {15, 1}, {74, 8}, {75, 1}};
   for (const Edit& e : edits) {
     Bytes b{};
     encode(sample(), key, b);

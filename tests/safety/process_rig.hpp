@@ -54,6 +54,14 @@ struct ProcessRig {
   drivers::gpio::SimHardware base_hw = drivers::gpio::create_sim_hardware(base_gpio_params);
   Child watchdog, control, base;
   std::optional<ipc::ShmObject<msg::SafetyShm>> shm;
+  // The car's sense lines follow the watchdog's relay and brake lines every millisecond.
+  std::atomic<bool> hardware_stop{false};
+  std::thread hardware{[this] {
+    while (!hardware_stop.load()) {
+      mirror_sense_lines(car);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }};
 
   ProcessRig() {
     std::filesystem::create_directories(dir);
@@ -64,6 +72,8 @@ struct ProcessRig {
     (void)base_hw.drive(0, true);  // stop button released
   }
   ~ProcessRig() {
+    hardware_stop.store(true);
+    hardware.join();
     base.kill_and_reap();
     control.kill_and_reap();
     watchdog.kill_and_reap();
@@ -74,6 +84,8 @@ struct ProcessRig {
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }
+  // The brake is applied unless the release line is active (drivers/gpio/gpio_params.cpp).
+  bool brake() const { return !car.active(Lines::brake_release); }
   std::string log_text() const {
     std::string s;
     if (FILE* f = std::fopen(log.c_str(), "r")) {

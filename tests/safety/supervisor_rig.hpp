@@ -21,10 +21,12 @@ inline constexpr std::int64_t kReadyDelay = 5000 * kMs;
 inline constexpr std::int64_t kBaseTimeout = 250 * kMs;
 inline constexpr std::int64_t kControlTimeout = 30 * kMs;
 inline constexpr std::int64_t kAlarm = 1500 * kMs;
+inline constexpr std::int64_t kReadbackDebounce = 80 * kMs;
 
 inline SupervisorConfig rig_config() {
   return SupervisorConfig{kDebounce,      kHold,       kRelaySettle, kConfirm,        kSettle,
-                          kReleaseSettle, kReadyDelay, kBaseTimeout, kControlTimeout, kAlarm};
+                          kReleaseSettle, kReadyDelay, kBaseTimeout, kControlTimeout, kAlarm,
+                          kReadbackDebounce};
 }
 
 struct Rig {
@@ -33,6 +35,7 @@ struct Rig {
   SupervisorOutputs out;
   bool auto_heartbeat = true;  // base heartbeat arrives at every tick
   bool auto_counter = true;    // control counter advances at every tick
+  bool ideal_hardware = false;  // read-back wired and equal to the last step's command
 
   Rig() {
     in.now_ns = 1'000 * kMs;
@@ -50,6 +53,11 @@ struct Rig {
       in.base.last_heartbeat_ns = in.now_ns;
     }
     if (auto_counter) ++in.control.counter;
+    if (ideal_hardware) {
+      in.readback.wired = true;
+      in.readback.drive_power = sup.state().commanded_relay_closed;
+      in.readback.brake_applied = sup.state().commanded_brake_applied;
+    }
     out = sup.step(in);
     return out;
   }

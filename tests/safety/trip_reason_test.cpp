@@ -43,6 +43,7 @@ TEST(SafetyNames, CauseSetBitsAndFirstCause) {
   EXPECT_EQ(cause_bit(TripReason::none), 0U);
   EXPECT_EQ(cause_bit(TripReason::base_stop), 2U);
   EXPECT_EQ(cause_bit(TripReason::arm_enable_dropped), 1U << 10);
+  EXPECT_EQ(cause_bit(TripReason::hardware_mismatch), 1U << 11);
   EXPECT_EQ(first_cause(0), TripReason::none);
   // Bits that name no reason are ignored.
   EXPECT_EQ(first_cause(1U), TripReason::none);
@@ -50,7 +51,7 @@ TEST(SafetyNames, CauseSetBitsAndFirstCause) {
   for (int i = 1; i < kTripReasonCount; ++i) {
     const auto r = static_cast<TripReason>(i);
     EXPECT_EQ(first_cause(cause_bit(r)), r);
-    EXPECT_EQ(first_cause(cause_bit(r) | cause_bit(TripReason::arm_enable_dropped)), r);
+    EXPECT_EQ(first_cause(cause_bit(r) | cause_bit(TripReason::hardware_mismatch)), r);
   }
 }
 
@@ -67,6 +68,7 @@ TEST(SafetyParams, DefaultsAreThePicAndRuleFigures) {
   EXPECT_EQ(c.base_timeout_ns, 250'000'000);
   EXPECT_EQ(c.control_timeout_ns, 30'000'000);
   EXPECT_EQ(c.emergency_alarm_ns, 15'000'000'000);
+  EXPECT_EQ(c.readback_debounce_ns, 100'000'000);
 }
 
 TEST(SafetyParams, ConversionRoundsToTheNearestNanosecond) {

@@ -22,6 +22,12 @@
 
 namespace fsae::safety::test {
 
+// An ideal safety hardware: drive power and brake read back as the supervisor's lines ask.
+inline void mirror_sense_lines(drivers::gpio::SimHardware& hw) {
+  (void)hw.drive(Lines::power_sense, hw.active(Lines::relay));
+  (void)hw.drive(Lines::brake_sense, !hw.active(Lines::brake_release));
+}
+
 struct WatchdogRig {
   std::string gpio_name = unique_name("gpio");
   std::string shm_name = unique_name("safety");
@@ -50,8 +56,17 @@ struct WatchdogRig {
   std::uint64_t counter = 0;
   bool control_alive = true;
   std::uint16_t base_flags = flags::arm_enable;  // what the base sends unless told otherwise
+  // The sense lines follow the relay and the brake release before each cycle (an ideal
+  // hardware); false leaves them where a test put them.
+  bool mirror_hardware = true;
 
-  explicit WatchdogRig(SupervisorConfig config = fast_config()) {
+  // sense_wired: read back the sense lines (their own tests); the other tests script cycles
+  // directly and leave them unconfigured, as on a car without sense wiring.
+  explicit WatchdogRig(SupervisorConfig config = fast_config(), bool sense_wired = false) {
+    if (!sense_wired) {
+      params.drive_power_sense_line = "";
+      params.brake_sense_line = "";
+    }
     (void)crypto_init();
     // The panel switches are active-low: high = released.
     (void)hw.drive(Lines::estop, true);
@@ -105,6 +120,7 @@ struct WatchdogRig {
   void cycle_with(std::int64_t dt, std::uint16_t f) {
     now += dt;
     if (control_alive) write_control();
+    if (mirror_hardware) mirror_sense_lines(hw);
     heartbeat(f);
     wd->cycle(now);
     (void)pump_status();

@@ -33,3 +33,15 @@ if(NOT FSAE_SANITIZED)
   fsae_strict_warnings(sim_bench)
   set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
+
+# fsae-sim as the safety hardware of the real fsae-watchdog (read-back, fail-safe brake).
+fsae_test(sim_safety_process_tests
+  SOURCES sim_safety_process_test.cpp
+  DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 60)
+target_compile_definitions(sim_safety_process_tests PRIVATE
+  FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>"
+  FSAE_WATCHDOG_BINARY="$<TARGET_FILE:fsae-watchdog>"
+  FSAE_STANDIN_BINARY="$<TARGET_FILE:safety_control_standin>")
+add_dependencies(sim_safety_process_tests fsae-sim fsae-watchdog safety_control_standin)

@@ -61,9 +61,19 @@ TEST(SafetyHardware, JustUnderTheTimeoutReleasedJustOverBraked) {
   t.hold_at(10 * kMs + kTimeoutNs + 1);  // just over: the release line still reads active
   EXPECT_FALSE(t.hw.drive_power());
   EXPECT_TRUE(t.hw.brake_applied());
+  EXPECT_EQ(t.hw.brake_applied_since_ns(), 10 * kMs + kTimeoutNs);  // when the timer ran out
   EXPECT_TRUE(t.hw.watchdog_tripped());
   EXPECT_TRUE(t.hw.alarm());
   EXPECT_EQ(t.hw.watchdog_trips(), 1U);
+}
+
+TEST(SafetyHardware, ALateStepDatesTheBrakeFromTheTimeoutNotFromTheStep) {
+  Toggled t;
+  t.hold_at(0);
+  t.toggle_at(10 * kMs);
+  t.hold_at(400 * kMs);  // stepped 290 ms late
+  EXPECT_TRUE(t.hw.brake_applied());
+  EXPECT_EQ(t.hw.brake_applied_since_ns(), 10 * kMs + kTimeoutNs);
 }
 
 TEST(SafetyHardware, ATripHoldsTheBrakeUntilAcknowledgedAndToggledAgain) {
@@ -98,6 +108,7 @@ TEST(SafetyHardware, AFreshWatchdogBrakesWhenTheReleaseLineDrops) {
   l.brake_requested = true;  // the release line inactive: released, dead owner or cut wire
   t.hw.step(15 * kMs, l);
   EXPECT_TRUE(t.hw.brake_applied());
+  EXPECT_EQ(t.hw.brake_applied_since_ns(), 15 * kMs);
   EXPECT_TRUE(t.hw.drive_power());  // the relay is a separate path
   SupervisorLines absent;           // what a vanished supervisor leaves
   t.hw.step(20 * kMs, absent);

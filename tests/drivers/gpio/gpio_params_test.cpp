@@ -23,7 +23,7 @@ TEST(GpioParams, DefaultsDescribeTheSafetyLines) {
   EXPECT_EQ(p.backend, "sim");
   EXPECT_EQ(gpio_section().table(), "drivers.gpio");
   const auto specs = parse_line_specs(p.lines);
-  ASSERT_EQ(specs.size(), 12U);
+  ASSERT_EQ(specs.size(), 14U);
   EXPECT_EQ(specs[0].name, "trip_relay");
   EXPECT_EQ(specs[0].direction, Direction::output);
   EXPECT_EQ(specs[1].name, "brake_release");  // active high: a dead or cut line brakes
@@ -32,7 +32,7 @@ TEST(GpioParams, DefaultsDescribeTheSafetyLines) {
   EXPECT_EQ(specs[8].direction, Direction::input);
   EXPECT_TRUE(specs[8].active_low);
   const auto names = sim_line_names(specs);
-  ASSERT_EQ(names.size(), 12U);
+  ASSERT_EQ(names.size(), 14U);
   EXPECT_EQ(names[7], "alive");
 }
 

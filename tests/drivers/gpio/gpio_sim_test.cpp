@@ -147,7 +147,7 @@ TEST(GpioSim, BankFromTheDeclaredConfig) {
   GpioParams p = gpio_section().defaults();
   p.shm_name = shm.name;
   SimHardware hw = create_sim_hardware(p);
-  EXPECT_EQ(hw.line_count(), 12U);
+  EXPECT_EQ(hw.line_count(), 14U);
   const auto chip = open_chip(p);
   const auto specs = parse_line_specs(p.lines);
   std::vector<LineHandle> handles;

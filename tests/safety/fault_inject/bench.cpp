@@ -148,6 +148,9 @@ void Bench::pump() {
   l.alarm = car_.active(Lines::alarm);
   l.alive_level = alive_edge_level_;
   hw_.step(rt::monotonic_now_ns(), l);
+  // The read-back the watchdog checks: what the hardware did.
+  (void)car_.drive(Lines::power_sense, hw_.drive_power());
+  (void)car_.drive(Lines::brake_sense, hw_.brake_applied());
 }
 
 msg::WatchdogStatus Bench::status() const {

@@ -57,6 +57,7 @@ class Bench {
   [[nodiscard]] bool brake() const { return !car_.active(Lines::brake_release); }
   // What the simulated hardware did (brakes also on a stale or tripped external watchdog).
   [[nodiscard]] bool brake_applied() const { return hw_.brake_applied(); }
+  [[nodiscard]] std::int64_t brake_applied_since_ns() const { return hw_.brake_applied_since_ns(); }
   [[nodiscard]] bool drive_power() const { return hw_.drive_power(); }
 
   // From whatever state: link and control healthy, reset if needed, arm into Ready. On

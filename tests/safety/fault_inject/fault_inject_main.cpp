@@ -200,12 +200,14 @@ Row control_fault(Bench& b, int n, const char* name, int sig, TripReason reason)
 // The watchdog process killed or stopped while Driving (brake released, relay closed): the
 // external watchdog must cut drive power and apply the brake at the car (issue 13 item 5:
 // the brake used to follow the process's line and the car coasted ~61 m). Timed from the
-// signal to both at the simulated hardware; limit: its 100 ms timeout + 10 ms, the period of
-// this process's polling and the alive toggle's 5 ms with margin.
+// signal to the instant the hardware applied the brake (its timer's expiry: this SCHED_OTHER
+// process may look late, a real timer does not) with power cut; limit: the 100 ms timeout +
+// 10 ms (the alive toggle's 5 ms period and this process noticing the last edge).
 Row watchdog_death(Bench& b, int n, int sig) {
   Row r = make_row(sig == SIGKILL ? "SIGKILL of the watchdog, Driving"
                                   : "SIGSTOP of the watchdog, Driving",
                    "hardware watchdog cuts drive power and applies the brake", 110.0);
+  double max_seen_ms = 0;
   for (int i = 0; i < n; ++i) {
     if (!set_up(b, r, [&] { return b.to_driving(); })) {
       record(r, NAN, false, "could not reach Driving");
@@ -217,12 +219,26 @@ Row watchdog_death(Bench& b, int n, int sig) {
     }
     const std::int64_t t0 = monotonic_now_ns();
     b.signal_watchdog(sig);
-    const double ms = react(b, t0, [&] { return b.brake_applied() && !b.drive_power(); });
-    record(r, ms, true, "brake not applied");
-    if (sig == SIGSTOP) b.signal_watchdog(SIGCONT);
+    const double seen_ms = react(b, t0, [&] { return b.brake_applied() && !b.drive_power(); });
+    const double ms = std::isnan(seen_ms) ? NAN : ms_between(t0, b.brake_applied_since_ns());
+    max_seen_ms = std::max(max_seen_ms, seen_ms);
+    bool named = true;
+    if (sig == SIGSTOP) {
+      // Resumed, the watchdog must see on the read-back that the hardware cut power under it
+      // (the base station had kept showing "driving") and trip with that reason.
+      b.signal_watchdog(SIGCONT);
+      named = b.wait([&] { return b.state() == State::emergency; }, 2.0) &&
+              tripped_for(b, TripReason::hardware_mismatch);
+    }
+    record(r, ms, named, "resumed watchdog did not trip with hardware_mismatch");
     b.restart_watchdog();
   }
-  r.note = "(kill -> brake applied and power cut at sim::SafetyHardware, 100 ms timeout)";
+  char seen[64];
+  std::snprintf(seen, sizeof seen, " [seen by this process: max %.2f ms]", max_seen_ms);
+  r.note = (sig == SIGKILL
+                ? "(signal -> brake applied, power cut at sim::SafetyHardware, 100 ms timeout) "
+                : "(same; after SIGCONT: Emergency, hardware_mismatch) ") +
+           r.note + seen;
   return r;
 }
 
