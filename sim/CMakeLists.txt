@@ -20,6 +20,7 @@ fsae_library(fsae_sim
     scenario/scenario.cpp
     world/safety_hardware.cpp
     world/sim_world.cpp
+    world/human_driver.cpp
   DEPS fsae::fsae_config fsae::fsae_drivers tomlplusplus::tomlplusplus ${FSAE_GEOGRAPHICLIB})
 
 # fsae-sim: the I/O shell (ptys, TCP, shared-memory GPIO, control socket) around SimWorld,

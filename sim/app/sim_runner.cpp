@@ -63,8 +63,8 @@ double number(const std::vector<std::string>& w, std::size_t i, const char* what
 constexpr const char* kCtlHelp =
     "commands: arm SECONDS | arm down | arm up | pedal on|off | estop press|release | pause | "
     "resume | teleport EAST NORTH HEADING_DEG | gps-outage SECONDS | gps-glitch SECONDS EAST "
-    "NORTH | lidar-error ERR1 ERR2 WARN1 WARN2 | lowlevel-fault sensor|driver on|off | status | "
-    "quit";
+    "NORTH | lidar-error ERR1 ERR2 WARN1 WARN2 | lowlevel-fault sensor|driver on|off | "
+    "driver on SPEED_MPS | driver off | status | quit";
 
 }  // namespace
 
@@ -74,6 +74,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   // A devices.json left by an earlier run must not look like this run being up.
   std::filesystem::remove(o.run_dir / "devices.json");
   SimWorld world(scenario, o.safety, false);
+  world.configure_driver(o.driver);
 
   PtyDevice gps_tty("gps"), imu_tty("imu"), lowlevel_tty("lowlevel");
   TcpServer lidar_server(o.lidar_address, o.lidar_port >= 0 ? o.lidar_port : scenario.lidar.port);
@@ -94,7 +95,7 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   std::fprintf(truth,
                "time_s,east_m,north_m,up_m,lat_deg,lon_deg,heading_deg,vx_mps,vy_mps,"
                "yaw_rate_radps,steer_rad,throttle_frac,brake_frac,drive_power,brake_applied,"
-               "ebrake_latched,watchdog_tripped,alarm,paused\n");
+               "ebrake_latched,watchdog_tripped,alarm,paused,human_driver\n");
 
   // The lidar thread: its own TCP client, its own copy of the recent truth.
   std::mutex truth_mutex;
@@ -197,6 +198,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
         } else {
           world.lowlevel_driver_fault(w[2] == "on");
         }
+      } else if (c == "driver") {
+        world.driver_command(w);  // a person takes the wheel, or stops and lets go
       } else if (c == "status") {
         const TruthRow t = world.truth_row();
         nlohmann::json j = {{"time_s", t.time_s},
@@ -209,6 +212,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
                             {"ebrake_latched", t.ebrake_latched},
                             {"watchdog_tripped", t.watchdog_tripped},
                             {"paused", t.paused},
+                            {"driver", to_string(world.human_driver().phase())},
+                            {"driver_speed_mps", world.human_driver().target_speed_mps()},
                             {"lidar_client", lidar_client.load()},
                             {"pacing_p99_us", accounting.wake_latency().percentile_us(0.99)}};
         return j.dump();
@@ -285,10 +290,10 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
     for (const TruthRow& t : rows) {
       std::fprintf(
           truth,
-          "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d,%d\n",
+          "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d,%d,%d\n",
           t.time_s, t.east_m, t.north_m, t.up_m, t.lat_deg, t.lon_deg, t.heading_deg, t.vx_mps,
           t.vy_mps, t.yaw_rate_radps, t.steer_rad, t.throttle_frac, t.brake_frac, t.drive_power,
-          t.brake_applied, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused);
+          t.brake_applied, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused, t.human_driver);
     }
   });
   lidar_stop.store(true);

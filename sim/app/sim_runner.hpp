@@ -10,6 +10,7 @@
 
 #include "drivers/gpio/gpio_params.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/world/human_driver.hpp"
 #include "sim/world/safety_hardware.hpp"
 
 namespace fsae::sim::app {
@@ -23,6 +24,7 @@ struct RunOptions {
   int rt_priority = 60;   // SCHED_FIFO for the 1 ms loop; 0 keeps SCHED_OTHER
   drivers::gpio::GpioParams gpio;
   SafetyHardwareParams safety;
+  HumanDriverParams driver;
   VehicleParams vehicle;
 };
 

@@ -1,6 +1,8 @@
 #include "sim/world/sim_world.hpp"
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace fsae::sim {
 namespace {
@@ -16,6 +18,8 @@ SimWorld::SimWorld(const Scenario& scenario, const SafetyHardwareParams& safety,
       gps_(scenario.gps, datum_, scenario.seed, scenario.utc_start_ns),
       imu_(scenario.imu, scenario.seed + 1),
       safety_(safety),
+      driver_params_(human_driver_section().defaults()),
+      human_(driver_params_, scenario.seed + 3),
       history_(kHistorySamples),
       inline_lidar_(inline_lidar) {
   // The IBEO keeps a reference to the track: point it at our own copy.
@@ -33,6 +37,30 @@ void SimWorld::power_on(std::int64_t now_ns) {
 
 void SimWorld::reset_lowlevel() {
   lowlevel_.power_on(now_ns_, vehicle_.state().steer_rad);
+}
+
+void SimWorld::configure_driver(const HumanDriverParams& params) {
+  driver_params_ = params;
+  human_ = HumanDriver(params, scenario_.seed + 3);
+}
+
+void SimWorld::driver_on(double speed_mps) {
+  if (scenario_.track.empty()) {
+    throw std::invalid_argument("driver: scenario '" + scenario_.name +
+                                "' has no track to drive");
+  }
+  std::array<std::string, 3> words = {"driver", "on", std::to_string(speed_mps)};
+  (void)parse_driver_command(words, driver_params_.max_speed_mps);  // the range check
+  human_.take_wheel(speed_mps);
+}
+
+void SimWorld::driver_command(std::span<const std::string> words) {
+  const DriverCommand c = parse_driver_command(words, driver_params_.max_speed_mps);
+  if (c.on) {
+    driver_on(c.speed_mps);
+  } else {
+    driver_off();
+  }
 }
 
 void SimWorld::receive(Device device, std::span<const std::uint8_t> bytes) {
@@ -109,7 +137,16 @@ void SimWorld::tick(std::int64_t t_ns) {
   const LowLevelOutputs ll = lowlevel_.outputs();
   inputs_.steer_target_rad = ll.steer_target_rad;
   inputs_.throttle_frac = ll.throttle_frac;
-  inputs_.brake_frac = safety_.brake_applied() ? 1.0 : ll.brake_frac;
+  inputs_.brake_frac = ll.brake_frac;
+  if (human_.at_wheel()) {
+    // A person drives: the Arduino keeps running and answering, but is not obeyed.
+    const ActuatorInputs h = human_.step(t_ns, vehicle_.state(), scenario_.track, scenario_.vehicle);
+    inputs_.steer_target_rad = h.steer_target_rad;
+    inputs_.throttle_frac = h.throttle_frac;
+    inputs_.brake_frac = h.brake_frac;
+  }
+  // The safety hardware overrides whoever drives.
+  if (safety_.brake_applied()) inputs_.brake_frac = 1.0;
   inputs_.drive_power = safety_.drive_power();
   if (paused_) {
     // Held in place: the car's clock follows so it resumes without a catch-up burst.
@@ -155,6 +192,7 @@ TruthRow SimWorld::truth_row() const {
   r.watchdog_tripped = safety_.watchdog_tripped();
   r.alarm = safety_.alarm();
   r.paused = paused_;
+  r.human_driver = human_.at_wheel();
   return r;
 }
 

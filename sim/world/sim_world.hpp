@@ -22,6 +22,7 @@
 #include "sim/devices/xsens_emulator.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/vehicle/vehicle_model.hpp"
+#include "sim/world/human_driver.hpp"
 #include "sim/world/safety_hardware.hpp"
 
 namespace fsae::sim {
@@ -37,6 +38,7 @@ struct TruthRow {  // one line of the truth CSV
   double steer_rad = 0, throttle_frac = 0, brake_frac = 0;
   bool drive_power = false, brake_applied = false, ebrake_latched = false;
   bool watchdog_tripped = false, alarm = false, paused = false;
+  bool human_driver = false;  // a person at the wheel (the Arduino's targets not obeyed)
 };
 
 class SimWorld {
@@ -68,6 +70,15 @@ class SimWorld {
   void lidar_error(const IbeoRegisters& registers);
   void lowlevel_sensor_fault(bool on) { lowlevel_.set_steering_sensor_fault(on); }
   void lowlevel_driver_fault(bool on) { lowlevel_.set_steering_driver_fault(on); }
+  // A person at the wheel (HumanDriver): `driver on SPEED` / `driver off`. The parameters
+  // default to [sim.driver]'s; configure before the first driver_on. driver_on throws
+  // std::invalid_argument for a speed out of range or a scenario without a track.
+  void configure_driver(const HumanDriverParams& params);
+  void driver_on(double speed_mps);
+  void driver_off() { human_.stop_and_let_go(); }
+  // Parses and applies a `driver ...` control word (the ctl handler's and the tests' entry).
+  void driver_command(std::span<const std::string> words);
+  [[nodiscard]] const HumanDriver& human_driver() const { return human_; }
 
   [[nodiscard]] TruthRow truth_row() const;
   // The rows taken every kTruthPeriodNs of simulated time since the last call (so a late
@@ -97,6 +108,8 @@ class SimWorld {
   XsensEmulator imu_;
   std::unique_ptr<IbeoEmulator> lidar_;
   SafetyHardware safety_;
+  HumanDriverParams driver_params_;
+  HumanDriver human_;
   TruthHistory history_;
   SupervisorLines lines_;
   bool inline_lidar_;

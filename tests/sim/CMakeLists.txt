@@ -12,6 +12,7 @@ if(NOT FSAE_TSAN)
       ibeo_emulator_test.cpp
       world_test.cpp
       safety_hardware_test.cpp
+      human_driver_test.cpp
       gpsdecode_test.cpp
     DEPS fsae::fsae_sim nlohmann_json::nlohmann_json
     LABELS unit)

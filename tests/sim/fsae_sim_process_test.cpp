@@ -340,6 +340,31 @@ TEST_F(FsaeSim, SafetyLinesOnTheGpioBankAndTheControlSocket) {
   EXPECT_EQ(ctl({"lowlevel-fault", "wheel", "on"}).rfind("error: unknown command", 0), 0u);
 }
 
+TEST_F(FsaeSim, APersonAtTheWheelThroughTheControlSocket) {
+  EXPECT_EQ(ctl({"driver", "on", "-3"}), "error: driver: speed -3 m/s is out of range (0, 15] m/s");
+  EXPECT_EQ(ctl({"driver", "on", "x"}), "error: driver: speed 'x' is not a number (m/s)");
+  EXPECT_EQ(ctl({"driver", "sideways"}),
+            "error: driver: expected 'on SPEED_MPS' or 'off', got 'sideways'");
+  EXPECT_EQ(nlohmann::json::parse(ctl({"status"}))["driver"], "away");
+  ASSERT_EQ(ctl({"driver", "on", "5"}), "ok");
+  std::this_thread::sleep_for(300ms);
+  auto st = nlohmann::json::parse(ctl({"status"}));
+  EXPECT_EQ(st["driver"], "driving");
+  EXPECT_EQ(st["driver_speed_mps"], 5.0);
+  // Nobody drives the supervisor's lines here: no drive power, brake applied, so the person
+  // cannot move the car (the safety hardware still applies).
+  EXPECT_EQ(st["drive_power"], false);
+  EXPECT_EQ(st["brake_applied"], true);
+  EXPECT_EQ(st["speed_mps"], 0.0);
+  ASSERT_EQ(ctl({"driver", "off"}), "ok");
+  std::string driver;
+  for (int i = 0; i < 100 && driver != "away"; ++i) {
+    driver = nlohmann::json::parse(ctl({"status"}))["driver"];
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_EQ(driver, "away");  // already at a standstill: let go at once
+}
+
 TEST_F(FsaeSim, TruthCsvAtOneHundredHertz) {
   std::this_thread::sleep_for(1000ms);
   ASSERT_EQ(ctl({"quit"}), "ok");
