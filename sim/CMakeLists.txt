@@ -32,6 +32,7 @@ if(NOT FSAE_FUZZ)
       app/pty_device.cpp
       app/tcp_server.cpp
       app/ctl_socket.cpp
+      app/run_lock.cpp
     DEPS fsae::fsae_sim fsae::fsae_rt nlohmann_json::nlohmann_json Threads::Threads)
   fsae_executable(fsae-sim SOURCES app/main.cpp DEPS fsae::fsae_sim_app CLI11::CLI11)
 endif()

@@ -14,6 +14,7 @@
 #include "rt/thread_setup.hpp"
 #include "sim/app/ctl_socket.hpp"
 #include "sim/app/pty_device.hpp"
+#include "sim/app/run_lock.hpp"
 #include "sim/app/tcp_server.hpp"
 #include "sim/world/sim_world.hpp"
 
@@ -71,6 +72,9 @@ constexpr const char* kCtlHelp =
 int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   const Scenario scenario = load_scenario(o.scenario, &o.vehicle);
   std::filesystem::create_directories(o.run_dir);
+  // Claimed before anything in the directory or the bank is touched (refused with the pid).
+  const RunDirLock run_dir_lock(o.run_dir);
+  const GpioBankClaim bank_claim(o.gpio.shm_name);
   // A devices.json left by an earlier run must not look like this run being up.
   std::filesystem::remove(o.run_dir / "devices.json");
   SimWorld world(scenario, o.safety, false);

@@ -35,9 +35,10 @@ if(NOT FSAE_SANITIZED)
   set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 
-# fsae-sim as the safety hardware of the real fsae-watchdog (read-back, fail-safe brake).
+# fsae-sim with other real processes: as the safety hardware of fsae-watchdog (read-back,
+# fail-safe brake), and twice on one run directory or GPIO bank (refused).
 fsae_test(sim_safety_process_tests
-  SOURCES sim_safety_process_test.cpp
+  SOURCES sim_safety_process_test.cpp sim_refusal_process_test.cpp
   DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io nlohmann_json::nlohmann_json
   LABELS integration
   TIMEOUT 60)
