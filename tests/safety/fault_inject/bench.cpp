@@ -111,6 +111,16 @@ void Bench::restart_watchdog() {
   watchdog_.kill_and_reap();
   ipc::ShmSegment::remove(shm_name_);
   start_watchdog();
+  // Until the new watchdog publishes, status() reads zeros ("off, no cause"), and an arm press
+  // before its first cycle counts as held from power-up; the base must also re-sync with its
+  // new session before it permits arming. Wait for both (a set-up retry otherwise).
+  (void)wait(
+      [&] {
+        const msg::WatchdogStatus s = status();
+        return s.version == msg::WatchdogStatus::kVersion && s.cycles > 0 &&
+               s.last_heartbeat_ns != 0 && (s.causes & cause_bit(TripReason::base_link_lost)) == 0;
+      },
+      3.0);
 }
 
 void Bench::restart_control() {
