@@ -1,3 +1,2 @@
-# operator/: maps, the web interface and the operator link (non-RT process; issues 5 and 7).
+# operator/: fsae-operator, maps, the web interface and the operator link (non-RT process).
 fsae_library(fsae_operator DEPS fsae::fsae_config)
-add_subdirectory(basestation)

@@ -11,4 +11,5 @@ fsae_library(fsae_safety
   DEPS fsae::fsae_config
   PRIVATE_DEPS PkgConfig::SODIUM)
 
+add_subdirectory(link)
 add_subdirectory(watchdog)

@@ -18,7 +18,7 @@
 #include "safety/supervisor.hpp"
 #include "safety/watchdog/process_probe.hpp"
 #include "msg/safety_segment.hpp"
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/udp_socket.hpp"
 #include "safety/watchdog/watchdog_params.hpp"
 
 namespace fsae::safety {

@@ -9,13 +9,13 @@ foreach(src ${_fsae_fuzz_sources})
   string(REGEX REPLACE "_fuzz$" "" name ${name})
   if(FSAE_FUZZ)
     add_executable(fuzz-${name} ${src})
-    target_link_libraries(fuzz-${name} PRIVATE fsae::fsae_drivers)
+    target_link_libraries(fuzz-${name} PRIVATE fsae::fsae_drivers_parsers)
     target_compile_options(fuzz-${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(fuzz-${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   else()
     fsae_test(fuzz_replay_${name}
       SOURCES ${src} corpus_replay_test.cpp
-      DEPS fsae::fsae_drivers
+      DEPS fsae::fsae_drivers_parsers
       LABELS unit
       PREFIX "${name}.")
     target_compile_definitions(fuzz_replay_${name} PRIVATE

@@ -1,10 +1,10 @@
 // The base station's decisions: STOP at once and exclusive, deliberate sequences for the rest,
 // the heartbeat grid, and the status line.
-#include "operator/basestation/base_controller.hpp"
+#include "basestation/base_controller.hpp"
 
 #include <gtest/gtest.h>
 
-#include "operator/basestation/status_line.hpp"
+#include "basestation/status_line.hpp"
 #include "safety/heartbeat_wire.hpp"
 #include "safety/supervisor.hpp"
 

@@ -15,7 +15,7 @@
 #include "rt/clock.hpp"
 #include "msg/safety_records.hpp"
 #include "msg/safety_segment.hpp"
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/udp_socket.hpp"
 
 namespace fsae::safety::test {
 

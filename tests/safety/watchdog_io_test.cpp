@@ -12,9 +12,9 @@
 #include <fstream>
 #include <thread>
 
-#include "safety/watchdog/key_file.hpp"
+#include "safety/link/key_file.hpp"
 #include "safety/watchdog/process_probe.hpp"
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/udp_socket.hpp"
 
 namespace fsae::safety {
 namespace {

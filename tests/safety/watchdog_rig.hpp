@@ -14,7 +14,7 @@
 #include "safety/link_peers.hpp"
 #include "safety/safety_params.hpp"
 #include "msg/safety_segment.hpp"
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/udp_socket.hpp"
 #include "safety/watchdog/watchdog.hpp"
 #include "tests/safety/fast_arming.hpp"
 #include "tests/safety/link_rig.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "safety/watchdog/key_file.hpp"
+#include "safety/link/key_file.hpp"
 #include "tests/safety/fast_arming.hpp"
 
 namespace fsae::safety::test {

@@ -159,7 +159,7 @@ Row heartbeat_loss(Bench& b, int n, const char* name, Fault fault, int delay_ms)
     //    ppoll saw the datagram; the FIFO 90 watchdog often takes it before the SCHED_OTHER
     //    proxy is back from sendto, 2026-12-14 full run: a trip 249.96 ms after that return);
     //  - a stamp before the send began would be a watchdog believing an arrival too early.
-    const msg::WatchdogStatus st = b.status();
+    const fsae::msg::WatchdogStatus st = b.status();
     const std::int64_t sent_ns = b.proxy().last_forward_ns();
     const std::int64_t entered_by_ns =
         std::min(b.proxy().last_forward_done_ns(), st.last_heartbeat_ns);
@@ -244,14 +244,14 @@ Row link_drop(Bench& b, Fault fault, double seconds, std::uint64_t& forged_accep
     record(r, NAN, false, "could not reach Ready");
     return r;
   }
-  const msg::WatchdogStatus s0 = b.status();
+  const fsae::msg::WatchdogStatus s0 = b.status();
   b.proxy().set_fault(fault, 0.3);
   b.sleep(seconds);
   const std::uint64_t injected = b.proxy().injected();
   const std::uint64_t genuine = b.proxy().genuine();
   b.proxy().set_fault(Fault::none);
   b.sleep(0.15);  // let the last ones in; nothing genuine is counted from here on
-  const msg::WatchdogStatus s1 = b.status();
+  const fsae::msg::WatchdogStatus s1 = b.status();
   const std::uint64_t dropped = s1.link_dropped - s0.link_dropped;
   const std::uint64_t accepted = s1.link_accepted - s0.link_accepted;
   const std::uint64_t after = b.proxy().genuine();  // genuine ones since set_fault(none)

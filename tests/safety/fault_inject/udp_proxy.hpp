@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "safety/heartbeat_wire.hpp"
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/udp_socket.hpp"
 
 namespace fsae::safety::test {
 

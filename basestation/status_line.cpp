@@ -1,4 +1,4 @@
-#include "operator/basestation/status_line.hpp"
+#include "basestation/status_line.hpp"
 
 #include <cstdio>
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "operator/basestation/base_controller.hpp"
+#include "basestation/base_controller.hpp"
 #include "safety/link_peers.hpp"
 
 namespace fsae::basestation {

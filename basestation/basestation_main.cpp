@@ -16,14 +16,14 @@
 
 #include "config/cli.hpp"
 #include "drivers/gpio/gpio_params.hpp"
-#include "operator/basestation/base_controller.hpp"
-#include "operator/basestation/base_params.hpp"
-#include "operator/basestation/key_input.hpp"
-#include "operator/basestation/status_line.hpp"
+#include "basestation/base_controller.hpp"
+#include "basestation/base_params.hpp"
+#include "basestation/key_input.hpp"
+#include "basestation/status_line.hpp"
 #include "rt/clock.hpp"
 #include "safety/link_peers.hpp"
-#include "safety/watchdog/key_file.hpp"
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/key_file.hpp"
+#include "safety/link/udp_socket.hpp"
 
 namespace {
 

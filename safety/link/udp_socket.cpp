@@ -1,4 +1,4 @@
-#include "safety/watchdog/udp_socket.hpp"
+#include "safety/link/udp_socket.hpp"
 
 #include <arpa/inet.h>
 #include <sys/socket.h>

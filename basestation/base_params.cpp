@@ -1,4 +1,4 @@
-#include "operator/basestation/base_params.hpp"
+#include "basestation/base_params.hpp"
 
 namespace fsae::basestation {
 

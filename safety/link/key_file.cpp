@@ -1,4 +1,4 @@
-#include "safety/watchdog/key_file.hpp"
+#include "safety/link/key_file.hpp"
 
 #include <fcntl.h>
 #include <sodium.h>

@@ -1,4 +1,4 @@
-#include "operator/basestation/base_controller.hpp"
+#include "basestation/base_controller.hpp"
 
 #include "safety/heartbeat_wire.hpp"
 

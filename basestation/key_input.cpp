@@ -1,4 +1,4 @@
-#include "operator/basestation/key_input.hpp"
+#include "basestation/key_input.hpp"
 
 #include <poll.h>
 #include <termios.h>

@@ -1,4 +1,4 @@
-# operator/basestation/: fsae-basestation, the base-station end of the heartbeat link.
+# basestation/: fsae-basestation, the base-station end of the heartbeat link.
 # The decisions (keys, rates, STOP) and the status text are pure; the main does the I/O.
 fsae_library(fsae_basestation_core
   SOURCES base_controller.cpp base_params.cpp status_line.cpp
@@ -6,4 +6,5 @@ fsae_library(fsae_basestation_core
 
 fsae_executable(fsae-basestation
   SOURCES basestation_main.cpp key_input.cpp
-  DEPS fsae::fsae_basestation_core fsae::fsae_watchdog_io CLI11::CLI11 PkgConfig::SODIUM)
+  DEPS fsae::fsae_basestation_core fsae::fsae_safety_link fsae::fsae_drivers CLI11::CLI11
+    PkgConfig::SODIUM)
