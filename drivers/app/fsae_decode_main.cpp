@@ -13,6 +13,8 @@
 #include "config/cli.hpp"
 #include "drivers/capture/capture_format.hpp"
 #include "drivers/stream_decoder.hpp"
+#include "drivers/xsens/xsens_decoder.hpp"
+#include "drivers/xsens/xsens_params.hpp"
 
 namespace {
 
@@ -28,9 +30,21 @@ const fsae::config::Section<DecodeParams>& decode_section() {
   return section;
 }
 
-std::unique_ptr<fsae::drivers::StreamDecoder> make_decoder(const std::string& protocol) {
+// A capture records the set-up its device was configured with: the Xsens legacy MTData layout
+// (which the stream does not describe) is taken from it, so any layout decodes.
+std::unique_ptr<fsae::drivers::StreamDecoder> make_decoder(const std::string& protocol,
+                                                           const std::string& setup_toml,
+                                                           const std::string& source) {
   if (protocol == "nmea") return fsae::drivers::make_nmea_decoder();
-  if (protocol == "xsens") return fsae::drivers::make_xsens_decoder();
+  if (protocol == "xsens") {
+    if (setup_toml.empty()) return fsae::drivers::make_xsens_decoder();
+    namespace xs = fsae::drivers::xsens;
+    xs::XsensParams params{};
+    fsae::config::Loader loader;
+    loader.bind(xs::xsens_params(), params);
+    loader.load_string(setup_toml, source + " (set-up in the capture header)");
+    return xs::make_xsens_decoder(xs::make_parser_config(params));
+  }
   if (protocol == "ibeo") return fsae::drivers::make_ibeo_decoder();
   if (protocol == "lowlevel") return fsae::drivers::make_lowlevel_decoder();
   return nullptr;
@@ -69,7 +83,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fsae-decode: usage: fsae-decode nmea|xsens|ibeo|lowlevel FILE|-\n");
     return 2;
   }
-  auto decoder = make_decoder(protocol);
   const auto chunk = static_cast<std::size_t>(params.chunk_bytes);
   const fsae::drivers::JsonSink emit = [](const nlohmann::ordered_json& j) {
     std::cout << j.dump() << '\n';
@@ -84,7 +97,11 @@ int main(int argc, char** argv) {
       data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     nlohmann::ordered_json last = {{"type", "counters"}};
-    if (input != "-" && fsae::drivers::looks_like_capture(data)) {
+    const bool capture = input != "-" && fsae::drivers::looks_like_capture(data);
+    const std::string setup =
+        capture ? fsae::drivers::read_capture_header(input).setup_toml : std::string();
+    auto decoder = make_decoder(protocol, setup, input);
+    if (capture) {
       const auto summary = fsae::drivers::read_capture(
           input, [&](std::int64_t, std::span<const std::uint8_t> bytes) {
             feed_chunked(*decoder, bytes, chunk, emit);
@@ -92,6 +109,8 @@ int main(int argc, char** argv) {
       last["capture_device"] = summary.device_name;
       last["capture_records"] = summary.records;
       last["capture_truncated"] = summary.truncated;
+      last["capture_version"] = summary.version;
+      last["capture_setup_bytes"] = summary.setup_toml.size();
     } else {
       feed_chunked(*decoder, data, chunk, emit);
     }

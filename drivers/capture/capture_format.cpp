@@ -15,16 +15,25 @@ using FilePtr = std::unique_ptr<std::FILE, decltype(&std::fclose)>;
 
 }  // namespace
 
-CaptureWriter::CaptureWriter(const std::filesystem::path& path, const std::string& device_name)
+CaptureWriter::CaptureWriter(const std::filesystem::path& path, const std::string& device_name,
+                             const std::string& setup_toml)
     : path_(path.string()) {
+  const std::size_t header_bytes = 20 + device_name.size() + setup_toml.size();
+  if (device_name.size() > 256 || header_bytes > kCaptureMaxHeaderBytes) {
+    throw std::runtime_error(path_ + ": capture header of " + std::to_string(header_bytes) +
+                             " bytes (device name at most 256, whole header at most " +
+                             std::to_string(kCaptureMaxHeaderBytes) + ")");
+  }
   file_ = std::fopen(path_.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(path_ + ": cannot create capture file");
-  std::array<std::uint8_t, 16> header{};
+  std::array<std::uint8_t, 20> header{};
   std::memcpy(header.data(), kCaptureMagic, 8);
-  put_le32(header.data() + 8, static_cast<std::uint32_t>(16 + device_name.size()));
+  put_le32(header.data() + 8, static_cast<std::uint32_t>(header_bytes));
   put_le32(header.data() + 12, kCaptureVersion);
+  put_le32(header.data() + 16, static_cast<std::uint32_t>(device_name.size()));
   if (std::fwrite(header.data(), 1, header.size(), file_) != header.size() ||
-      std::fwrite(device_name.data(), 1, device_name.size(), file_) != device_name.size()) {
+      std::fwrite(device_name.data(), 1, device_name.size(), file_) != device_name.size() ||
+      std::fwrite(setup_toml.data(), 1, setup_toml.size(), file_) != setup_toml.size()) {
     std::fclose(file_);
     file_ = nullptr;
     throw std::runtime_error(path_ + ": cannot write capture header");
@@ -52,29 +61,70 @@ bool looks_like_capture(std::span<const std::uint8_t> head) {
   return head.size() >= 8 && std::memcmp(head.data(), kCaptureMagic, 8) == 0;
 }
 
+namespace {
+
+// Reads and checks the header; leaves the file at the first record.
+CaptureSummary read_header(std::FILE* f, const std::string& name, std::uint32_t& header_bytes) {
+  std::array<std::uint8_t, 16> header{};
+  if (std::fread(header.data(), 1, 16, f) != 16 || !looks_like_capture(header)) {
+    throw std::runtime_error(name + ": not a capture file (no FSAECAP1 header)");
+  }
+  header_bytes = le32(header.data() + 8);
+  CaptureSummary summary;
+  summary.version = le32(header.data() + 12);
+  if (summary.version != 1 && summary.version != kCaptureVersion) {
+    throw std::runtime_error(name + ": capture version " + std::to_string(summary.version) +
+                             ", this build reads versions 1 and " +
+                             std::to_string(kCaptureVersion));
+  }
+  std::size_t name_bytes = 0;
+  std::size_t fixed = 16;
+  if (summary.version == 1) {
+    if (header_bytes < 16 || header_bytes > 16 + 256) {
+      throw std::runtime_error(name + ": bad capture header length " +
+                               std::to_string(header_bytes));
+    }
+    name_bytes = header_bytes - 16;
+  } else {
+    std::array<std::uint8_t, 4> n{};
+    if (std::fread(n.data(), 1, 4, f) != 4) {
+      throw std::runtime_error(name + ": capture header cut short");
+    }
+    fixed = 20;
+    name_bytes = le32(n.data());
+    if (header_bytes > kCaptureMaxHeaderBytes || name_bytes > 256 ||
+        header_bytes < fixed + name_bytes) {
+      throw std::runtime_error(name + ": bad capture header (length " +
+                               std::to_string(header_bytes) + ", name " +
+                               std::to_string(name_bytes) + " bytes)");
+    }
+  }
+  summary.device_name.resize(name_bytes);
+  summary.setup_toml.resize(header_bytes - fixed - name_bytes);
+  if (std::fread(summary.device_name.data(), 1, name_bytes, f) != name_bytes ||
+      std::fread(summary.setup_toml.data(), 1, summary.setup_toml.size(), f) !=
+          summary.setup_toml.size()) {
+    throw std::runtime_error(name + ": capture header cut short");
+  }
+  return summary;
+}
+
+}  // namespace
+
+CaptureSummary read_capture_header(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  FilePtr f(std::fopen(name.c_str(), "rb"), &std::fclose);
+  if (!f) throw std::runtime_error(name + ": cannot open capture");
+  std::uint32_t header_bytes = 0;
+  return read_header(f.get(), name, header_bytes);
+}
+
 CaptureSummary read_capture(const std::filesystem::path& path, const CaptureRecordSink& sink) {
   const std::string name = path.string();
   FilePtr f(std::fopen(name.c_str(), "rb"), &std::fclose);
   if (!f) throw std::runtime_error(name + ": cannot open capture");
-  std::array<std::uint8_t, 16> header{};
-  if (std::fread(header.data(), 1, 16, f.get()) != 16 || !looks_like_capture(header)) {
-    throw std::runtime_error(name + ": not a capture file (no FSAECAP1 header)");
-  }
-  const auto header_bytes = le32(header.data() + 8);
-  const auto version = le32(header.data() + 12);
-  if (version != kCaptureVersion) {
-    throw std::runtime_error(name + ": capture version " + std::to_string(version) +
-                             ", this build reads version " + std::to_string(kCaptureVersion));
-  }
-  if (header_bytes < 16 || header_bytes > 16 + 256) {
-    throw std::runtime_error(name + ": bad capture header length " + std::to_string(header_bytes));
-  }
-  CaptureSummary summary;
-  summary.device_name.resize(header_bytes - 16);
-  if (std::fread(summary.device_name.data(), 1, summary.device_name.size(), f.get()) !=
-      summary.device_name.size()) {
-    throw std::runtime_error(name + ": capture header cut short");
-  }
+  std::uint32_t header_bytes = 0;
+  CaptureSummary summary = read_header(f.get(), name, header_bytes);
   std::vector<std::uint8_t> payload;
   std::uint64_t offset = header_bytes;
   for (;;) {

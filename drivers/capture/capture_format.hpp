@@ -3,8 +3,12 @@
 // decoded (fsae-decode) and replayed later exactly as it arrived.
 //
 // Layout (all integers little-endian):
-//   file header  "FSAECAP1" (8 bytes), u32 header_bytes (= 16 + name length), u32 version (1),
-//                then the device name (ASCII, not terminated)
+//   file header  "FSAECAP1" (8 bytes), u32 header_bytes, u32 version (2), u32 name length,
+//                the device name (ASCII, not terminated), then the device's set-up: the TOML
+//                of the parameters the device was configured and parsed with (e.g. the
+//                [drivers.xsens] table, which says the legacy MTData layout), up to
+//                header_bytes. A capture decodes and replays without guessing its set-up.
+//                Version 1 (still read): header_bytes = 16 + name length, no set-up.
 //   each record  i64 rx_time_ns (CLOCK_MONOTONIC when the read returned), u32 length,
 //                then `length` bytes exactly as read from the device
 // A file that ends inside a record is a capture cut short (power lost): readers stop at the
@@ -20,14 +24,17 @@
 namespace fsae::drivers {
 
 inline constexpr char kCaptureMagic[8] = {'F', 'S', 'A', 'E', 'C', 'A', 'P', '1'};
-inline constexpr std::uint32_t kCaptureVersion = 1;
+inline constexpr std::uint32_t kCaptureVersion = 2;
+inline constexpr std::uint32_t kCaptureMaxHeaderBytes = 1U << 16;
 inline constexpr std::uint32_t kCaptureMaxRecordBytes = 1U << 20;  // larger is corruption
 
 // Appends records to a capture file. Writes through stdio buffering; flush() at a safe point.
 class CaptureWriter {
  public:
   // Creates (truncates) the file and writes its header; throws std::runtime_error naming it.
-  CaptureWriter(const std::filesystem::path& path, const std::string& device_name);
+  // setup_toml: the device's parameters as TOML (config::Loader::print of its sections).
+  CaptureWriter(const std::filesystem::path& path, const std::string& device_name,
+                const std::string& setup_toml = "");
   CaptureWriter(const CaptureWriter&) = delete;
   CaptureWriter& operator=(const CaptureWriter&) = delete;
   ~CaptureWriter();
@@ -43,6 +50,8 @@ class CaptureWriter {
 
 struct CaptureSummary {
   std::string device_name;
+  std::string setup_toml;  // "" for a version-1 capture, which recorded none
+  std::uint32_t version = 0;
   std::uint64_t records = 0;
   std::uint64_t bytes = 0;
   bool truncated = false;  // the file ended inside a record
@@ -53,6 +62,10 @@ using CaptureRecordSink =
 
 // True when `head` (the first bytes of a file) starts with the capture magic.
 [[nodiscard]] bool looks_like_capture(std::span<const std::uint8_t> head);
+
+// Reads the header only (device name, set-up, version; records and bytes stay 0). Throws
+// std::runtime_error naming the file for a bad or unsupported header.
+CaptureSummary read_capture_header(const std::filesystem::path& path);
 
 // Reads a whole capture, calling sink for each record in order. Throws std::runtime_error
 // naming the file and offset for a bad header or an impossible record length.

@@ -44,14 +44,69 @@ TEST_F(CaptureFormat, RoundTripKeepsTimesBytesAndOrder) {
 }
 
 TEST_F(CaptureFormat, HeaderBytesAreTheDocumentedLayout) {
-  { CaptureWriter w(path_, "imu"); }
+  { CaptureWriter w(path_, "imu", "a = 1\n"); }
   std::ifstream in(path_, std::ios::binary);
   std::vector<unsigned char> head((std::istreambuf_iterator<char>(in)), {});
-  ASSERT_EQ(head.size(), 19U);
+  ASSERT_EQ(head.size(), 29U);  // 20 + "imu" + "a = 1\n"
   EXPECT_EQ(std::string(head.begin(), head.begin() + 8), "FSAECAP1");
-  EXPECT_EQ(head[8], 19);  // header length, LE
-  EXPECT_EQ(head[12], 1);  // version, LE
-  EXPECT_EQ(std::string(head.begin() + 16, head.end()), "imu");
+  EXPECT_EQ(head[8], 29);  // header length, LE
+  EXPECT_EQ(head[12], 2);  // version, LE
+  EXPECT_EQ(head[16], 3);  // name length, LE
+  EXPECT_EQ(std::string(head.begin() + 20, head.begin() + 23), "imu");
+  EXPECT_EQ(std::string(head.begin() + 23, head.end()), "a = 1\n");
+}
+
+TEST_F(CaptureFormat, SetUpComesBackWithTheRecords) {
+  const std::string setup = "[drivers.xsens]\nmode = \"legacy\"\n";
+  {
+    CaptureWriter w(path_, "imu", setup);
+    ASSERT_TRUE(w.append(5, bytes("xyz")));
+  }
+  const CaptureSummary h = read_capture_header(path_);
+  EXPECT_EQ(h.device_name, "imu");
+  EXPECT_EQ(h.setup_toml, setup);
+  EXPECT_EQ(h.version, 2U);
+  EXPECT_EQ(h.records, 0U);
+  std::string got;
+  const CaptureSummary s = read_capture(
+      path_, [&](std::int64_t, std::span<const std::uint8_t> b) { got.assign(b.begin(), b.end()); });
+  EXPECT_EQ(s.setup_toml, setup);
+  EXPECT_EQ(s.records, 1U);
+  EXPECT_EQ(got, "xyz");
+}
+
+TEST_F(CaptureFormat, VersionOneCapturesStillRead) {
+  {
+    std::ofstream out(path_, std::ios::binary);
+    const unsigned char head[19] = {'F', 'S', 'A', 'E', 'C', 'A', 'P', '1', 19, 0, 0, 0,
+                                    1,   0,   0,   0,   'g', 'p', 's'};
+    out.write(reinterpret_cast<const char*>(head), 19);
+    const unsigned char rec[14] = {7, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 'h', 'i'};
+    out.write(reinterpret_cast<const char*>(rec), 14);
+  }
+  std::int64_t t = 0;
+  const CaptureSummary s =
+      read_capture(path_, [&](std::int64_t rx, std::span<const std::uint8_t>) { t = rx; });
+  EXPECT_EQ(s.version, 1U);
+  EXPECT_EQ(s.device_name, "gps");
+  EXPECT_EQ(s.setup_toml, "");
+  EXPECT_EQ(s.records, 1U);
+  EXPECT_EQ(t, 7);
+}
+
+TEST_F(CaptureFormat, AnUnknownVersionIsNamed) {
+  {
+    std::ofstream out(path_, std::ios::binary);
+    const unsigned char head[20] = {'F', 'S', 'A', 'E', 'C', 'A', 'P', '1', 20, 0,
+                                    0,   0,   9,   0,   0,   0,   0,   0,   0,  0};
+    out.write(reinterpret_cast<const char*>(head), 20);
+  }
+  try {
+    (void)read_capture_header(path_);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("capture version 9"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(CaptureFormat, FileCutInsideARecordStopsAtTheLastWholeOne) {
@@ -79,7 +134,7 @@ TEST_F(CaptureFormat, ImpossibleRecordLengthIsAnErrorWithOffset) {
     (void)read_capture(path_, [](std::int64_t, std::span<const std::uint8_t>) {});
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("offset 17"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("offset 21"), std::string::npos) << e.what();
   }
 }
 
