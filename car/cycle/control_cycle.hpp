@@ -1,0 +1,97 @@
+#pragma once
+// The one control cycle of the car: everything the loop drained from its rings this period in,
+// the actuator command, the vehicle state, the heartbeat's emergency code and the replies to
+// operator commands out. fsae-control's loop, fsae-bench-drive, fsae-bench-estimation, the
+// closed-loop tests and fsae-replay all run this same step, so what is measured is what drives.
+//
+// Pure: no clock (time is `now_ns`), no I/O, no threads, no allocation after construction, and
+// deterministic: the same construction and the same sequence of step() inputs give the same
+// outputs bit for bit (fsae-replay depends on it). It owns the estimators (ESKF, road edges,
+// dynamic fence posts), the landmarks' correction, the control state, the map recorder and the
+// current map, swapped by a double buffer (MapBuffer) at a cycle boundary.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "car/cycle/cycle_config.hpp"
+#include "drivers/ibeo/ibeo_messages.hpp"
+#include "drivers/lowlevel/lowlevel_messages.hpp"
+#include "drivers/nmea/gps_epoch.hpp"
+#include "drivers/xsens/xsens_messages.hpp"
+#include "msg/actuator_command.hpp"
+#include "msg/map.hpp"
+#include "msg/operator_command.hpp"
+#include "msg/safety_records.hpp"
+#include "msg/vehicle_state.hpp"
+
+namespace fsae::car {
+
+// The newest watchdog status the loop could read this cycle (the safety segment's seqlock).
+struct SafetyInput {
+  bool have = false;  // false: no segment attached or the read failed
+  msg::WatchdogStatus status{};
+};
+
+// Every message the loop drained this cycle, oldest first per ring. Each message carries the
+// CLOCK_MONOTONIC time its reader read it (rx_time_ns); the cycle never reads a clock.
+struct CycleInputs {
+  std::span<const drivers::nmea::GpsEpoch> gps;
+  std::span<const drivers::xsens::XsensData> imu;
+  std::span<const drivers::ibeo::IbeoScan> scans;
+  std::span<const drivers::ibeo::IbeoObjectList> objects;
+  std::span<const drivers::lowlevel::Status> lowlevel_status;
+  std::span<const drivers::lowlevel::ErrorReport> lowlevel_errors;
+  std::span<const msg::OperatorCommand> commands;
+  SafetyInput safety;
+  // The reader threads' view of each link (msg::Device order): absent, starting, streaming or
+  // lost. Staleness (no message within the device's limit) is judged by the cycle itself.
+  std::array<msg::DeviceHealth, msg::kDeviceCount> links{};
+};
+
+inline constexpr std::size_t kMaxRepliesPerCycle = msg::kOperatorRingSlots;
+
+struct CycleOutputs {
+  msg::ActuatorCommand command{};  // raw Arduino units, stamped (cycle, release, imu/gps read)
+  msg::VehicleState state{};
+  std::uint32_t emergency_code = 0;  // for the control heartbeat: 0 = none
+  std::array<msg::OperatorReply, kMaxRepliesPerCycle> replies{};
+  std::size_t reply_count = 0;
+  // A load_map command arrived: the non-RT side should fill the MapBuffer from this slot of
+  // the control segment (or the caller's map) and offer it. -1: none.
+  int map_request_slot = -1;
+  std::uint32_t map_request_generation = 0;
+  // Record mode ended with a map: recorded_map() holds it until release_recording().
+  bool recording_ready = false;
+};
+
+class ControlCycle {
+ public:
+  // Allocates everything the cycle will ever use. Throws std::invalid_argument naming the key
+  // of a config that cannot drive.
+  explicit ControlCycle(const CycleConfig& config);
+  ~ControlCycle();
+  ControlCycle(const ControlCycle&) = delete;
+  ControlCycle& operator=(const ControlCycle&) = delete;
+
+  // RT: one cycle at now_ns (the loop's release). noexcept, allocation-free, no system call.
+  void step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs& out) noexcept;
+
+  // --- Maps, non-RT side. A map is validated and prepared (speed profile) off the loop into
+  // the inactive slot, then offered; the next step() swaps it in when the mode allows (idle or
+  // stopped) and replies to the load_map command, or refuses it and keeps the previous map.
+  // Returns "" when the map was accepted for offering, else what is wrong with it (named).
+  [[nodiscard]] std::string offer_map_blocking(const msg::Map& map, std::uint32_t generation);
+
+  // --- Recording, non-RT side: valid while recording_ready was reported and until released.
+  [[nodiscard]] const msg::Map& recorded_map() const noexcept;
+  void release_recording() noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fsae::car
