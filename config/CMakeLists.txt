@@ -4,6 +4,7 @@ fsae_library(fsae_config
   SOURCES
     cli.cpp
     declare.cpp
+    vehicle_geometry.cpp
     loader.cpp
     print.cpp
     detail/check.cpp

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 
 #include "car/cycle/cycle_config.hpp"
 #include "drivers/ibeo/ibeo_messages.hpp"

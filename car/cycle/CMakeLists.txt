@@ -1,0 +1,7 @@
+# car/cycle: the one control cycle (ControlCycle) and what it is built from (CycleConfig).
+# Pure: no clock, no I/O, no threads; fsae-control, the benchmarks, the closed-loop tests and
+# fsae-replay all step it.
+fsae_library(fsae_car_cycle
+  SOURCES cycle_config.cpp
+  DEPS fsae::fsae_car_adapt fsae::fsae_msg fsae::fsae_estimation fsae::fsae_control
+       fsae::fsae_drivers fsae::fsae_config)

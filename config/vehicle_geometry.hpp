@@ -1,0 +1,42 @@
+#pragma once
+// [vehicle]: where things are on the car, declared once. The estimation (wheelbase, the GNSS
+// antenna's lever from the rear axle), control (Stanley's front axle ahead of the estimate's
+// reference point, its wheelbase), the lidar's mount (objects, landmarks) and the simulator's
+// car all derive their geometry from this one table (car/cycle, sim/scenario), so one edit
+// moves the antenna for everyone.
+//
+// Body frame: origin at the centre of the rear axle on the ground, x forward, y left, z up.
+// The estimate's reference point is the GNSS antenna (the ESKF tracks the antenna).
+
+#include "config/params.hpp"
+
+namespace fsae::config {
+
+struct VehicleGeometry {
+  double wheelbase_m;
+  double cg_x_m;  // centre of mass ahead of the rear axle
+  double antenna_x_m;
+  double antenna_y_m;
+  double lidar_x_m;
+  double lidar_y_m;
+  double lidar_z_m;
+  double imu_x_m;
+  double imu_y_m;
+  double imu_z_m;
+
+  // The front axle ahead of the antenna (Stanley's error is measured there).
+  [[nodiscard]] double front_axle_from_antenna_m() const noexcept {
+    return wheelbase_m - antenna_x_m;
+  }
+  // The lidar ahead of and left of the antenna (sightings are placed from the estimate).
+  [[nodiscard]] double lidar_from_antenna_x_m() const noexcept { return lidar_x_m - antenna_x_m; }
+  [[nodiscard]] double lidar_from_antenna_y_m() const noexcept { return lidar_y_m - antenna_y_m; }
+};
+
+const Section<VehicleGeometry>& vehicle_geometry_section();
+
+// Throws std::invalid_argument naming the keys when the points do not fit the car (a centre
+// of mass or antenna outside the wheelbase).
+void check_vehicle_geometry(const VehicleGeometry& g);
+
+}  // namespace fsae::config
