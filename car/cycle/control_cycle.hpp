@@ -52,7 +52,10 @@ struct CycleInputs {
   std::array<msg::DeviceHealth, msg::kDeviceCount> links{};
 };
 
-inline constexpr std::size_t kMaxRepliesPerCycle = msg::kOperatorRingSlots;
+// One reply per command the loop can drain in a cycle: msg::kOperatorRingSlots (64), written
+// again here so the pure cycle does not include the segment's IPC cells; tests/car asserts the
+// two agree.
+inline constexpr std::size_t kMaxRepliesPerCycle = 64;
 
 struct CycleOutputs {
   msg::ActuatorCommand command{};  // raw Arduino units, stamped (cycle, release, imu/gps read)
