@@ -15,4 +15,3 @@ fsae_library(fsae_estimation
     road_edges/road_edges.cpp
     objects/dynamic_fence_posts.cpp
   DEPS fsae::fsae_config Eigen3::Eigen ${FSAE_GEOGRAPHICLIB})
-add_subdirectory(from_drivers)

@@ -17,6 +17,18 @@ control::Estimate to_control_estimate(const estimation::NavEstimate& e, const Ma
   return out;
 }
 
+control::Estimate to_control_estimate(const estimation::NavEstimate& e,
+                                      std::int64_t now_ns) noexcept {
+  control::Estimate out;
+  out.stamp_ns = now_ns;
+  out.position = {e.east_m, e.north_m};
+  out.heading_rad = e.heading_rad;
+  out.speed_mps = e.speed_mps;
+  out.yaw_rate_radps = e.yaw_rate_radps;
+  out.stale = e.stale();
+  return out;
+}
+
 control::supervision::SensorHealth to_sensor_health(const estimation::NavEstimate& e,
                                                     bool lowlevel_stale) noexcept {
   return {e.gps_stale, e.imu_stale, lowlevel_stale};

@@ -15,6 +15,10 @@ namespace fsae::car::adapt {
                                                     const control::map::EnuPoint& landmark_offset,
                                                     std::int64_t now_ns);
 
+// Without a map: the position stays in the run's frame.
+[[nodiscard]] control::Estimate to_control_estimate(const estimation::NavEstimate& e,
+                                                    std::int64_t now_ns) noexcept;
+
 // The estimator's own staleness flags; the low-level board is judged by the cycle.
 [[nodiscard]] control::supervision::SensorHealth to_sensor_health(
     const estimation::NavEstimate& e, bool lowlevel_stale) noexcept;

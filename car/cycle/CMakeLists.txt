@@ -2,6 +2,6 @@
 # Pure: no clock, no I/O, no threads; fsae-control, the benchmarks, the closed-loop tests and
 # fsae-replay all step it.
 fsae_library(fsae_car_cycle
-  SOURCES cycle_config.cpp
+  SOURCES control_cycle.cpp cycle_commands.cpp cycle_config.cpp cycle_maps.cpp
   DEPS fsae::fsae_car_adapt fsae::fsae_msg fsae::fsae_estimation fsae::fsae_control
        fsae::fsae_drivers fsae::fsae_config)

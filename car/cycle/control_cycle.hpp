@@ -27,6 +27,8 @@
 #include "msg/operator_command.hpp"
 #include "msg/safety_records.hpp"
 #include "msg/vehicle_state.hpp"
+#include "estimation/eskf/eskf_types.hpp"
+#include "estimation/road_edges/road_edges.hpp"
 
 namespace fsae::car {
 
@@ -56,6 +58,14 @@ struct CycleInputs {
 // again here so the pure cycle does not include the segment's IPC cells; tests/car asserts the
 // two agree.
 inline constexpr std::size_t kMaxRepliesPerCycle = 64;
+
+// The cycle's own emergency causes (the heartbeat's emergency_code and VehicleState's
+// emergency_reasons carry them beside control's supervision::EmergencyReason bits, 1..8).
+// Latched until the operator sets idle or stopped.
+enum CycleEmergency : std::uint32_t {
+  kEmergencyCrossTrack = 1u << 8,       // autonomous: further than max_cross_track_m off the route
+  kEmergencyDeviceDegraded = 1u << 9,  // a configured device stale or lost while driving
+};
 
 struct CycleOutputs {
   msg::ActuatorCommand command{};  // raw Arduino units, stamped (cycle, release, imu/gps read)
@@ -92,6 +102,15 @@ class ControlCycle {
   // --- Recording, non-RT side: valid while recording_ready was reported and until released.
   [[nodiscard]] const msg::Map& recorded_map() const noexcept;
   void release_recording() noexcept;
+
+  // --- For the benchmarks, logs and tests: what the last step() computed.
+  [[nodiscard]] const estimation::NavEstimate& estimate() const noexcept;
+  [[nodiscard]] const estimation::RoadEdges& road_edges() const noexcept;
+  // Scans run through the road-edge detector so far, and the last one's points (lidar frame).
+  [[nodiscard]] std::uint64_t scans_processed() const noexcept;
+  [[nodiscard]] std::span<const estimation::LidarScanPoint> last_scan_points() const noexcept;
+  // The landmarks' map-frame correction now (m, added to the fused position).
+  [[nodiscard]] msg::EnuPoint landmark_offset() const noexcept;
 
  private:
   struct Impl;

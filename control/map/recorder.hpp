@@ -1,10 +1,13 @@
 #pragma once
 // Drive-to-record: the datum at the first position, then a waypoint every `spacing_m` of driven
-// path, and fence posts dropped at the car's position on request. Host side (the operator
-// process feeds it positions); it allocates its map once, at construction.
+// path, and fence posts dropped at the car's position on request. It allocates its map once, at
+// construction. The *_rt calls are the loop's (car/cycle records from the fused position every
+// cycle): noexcept, allocation-free, an error code instead of a message; the Status calls say
+// the same in words, for host-side callers.
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "control/map/geo.hpp"
 #include "control/map/map_types.hpp"
@@ -19,6 +22,17 @@ struct RecorderConfig {
   double max_step_m;
 };
 
+enum class RecordError : std::uint8_t {
+  none = 0,
+  not_recording,
+  bad_position,  // not a finite latitude/longitude in range
+  bad_datum,     // start: altitude outside [-10000, 10000] m
+  too_far,       // further than kMaxRangeFromDatum_m from the datum
+  jump,          // further than max_step_m from the previous position: ignored
+  map_full,      // kMaxWaypoints reached; recording continues, nothing is added
+};
+[[nodiscard]] const char* to_string(RecordError e) noexcept;
+
 class MapRecorder {
  public:
   explicit MapRecorder(const RecorderConfig& config);
@@ -30,22 +44,27 @@ class MapRecorder {
   // caller decides whether to stop).
   [[nodiscard]] Status update(const GeoPoint& here);
   [[nodiscard]] Status add_fence_post(const GeoPoint& here);
+  // The same without messages, for the real-time loop.
+  [[nodiscard]] RecordError start_rt(const GeoPoint& here, double alt_m = 0.0) noexcept;
+  [[nodiscard]] RecordError update_rt(const GeoPoint& here) noexcept;
   // Ends the recording; the map stays readable through map().
-  void stop();
+  void stop() noexcept;
 
-  [[nodiscard]] bool recording() const { return recording_; }
-  [[nodiscard]] const Map& map() const { return *map_; }
+  [[nodiscard]] bool recording() const noexcept { return recording_; }
+  [[nodiscard]] const Map& map() const noexcept { return *map_; }
   [[nodiscard]] std::uint64_t rejected_jumps() const { return rejected_jumps_; }
 
  private:
   [[nodiscard]] Status to_local(const GeoPoint& here, EnuPoint& out) const;
+  [[nodiscard]] RecordError to_local_rt(const GeoPoint& here, EnuPoint& out) const noexcept;
 
   RecorderConfig config_;
   std::unique_ptr<Map> map_;
-  std::unique_ptr<LocalFrame> frame_;
+  std::optional<LocalFrame> frame_;
   bool recording_ = false;
   EnuPoint last_position_{};
   double driven_since_waypoint_m_ = 0.0;
+  double last_jump_m_ = 0.0;  // for the message
   std::uint64_t rejected_jumps_ = 0;
 };
 

@@ -6,11 +6,6 @@ fsae_test(estimation_tests
   DEPS fsae::fsae_estimation fsae::fsae_rt
   LABELS unit)
 
-fsae_test(estimation_inputs_tests
-  SOURCES inputs_test.cpp
-  DEPS fsae::fsae_estimation_inputs
-  LABELS unit)
-
 # scripts/paper-figures on the benchmark's short run: each figure a valid, nonempty PNG. The
 # benchmark is built only in optimised builds (tests/CMakeLists.txt adds bench/ first).
 if(TARGET fsae-bench-estimation)

@@ -1,11 +1,15 @@
 // fsae-bench-estimation: the estimators on the simulated car, in-process and faster than real
-// time, fixed seeds (the scenarios'), every figure next to the paper's.
+// time, fixed seeds (the scenarios'), every figure next to the paper's. Ours (the ESKF, the road
+// edges) run inside the one control cycle fsae-control runs (tests/car/sim_cycle.hpp); the
+// paper's heading fusion and filter, which the car does not run, are fed beside it from the
+// same decoded messages through the same adapters (car/adapt).
 //
 //   fsae-bench-estimation [--quick] [--json] [--scenarios DIR]
 //     heading error against truth binned by speed (paper Figure 2) for the raw GPS course, the
 //     IMU, the paper's fusion and ours; position error for raw GPS, the paper's filter and ours
 //     (total RMS and high-frequency RMS: the error minus its 30 s moving mean); road-edge error
-//     mean +- sd on the grassed and the curbed road; compute time per filter step and per scan.
+//     mean +- sd on the grassed and the curbed road; compute time per cycle step, and per step
+//     that processed a scan.
 //   --json ends the output with one line of the issue's figures.
 // Nothing is asserted: targets are printed beside the figures.
 
@@ -17,35 +21,34 @@
 #include <string>
 #include <vector>
 
+#include "car/adapt/gps_input.hpp"
+#include "car/adapt/sensor_inputs.hpp"
 #include "config/cli.hpp"
 #include "estimation/angles.hpp"
-#include "estimation/eskf/eskf.hpp"
-#include "estimation/from_drivers/sensor_adapters.hpp"
 #include "estimation/heading/paper_heading_fusion.hpp"
 #include "estimation/paper_filter/paper_filter.hpp"
 #include "estimation/road_edges/road_edges.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "tests/bench/estimation/figure_csv.hpp"
 #include "tests/bench/estimation/series.hpp"
-#include "tests/bench/estimation/sim_drive.hpp"
 #include "tests/bench/estimation/summary.hpp"
+#include "tests/car/sim_cycle.hpp"
 
 namespace fsae::bench {
 namespace {
 
 using estimation::kDegToRad;
 using estimation::kRadToDeg;
-using Clock = std::chrono::steady_clock;
+using car::test::SimCycle;
 
 double compass_from_yaw(double yaw_enu) {
   return estimation::wrap_two_pi(estimation::kPi / 2 - yaw_enu);
 }
 
 struct Params {
-  estimation::EskfParams eskf;
+  car::CycleConfig cycle;  // ours: [vehicle], [estimation.eskf], [estimation.road_edges], ...
   estimation::HeadingParams heading;
   estimation::PaperFilterParams paper;
-  estimation::RoadEdgeParams edges;
 };
 
 struct NavFigures {
@@ -62,14 +65,10 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
   // stopped several times), stop again, and drive on.
   const SpeedSchedule schedule = {{0, 0},     {15, 1.0},  {35, 2.5},  {55, 4.0}, {75, 6.0},
                                   {110, 8.0}, {150, 0.0}, {170, 5.0}, {230, 0}};
-  SimDrive drive(scenario, schedule);
+  SimCycle sc(scenario, schedule, params.cycle);
   const sim::VehicleParams& vp = scenario.vehicle;
   const double rear_to_cg = vp.wheelbase_m - vp.cg_to_front_m;  // the sim's GPS is at the CG
 
-  estimation::EskfParams ep = params.eskf;
-  ep.wheelbase_m = vp.wheelbase_m;
-  ep.antenna_from_rear_axle_m = rear_to_cg;
-  estimation::Eskf eskf(ep);
   estimation::HeadingParams hp = params.heading;
   hp.wheelbase_m = vp.wheelbase_m;
   hp.antenna_from_rear_axle_m = rear_to_cg;
@@ -79,12 +78,10 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
   NavFigures f;
   double last_imu_heading = 0;
   bool have_imu = false;
-  DriveEvents ev;
-  ev.on_imu = [&](const estimation::ImuInput& in) {
-    const auto t0 = Clock::now();
-    eskf.on_imu(in);
-    (void)eskf.estimate(in.time_ns);
-    f.step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  DriveEvents& ev = sc.extra;
+  ev.on_imu = [&](const drivers::xsens::XsensData& data) {
+    estimation::ImuInput in;
+    if (!car::adapt::to_imu_input(data, in)) return;
     if (in.heading_rad) {
       (void)fusion.on_imu_heading(in.time_ns, *in.heading_rad);
       last_imu_heading = *in.heading_rad;
@@ -101,8 +98,9 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
                      std::cos(h) * fwd - std::sin(h) * right);
     }
   };
-  ev.on_gps = [&](const estimation::GpsInput& fix, const sim::GpsFixRecord& rec) {
-    eskf.on_gps(fix);
+  ev.on_gps = [&](const drivers::nmea::GpsEpoch& epoch, const sim::GpsFixRecord& rec) {
+    const estimation::GpsInput fix =
+        car::adapt::to_gps_input(epoch, sc.drive().frame(), sc.drive().steer_right_rad());
     const estimation::HeadingEstimate h =
         fusion.on_gps({fix.rx_time_ns, fix.course_rad, fix.speed_mps, fix.steer_rad});
     (void)paper.on_gps(fix.rx_time_ns, fix.east_m, fix.north_m,
@@ -112,7 +110,7 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
     f.gps.push_back({t_s, rec.east_m, rec.north_m, rec.true_east_m, rec.true_north_m});
     if (t_s > 20)
       f.raw_pos.push_back({t_s, rec.east_m - rec.true_east_m, rec.north_m - rec.true_north_m});
-    const sim::Truth& at_epoch = drive.world().truth().at_or_before(rec.epoch_ns);
+    const sim::Truth& at_epoch = sc.drive().world().truth().at_or_before(rec.epoch_ns);
     const double speed = std::hypot(at_epoch.ve_mps, at_epoch.vn_mps);
     if (fix.course_rad && t_s > 20) {
       f.gps_course.add(
@@ -120,11 +118,12 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
           estimation::angle_diff(*fix.course_rad, compass_from_yaw(at_epoch.yaw_rad)) * kRadToDeg);
     }
   };
-  ev.every_10ms = [&](std::int64_t t) {
+  sc.time_steps = &f.step_us;
+  sc.after_step = [&](std::int64_t t, const car::CycleOutputs&) {
     const double t_s = static_cast<double>(t) * 1e-9;
-    const sim::VehicleState& s = drive.world().vehicle().state();
+    const sim::VehicleState& s = sc.drive().world().vehicle().state();
+    const estimation::NavEstimate& e = sc.cycle().estimate();  // estimate(t), as fsae-control's
     {
-      const estimation::NavEstimate e = eskf.estimate(t);
       const estimation::PaperFilterOutput p = paper.estimate(t);
       f.track.push_back({t_s, s.x_m, s.y_m, e.not_initialised ? NAN : e.east_m,
                          e.not_initialised ? NAN : e.north_m, p.initialised ? p.east_m : NAN,
@@ -133,7 +132,6 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
     if (t_s <= 20 || !have_imu) return;  // after start-up and the filters' convergence
     const double truth_h = compass_from_yaw(s.yaw_rad);
     const double speed = std::hypot(s.vx_mps, s.vy_mps);
-    const estimation::NavEstimate e = eskf.estimate(t);
     if (!e.not_initialised) {
       f.ours.add(speed, estimation::angle_diff(e.heading_rad, truth_h) * kRadToDeg);
       f.ours_pos.push_back({t_s, e.east_m - s.x_m, e.north_m - s.y_m});
@@ -143,7 +141,7 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
     const estimation::PaperFilterOutput p = paper.estimate(t);
     if (p.initialised) f.paper_pos.push_back({t_s, p.east_m - s.x_m, p.north_m - s.y_m});
   };
-  drive.run_until(static_cast<std::int64_t>(end_s * 1e9), ev);
+  sc.run_until(static_cast<std::int64_t>(end_s * 1e9));
   f.duration_s = end_s;
   return f;
 }
@@ -166,58 +164,54 @@ struct EdgeFigures {
 EdgeFigures run_edges(const sim::Scenario& scenario, const Params& params, double speed_mps,
                       double end_s) {
   const double sample_s = end_s / 2;  // the scan drawn for Figure 7
-  SimDrive drive(scenario, {{0, 0}, {1.0, speed_mps}});
-  estimation::RoadEdgeParams rp = params.edges;
-  rp.mount_pitch_deg = scenario.lidar.mount_pitch_deg;
-  estimation::RoadEdgeDetector detector(rp);
-  const drivers::ibeo::LayerTable layers =
-      drivers::ibeo::make_layer_table(drivers::ibeo::ibeo_section().defaults());
-  std::vector<estimation::LidarScanPoint> pts(8192);
-  estimation::ImuInput last_imu;
+  SimCycle sc(scenario, {{0, 0}, {1.0, speed_mps}}, params.cycle);
   EdgeFigures f;
-  DriveEvents ev;
-  ev.on_imu = [&](const estimation::ImuInput& in) { last_imu = in; };
-  ev.on_scan = [&](const drivers::ibeo::IbeoScan& scan) {
-    const std::size_t n = estimation::to_lidar_points(scan, layers, pts);
-    estimation::RoadScanInput in;
-    in.time_ns = drive.world().now_ns();
-    in.vehicle_roll_rad = last_imu.roll_rad;
-    in.vehicle_pitch_rad = last_imu.pitch_rad;
-    in.points = {pts.data(), n};
-    const auto t0 = Clock::now();
-    const estimation::RoadEdges e = detector.on_scan(in);
-    f.scan_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  std::vector<double> step_us;
+  sc.time_steps = &step_us;
+  // The scan the cycle processes next: its arrival and its rotation's times.
+  std::int64_t scan_rx_ns = 0, scan_mid_utc_ns = 0;
+  sc.extra.on_scan = [&](const drivers::ibeo::IbeoScan& scan) {
+    scan_rx_ns = scan.rx_time_ns;
+    scan_mid_utc_ns = (scan.start_time_unix_ns + scan.end_time_unix_ns) / 2;
+  };
+  std::uint64_t scans_seen = 0;
+  sc.after_step = [&](std::int64_t, const car::CycleOutputs&) {
+    if (sc.cycle().scans_processed() == scans_seen) return;
+    scans_seen = sc.cycle().scans_processed();
+    f.scan_us.push_back(step_us.back());
+    const estimation::RoadEdges& e = sc.cycle().road_edges();
+    const std::span<const estimation::LidarScanPoint> points = sc.cycle().last_scan_points();
     ++f.scans;
-    if (static_cast<double>(in.time_ns) * 1e-9 < 3.0) return;  // moving, filters settled
-    if (f.sample_points.empty() && static_cast<double>(in.time_ns) * 1e-9 >= sample_s &&
-        e.left.detected_this_scan && e.right.detected_this_scan) {
-      for (const estimation::LidarScanPoint& p : in.points) {
+    const double t_s = static_cast<double>(scan_rx_ns) * 1e-9;
+    if (t_s < 3.0) return;  // moving, filters settled
+    if (f.sample_points.empty() && t_s >= sample_s && e.left.detected_this_scan &&
+        e.right.detected_this_scan) {
+      for (const estimation::LidarScanPoint& p : points) {
         if (p.layer == e.left.layer && p.echo == 0) f.sample_points.push_back(p);
       }
-      f.sample_t_s = static_cast<double>(in.time_ns) * 1e-9;
+      f.sample_t_s = t_s;
       f.sample_left_m = e.left.distance_m;
       f.sample_right_m = e.right.distance_m;
     }
     // The scan was cast at the pose of the middle of its rotation (sent when it ends).
-    const std::int64_t mid_ns =
-        (scan.start_time_unix_ns + scan.end_time_unix_ns) / 2 - scenario.utc_start_ns;
-    const sim::Truth& pose = drive.world().truth().at_or_before(mid_ns);
+    const sim::Truth& pose =
+        sc.drive().world().truth().at_or_before(scan_mid_utc_ns - scenario.utc_start_ns);
     for (const auto* side : {&e.left, &e.right}) {
       if (!side->detected_this_scan) continue;
-      const TrueEdges truth = true_edges(drive.world(), pose, side->forward_m);
+      const TrueEdges truth = true_edges(sc.drive().world(), pose, side->forward_m);
       const bool left = side == &e.left;
       if (!(left ? truth.left_visible : truth.right_visible)) {
         ++f.hidden;
         continue;
       }
       f.err_m.push_back(side->distance_m - (left ? truth.left_m : truth.right_m));
-      f.rows.push_back({static_cast<double>(in.time_ns) * 1e-9, side->distance_m, side->measured_m,
+      f.rows.push_back({t_s, side->distance_m, side->measured_m,
                         left ? truth.left_m : truth.right_m, side->forward_m, left ? 1 : 0,
                         side->layer});
       ++f.detections;
     }
   };
-  drive.run_until(static_cast<std::int64_t>(end_s * 1e9), ev);
+  sc.run_until(static_cast<std::int64_t>(end_s * 1e9));
   return f;
 }
 
@@ -264,10 +258,10 @@ int run(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   Params params;
   fsae::config::Loader loader;
-  loader.bind(estimation::eskf_section(), params.eskf);
+  car::bind_cycle_config(loader, params.cycle);
+  params.cycle.lidar_layers = car::default_cycle_config().lidar_layers;
   loader.bind(estimation::heading_section(), params.heading);
   loader.bind(estimation::paper_filter_section(), params.paper);
-  loader.bind(estimation::road_edge_section(), params.edges);
   if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
 
   const double nav_s = quick ? 90 : 240;
@@ -338,8 +332,9 @@ int run(int argc, char** argv) {
   const double step_p99 = percentile(nav.step_us, 0.99);
   const double scan_p99 = percentile(scan_us, 0.99);
   std::printf(
-      "\nCompute: filter step (IMU predict + estimate) p50 %.2f us, p99 %.2f us (target "
-      "<= 20); road edges per scan p50 %.1f us, p99 %.1f us (target <= 500)\n",
+      "\nCompute: the whole cycle step (ESKF on the period's samples, lidar, control) p50 %.2f "
+      "us, p99 %.2f us; steps that processed a scan (road edges + objects as well) p50 %.1f us, "
+      "p99 %.1f us (target <= 1000: 10 %% of the 10 ms period)\n",
       percentile(nav.step_us, 0.5), step_p99, percentile(scan_us, 0.5), scan_p99);
   // The paper's IMU "mean deviation" (2.6 deg) and GPS "mean deviation from the average
   // position" (1.5 m over 40 min) are the same statistics of the simulated sensors here: a
@@ -359,8 +354,8 @@ int run(int argc, char** argv) {
        "|m| <= 0.05, sd <= 0.10", "0.06 +- 0.31"},
       {"road edge curbed, mean +- sd (m)", format("%.3f +- %.3f", c.mean, c.sd),
        "|m| <= 0.05, sd <= 0.10", "0.10 +- 0.16"},
-      {"filter step p99 (us)", format("%.1f", step_p99), "<= 20", "none (\"low loading\")"},
-      {"road edges per scan p99 (us)", format("%.1f", scan_p99), "<= 500", "none"},
+      {"cycle step p99 (us)", format("%.1f", step_p99), "<= 1000", "none (\"low loading\")"},
+      {"cycle step with a scan p99 (us)", format("%.1f", scan_p99), "<= 1000", "none"},
   });
   if (json) {
     // In the issue's order (nlohmann::json would sort the keys).
@@ -369,7 +364,7 @@ int run(int argc, char** argv) {
         {"pos_hf_rms_ratio", hf_ratio},     {"pos_total_rms_over_bias_rms", total_over_bias},
         {"edge_grass_mean_m", g.mean},      {"edge_grass_sd_m", g.sd},
         {"edge_curb_mean_m", c.mean},       {"edge_curb_sd_m", c.sd},
-        {"filter_step_us_p99", step_p99},   {"road_edge_scan_us_p99", scan_p99}};
+        {"cycle_step_us_p99", step_p99},    {"scan_cycle_step_us_p99", scan_p99}};
     std::printf("%s\n", j.dump().c_str());
   }
   return 0;

@@ -1,4 +1,4 @@
-#include "tests/bench/estimation/sim_drive.hpp"
+#include "tests/car/sim_drive.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,6 @@
 
 #include "drivers/lowlevel/lowlevel_encoder.hpp"
 #include "drivers/xsens/xsens_params.hpp"
-#include "estimation/from_drivers/sensor_adapters.hpp"
 #include "sim/devices/lidar_raycast.hpp"
 
 namespace fsae::bench {
@@ -26,7 +25,6 @@ SimDrive::SimDrive(const sim::Scenario& scenario, SpeedSchedule schedule, bool w
     : world_(scenario, sim::safety_hardware_section().defaults(), with_lidar),
       schedule_(std::move(schedule)),
       frame_({scenario.datum_lat_deg, scenario.datum_lon_deg, scenario.datum_alt_m}),
-      gps_(frame_),
       setup_(drivers::xsens::make_device_setup(imu_params())),
       configurator_(setup_, drivers::xsens::make_timing(imu_params()), "imu"),
       xsens_(drivers::xsens::make_parser_config(imu_params())) {
@@ -95,20 +93,17 @@ void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
     world_.take_output(sim::Device::gps, buf_);
     nmea_.feed(bytes_of(buf_), [&](const auto& m) {
       using T = std::remove_cvref_t<decltype(m)>;
-      std::optional<estimation::GpsInput> fix;
+      std::optional<drivers::nmea::GpsEpoch> epoch;
       if constexpr (std::is_same_v<T, drivers::nmea::Gga> ||
-                    std::is_same_v<T, drivers::nmea::Rmc>) {
+                    std::is_same_v<T, drivers::nmea::Rmc> ||
+                    std::is_same_v<T, drivers::nmea::Gst>) {
         T stamped = m;
         stamped.rx_time_ns = t;
-        if constexpr (std::is_same_v<T, drivers::nmea::Gga>) fix = gps_.on_gga(stamped);
-        if constexpr (std::is_same_v<T, drivers::nmea::Rmc>) fix = gps_.on_rmc(stamped);
-      } else if constexpr (std::is_same_v<T, drivers::nmea::Gst>) {
-        gps_.on_gst(m);
+        if constexpr (std::is_same_v<T, drivers::nmea::Gga>) epoch = gps_.on_gga(stamped);
+        if constexpr (std::is_same_v<T, drivers::nmea::Rmc>) epoch = gps_.on_rmc(stamped);
+        if constexpr (std::is_same_v<T, drivers::nmea::Gst>) gps_.on_gst(stamped);
       }
-      if (fix && events.on_gps) {
-        fix->steer_rad = steer_right_rad();
-        events.on_gps(*fix, world_.gps().last_fix());
-      }
+      if (epoch && events.on_gps) events.on_gps(*epoch, world_.gps().last_fix());
     });
 
     world_.take_output(sim::Device::imu, buf_);
@@ -119,8 +114,7 @@ void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
       } else if constexpr (std::is_same_v<T, drivers::xsens::XsensData>) {
         drivers::xsens::XsensData stamped = m;
         stamped.rx_time_ns = t;
-        estimation::ImuInput in;
-        if (events.on_imu && estimation::to_imu_input(stamped, in)) events.on_imu(in);
+        if (events.on_imu) events.on_imu(stamped);
       }
     });
     if (configurator_.done()) xsens_.set_legacy_output(setup_.legacy);
@@ -128,13 +122,29 @@ void SimDrive::run_until(std::int64_t end_ns, const DriveEvents& events) {
     world_.take_output(sim::Device::lidar, buf_);
     ibeo_.feed(bytes_of(buf_), [&](const auto& m) {
       using T = std::remove_cvref_t<decltype(m)>;
-      if constexpr (std::is_same_v<T, drivers::ibeo::IbeoScan>) {
-        if (events.on_scan) events.on_scan(m);
-      } else if constexpr (std::is_same_v<T, drivers::ibeo::IbeoObjectList>) {
-        if (events.on_objects) events.on_objects(m);
+      if constexpr (std::is_same_v<T, drivers::ibeo::IbeoScan> ||
+                    std::is_same_v<T, drivers::ibeo::IbeoObjectList>) {
+        // Scans are large (the reader keeps one per ring slot); stamp a copy kept here.
+        if constexpr (std::is_same_v<T, drivers::ibeo::IbeoScan>) {
+          scan_ = m;
+          scan_.rx_time_ns = t;
+          if (events.on_scan) events.on_scan(scan_);
+        } else {
+          objects_ = m;
+          objects_.rx_time_ns = t;
+          if (events.on_objects) events.on_objects(objects_);
+        }
       }
     });
-    world_.take_output(sim::Device::lowlevel, buf_);  // ACKs and status: not needed here
+    world_.take_output(sim::Device::lowlevel, buf_);
+    lowlevel_.feed(bytes_of(buf_), [&](const auto& m) {
+      using T = std::remove_cvref_t<decltype(m)>;
+      if constexpr (std::is_same_v<T, drivers::lowlevel::Status>) {
+        drivers::lowlevel::Status stamped = m;
+        stamped.rx_time_ns = t;
+        if (events.on_lowlevel) events.on_lowlevel(stamped);
+      }
+    });
     if (t % 10'000'000 == 0 && events.every_10ms) events.every_10ms(t);
   }
 }

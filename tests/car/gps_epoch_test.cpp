@@ -1,5 +1,6 @@
-// The drivers' messages into the filters' inputs: NMEA epochs into fixes (the QStarz capture),
-// Xsens orientation in each local frame into a compass heading and FRD rates.
+// The GPS epoch assembly (drivers/nmea: GGA + RMC + GST of one UTC time -> one epoch) and the
+// drivers' messages into the filters' inputs (car/adapt): epochs into fixes (the QStarz
+// capture), Xsens orientation in each local frame into a compass heading and FRD rates.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,18 +10,28 @@
 #include <type_traits>
 #include <vector>
 
+#include "car/adapt/gps_input.hpp"
+#include "car/adapt/sensor_inputs.hpp"
+#include "drivers/nmea/gps_epoch.hpp"
 #include "drivers/nmea/nmea_parser.hpp"
 #include "estimation/angles.hpp"
-#include "estimation/from_drivers/gps_fix_assembler.hpp"
-#include "estimation/from_drivers/sensor_adapters.hpp"
 #include "tests/support/shared_files.hpp"
 
-namespace fsae::estimation {
+namespace fsae::car::adapt {
 namespace {
+
+using drivers::nmea::GpsEpoch;
+using drivers::nmea::GpsEpochAssembler;
+using estimation::angle_diff;
+using estimation::GeoFrame;
+using estimation::GpsInput;
+using estimation::ImuInput;
+using estimation::kDegToRad;
+using estimation::kRadToDeg;
 
 const std::string kCapture = fsae::test::shared_file("captures/qstarz-bt-q818.nmea");
 
-TEST(GpsFixAssembler, EveryEpochOfTheQstarzCaptureBecomesOneFix) {
+TEST(GpsEpoch, EveryEpochOfTheQstarzCaptureBecomesOneFix) {
   if (kCapture.empty()) GTEST_SKIP() << "captures/qstarz-bt-q818.nmea not found";
   std::ifstream in(kCapture, std::ios::binary);
   std::stringstream ss;
@@ -28,24 +39,25 @@ TEST(GpsFixAssembler, EveryEpochOfTheQstarzCaptureBecomesOneFix) {
   const std::string text = ss.str();
   // The datum at the capture's first GGA: 34 01.9764 N, 117 44.8274 W, 234.7 m + -33.2 m.
   const GeoFrame frame({34.03294, -117.74712333, 201.5});
-  GpsFixAssembler assembler(frame);
+  GpsEpochAssembler assembler;
   drivers::nmea::Parser parser;
   std::vector<GpsInput> fixes;
+  std::vector<GpsEpoch> epochs;
   std::int64_t rx = 0;
   parser.feed({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
               [&](const auto& m) {
                 using T = std::remove_cvref_t<decltype(m)>;
-                std::optional<GpsInput> f;
+                std::optional<GpsEpoch> e;
                 if constexpr (std::is_same_v<T, drivers::nmea::Gga>) {
                   T copy = m;
                   copy.rx_time_ns = ++rx;
-                  f = assembler.on_gga(copy);
+                  e = assembler.on_gga(copy);
                 } else if constexpr (std::is_same_v<T, drivers::nmea::Rmc>) {
                   T copy = m;
                   copy.rx_time_ns = ++rx;
-                  f = assembler.on_rmc(copy);
+                  e = assembler.on_rmc(copy);
                 }
-                if (f) fixes.push_back(*f);
+                if (e) epochs.push_back(*e), fixes.push_back(to_gps_input(*e, frame));
               });
   ASSERT_EQ(fixes.size(), 10U);
   EXPECT_NEAR(fixes[0].east_m, 0, 0.01);
@@ -58,10 +70,86 @@ TEST(GpsFixAssembler, EveryEpochOfTheQstarzCaptureBecomesOneFix) {
   }
   // RMC track 119.27 deg in the first epoch (drivers' capture test reads the same sentence).
   EXPECT_NEAR(*fixes[0].course_rad * kRadToDeg, 119.27, 1e-9);
+  EXPECT_NEAR(epochs[0].track_deg, 119.27, 1e-9);
+  // Each epoch: its two sentences read one after the other; the epoch carries both reads.
+  for (const GpsEpoch& e : epochs) {
+    EXPECT_EQ(e.rx_time_ns, e.first_read_ns + 1);
+    EXPECT_TRUE(e.valid);
+    EXPECT_NEAR(e.lat_deg, 34.03294, 1e-3);  // degrees, as the receiver sent them
+  }
 }
 
-TEST(GpsFixAssembler, AnInvalidRmcMakesAQualityZeroFix) {
-  GpsFixAssembler a(GeoFrame({0, 0, 0}));
+drivers::nmea::Gga gga_at(std::int64_t time_ns, std::int64_t rx_ns) {
+  drivers::nmea::Gga gga;
+  gga.rx_time_ns = rx_ns;
+  gga.has_time = true;
+  gga.time_of_day_ns = time_ns;
+  gga.has_position = true;
+  gga.lat_deg = 1.0;
+  gga.lon_deg = 2.0;
+  gga.fix_quality = 4;
+  gga.num_sats = 12;
+  gga.hdop = 0.7;
+  gga.has_alt = true;
+  gga.alt_msl_m = 20;
+  gga.has_geoid_sep = true;
+  gga.geoid_sep_m = -30;
+  return gga;
+}
+
+drivers::nmea::Rmc rmc_at(std::int64_t time_ns, std::int64_t rx_ns) {
+  drivers::nmea::Rmc rmc;
+  rmc.rx_time_ns = rx_ns;
+  rmc.has_time = true;
+  rmc.time_of_day_ns = time_ns;
+  rmc.valid = true;
+  rmc.has_speed = true;
+  rmc.speed_mps = 3.5;
+  return rmc;
+}
+
+TEST(GpsEpoch, AGstOfTheSameTimeIsFoldedInAndItsReadIsTheFirst) {
+  GpsEpochAssembler a;
+  drivers::nmea::Gst gst;
+  gst.rx_time_ns = 100;
+  gst.has_time = true;
+  gst.time_of_day_ns = 7;
+  gst.sigma_lat_m = 0.4;
+  gst.sigma_lon_m = 0.9;
+  a.on_gst(gst);
+  EXPECT_FALSE(a.on_rmc(rmc_at(7, 110)).has_value());
+  const auto e = a.on_gga(gga_at(7, 120));
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->first_read_ns, 100);
+  EXPECT_EQ(e->rx_time_ns, 120);
+  ASSERT_TRUE(e->has_sigma);
+  EXPECT_DOUBLE_EQ(e->sigma_m, 0.9);  // the larger of the two
+  EXPECT_DOUBLE_EQ(e->alt_m, -10.0);  // MSL + geoid separation: above the ellipsoid
+  EXPECT_EQ(e->fix_quality, 4);
+  EXPECT_FALSE(e->has_track);
+  const GpsInput f = to_gps_input(*e, GeoFrame({1.0, 2.0, 0}));
+  ASSERT_TRUE(f.pos_sigma_m.has_value());
+  EXPECT_DOUBLE_EQ(*f.pos_sigma_m, 0.9);
+  EXPECT_DOUBLE_EQ(f.speed_mps, 3.5);
+  EXPECT_FALSE(f.course_rad.has_value());
+  // The next epoch starts afresh: its GST sigma is not carried over.
+  EXPECT_FALSE(a.on_gga(gga_at(8, 130)).has_value());
+  const auto next = a.on_rmc(rmc_at(8, 140));
+  ASSERT_TRUE(next.has_value());
+  EXPECT_FALSE(next->has_sigma);
+  EXPECT_EQ(next->first_read_ns, 130);
+}
+
+TEST(GpsEpoch, ASentenceWithoutATimeCannotBePaired) {
+  GpsEpochAssembler a;
+  drivers::nmea::Gga gga = gga_at(5, 1);
+  gga.has_time = false;
+  EXPECT_FALSE(a.on_gga(gga).has_value());
+  EXPECT_FALSE(a.on_rmc(rmc_at(5, 2)).has_value()) << "the GGA was not kept";
+}
+
+TEST(GpsEpoch, AnInvalidRmcMakesAQualityZeroFix) {
+  GpsEpochAssembler a;
   drivers::nmea::Gga gga;
   gga.has_time = true;
   gga.time_of_day_ns = 5;
@@ -74,10 +162,13 @@ TEST(GpsFixAssembler, AnInvalidRmcMakesAQualityZeroFix) {
   rmc.time_of_day_ns = 5;
   rmc.valid = false;
   EXPECT_FALSE(a.on_gga(gga).has_value());
-  const auto f = a.on_rmc(rmc);
-  ASSERT_TRUE(f.has_value());
-  EXPECT_EQ(f->fix_quality, 0);
-  EXPECT_FALSE(f->course_rad.has_value());
+  const auto e = a.on_rmc(rmc);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_FALSE(e->valid);
+  EXPECT_EQ(e->fix_quality, 0);
+  const GpsInput f = to_gps_input(*e, GeoFrame({0, 0, 0}));
+  EXPECT_EQ(f.fix_quality, 0);
+  EXPECT_FALSE(f.course_rad.has_value());
   EXPECT_FALSE(a.on_rmc(rmc).has_value()) << "one fix per epoch";
 }
 
@@ -108,7 +199,7 @@ drivers::xsens::XsensData level_sample(double compass_deg, drivers::xsens::Coord
   return d;
 }
 
-TEST(SensorAdapters, XsensHeadingIsTheCompassHeadingInEveryLocalFrame) {
+TEST(ImuAdapter, XsensHeadingIsTheCompassHeadingInEveryLocalFrame) {
   using F = drivers::xsens::CoordinateFrame;
   for (const F f : {F::ned, F::enu, F::nwu}) {
     for (const double h : {0.0, 30.0, 135.0, 270.0}) {
@@ -130,4 +221,4 @@ TEST(SensorAdapters, XsensHeadingIsTheCompassHeadingInEveryLocalFrame) {
 }
 
 }  // namespace
-}  // namespace fsae::estimation
+}  // namespace fsae::car::adapt
