@@ -42,6 +42,41 @@ constexpr std::size_t kMaxScanPoints = 8192;
 constexpr std::size_t kMaxObjectPoints = 4096;
 constexpr std::size_t kMaxSightings = 256;
 
+// The car's signed distance (+ left) from the path it should be on: the map's chords around the
+// waypoint it heads for and, until it is past the first, the lead-in from where the run
+// started. Control's own cross-track is its controller's term (at the front axle).
+double route_offset_m(const msg::Map& m, const control::trajectory::ProgressState& s,
+                      const msg::EnuPoint& p) noexcept {
+  const std::size_t n = m.waypoint_count;
+  if (n == 0) return 0;
+  double best = std::numeric_limits<double>::infinity(), signed_best = 0;
+  const auto consider = [&](const msg::EnuPoint& a, const msg::EnuPoint& b) {
+    const double de = b.east_m - a.east_m, dn = b.north_m - a.north_m;
+    const double len2 = de * de + dn * dn;
+    const double u =
+        len2 < 1e-12
+            ? 0.0
+            : std::clamp(((p.east_m - a.east_m) * de + (p.north_m - a.north_m) * dn) / len2, 0.0,
+                         1.0);
+    const double ee = p.east_m - (a.east_m + u * de), en = p.north_m - (a.north_m + u * dn);
+    const double d = std::hypot(ee, en);
+    if (d < best) best = d, signed_best = (de * en - dn * ee) >= 0 ? d : -d;
+  };
+  if (s.laps == 0 && s.next <= s.first + 1 && s.first < n) consider(s.start, m.waypoints[s.first].pos);
+  const auto ni = static_cast<long>(n);
+  for (long k = -1; k <= 2; ++k) {  // segments (j - 1, j) for j = next - 1 .. next + 2
+    long j = static_cast<long>(s.next) + k;
+    if (m.closed) {
+      j = ((j % ni) + ni) % ni;
+    } else if (j < 1 || j >= ni) {
+      continue;
+    }
+    consider(m.waypoints[static_cast<std::size_t>((j - 1 + ni) % ni)].pos,
+             m.waypoints[static_cast<std::size_t>(j)].pos);
+  }
+  return std::isfinite(best) ? signed_best : 0;
+}
+
 }  // namespace
 
 ControlCycle::Impl::Impl(const CycleConfig& c)
@@ -211,7 +246,7 @@ void ControlCycle::Impl::fill_state(std::int64_t now_ns, const estimation::NavEs
   v.speed_mps = e.speed_mps;
   v.yaw_rate_radps = e.yaw_rate_radps;
   v.pos_sigma_m = e.pos_sigma_m;
-  v.cross_track_m = c.cross_track_m;
+  v.cross_track_m = route_offset_m;
   v.desired_speed_mps = c.desired_speed_mps;
   v.nearest_fence_m = c.nearest_fence_m;
   v.left_edge_m = road_edges.left.stale ? -1.0 : road_edges.left.distance_m;
@@ -259,9 +294,9 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
   m.gate = adapt::to_safety_gate(in.safety.have, in.safety.status, now_ns, m.watchdog_max_age_ns);
   m.in_fresh_status = in.safety.have && now_ns - in.safety.status.stamp_ns <= m.watchdog_max_age_ns;
   m.last_watchdog_state = in.safety.status.state;
+  m.judge_devices(now_ns, in);
   m.handle_commands(now_ns, in, out);
   m.feed_in_time_order(in);
-  m.judge_devices(now_ns, in);
   m.posts.age_out(now_ns);
   const estimation::NavEstimate e = m.eskf.estimate(now_ns);
   m.estimate = e;
@@ -287,8 +322,15 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
   // The cycle's own supervision: a degraded device while driving, or the car off its route.
   const bool driving = m.mode == msg::CarMode::autonomous || m.mode == msg::CarMode::manual;
   if (driving && m.degraded()) m.cycle_reasons |= kEmergencyDeviceDegraded;
+  // The car's own offset from the route's curve (control's cross-track is its controller's
+  // term, measured at the front axle or from a spline that starts at the car).
+  m.route_offset_m = 0;
+  if (co.mode == control::ControlMode::following || co.mode == control::ControlMode::stopping) {
+    m.route_offset_m =
+        route_offset_m(m.active_map().map, m.control_state.progress, ci.estimate.position);
+  }
   if (m.mode == msg::CarMode::autonomous && co.mode == control::ControlMode::following &&
-      std::fabs(co.cross_track_m) > m.cfg.limits.max_cross_track_m) {
+      std::fabs(m.route_offset_m) > m.cfg.limits.max_cross_track_m) {
     m.cycle_reasons |= kEmergencyCrossTrack;
   }
 

@@ -95,8 +95,11 @@ void ControlCycle::Impl::handle(std::int64_t now_ns, const msg::OperatorCommand&
       if (mode != CarMode::record) {
         return reply(now_ns, c.seq, Refusal::nothing_recorded, "not recording", out);
       }
-      end_recording(out);
       mode = CarMode::idle;
+      if (!end_recording(out)) {
+        return reply(now_ns, c.seq, Refusal::nothing_recorded,
+                     "recording had not started (no fresh estimate since record began)", out);
+      }
       return reply(now_ns, c.seq, Refusal::accepted, "recording ended; map ready to save", out);
     case K::none:
       break;
@@ -113,7 +116,7 @@ void ControlCycle::Impl::set_mode(std::int64_t now_ns, const msg::OperatorComman
   }
   const auto want = static_cast<CarMode>(c.mode);
   if (want == CarMode::idle || want == CarMode::stopped) {
-    if (mode == CarMode::record) end_recording(out);
+    if (mode == CarMode::record) (void)end_recording(out);
     mode = want;
     cycle_reasons = 0;  // the operator has seen the stop
     have_manual = false;

@@ -148,9 +148,9 @@ void ControlCycle::Impl::record_sighting(const drivers::ibeo::IbeoObjectList& li
   }
 }
 
-void ControlCycle::Impl::end_recording(CycleOutputs& out) noexcept {
+bool ControlCycle::Impl::end_recording(CycleOutputs& out) noexcept {
   recorder.stop();
-  if (!recording_started) return;  // nothing recorded
+  if (!recording_started) return false;  // nothing recorded
   recording_started = false;
   msg::Map& m = *recorded;
   m = recorder.map();
@@ -168,6 +168,7 @@ void ControlCycle::Impl::end_recording(CycleOutputs& out) noexcept {
   }
   recording_held.store(true, std::memory_order_release);
   out.recording_ready = true;
+  return true;
 }
 
 const msg::Map& ControlCycle::recorded_map() const noexcept { return *impl_->recorded; }

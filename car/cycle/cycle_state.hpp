@@ -36,7 +36,8 @@ struct ControlCycle::Impl {
   void take_offered_map(std::int64_t now_ns, CycleOutputs& out) noexcept;
   void record(const estimation::NavEstimate& e) noexcept;
   void record_sighting(const drivers::ibeo::IbeoObjectList& list) noexcept;
-  void end_recording(CycleOutputs& out) noexcept;
+  // False when nothing was recorded (the recorder never started).
+  bool end_recording(CycleOutputs& out) noexcept;
   [[nodiscard]] const control::PreparedMap& active_map() const noexcept;
 
   // --- control_cycle.cpp
@@ -104,7 +105,8 @@ struct ControlCycle::Impl {
   control::supervision::SafetyGate gate;
   bool in_fresh_status = false;
   std::uint8_t last_watchdog_state = 255;
-  double gated_steering = 0;  // the steering last commanded with the gate open
+  double gated_steering = 0;
+  double route_offset_m = 0;  // the car from the route's curve, + left  // the steering last commanded with the gate open
 
   // Manual drive.
   bool have_manual = false;

@@ -11,3 +11,8 @@ fsae_test(car_adapt_tests
   DEPS fsae::fsae_car_adapt fsae::fsae_msg_segments
   LABELS unit)
 
+fsae_test(car_cycle_tests
+  SOURCES cycle_test.cpp cycle_harness.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
+  DEPS fsae::fsae_car_cycle fsae::fsae_rt fsae::fsae_safety
+  LABELS unit)
+
