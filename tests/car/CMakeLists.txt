@@ -16,3 +16,7 @@ fsae_test(car_cycle_tests
   DEPS fsae::fsae_car_cycle fsae::fsae_rt fsae::fsae_safety
   LABELS unit)
 
+fsae_test(car_closed_loop_tests
+  SOURCES closed_loop_test.cpp
+  DEPS fsae_sim_drive
+  LABELS integration TIMEOUT 600)
