@@ -1,4 +1,4 @@
-#include "estimation/from_drivers/sensor_adapters.hpp"
+#include "car/adapt/sensor_inputs.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,13 @@
 
 #include "estimation/angles.hpp"
 
-namespace fsae::estimation {
+namespace fsae::car::adapt {
+
+using estimation::ImuInput;
+using estimation::LidarScanPoint;
+using estimation::ObjectPoint;
+using estimation::kPi;
+using estimation::wrap_two_pi;
 namespace {
 
 using Mat = std::array<double, 9>;
@@ -81,4 +87,4 @@ std::size_t to_object_points(const drivers::ibeo::IbeoObjectList& objects,
   return n;
 }
 
-}  // namespace fsae::estimation
+}  // namespace fsae::car::adapt
