@@ -26,5 +26,3 @@ fsae_library(fsae_control
 # Host-side tools on the library (fsae-map).
 add_subdirectory(tools)
 
-# The fsae-control process: its main and the jobs it runs.
-add_subdirectory(app)

@@ -17,7 +17,7 @@ fsae_test(rt_integration_tests
     loop_only_job_test.cpp
     fsae_control_cli_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
-  DEPS fsae::fsae_rt fsae::fsae_control_app nlohmann_json::nlohmann_json
+  DEPS fsae::fsae_rt fsae::fsae_car_app nlohmann_json::nlohmann_json
   LABELS integration)
 target_compile_definitions(rt_integration_tests PRIVATE
   FSAE_CONTROL_BIN="$<TARGET_FILE:fsae-control>")

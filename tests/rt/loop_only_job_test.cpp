@@ -1,10 +1,10 @@
-#include "control/app/loop_only_job.hpp"
+#include "car/app/loop_only_job.hpp"
 
 #include <gtest/gtest.h>
 
 #include "tests/rt/build_flavour.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 namespace {
 
 rt::LoopParams fast_params() {
@@ -94,4 +94,4 @@ TEST(LoopOnlyJob, PrefaultLargerThanStackIsRejected) {
 }
 
 }  // namespace
-}  // namespace fsae::control
+}  // namespace fsae::car

@@ -18,8 +18,8 @@
 #include <optional>
 
 #include "config/cli.hpp"
-#include "control/app/loop_only_job.hpp"
-#include "control/app/safety_link_params.hpp"
+#include "car/app/loop_only_job.hpp"
+#include "car/app/safety_link_params.hpp"
 #include "rt/histogram_file.hpp"
 #include "rt/rt_log_drain.hpp"
 
@@ -67,11 +67,11 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("fsae-control");
   fsae::config::Loader loader;
   fsae::rt::LoopParams loop{};
-  fsae::control::LoopOnlyParams job{};
-  fsae::control::SafetyLinkParams safety_link{};
+  fsae::car::LoopOnlyParams job{};
+  fsae::car::SafetyLinkParams safety_link{};
   loader.bind(fsae::rt::loop_section(), loop);
-  loader.bind(fsae::control::loop_only_section(), job);
-  loader.bind(fsae::control::safety_link_section(), safety_link);
+  loader.bind(fsae::car::loop_only_section(), job);
+  loader.bind(fsae::car::safety_link_section(), safety_link);
   // The shortcut flags are overrides like --set, applied after it, with the same checks.
   const auto shortcut = [&](const std::string& key, const std::string& value) {
     if (!value.empty()) config_options.overrides.push_back(key + "=" + value);
@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
     const fsae::rt::StepStatus housekeeping = fsae::rt::keep_off_cpu(loop.cpu);
     fsae::rt::RtLog rt_log;
     fsae::rt::RtLogDrain drain(rt_log, logger);
-    fsae::control::LoopOnlyJob loop_job(loop, job);
-    std::optional<fsae::safety::ControlHeartbeatWriter> heartbeat;
+    fsae::car::LoopOnlyJob loop_job(loop, job);
+    std::optional<fsae::car::ControlHeartbeatWriter> heartbeat;
     if (!safety_link.shm_name.empty()) {
       heartbeat.emplace(safety_link.shm_name,
                         std::chrono::milliseconds(std::llround(safety_link.attach_wait_s * 1e3)));
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
     }
     logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
                  loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu, job.synthetic_load_us);
-    fsae::control::LoopOnlyResult result =
+    fsae::car::LoopOnlyResult result =
         loop_job.run_blocking(rt_log, g_stop, heartbeat ? &*heartbeat : nullptr);
     result.setup.steps.insert(result.setup.steps.begin(), housekeeping);
     drain.stop();
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
         logger->warn("RT set-up step {} failed ({}); running without it", step.step, step.detail);
       }
     }
-    const std::string report = fsae::control::to_report_json(result).dump(2) + "\n";
+    const std::string report = fsae::car::to_report_json(result).dump(2) + "\n";
     if (!report_json.empty()) write_file_atomically(report_json, report);
     if (!histogram_file.empty()) {
       write_file_atomically(histogram_file,

@@ -3,7 +3,7 @@
 
 #include "config/params.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 
 struct LoopOnlyParams {
   double duration_s;
@@ -12,4 +12,4 @@ struct LoopOnlyParams {
 
 const config::Section<LoopOnlyParams>& loop_only_section();
 
-}  // namespace fsae::control
+}  // namespace fsae::car

@@ -1,6 +1,6 @@
-#include "control/app/safety_link_params.hpp"
+#include "car/app/safety_link_params.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 
 const config::Section<SafetyLinkParams>& safety_link_section() {
   using P = SafetyLinkParams;
@@ -17,4 +17,4 @@ const config::Section<SafetyLinkParams>& safety_link_section() {
   return section;
 }
 
-}  // namespace fsae::control
+}  // namespace fsae::car

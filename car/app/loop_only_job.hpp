@@ -10,15 +10,15 @@
 #include <optional>
 #include <string>
 
-#include "control/app/loop_only_params.hpp"
+#include "car/app/loop_only_params.hpp"
 #include "rt/latency_histogram.hpp"
 #include "rt/loop_params.hpp"
 #include "rt/periodic_loop.hpp"
 #include "rt/rt_log.hpp"
 #include "rt/thread_setup.hpp"
-#include "safety/watchdog/heartbeat_writer.hpp"
+#include "car/app/heartbeat_writer.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 
 struct LoopOnlyResult {
   double rate_hz = 0;
@@ -40,7 +40,7 @@ class LoopOnlyJob {
   // Blocks. Throws std::runtime_error when require_rt is set and a set-up step failed.
   // `heartbeat`, when given, beats once per cycle after the cycle's work.
   LoopOnlyResult run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
-                              safety::ControlHeartbeatWriter* heartbeat = nullptr);
+                              ControlHeartbeatWriter* heartbeat = nullptr);
 
   // The pooled wake-up latency histogram of the last run (for --histogram-file).
   [[nodiscard]] const rt::LatencyHistogram& wake_latency() const {
@@ -57,4 +57,4 @@ class LoopOnlyJob {
 // deadline misses, overruns, heap calls and page faults after warm-up; plus the set-up steps.
 nlohmann::ordered_json to_report_json(const LoopOnlyResult& result);
 
-}  // namespace fsae::control
+}  // namespace fsae::car

@@ -6,7 +6,7 @@
 
 #include "config/params.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 
 struct SafetyLinkParams {
   std::string shm_name;  // "" = no watchdog: the loop writes no heartbeat
@@ -15,4 +15,4 @@ struct SafetyLinkParams {
 
 const config::Section<SafetyLinkParams>& safety_link_section();
 
-}  // namespace fsae::control
+}  // namespace fsae::car

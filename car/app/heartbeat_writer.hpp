@@ -12,7 +12,7 @@
 #include "ipc/shm_segment.hpp"
 #include "msg/safety_segment.hpp"
 
-namespace fsae::safety {
+namespace fsae::car {
 
 class ControlHeartbeatWriter {
  public:
@@ -40,4 +40,4 @@ class ControlHeartbeatWriter {
   msg::ControlHeartbeat heartbeat_{};
 };
 
-}  // namespace fsae::safety
+}  // namespace fsae::car

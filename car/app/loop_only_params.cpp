@@ -1,6 +1,6 @@
-#include "control/app/loop_only_params.hpp"
+#include "car/app/loop_only_params.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 
 const config::Section<LoopOnlyParams>& loop_only_section() {
   using P = LoopOnlyParams;
@@ -15,4 +15,4 @@ const config::Section<LoopOnlyParams>& loop_only_section() {
   return section;
 }
 
-}  // namespace fsae::control
+}  // namespace fsae::car

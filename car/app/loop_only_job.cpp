@@ -1,4 +1,4 @@
-#include "control/app/loop_only_job.hpp"
+#include "car/app/loop_only_job.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include "rt/alloc_guard.hpp"
 #include "rt/rt_thread.hpp"
 
-namespace fsae::control {
+namespace fsae::car {
 namespace {
 
 const char* result_name(rt::StepResult r) {
@@ -43,7 +43,7 @@ LoopOnlyJob::LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job)
 }
 
 LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
-                                         safety::ControlHeartbeatWriter* heartbeat) {
+                                         ControlHeartbeatWriter* heartbeat) {
   LoopOnlyResult result;
   result.rate_hz = loop_.rate_hz;
   const rt::RtThreadConfig thread_config = rt::to_thread_config(loop_);
@@ -148,4 +148,4 @@ nlohmann::ordered_json to_report_json(const LoopOnlyResult& r) {
   };
 }
 
-}  // namespace fsae::control
+}  // namespace fsae::car

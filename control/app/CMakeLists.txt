@@ -1,7 +1,0 @@
-fsae_library(fsae_control_app
-  SOURCES loop_only_job.cpp loop_only_params.cpp safety_link_params.cpp
-  DEPS fsae::fsae_rt fsae::fsae_ipc fsae::fsae_config nlohmann_json::nlohmann_json)
-
-fsae_executable(fsae-control
-  SOURCES fsae_control_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
-  DEPS fsae::fsae_control_app CLI11::CLI11 spdlog::spdlog)
