@@ -1,62 +1,78 @@
 #pragma once
-// The low-level writer thread's logic: drains actuator commands from the loop's ring and sends
-// the newest to the Arduino every period (the original host sent every 50 ms). When the loop
-// stops producing commands for longer than `stale_after_ns`, the writer stops sending, so the
-// firmware's own 500 ms command timeout latches its emergency brake: a dead loop must never
-// leave the last command being replayed. Pure apart from the StreamLink write.
+// The low-level writer thread: drains the loop's actuator commands (an SpscRing of
+// msg::ActuatorCommand, raw Arduino units) and sends them to the Arduino as the send policy
+// says (lowlevel_send_policy.hpp): a new command as soon as the loop's wake-up arrives, the
+// newest repeated every resend period while fresh, silence once commands go stale so the
+// firmware's own timeout brakes. Each frame written is timed against the stamps it carries
+// (loop release, newest IMU and GPS read) for the run's latency figures. Blocking by design:
+// its own SCHED_FIFO thread below the loop, never the loop.
 
 #include <array>
 #include <atomic>
 #include <cstdint>
-#include <string>
+#include <string_view>
 
 #include "drivers/lowlevel/lowlevel_encoder.hpp"
+#include "drivers/reader/lowlevel_send_policy.hpp"
+#include "drivers/reader/wake_signal.hpp"
 #include "drivers/transport/stream_link.hpp"
 #include "ipc/spsc_ring.hpp"
+#include "msg/actuator_command.hpp"
 #include "rt/clock.hpp"
+#include "rt/latency_histogram.hpp"
 
 namespace fsae::drivers {
-
-struct TimedActuatorCommand {
-  std::int64_t issued_ns = 0;  // CLOCK_MONOTONIC when the loop produced it
-  lowlevel::ActuatorCommand command;
-};
 
 struct LowLevelWriterCounters {
   std::uint64_t frames_sent = 0;
   std::uint64_t rejected = 0;      // commands the encoder refused (out of range): never sent
-  std::uint64_t stale_cycles = 0;  // periods with no fresh command: nothing sent
+  std::uint64_t stale_cycles = 0;  // decisions with no fresh command: nothing sent
   std::uint64_t write_failures = 0;
+  std::uint64_t commands_seen = 0;  // drained from the ring
+};
+
+// Latencies of the frames written, from the stamps of the command each one carried.
+struct WriterLatency {
+  explicit WriterLatency(std::uint32_t bound_us)
+      : release_to_write(bound_us), imu_to_write(bound_us), gps_to_write(bound_us) {}
+  rt::LatencyHistogram release_to_write;
+  rt::LatencyHistogram imu_to_write;
+  rt::LatencyHistogram gps_to_write;
 };
 
 template <std::size_t Capacity>
 class LowLevelWriter {
  public:
-  using Ring = ipc::SpscRing<TimedActuatorCommand, Capacity>;
+  using Ring = ipc::SpscRing<msg::ActuatorCommand, Capacity>;
 
-  LowLevelWriter(Ring& commands, StreamLink& link, std::int64_t stale_after_ns,
-                 int write_timeout_ms)
+  LowLevelWriter(Ring& commands, StreamLink& link, WakeSignal& wake,
+                 const SendPolicyConfig& policy, int write_timeout_ms,
+                 std::uint32_t latency_bound_us = 100'000)
       : commands_(commands),
         link_(link),
-        stale_after_ns_(stale_after_ns),
-        write_timeout_ms_(write_timeout_ms) {}
+        wake_(wake),
+        policy_(policy),
+        write_timeout_ms_(write_timeout_ms),
+        latency_(latency_bound_us) {}
 
-  // One writer period at now_ns: take the newest command, send it if it is fresh and valid.
-  // Returns what was sent ("" when nothing), for tests and logs.
-  std::string_view step_blocking(std::int64_t now_ns) {
-    TimedActuatorCommand c;
+  // One decision at now_ns: drain the ring, send if the policy says so. Returns the bytes
+  // sent ("" when nothing), for tests and logs. Sets *next_wake_ns when given.
+  std::string_view step_blocking(std::int64_t now_ns, std::int64_t* next_wake_ns = nullptr) {
+    msg::ActuatorCommand c{};
     while (commands_.try_pop(c)) {
-      latest_ = c;
-      have_ = true;
+      policy_.on_command(c);
+      ++counters_.commands_seen;
     }
-    if (!have_ || now_ns - latest_.issued_ns > stale_after_ns_) {
-      ++counters_.stale_cycles;
+    const SendDecision d = policy_.decide(now_ns);
+    if (next_wake_ns != nullptr) *next_wake_ns = d.next_wake_ns;
+    if (!d.send) {
+      if (d.stale) ++counters_.stale_cycles;
       return {};
     }
-    const lowlevel::EncodeResult r = lowlevel::encode_frame(latest_.command, frame_);
+    const lowlevel::EncodeResult r = lowlevel::encode_frame(d.command, frame_);
     if (!r.ok()) {
       ++counters_.rejected;
-      have_ = false;  // never retry a command the encoder refused
+      policy_.on_rejected();
       return {};
     }
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(frame_.data());
@@ -65,34 +81,42 @@ class LowLevelWriter {
       return {};
     }
     ++counters_.frames_sent;
+    if (d.first_send) record_latency(d.source, rt::monotonic_now_ns());
     return {frame_.data(), r.size};
   }
 
-  // The writer thread's body: one step at every absolute period boundary (the original host
-  // sent every 50 ms) until the flag is raised. Counters are the thread's: read them after it
-  // has been joined.
-  void run_blocking(std::int64_t period_ns, const std::atomic<bool>& stop_requested) {
-    std::int64_t release = rt::monotonic_now_ns();
+  // The thread's body until the flag is raised: decide, then sleep until the loop's next
+  // wake-up or the policy's next deadline, whichever comes first. Counters and latencies are
+  // the thread's: read them after it has been joined.
+  void run_blocking(const std::atomic<bool>& stop_requested) {
     while (!stop_requested.load(std::memory_order_relaxed)) {
-      (void)step_blocking(rt::monotonic_now_ns());
-      release += period_ns;
-      const std::int64_t now = rt::monotonic_now_ns();
-      if (release < now) release = now;  // a late writer skips ahead, it does not burst
-      rt::sleep_until_ns_blocking(release);
+      const std::uint32_t seen = wake_.sequence();
+      std::int64_t next_wake_ns = 0;
+      (void)step_blocking(rt::monotonic_now_ns(), &next_wake_ns);
+      // Bounded, so a stop request is seen within 100 ms even with no command at all.
+      const std::int64_t cap = rt::monotonic_now_ns() + 100'000'000;
+      (void)wake_.wait_until_blocking(seen, next_wake_ns < cap ? next_wake_ns : cap);
     }
   }
 
   [[nodiscard]] const LowLevelWriterCounters& counters() const noexcept { return counters_; }
+  [[nodiscard]] const WriterLatency& latency() const noexcept { return latency_; }
 
  private:
+  void record_latency(const msg::ActuatorCommand& c, std::int64_t written_ns) noexcept {
+    if (c.release_ns > 0) latency_.release_to_write.record_ns(written_ns - c.release_ns);
+    if (c.imu_read_ns > 0) latency_.imu_to_write.record_ns(written_ns - c.imu_read_ns);
+    if (c.gps_read_ns > 0) latency_.gps_to_write.record_ns(written_ns - c.gps_read_ns);
+  }
+
   Ring& commands_;
   StreamLink& link_;
-  std::int64_t stale_after_ns_;
+  WakeSignal& wake_;
+  LowLevelSendPolicy policy_;
   int write_timeout_ms_;
-  TimedActuatorCommand latest_;
-  bool have_ = false;
   std::array<char, lowlevel::kMaxFrameBytes> frame_{};
   LowLevelWriterCounters counters_;
+  WriterLatency latency_;
 };
 
 }  // namespace fsae::drivers

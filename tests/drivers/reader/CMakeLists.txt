@@ -6,6 +6,6 @@ fsae_test(reader_integration_tests
   LABELS integration)
 
 fsae_test(reader_tests
-  SOURCES reader_params_test.cpp
+  SOURCES reader_params_test.cpp lowlevel_send_policy_test.cpp
   DEPS fsae::fsae_drivers
   LABELS unit)

@@ -13,6 +13,7 @@
 #include "drivers/lowlevel/lowlevel_parser.hpp"
 #include "drivers/reader/device_reader.hpp"
 #include "drivers/reader/lowlevel_writer.hpp"
+#include "drivers/reader/wake_signal.hpp"
 #include "drivers/reader/reader_params.hpp"
 #include "drivers/reader/reader_thread.hpp"
 #include "drivers/transport/serial_port.hpp"
@@ -100,57 +101,76 @@ TEST(ReaderLowLevel, TeesEveryByteToACapture) {
   std::filesystem::remove(path);
 }
 
-TEST(ReaderLowLevelWriter, SendsFreshCommandsOnlyAndNeverAnInvalidOne) {
+msg::ActuatorCommand command(std::int64_t issued_ns, int steer, int throttle, int brake) {
+  msg::ActuatorCommand c{};
+  c.version = msg::ActuatorCommand::kVersion;
+  c.issued_ns = issued_ns;
+  c.release_ns = issued_ns;
+  c.steer_cmd = static_cast<std::int16_t>(steer);
+  c.throttle_cmd = static_cast<std::uint8_t>(throttle);
+  c.brake_cmd = static_cast<std::uint8_t>(brake);
+  return c;
+}
+
+TEST(ReaderLowLevelWriter, SendsNewCommandsAtOnceRepeatsWhileFreshNeverAnInvalidOne) {
   Arduino arduino;
   StreamLink link = serial_link(arduino.tty);
   ASSERT_TRUE(link.open_blocking());
-  ipc::SpscRing<TimedActuatorCommand, 8> commands;
+  ipc::SpscRing<msg::ActuatorCommand, 8> commands;
+  WakeSignal wake;
   constexpr std::int64_t kStale = 200 * kMs;  // written here independently of any config
-  LowLevelWriter<8> writer(commands, link, kStale, 100);
+  constexpr std::int64_t kResend = 50 * kMs;
+  LowLevelWriter<8> writer(commands, link, wake, {kStale, kResend}, 100);
 
   EXPECT_EQ(writer.step_blocking(1000 * kMs), "") << "nothing sent before the first command";
-  ASSERT_TRUE(commands.try_push({1000 * kMs, {-10, 50, 0}}));
-  ASSERT_TRUE(commands.try_push({1010 * kMs, {-12, 60, 0}}));  // the newest wins
-  EXPECT_EQ(writer.step_blocking(1050 * kMs), "S-12\nB0\nA60\n");
+  ASSERT_TRUE(commands.try_push(command(1000 * kMs, -10, 50, 0)));
+  ASSERT_TRUE(commands.try_push(command(1010 * kMs, -12, 60, 0)));  // the newest wins
+  EXPECT_EQ(writer.step_blocking(1011 * kMs), "S-12\nB0\nA60\n");
   EXPECT_EQ(arduino.heard(), "S-12\nB0\nA60\n");
-  // Re-sent while fresh, up to the stale limit exactly...
+  EXPECT_EQ(writer.step_blocking(1012 * kMs), "") << "no repeat before the resend period";
+  // Repeated while fresh, up to the stale limit exactly...
   EXPECT_EQ(writer.step_blocking(1010 * kMs + kStale), "S-12\nB0\nA60\n");
   // ...and not one nanosecond after: the firmware's own timeout must then brake the car.
   EXPECT_EQ(writer.step_blocking(1010 * kMs + kStale + 1), "");
   EXPECT_EQ(writer.counters().stale_cycles, 2U);
 
-  ASSERT_TRUE(commands.try_push({2000 * kMs, {500, 0, 0}}));  // steer out of range
+  ASSERT_TRUE(commands.try_push(command(2000 * kMs, 500, 0, 0)));  // steer out of range (int16)
   EXPECT_EQ(writer.step_blocking(2001 * kMs), "");
   EXPECT_EQ(writer.counters().rejected, 1U);
-  EXPECT_EQ(writer.step_blocking(2002 * kMs), "") << "a refused command is not retried";
+  EXPECT_EQ(writer.step_blocking(2100 * kMs), "") << "a refused command is not retried";
   EXPECT_EQ(writer.counters().frames_sent, 2U);
+  EXPECT_EQ(writer.latency().release_to_write.count(), 1U) << "a repeat is not a new latency";
 }
 
-TEST(ReaderLowLevelWriter, WriterThreadSendsWhileTheLoopProducesAndFallsSilentWhenItStops) {
+TEST(ReaderLowLevelWriter, WriterThreadWakesOnEachCommandAndFallsSilentWhenTheLoopStops) {
   Arduino arduino;
   StreamLink link = serial_link(arduino.tty);
   ASSERT_TRUE(link.open_blocking());
-  ipc::SpscRing<TimedActuatorCommand, 8> commands;
-  LowLevelWriter<8> writer(commands, link, 100 * kMs, 100);
+  ipc::SpscRing<msg::ActuatorCommand, 8> commands;
+  WakeSignal wake;
+  // A resend period far longer than the loop's: every frame heard is a woken send.
+  LowLevelWriter<8> writer(commands, link, wake, {100 * kMs, 10'000 * kMs}, 100);
   {
     ReaderThread thread(
         "lowlevel-writer",
         reader_thread_config(reader_section().defaults(), ReaderDevice::lowlevel, false),
         256 * 1024, [] { return std::string(); },
-        [&](const std::atomic<bool>& stop) { writer.run_blocking(20 * kMs, stop); });
+        [&](const std::atomic<bool>& stop) { writer.run_blocking(stop); });
     ASSERT_EQ(thread.wait_started_blocking(5000), std::optional<std::string>(""));
     // The loop (this thread) issues a command every 10 ms for 0.3 s, then dies.
     for (int i = 0; i < 30; ++i) {
-      (void)commands.try_push({rt::monotonic_now_ns(), {-5, 40, 0}});
+      (void)commands.try_push(command(rt::monotonic_now_ns(), -5, 40 + i, 0));
+      wake.notify_rt();
       usleep(10'000);
     }
-    std::string heard = arduino.heard(150);  // the last fresh command has gone stale by now
-    EXPECT_NE(heard.find("S-5\nB0\nA40\n"), std::string::npos) << heard;
+    std::string heard = arduino.heard(150);
+    EXPECT_NE(heard.find("S-5\nB0\nA69\n"), std::string::npos) << "the last command: " << heard;
     EXPECT_EQ(arduino.heard(300), "") << "a stale command must not be replayed";
   }
-  EXPECT_GE(writer.counters().frames_sent, 5U);
-  EXPECT_GE(writer.counters().stale_cycles, 10U);
+  // Woken sends, not a period: with a 10 s resend period only wake-ups can explain these.
+  EXPECT_GE(writer.counters().frames_sent, 20U);
   EXPECT_EQ(writer.counters().write_failures, 0U);
+  EXPECT_EQ(writer.latency().release_to_write.count(), writer.counters().frames_sent);
 }
 
 }  // namespace
