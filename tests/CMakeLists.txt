@@ -29,3 +29,5 @@ if(NOT FSAE_TSAN)
   add_subdirectory(estimation)
   add_subdirectory(control)
 endif()
+# fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
+add_subdirectory(car_app)
