@@ -1,8 +1,10 @@
+# car/app: fsae-control, the process's I/O shell around the control cycle: device threads and
+# rings, the RT loop, the control and safety segments, the map and saver threads, `ctl`.
 fsae_library(fsae_car_app
-  SOURCES loop_only_job.cpp loop_only_params.cpp safety_link_params.cpp device_endpoints.cpp
-    ctl_words.cpp
+  SOURCES loop_only_job.cpp loop_only_params.cpp safety_link_params.cpp app_params.cpp
+    device_endpoints.cpp device_threads.cpp safety_watch.cpp ctl_words.cpp
   DEPS fsae::fsae_rt fsae::fsae_ipc fsae::fsae_msg_segments fsae::fsae_config fsae::fsae_drivers
-    nlohmann_json::nlohmann_json)
+    fsae::fsae_control fsae::fsae_car_cycle nlohmann_json::nlohmann_json)
 
 fsae_executable(fsae-control
   SOURCES fsae_control_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>

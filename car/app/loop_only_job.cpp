@@ -3,8 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "rt/alloc_guard.hpp"
-#include "rt/rt_thread.hpp"
 
 namespace fsae::car {
 namespace {
@@ -30,10 +28,7 @@ void spin_for(std::int64_t wake_ns, std::int64_t load_ns) noexcept {
 
 }  // namespace
 
-LoopOnlyJob::LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job)
-    : loop_(loop),
-      job_(job),
-      accounting_(rt::period_ns(loop), static_cast<std::uint32_t>(loop.histogram_bound_us)) {
+void check_loop_stack(const rt::LoopParams& loop) {
   // RtThread needs 64 KiB of headroom above the prefault; say it in config terms here.
   if (loop.prefault_stack_kib + 64 > loop.stack_kib) {
     throw std::invalid_argument(
@@ -42,80 +37,28 @@ LoopOnlyJob::LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job)
   }
 }
 
-LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
-                                         ControlHeartbeatWriter* heartbeat) {
-  LoopOnlyResult result;
-  result.rate_hz = loop_.rate_hz;
-  const rt::RtThreadConfig thread_config = rt::to_thread_config(loop_);
-
-  result.setup = rt::setup_process_memory(thread_config);
-  rt::CpuDmaLatencyHold dma_latency;
-  if (thread_config.hold_cpu_dma_latency) {
-    result.setup.steps.push_back(dma_latency.acquire(0));
-  }
-
-  const std::int64_t period = accounting_.period_ns();
-  const auto max_cycles = static_cast<std::int64_t>(std::llround(job_.duration_s * loop_.rate_hz));
-  const auto warmup_cycles =
-      static_cast<std::int64_t>(std::llround(loop_.warmup_s * loop_.rate_hz));
-  const auto load_ns = static_cast<std::int64_t>(std::llround(job_.synthetic_load_us * 1000.0));
-  const auto stack_bytes = static_cast<std::size_t>(loop_.stack_kib) * 1024U;
-  const bool process_ok = result.setup.all_ok();
-  bool refused = false;
-
-  accounting_.reset();
-  rt::RtThread thread("fsae-loop", thread_config, stack_bytes, [&](const rt::RtSetupReport& r) {
-    result.setup.steps.insert(result.setup.steps.end(), r.steps.begin(), r.steps.end());
-    if (thread_config.require_rt && !(process_ok && r.all_ok())) {
-      refused = true;
-      return;
-    }
-    rt::HeapCalls heap_at_warmup;
-    rt::PageFaults faults_at_warmup;
-    bool warm = false;
-    std::int64_t logged_misses = 0;
-    auto work = [&](const rt::CycleContext& cycle) {
-      if (!warm && cycle.cycle >= warmup_cycles) {
-        heap_at_warmup = rt::thread_heap_calls();
-        faults_at_warmup = rt::thread_page_faults();
-        warm = true;
-      }
-      spin_for(cycle.wake_ns, load_ns);
-      if (heartbeat != nullptr) {
-        const std::int64_t now_ns = rt::monotonic_now_ns();
-        heartbeat->beat_rt(now_ns, now_ns - cycle.wake_ns);
-      }
-      const std::int64_t misses = accounting_.counters().deadline_misses;
-      if (misses != logged_misses) {
-        (void)log.try_log(rt::LogLevel::kWarn, "deadline miss #{}: cycle {} overran its period",
-                          misses, cycle.cycle - 1);
-        logged_misses = misses;
-      }
-    };
-    rt::run_periodic_blocking(accounting_, rt::monotonic_now_ns() + period, max_cycles,
-                              stop_requested, work);
-    if (warm) {
-      result.warmup_completed = true;
-      result.heap_calls_after_warmup =
-          static_cast<std::int64_t>((rt::thread_heap_calls() - heap_at_warmup).total());
-      result.page_faults_after_warmup =
-          static_cast<std::int64_t>((rt::thread_page_faults() - faults_at_warmup).total());
-    }
-  });
-  thread.join();
-
-  if (refused) {
-    throw std::runtime_error("real-time set-up failed and loop.require_rt is set: " +
-                             result.setup.failures());
-  }
-  result.wake_latency = accounting_.wake_latency().summary();
-  result.compute = accounting_.compute_time().summary();
-  result.counters = accounting_.counters();
-  result.heap_counting_active = rt::alloc_counting_active();
-  return result;
+LoopOnlyJob::LoopOnlyJob(const rt::LoopParams& loop, const LoopOnlyParams& job)
+    : loop_(loop),
+      job_(job),
+      accounting_(rt::period_ns(loop), static_cast<std::uint32_t>(loop.histogram_bound_us)) {
+  check_loop_stack(loop);
 }
 
-nlohmann::ordered_json to_report_json(const LoopOnlyResult& r) {
+LoopOnlyResult LoopOnlyJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
+                                         ControlHeartbeatWriter* heartbeat) {
+  const auto max_cycles = static_cast<std::int64_t>(std::llround(job_.duration_s * loop_.rate_hz));
+  const auto load_ns = static_cast<std::int64_t>(std::llround(job_.synthetic_load_us * 1000.0));
+  return run_rt_loop_blocking(loop_, accounting_, max_cycles, stop_requested, log,
+                              [&](const rt::CycleContext& cycle) {
+                                spin_for(cycle.wake_ns, load_ns);
+                                if (heartbeat != nullptr) {
+                                  const std::int64_t now_ns = rt::monotonic_now_ns();
+                                  heartbeat->beat_rt(now_ns, now_ns - cycle.wake_ns);
+                                }
+                              });
+}
+
+nlohmann::ordered_json to_report_json(const LoopResult& r) {
   nlohmann::ordered_json steps = nlohmann::ordered_json::array();
   for (const auto& s : r.setup.steps) {
     steps.push_back({{"step", s.step}, {"result", result_name(s.result)}, {"detail", s.detail}});

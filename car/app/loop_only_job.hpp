@@ -11,6 +11,7 @@
 #include <string>
 
 #include "car/app/loop_only_params.hpp"
+#include "car/app/rt_loop.hpp"
 #include "rt/latency_histogram.hpp"
 #include "rt/loop_params.hpp"
 #include "rt/periodic_loop.hpp"
@@ -20,17 +21,7 @@
 
 namespace fsae::car {
 
-struct LoopOnlyResult {
-  double rate_hz = 0;
-  rt::LatencySummary wake_latency;
-  rt::LatencySummary compute;
-  rt::LoopCounters counters;
-  std::int64_t heap_calls_after_warmup = 0;
-  std::int64_t page_faults_after_warmup = 0;
-  bool heap_counting_active = false;
-  bool warmup_completed = false;  // false when the run ended before warm-up did
-  rt::RtSetupReport setup;
-};
+using LoopOnlyResult = LoopResult;
 
 class LoopOnlyJob {
  public:
@@ -55,6 +46,6 @@ class LoopOnlyJob {
 
 // The report of the schema: rate, cycles, wake latency and compute percentiles in µs,
 // deadline misses, overruns, heap calls and page faults after warm-up; plus the set-up steps.
-nlohmann::ordered_json to_report_json(const LoopOnlyResult& result);
+nlohmann::ordered_json to_report_json(const LoopResult& result);
 
 }  // namespace fsae::car

@@ -88,9 +88,16 @@ class LowLevelWriter {
   // The thread's body until the flag is raised: decide, then sleep until the loop's next
   // wake-up or the policy's next deadline, whichever comes first. Counters and latencies are
   // the thread's: read them after it has been joined.
+  // A lost port is reopened at most every kReopenGapNs (the reader's own link reopens too).
   void run_blocking(const std::atomic<bool>& stop_requested) {
+    constexpr std::int64_t kReopenGapNs = 200'000'000;
+    std::int64_t next_reopen_ns = 0;
     while (!stop_requested.load(std::memory_order_relaxed)) {
       const std::uint32_t seen = wake_.sequence();
+      if (link_.state() != LinkState::kOpen && rt::monotonic_now_ns() >= next_reopen_ns) {
+        (void)link_.open_blocking();
+        next_reopen_ns = rt::monotonic_now_ns() + kReopenGapNs;
+      }
       std::int64_t next_wake_ns = 0;
       (void)step_blocking(rt::monotonic_now_ns(), &next_wake_ns);
       // Bounded, so a stop request is seen within 100 ms even with no command at all.
