@@ -2,7 +2,8 @@
 # rings, the RT loop, the control and safety segments, the map and saver threads, `ctl`.
 fsae_library(fsae_car_app
   SOURCES loop_only_job.cpp loop_only_params.cpp safety_link_params.cpp app_params.cpp
-    device_endpoints.cpp device_threads.cpp safety_watch.cpp ctl_words.cpp
+    device_endpoints.cpp device_threads.cpp safety_watch.cpp ctl_words.cpp ctl_tool.cpp
+    control_job.cpp control_report.cpp
   DEPS fsae::fsae_rt fsae::fsae_ipc fsae::fsae_msg_segments fsae::fsae_config fsae::fsae_drivers
     fsae::fsae_control fsae::fsae_car_cycle nlohmann_json::nlohmann_json)
 

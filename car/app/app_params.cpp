@@ -19,6 +19,8 @@ const config::Section<AppParams>& app_section() {
                        "Longest wait for each device's start-up before the run is refused"),
           config::real("watchdog_poll_s", &P::watchdog_poll_s, "s", 0.01, 5.0, 0.1,
                        "How often the watchdog segment is checked for a restarted watchdog"),
+          config::real("duration_s", &P::duration_s, "s", 0.0, 1e7, 0.0,
+                       "Stop after this long (0: run until SIGINT or SIGTERM)"),
       }};
   return section;
 }

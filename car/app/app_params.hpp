@@ -14,6 +14,7 @@ struct AppParams {
   double writer_stale_after_s;
   double startup_timeout_s;
   double watchdog_poll_s;
+  double duration_s;
 };
 
 const config::Section<AppParams>& app_section();
