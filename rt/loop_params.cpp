@@ -7,8 +7,13 @@ const config::Section<LoopParams>& loop_section() {
   static const config::Section<P> section{
       "loop",
       {
+          // 100 Hz for fsae-control's whole job: the Xsens streams at 100 Hz, so each cycle
+          // consumes exactly one fresh IMU sample (faster cycles would find none, slower ones
+          // would delay each command by up to two); 10 ms leaves the cycle's 1 ms compute target
+          // (10 %) room for a lidar scan, and 100 command frames/s (14 B each) fill only 12 % of
+          // the board's 115200-baud link. GPS (5-10 Hz) and lidar (12.5-50 Hz) arrive slower.
           config::real("rate_hz", &P::rate_hz, "Hz", 1.0, 10000.0, 100.0,
-                       "Release rate of the fixed-rate loop"),
+                       "Release rate of the loop; 100 = one cycle per 100 Hz IMU sample"),
           // 80 leaves room above for the watchdog (design.md §2) and below for reader threads.
           config::integer("fifo_priority", &P::fifo_priority, "", 0, 98, 80,
                           "SCHED_FIFO priority of the loop thread (0 = SCHED_OTHER)"),

@@ -7,3 +7,12 @@ if(NOT FSAE_TSAN)
     DEPS fsae::fsae_car_app
     LABELS unit)
 endif()
+
+fsae_test(car_app_process_tests
+  SOURCES car_process_test.cpp
+  DEPS fsae::fsae_watchdog_io nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 300)
+target_compile_definitions(car_app_process_tests PRIVATE
+  FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>" FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
+add_dependencies(car_app_process_tests fsae-control fsae-sim)

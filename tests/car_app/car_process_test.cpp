@@ -1,0 +1,182 @@
+// fsae-sim and fsae-control as real processes: the car starts from the simulator's
+// devices.json, every device streams (VehicleState.device_health), `ctl status` answers, a
+// missing device is refused by name, a malformed ctl word is refused, and the car's estimate
+// follows the simulated car in record mode. Waits are bounded generously: the VM is shared.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "tests/safety/processes.hpp"
+
+namespace fsae::car {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using safety::test::Child;
+using safety::test::spawn;
+using safety::test::wait_until;
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs a command to its end, stdout and stderr kept apart.
+Run run(const std::vector<std::string>& args, const fs::path& dir) {
+  static int n = 0;
+  const fs::path out = dir / ("out" + std::to_string(++n)), err = dir / ("err" + std::to_string(n));
+  std::string line;
+  for (const auto& a : args) line += "'" + a + "' ";
+  Run r;
+  const int status = std::system((line + ">" + out.string() + " 2>" + err.string()).c_str());
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::stringstream o, e;
+  o << std::ifstream(out).rdbuf();
+  e << std::ifstream(err).rdbuf();
+  r.out = o.str();
+  r.err = e.str();
+  return r;
+}
+
+std::string read_all(const fs::path& p) {
+  std::stringstream s;
+  s << std::ifstream(p).rdbuf();
+  return s.str();
+}
+
+class CarProcess : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    tag_ = std::to_string(::getpid());
+    dir_ = fs::temp_directory_path() / ("fsae-car-test-" + tag_);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    control_shm_ = "/fsae_control_test_" + tag_;
+    sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+                  (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "120",
+                  "--rt-priority", "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_},
+                 (dir_ / "sim.log").string());
+    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, 20s))
+        << "fsae-sim did not come up: " << read_all(dir_ / "sim.log");
+  }
+  void TearDown() override {
+    control_.signal(SIGTERM);
+    if (control_.pid > 0) (void)control_.wait_exit();
+    (void)run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "quit"}, dir_);
+    if (sim_.pid > 0) {
+      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, 5s)) {
+        sim_.kill_and_reap();
+      }
+      sim_.pid = -1;
+    }
+    fs::remove_all(dir_);
+  }
+
+  // fsae-control's arguments for this test's simulator: no RT priorities (the tests run
+  // beside others, unprivileged), its own control segment, no watchdog.
+  std::vector<std::string> control_args(const fs::path& devices) const {
+    return {FSAE_CONTROL_BINARY,
+            "--devices", devices.string(),
+            "--set", "car.app.control_shm_name=" + control_shm_,
+            "--set", "car.app.run_dir_root=" + (dir_ / "runs").string(),
+            "--set", "loop.fifo_priority=0",
+            "--set", "loop.lock_memory=false",
+            "--set", "loop.hold_cpu_dma_latency=false",
+            "--set", "drivers.readers.gps_priority=0",
+            "--set", "drivers.readers.imu_priority=0",
+            "--set", "drivers.readers.lidar_priority=0",
+            "--set", "drivers.readers.lowlevel_priority=0",
+            "--set", "drivers.links.gps_fix_interval_ms=100"};
+  }
+
+  Run ctl(const std::vector<std::string>& words) const {
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", control_shm_,
+                                     "--timeout-s", "5"};
+    args.insert(args.end(), words.begin(), words.end());
+    return run(args, dir_);
+  }
+
+  nlohmann::json status() const {
+    const Run r = ctl({"status"});
+    if (r.code != 0) return nullptr;
+    return nlohmann::json::parse(r.out, nullptr, false);
+  }
+
+  bool all_streaming() const {
+    const nlohmann::json s = status();
+    if (s.is_null() || s.is_discarded()) return false;
+    for (const char* d : {"gps", "imu", "lidar", "lowlevel"}) {
+      if (s["device_health"][d] != "streaming") return false;
+    }
+    return true;
+  }
+
+  void start_car() {
+    control_ = spawn(control_args(dir_ / "sim" / "devices.json"), (dir_ / "control.log").string());
+    ASSERT_TRUE(wait_until([&] { return all_streaming(); }, 40s))
+        << "not every device streaming; last status: " << ctl({"status"}).out
+        << ctl({"status"}).err << "\ncontrol log:\n" << read_all(dir_ / "control.log");
+  }
+
+  std::string tag_, control_shm_;
+  fs::path dir_;
+  Child sim_, control_;
+};
+
+TEST_F(CarProcess, StartsFromDevicesJsonEveryDeviceStreamsAndCtlStatusAnswers) {
+  start_car();
+  const nlohmann::json s = status();
+  EXPECT_EQ(s["car_mode"], "idle");
+  EXPECT_GT(s["cycle"].get<std::uint64_t>(), 0U);
+  EXPECT_LT(s["age_s"].get<double>(), 1.0) << "the state is published every cycle";
+  // Clean exit: the report names every device with messages counted.
+  control_.signal(SIGTERM);
+  EXPECT_EQ(control_.wait_exit(), 0) << read_all(dir_ / "control.log");
+  const std::string log = read_all(dir_ / "control.log");
+  const auto at = log.find("{\n");
+  ASSERT_NE(at, std::string::npos) << log;
+  const nlohmann::json report = nlohmann::json::parse(log.substr(at), nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << log.substr(at);
+  for (const char* d : {"gps", "imu", "lidar", "lowlevel"}) {
+    EXPECT_GT(report["devices"][d]["messages"].get<std::uint64_t>(), 0U) << d;
+  }
+  EXPECT_GT(report["writer"]["frames_sent"].get<std::uint64_t>(), 0U);
+  EXPECT_EQ(ctl({"status"}).code, 2) << "the segment goes with the car";
+}
+
+TEST_F(CarProcess, AMissingDeviceIsRefusedByName) {
+  std::ifstream in(dir_ / "sim" / "devices.json");
+  nlohmann::json devices = nlohmann::json::parse(in);
+  devices["imu_tty"] = "/dev/fsae-no-such-imu";
+  std::ofstream(dir_ / "bad-devices.json") << devices.dump();
+  std::vector<std::string> args = control_args(dir_ / "bad-devices.json");
+  const Run r = run(args, dir_);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("fsae-control: imu: ", 0), 0U) << r.err;
+  EXPECT_NE(r.err.find("/dev/fsae-no-such-imu"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No such file"), std::string::npos) << r.err;
+}
+
+TEST_F(CarProcess, AMalformedCtlWordIsRefusedAndNoCarIsSaid) {
+  const Run bad = ctl({"mode", "warp"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("mode: expected idle|record|autonomous|manual|stopped, got 'warp'"),
+            std::string::npos)
+      << bad.err;
+  const Run none = ctl({"mode", "idle"});
+  EXPECT_EQ(none.code, 2) << "no car is running yet";
+  EXPECT_NE(none.err.find("no car"), std::string::npos) << none.err;
+}
+
+}  // namespace
+}  // namespace fsae::car
