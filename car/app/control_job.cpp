@@ -207,11 +207,10 @@ std::string ControlJob::start_blocking() {
         std::chrono::milliseconds(std::llround(s.safety_link.attach_wait_s * 1e3)));
     if (!error.empty()) return error;
     m.watch->start();
-  } else {
-    m.warn("no watchdog segment (safety_link.shm_name is empty): the car stays braked");
   }
   if (std::string e = m.devices.open_or_refuse_blocking(); !e.empty()) return e;
   if (std::string e = m.devices.start_blocking(); !e.empty()) return e;
+  if (!m.watch) m.warn("no watchdog segment (safety_link.shm_name is empty): the car stays braked");
   m.map_thread = std::thread([&m] { m.helper_loop(m.map_wake, [&m] { m.serve_maps(); }); });
   m.saver_thread =
       std::thread([&m] { m.helper_loop(m.saver_wake, [&m] { m.save_recording(); }); });

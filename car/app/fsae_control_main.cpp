@@ -1,7 +1,9 @@
-// fsae-control: the real-time control process. For now it runs the loop machinery alone
-// (--loop-only), which measures wake-up jitter and deadline misses and, given the watchdog's
-// segment (--safety-shm), writes the control heartbeat the watchdog supervises. Sensors,
-// fusion and control are not wired into the process yet (the benchmarks wire them in-process).
+// fsae-control: the real-time control process of the car.
+//   fsae-control [--devices DIR/devices.json] [--config F] [--set K=V]...   the whole job
+//   fsae-control --loop-only ...          the loop machinery alone (jitter measurement)
+//   fsae-control ctl [--shm NAME] [--timeout-s S] WORDS...   one operator command
+// The whole job runs the device threads, the RT loop around ControlCycle, the control and
+// safety segments and the map and saver threads (control_job.hpp).
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -16,10 +18,14 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
-#include "config/cli.hpp"
+#include "car/app/app_params.hpp"
+#include "car/app/control_job.hpp"
+#include "car/app/ctl_tool.hpp"
 #include "car/app/loop_only_job.hpp"
 #include "car/app/safety_link_params.hpp"
+#include "config/cli.hpp"
 #include "rt/histogram_file.hpp"
 #include "rt/rt_log_drain.hpp"
 
@@ -43,23 +49,76 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   std::filesystem::rename(tmp, path);
 }
 
+// `ctl [--shm NAME] [--timeout-s S] WORDS...`, parsed by hand: the words themselves may carry
+// options (`mode autonomous --laps 3`) that are the command's, not the tool's.
+int run_ctl(int argc, char** argv) {
+  fsae::car::CtlOptions options;
+  std::vector<std::string> words;
+  int i = 2;
+  for (; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--shm") {
+      options.control_shm_name = argv[i + 1];
+    } else if (flag == "--timeout-s") {
+      char* end = nullptr;
+      options.reply_timeout_s = std::strtod(argv[i + 1], &end);
+      if (*end != '\0' || !(options.reply_timeout_s > 0 && options.reply_timeout_s <= 60)) {
+        std::fprintf(stderr, "fsae-control ctl: --timeout-s must be in (0, 60] s, got '%s'\n",
+                     argv[i + 1]);
+        return 2;
+      }
+    } else {
+      break;
+    }
+  }
+  for (; i < argc; ++i) words.emplace_back(argv[i]);
+  return fsae::car::run_ctl_blocking(options, words, std::cout, std::cerr);
+}
+
+struct Reports {
+  std::string report_json, histogram_file;
+};
+
+void finish(const nlohmann::ordered_json& report, const Reports& out,
+            const fsae::rt::LatencyHistogram* wake) {
+  const std::string text = report.dump(2) + "\n";
+  if (!out.report_json.empty()) write_file_atomically(out.report_json, text);
+  if (!out.histogram_file.empty() && wake != nullptr) {
+    write_file_atomically(out.histogram_file, fsae::rt::format_histogram_file(*wake));
+  }
+  std::cout << text;
+}
+
+void warn_failed_steps(const std::shared_ptr<spdlog::logger>& logger,
+                       const fsae::rt::RtSetupReport& setup) {
+  for (const auto& step : setup.steps) {
+    if (step.result == fsae::rt::StepResult::kFailed) {
+      logger->warn("RT set-up step {} failed ({}); running without it", step.step, step.detail);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "ctl") return run_ctl(argc, argv);
   CLI::App app{"fsae-control: the real-time control process of the car"};
   fsae::config::CliOptions config_options;
   fsae::config::add_config_options(app, config_options);
   bool loop_only = false;
-  std::string rate_hz, duration_s, load_us, cpu, priority, report_json, histogram_file;
-  std::string safety_shm;
+  std::string rate_hz, duration_s, load_us, cpu, priority, safety_shm, devices_file;
+  Reports reports;
   app.add_flag("--loop-only", loop_only, "Run the loop machinery with no sensors (jitter test)");
+  app.add_option("--devices", devices_file,
+                 "fsae-sim's devices.json: device paths and the lidar port from the simulator");
   app.add_option("--rate-hz", rate_hz, "Same as --set loop.rate_hz=R");
-  app.add_option("--duration-s", duration_s, "Same as --set loop_only.duration_s=D");
+  app.add_option("--duration-s", duration_s,
+                 "Same as --set loop_only.duration_s=D (--loop-only) or car.app.duration_s=D");
   app.add_option("--load-us", load_us, "Same as --set loop_only.synthetic_load_us=L");
   app.add_option("--cpu", cpu, "Same as --set loop.cpu=N");
   app.add_option("--priority", priority, "Same as --set loop.fifo_priority=P");
-  app.add_option("--report-json", report_json, "Write the loop report here");
-  app.add_option("--histogram-file", histogram_file,
+  app.add_option("--report-json", reports.report_json, "Write the loop report here");
+  app.add_option("--histogram-file", reports.histogram_file,
                  "Write the wake-up latency histogram here (cyclictest --histfile layout)");
   app.add_option("--safety-shm", safety_shm, "Same as --set safety_link.shm_name=NAME");
   CLI11_PARSE(app, argc, argv);
@@ -67,31 +126,47 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("fsae-control");
   fsae::config::Loader loader;
   fsae::rt::LoopParams loop{};
-  fsae::car::LoopOnlyParams job{};
-  fsae::car::SafetyLinkParams safety_link{};
+  fsae::car::LoopOnlyParams loop_job{};
+  fsae::car::JobSettings job{};
   loader.bind(fsae::rt::loop_section(), loop);
-  loader.bind(fsae::car::loop_only_section(), job);
-  loader.bind(fsae::car::safety_link_section(), safety_link);
+  loader.bind(fsae::car::loop_only_section(), loop_job);
+  loader.bind(fsae::car::safety_link_section(), job.safety_link);
+  if (!loop_only) {
+    // Every section the whole job uses, the cycle's included, so --print-config shows them.
+    loader.bind(fsae::car::app_section(), job.app);
+    loader.bind(fsae::drivers::reader_section(), job.devices.readers);
+    loader.bind(fsae::drivers::link_section(), job.devices.links);
+    loader.bind(fsae::drivers::nmea::nmea_section(), job.devices.nmea);
+    loader.bind(fsae::drivers::xsens::xsens_params(), job.devices.xsens);
+    loader.bind(fsae::drivers::ibeo::ibeo_section(), job.devices.ibeo);
+    loader.bind(fsae::drivers::lowlevel::lowlevel_section(), job.devices.lowlevel);
+    fsae::car::bind_cycle_config(loader, job.cycle);
+  }
   // The shortcut flags are overrides like --set, applied after it, with the same checks.
   const auto shortcut = [&](const std::string& key, const std::string& value) {
     if (!value.empty()) config_options.overrides.push_back(key + "=" + value);
   };
   shortcut("loop.rate_hz", rate_hz);
-  shortcut("loop_only.duration_s", duration_s);
+  shortcut(loop_only ? "loop_only.duration_s" : "car.app.duration_s", duration_s);
   shortcut("loop_only.synthetic_load_us", load_us);
   shortcut("loop.cpu", cpu);
   shortcut("loop.fifo_priority", priority);
   shortcut("safety_link.shm_name", safety_shm);
   try {
     if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
+    job.loop = loop;
+    job.devices.endpoints = fsae::car::endpoints_from_config(
+        job.devices.links, job.devices.lowlevel, job.devices.ibeo);
+    if (!devices_file.empty()) {
+      std::ifstream in(devices_file);
+      if (!in) throw std::runtime_error(devices_file + ": cannot read (is fsae-sim running?)");
+      std::stringstream text;
+      text << in.rdbuf();
+      job.devices.endpoints =
+          fsae::car::apply_devices_json(job.devices.endpoints, text.str(), devices_file);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fsae-control: %s\n", e.what());
-    return 2;
-  }
-  if (!loop_only) {
-    std::fprintf(stderr,
-                 "fsae-control: only --loop-only is available in this version (the sensor and "
-                 "control jobs come with the drivers, estimation and control parts)\n");
     return 2;
   }
 
@@ -103,31 +178,42 @@ int main(int argc, char** argv) {
     const fsae::rt::StepStatus housekeeping = fsae::rt::keep_off_cpu(loop.cpu);
     fsae::rt::RtLog rt_log;
     fsae::rt::RtLogDrain drain(rt_log, logger);
-    fsae::car::LoopOnlyJob loop_job(loop, job);
-    std::optional<fsae::car::ControlHeartbeatWriter> heartbeat;
-    if (!safety_link.shm_name.empty()) {
-      heartbeat.emplace(safety_link.shm_name,
-                        std::chrono::milliseconds(std::llround(safety_link.attach_wait_s * 1e3)));
-      logger->info("writing the control heartbeat into {}", safety_link.shm_name);
-    }
-    logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
-                 loop.rate_hz, job.duration_s, loop.fifo_priority, loop.cpu, job.synthetic_load_us);
-    fsae::car::LoopOnlyResult result =
-        loop_job.run_blocking(rt_log, g_stop, heartbeat ? &*heartbeat : nullptr);
-    result.setup.steps.insert(result.setup.steps.begin(), housekeeping);
-    drain.stop();
-    for (const auto& step : result.setup.steps) {
-      if (step.result == fsae::rt::StepResult::kFailed) {
-        logger->warn("RT set-up step {} failed ({}); running without it", step.step, step.detail);
+    if (loop_only) {
+      fsae::car::LoopOnlyJob loop_job_runner(loop, loop_job);
+      std::optional<fsae::car::ControlHeartbeatWriter> heartbeat;
+      if (!job.safety_link.shm_name.empty()) {
+        heartbeat.emplace(job.safety_link.shm_name,
+                          std::chrono::milliseconds(std::llround(job.safety_link.attach_wait_s * 1e3)));
+        logger->info("writing the control heartbeat into {}", job.safety_link.shm_name);
       }
+      logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",
+                   loop.rate_hz, loop_job.duration_s, loop.fifo_priority, loop.cpu,
+                   loop_job.synthetic_load_us);
+      fsae::car::LoopOnlyResult result =
+          loop_job_runner.run_blocking(rt_log, g_stop, heartbeat ? &*heartbeat : nullptr);
+      result.setup.steps.insert(result.setup.steps.begin(), housekeeping);
+      drain.stop();
+      warn_failed_steps(logger, result.setup);
+      finish(fsae::car::to_report_json(result), reports, &loop_job_runner.wake_latency());
+      return 0;
     }
-    const std::string report = fsae::car::to_report_json(result).dump(2) + "\n";
-    if (!report_json.empty()) write_file_atomically(report_json, report);
-    if (!histogram_file.empty()) {
-      write_file_atomically(histogram_file,
-                            fsae::rt::format_histogram_file(loop_job.wake_latency()));
+    fsae::car::ControlJob control_job(
+        job, [&](const std::string& s) { logger->info("{}", s); },
+        [&](const std::string& s) { logger->warn("{}", s); });
+    if (const std::string refused = control_job.start_blocking(); !refused.empty()) {
+      drain.stop();
+      std::fprintf(stderr, "fsae-control: %s\n", refused.c_str());
+      return 2;
     }
-    std::cout << report;
+    logger->info("running: {} Hz, gps {}, imu {}, lidar {}:{}, lowlevel {}; state in {}",
+                 loop.rate_hz, job.devices.endpoints.gps_path, job.devices.endpoints.imu_path,
+                 job.devices.endpoints.lidar_host, job.devices.endpoints.lidar_port,
+                 job.devices.endpoints.lowlevel_path, job.app.control_shm_name);
+    fsae::car::JobResult result = control_job.run_blocking(rt_log, g_stop, job.app.duration_s);
+    result.loop.setup.steps.insert(result.loop.setup.steps.begin(), housekeeping);
+    drain.stop();
+    warn_failed_steps(logger, result.loop.setup);
+    finish(fsae::car::to_report_json(result), reports, nullptr);
   } catch (const std::exception& e) {
     logger->error("{}", e.what());
     return 1;

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,18 +27,18 @@ using safety::test::Child;
 using safety::test::spawn;
 using safety::test::wait_until;
 
-struct Run {
+struct Finished {
   int code = -1;
   std::string out, err;
 };
 
 // Runs a command to its end, stdout and stderr kept apart.
-Run run(const std::vector<std::string>& args, const fs::path& dir) {
+Finished run(const std::vector<std::string>& args, const fs::path& dir) {
   static int n = 0;
   const fs::path out = dir / ("out" + std::to_string(++n)), err = dir / ("err" + std::to_string(n));
   std::string line;
   for (const auto& a : args) line += "'" + a + "' ";
-  Run r;
+  Finished r;
   const int status = std::system((line + ">" + out.string() + " 2>" + err.string()).c_str());
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::stringstream o, e;
@@ -99,7 +100,7 @@ class CarProcess : public ::testing::Test {
             "--set", "drivers.links.gps_fix_interval_ms=100"};
   }
 
-  Run ctl(const std::vector<std::string>& words) const {
+  Finished ctl(const std::vector<std::string>& words) const {
     std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", control_shm_,
                                      "--timeout-s", "5"};
     args.insert(args.end(), words.begin(), words.end());
@@ -107,7 +108,7 @@ class CarProcess : public ::testing::Test {
   }
 
   nlohmann::json status() const {
-    const Run r = ctl({"status"});
+    const Finished r = ctl({"status"});
     if (r.code != 0) return nullptr;
     return nlohmann::json::parse(r.out, nullptr, false);
   }
@@ -160,7 +161,7 @@ TEST_F(CarProcess, AMissingDeviceIsRefusedByName) {
   devices["imu_tty"] = "/dev/fsae-no-such-imu";
   std::ofstream(dir_ / "bad-devices.json") << devices.dump();
   std::vector<std::string> args = control_args(dir_ / "bad-devices.json");
-  const Run r = run(args, dir_);
+  const Finished r = run(args, dir_);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("fsae-control: imu: ", 0), 0U) << r.err;
   EXPECT_NE(r.err.find("/dev/fsae-no-such-imu"), std::string::npos) << r.err;
@@ -168,14 +169,47 @@ TEST_F(CarProcess, AMissingDeviceIsRefusedByName) {
 }
 
 TEST_F(CarProcess, AMalformedCtlWordIsRefusedAndNoCarIsSaid) {
-  const Run bad = ctl({"mode", "warp"});
+  const Finished bad = ctl({"mode", "warp"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("mode: expected idle|record|autonomous|manual|stopped, got 'warp'"),
             std::string::npos)
       << bad.err;
-  const Run none = ctl({"mode", "idle"});
+  const Finished none = ctl({"mode", "idle"});
   EXPECT_EQ(none.code, 2) << "no car is running yet";
   EXPECT_NE(none.err.find("no car"), std::string::npos) << none.err;
+}
+
+
+TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
+  start_car();
+  const Finished record = ctl({"mode", "record"});
+  ASSERT_EQ(record.code, 0) << record.out << record.err;
+  EXPECT_EQ(record.out.rfind("accepted", 0), 0U) << record.out;
+  EXPECT_EQ(status()["car_mode"], "record");
+  const nlohmann::json before = status();
+  const double e0 = before["east_m"].get<double>(), n0 = before["north_m"].get<double>();
+  // Move the simulated car 40 m; the estimate (GPS + IMU through the real processes) follows.
+  const Finished moved = run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "teleport",
+                         std::to_string(e0 + 40.0), std::to_string(n0), "90"},
+                        dir_);
+  ASSERT_EQ(moved.code, 0) << moved.out << moved.err;
+  double moved_m = 0;
+  EXPECT_TRUE(wait_until(
+      [&] {
+        const nlohmann::json s = status();
+        if (s.is_null() || s.is_discarded()) return false;
+        moved_m = std::hypot(s["east_m"].get<double>() - e0, s["north_m"].get<double>() - n0);
+        return moved_m > 20.0;
+      },
+      60s))
+      << "the estimate moved only " << moved_m << " m";
+  const Finished idle = ctl({"mode", "idle"});
+  EXPECT_EQ(idle.code, 0) << idle.out << idle.err;
+  EXPECT_EQ(status()["car_mode"], "idle");
+  // A refusal comes back with its reason and exit 1.
+  const Finished drive = ctl({"drive", "0", "0.5", "0"});
+  EXPECT_EQ(drive.code, 1);
+  EXPECT_NE(drive.out.find("not_in_this_mode"), std::string::npos) << drive.out;
 }
 
 }  // namespace
