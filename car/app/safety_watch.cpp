@@ -77,8 +77,9 @@ void SafetyWatch::watch() {
   while (!wake_.wait_for(lock, poll_, [this] { return stop_.load(); })) {
     std::string error;
     if (try_attach(error)) {
-      log_("watchdog segment " + name_ + " replaced (a restarted watchdog): attached to the new "
-           "one; the car stays braked until it is armed again");
+      log_("watchdog segment " + name_ + " replaced (a restarted watchdog, pid " +
+           std::to_string(mappings_.back().segment().header().creator_pid) +
+           "): attached to the new one; the car stays braked until it is armed again");
       last_error.clear();
     } else if (!error.empty() && error != last_error) {
       log_("watchdog segment " + name_ + " replaced by one we cannot use: " + error);

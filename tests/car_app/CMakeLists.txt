@@ -14,5 +14,6 @@ fsae_test(car_app_process_tests
   LABELS integration
   TIMEOUT 300)
 target_compile_definitions(car_app_process_tests PRIVATE
-  FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>" FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
-add_dependencies(car_app_process_tests fsae-control fsae-sim)
+  FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>" FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>"
+  FSAE_WATCHDOG_BINARY="$<TARGET_FILE:fsae-watchdog>")
+add_dependencies(car_app_process_tests fsae-control fsae-sim fsae-watchdog)

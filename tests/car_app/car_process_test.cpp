@@ -11,11 +11,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include "ipc/shm_segment.hpp"
+#include "msg/safety_segment.hpp"
+#include "safety/watchdog/key_file.hpp"
 #include "tests/safety/processes.hpp"
 
 namespace fsae::car {
@@ -210,6 +214,83 @@ TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
   const Finished drive = ctl({"drive", "0", "0.5", "0"});
   EXPECT_EQ(drive.code, 1);
   EXPECT_NE(drive.out.find("not_in_this_mode"), std::string::npos) << drive.out;
+}
+
+TEST_F(CarProcess, LoadMapFillsTheOtherSlotEachTimeAndABadFileNeverReachesTheCar) {
+  start_car();
+  const Finished first = ctl({"load-map", "config/maps/example-loop.wyp"});
+  ASSERT_EQ(first.code, 0) << first.out << first.err;
+  EXPECT_EQ(status()["map_generation"], 1);
+  const Finished second = ctl({"load-map", "config/maps/example-legacy.wyp"});
+  ASSERT_EQ(second.code, 0) << second.out << second.err;
+  const nlohmann::json s = status();
+  EXPECT_EQ(s["map_generation"], 2);
+  const std::uint32_t legacy_waypoints = s["waypoints"];
+  std::ofstream(dir_ / "bad.wyp") << "V,2\nnot a map\n";
+  const Finished bad = ctl({"load-map", (dir_ / "bad.wyp").string()});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("load-map refused"), std::string::npos) << bad.err;
+  EXPECT_EQ(status()["map_generation"], 2) << "the previous map is kept";
+  EXPECT_EQ(status()["waypoints"], legacy_waypoints);
+}
+
+// A restarted watchdog creates a new segment; fsae-control notices it off the loop and writes
+// its heartbeat there (tried before: the old control kept writing to the replaced segment).
+TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
+  const std::string key = (dir_ / "heartbeat.key").string();
+  safety::generate_key_file(key);
+  const std::string safety_shm = "/fsae_safety_cartest_" + tag_;
+  const std::vector<std::string> watchdog_args = {
+      FSAE_WATCHDOG_BINARY, "--set", "watchdog.key_file=" + key, "--set",
+      "watchdog.port=" + std::to_string(safety::test::free_udp_port()), "--set",
+      "watchdog.bind_address=127.0.0.1", "--set", "watchdog.shm_name=" + safety_shm, "--set",
+      "watchdog.fifo_priority=0", "--set", "watchdog.lock_memory=false", "--set",
+      "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_};
+  Child watchdog = spawn(watchdog_args, (dir_ / "watchdog.log").string());
+  std::vector<std::string> args = control_args(dir_ / "sim" / "devices.json");
+  args.insert(args.end(), {"--safety-shm", safety_shm, "--set", "car.app.watchdog_poll_s=0.05"});
+  control_ = spawn(args, (dir_ / "control.log").string());
+  const auto fresh_status = [&] {
+    const nlohmann::json s = status();
+    return !s.is_null() && !s.is_discarded() && s["watchdog_state"] != 255;
+  };
+  ASSERT_TRUE(wait_until(fresh_status, 40s)) << read_all(dir_ / "control.log");
+  const auto beats = [&](const ipc::ShmObject<msg::SafetyShm>& shm) {
+    msg::ControlHeartbeat hb{};
+    (void)shm->control.try_load(hb);
+    return hb.counter;
+  };
+  auto old = ipc::ShmObject<msg::SafetyShm>::attach(safety_shm);
+  watchdog.kill_and_reap();  // its segment stays behind under the name, as after a crash
+  EXPECT_TRUE(wait_until([&] { return !fresh_status(); }, 10s))
+      << "the dead watchdog's status must go stale";
+  watchdog = spawn(watchdog_args, (dir_ / "watchdog.log").string());
+  std::optional<ipc::ShmObject<msg::SafetyShm>> fresh;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        try {
+          fresh.emplace(ipc::ShmObject<msg::SafetyShm>::attach(safety_shm));
+        } catch (const ipc::ShmError&) {
+          return false;
+        }
+        return fresh->segment().header().creator_pid == watchdog.pid;
+      },
+      10s))
+      << "the restarted watchdog made no segment: " << read_all(dir_ / "watchdog.log");
+  const std::uint64_t at_attach = beats(*fresh);
+  EXPECT_TRUE(wait_until([&] { return beats(*fresh) > at_attach + 10; }, 10s))
+      << "no heartbeat in the new segment: " << read_all(dir_ / "control.log");
+  const std::uint64_t old_beats = beats(old);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(beats(old), old_beats) << "still beating into the replaced segment";
+  EXPECT_TRUE(wait_until(fresh_status, 10s));
+  EXPECT_EQ(status()["driving_allowed"], false) << "not armed again: the car stays braked";
+  control_.signal(SIGTERM);
+  EXPECT_EQ(control_.wait_exit(), 0);
+  EXPECT_NE(read_all(dir_ / "control.log").find("\"watchdog_attachments\": 2"), std::string::npos)
+      << read_all(dir_ / "control.log");
+  watchdog.kill_and_reap();
+  ipc::ShmSegment::remove(safety_shm);
 }
 
 }  // namespace
