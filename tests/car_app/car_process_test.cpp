@@ -3,6 +3,9 @@
 // missing device is refused by name, a malformed ctl word is refused, and the car's estimate
 // follows the simulated car in record mode. Waits are bounded generously: the VM is shared.
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -291,6 +294,58 @@ TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
       << read_all(dir_ / "control.log");
   watchdog.kill_and_reap();
   ipc::ShmSegment::remove(safety_shm);
+}
+
+// A free TCP port on loopback for a simulator's lidar that a second simulator takes over.
+int free_tcp_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  (void)::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  (void)::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+// The simulator dies under the running car: every link is a named degraded state (lost), and
+// the lidar, whose address a second simulator takes over, is reopened with its start-up run
+// again and streams once more.
+TEST_F(CarProcess, ALostDeviceIsNamedAndReopenedWithItsStartUp) {
+  const std::string port = std::to_string(free_tcp_port());
+  const auto start_sim = [&](const std::string& name) {
+    return spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+                  (dir_ / name).string(), "--lidar-port", port, "--duration", "120",
+                  "--rt-priority", "0", "--set",
+                  "drivers.gpio.shm_name=/fsae_gpio_cartest_" + name + tag_},
+                 (dir_ / (name + ".log")).string());
+  };
+  Child first = start_sim("sim1");
+  ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim1" / "devices.json"); }, 20s));
+  control_ = spawn(control_args(dir_ / "sim1" / "devices.json"), (dir_ / "control.log").string());
+  const auto health = [&](const char* device) -> std::string {
+    const nlohmann::json s = status();
+    if (s.is_null() || s.is_discarded()) return "";
+    return s["device_health"][device];
+  };
+  ASSERT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, 40s))
+      << read_all(dir_ / "control.log");
+  first.kill_and_reap();
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "lost"; }, 10s)) << health("lidar");
+  EXPECT_TRUE(wait_until([&] { return health("imu") == "lost"; }, 10s)) << health("imu");
+  Child second = start_sim("sim2");
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, 30s))
+      << "the lidar was not reopened: " << health("lidar") << "\n"
+      << read_all(dir_ / "control.log");
+  control_.signal(SIGTERM);
+  EXPECT_EQ(control_.wait_exit(), 0);
+  const std::string log = read_all(dir_ / "control.log");
+  const nlohmann::json report = nlohmann::json::parse(log.substr(log.find("{\n")), nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << log;
+  EXPECT_GE(report["devices"]["lidar"]["reconnects"].get<int>(), 1);
+  EXPECT_GE(report["devices"]["lidar"]["startups_rerun"].get<int>(), 1);
+  second.kill_and_reap();
 }
 
 }  // namespace
