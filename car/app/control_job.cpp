@@ -174,6 +174,8 @@ ControlJob::ControlJob(const JobSettings& settings, Log info, Log warn) {
   s.devices.require_rt = s.loop.require_rt;
   s.devices.writer_stale_after_s = s.app.writer_stale_after_s;
   s.devices.startup_timeout_s = s.app.startup_timeout_s;
+  s.devices.latency_from_cycle =
+      static_cast<std::uint64_t>(std::llround(s.loop.warmup_s * s.loop.rate_hz));
   impl_ = std::make_unique<Impl>(s, std::move(info), std::move(warn));
 }
 

@@ -228,7 +228,8 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s)
   const SendPolicyConfig policy{std::llround(s.writer_stale_after_s * 1e9),
                                 std::llround(s.lowlevel.command_period_s * 1e9)};
   m.writer = std::make_unique<LowLevelWriter<16>>(rings->commands, *m.writer_link, wake_, policy,
-                                                  ms(s.lowlevel.command_period_s));
+                                                  ms(s.lowlevel.command_period_s),
+                                                  s.latency_from_cycle);
 }
 
 DeviceThreads::~DeviceThreads() {

@@ -56,6 +56,7 @@ struct DeviceSettings {
   drivers::lowlevel::LowLevelParams lowlevel;
   double writer_stale_after_s = 0.15;
   double startup_timeout_s = 5.0;
+  std::uint64_t latency_from_cycle = 0;  // the loop's warm-up, in cycles
   bool require_rt = false;
 };
 

@@ -32,9 +32,10 @@ struct LowLevelWriterCounters {
 };
 
 // Latencies of the frames written, from the stamps of the command each one carried.
+// Bounds: 100 ms for the loop's and the IMU's (targets of 1 ms and one period + 1 ms), 500 ms
+// for the GPS's (a 5 Hz fix is up to 200 ms old by design, plus the receiver's own latency).
 struct WriterLatency {
-  explicit WriterLatency(std::uint32_t bound_us)
-      : release_to_write(bound_us), imu_to_write(bound_us), gps_to_write(bound_us) {}
+  WriterLatency() : release_to_write(100'000), imu_to_write(100'000), gps_to_write(500'000) {}
   rt::LatencyHistogram release_to_write;
   rt::LatencyHistogram imu_to_write;
   rt::LatencyHistogram gps_to_write;
@@ -45,15 +46,17 @@ class LowLevelWriter {
  public:
   using Ring = ipc::SpscRing<msg::ActuatorCommand, Capacity>;
 
+  // Latencies are recorded for commands of loop cycle `latency_from_cycle` on (the loop's
+  // warm-up excluded, as from its own figures).
   LowLevelWriter(Ring& commands, StreamLink& link, WakeSignal& wake,
                  const SendPolicyConfig& policy, int write_timeout_ms,
-                 std::uint32_t latency_bound_us = 100'000)
+                 std::uint64_t latency_from_cycle = 0)
       : commands_(commands),
         link_(link),
         wake_(wake),
         policy_(policy),
         write_timeout_ms_(write_timeout_ms),
-        latency_(latency_bound_us) {}
+        latency_from_cycle_(latency_from_cycle) {}
 
   // One decision at now_ns: drain the ring, send if the policy says so. Returns the bytes
   // sent ("" when nothing), for tests and logs. Sets *next_wake_ns when given.
@@ -111,6 +114,7 @@ class LowLevelWriter {
 
  private:
   void record_latency(const msg::ActuatorCommand& c, std::int64_t written_ns) noexcept {
+    if (c.cycle < latency_from_cycle_) return;
     if (c.release_ns > 0) latency_.release_to_write.record_ns(written_ns - c.release_ns);
     if (c.imu_read_ns > 0) latency_.imu_to_write.record_ns(written_ns - c.imu_read_ns);
     if (c.gps_read_ns > 0) latency_.gps_to_write.record_ns(written_ns - c.gps_read_ns);
@@ -121,6 +125,7 @@ class LowLevelWriter {
   WakeSignal& wake_;
   LowLevelSendPolicy policy_;
   int write_timeout_ms_;
+  std::uint64_t latency_from_cycle_;
   std::array<char, lowlevel::kMaxFrameBytes> frame_{};
   LowLevelWriterCounters counters_;
   WriterLatency latency_;
