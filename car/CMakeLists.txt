@@ -2,6 +2,4 @@
 # control cycle every runner steps) and app/ (fsae-control, the process shell around it).
 add_subdirectory(adapt)
 add_subdirectory(cycle)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)

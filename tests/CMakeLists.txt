@@ -30,3 +30,5 @@ if(NOT FSAE_TSAN)
   add_subdirectory(control)
   add_subdirectory(car)
 endif()
+# fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
+add_subdirectory(car_app)
