@@ -2,5 +2,5 @@
 fsae_library(fsae_car_adapt
   SOURCES actuator.cpp control_input.cpp gps_input.cpp safety_gate.cpp sensor_inputs.cpp
           sightings.cpp
-  DEPS fsae::fsae_msg fsae::fsae_drivers fsae::fsae_estimation fsae::fsae_control
+  DEPS fsae::fsae_msg fsae::fsae_drivers_parsers fsae::fsae_estimation fsae::fsae_control
        fsae::fsae_safety)

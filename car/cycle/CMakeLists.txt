@@ -4,4 +4,4 @@
 fsae_library(fsae_car_cycle
   SOURCES control_cycle.cpp cycle_commands.cpp cycle_config.cpp cycle_maps.cpp
   DEPS fsae::fsae_car_adapt fsae::fsae_msg fsae::fsae_estimation fsae::fsae_control
-       fsae::fsae_drivers fsae::fsae_config)
+       fsae::fsae_drivers_parsers fsae::fsae_config)

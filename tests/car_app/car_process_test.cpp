@@ -22,7 +22,7 @@
 
 #include "ipc/shm_segment.hpp"
 #include "msg/safety_segment.hpp"
-#include "safety/watchdog/key_file.hpp"
+#include "safety/link/key_file.hpp"
 #include "tests/safety/processes.hpp"
 
 namespace fsae::car {
