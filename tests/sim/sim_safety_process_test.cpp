@@ -13,7 +13,7 @@
 #include "drivers/gpio/gpio_sim.hpp"
 #include "safety/supervisor.hpp"
 #include "sim/app/ctl_socket.hpp"
-#include "safety/watchdog/key_file.hpp"
+#include "safety/link/key_file.hpp"
 #include "tests/safety/fast_arming.hpp"
 #include "tests/safety/processes.hpp"
 #include "tests/safety/sim_lines.hpp"
