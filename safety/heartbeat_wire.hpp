@@ -5,7 +5,7 @@
 //
 //  off size field
 //    0    4 magic "FSHB"            40    8 peer_session (the other side's session, echoed)
-//    4    1 version (1)             48    8 echo_sequence (status: base datagram answered)
+//    4    1 version (2)             48    8 echo_sequence (status: base datagram answered)
 //    5    1 type                    56    8 echo_send_time_ns (its send time, base clock)
 //    6    2 flags                   64    4 state, trip_reason, arm_step, mode (status)
 //    8    4 car_id                  68    4 causes (status)
