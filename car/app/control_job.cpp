@@ -245,4 +245,8 @@ JobResult ControlJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop
   return r;
 }
 
+const rt::LatencyHistogram& ControlJob::wake_latency() const noexcept {
+  return impl_->accounting.wake_latency();
+}
+
 }  // namespace fsae::car

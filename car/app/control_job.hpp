@@ -59,6 +59,8 @@ class ControlJob {
   // Runs the loop until stop_requested (or loop duration_s > 0 has passed). Blocks.
   JobResult run_blocking(rt::RtLog& log, const std::atomic<bool>& stop_requested,
                          double duration_s);
+  // The wake-up latency histogram of the last run (for --histogram-file).
+  [[nodiscard]] const rt::LatencyHistogram& wake_latency() const noexcept;
 
  private:
   struct Impl;

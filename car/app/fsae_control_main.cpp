@@ -80,11 +80,11 @@ struct Reports {
 };
 
 void finish(const nlohmann::ordered_json& report, const Reports& out,
-            const fsae::rt::LatencyHistogram* wake) {
+            const fsae::rt::LatencyHistogram& wake) {
   const std::string text = report.dump(2) + "\n";
   if (!out.report_json.empty()) write_file_atomically(out.report_json, text);
-  if (!out.histogram_file.empty() && wake != nullptr) {
-    write_file_atomically(out.histogram_file, fsae::rt::format_histogram_file(*wake));
+  if (!out.histogram_file.empty()) {
+    write_file_atomically(out.histogram_file, fsae::rt::format_histogram_file(wake));
   }
   std::cout << text;
 }
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
       result.setup.steps.insert(result.setup.steps.begin(), housekeeping);
       drain.stop();
       warn_failed_steps(logger, result.setup);
-      finish(fsae::car::to_report_json(result), reports, &loop_job_runner.wake_latency());
+      finish(fsae::car::to_report_json(result), reports, loop_job_runner.wake_latency());
       return 0;
     }
     fsae::car::ControlJob control_job(
@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
     result.loop.setup.steps.insert(result.loop.setup.steps.begin(), housekeeping);
     drain.stop();
     warn_failed_steps(logger, result.loop.setup);
-    finish(fsae::car::to_report_json(result), reports, nullptr);
+    finish(fsae::car::to_report_json(result), reports, control_job.wake_latency());
   } catch (const std::exception& e) {
     logger->error("{}", e.what());
     return 1;
