@@ -348,5 +348,28 @@ TEST_F(CarProcess, ALostDeviceIsNamedAndReopenedWithItsStartUp) {
   second.kill_and_reap();
 }
 
+// A watchdog segment of another layout (a watchdog of another version) is refused at start-up
+// with both versions named, before any device is touched.
+TEST(CarProcessStartUp, AWatchdogSegmentOfAnotherLayoutIsRefusedNamingBothVersions) {
+  const std::string tag = std::to_string(::getpid());
+  const std::string name = "/fsae_safety_other_layout_" + tag;
+  constexpr std::uint32_t kOther = msg::SafetyShm::kLayoutVersion + 1;
+  ipc::ShmSegment other = ipc::ShmSegment::create(
+      name, {kOther, sizeof(msg::SafetyShm), alignof(msg::SafetyShm)}, ipc::IfExists::kReplace);
+  other.publish();
+  const fs::path dir = fs::temp_directory_path() / ("fsae-car-layout-" + tag);
+  fs::create_directories(dir);
+  const Finished r = run({FSAE_CONTROL_BINARY, "--safety-shm", name, "--set",
+                          "car.app.control_shm_name=/fsae_control_layout_" + tag},
+                         dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("expected " + std::to_string(msg::SafetyShm::kLayoutVersion) +
+                       ", found " + std::to_string(kOther)),
+            std::string::npos)
+      << r.err;
+  ipc::ShmSegment::remove(name);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace fsae::car
