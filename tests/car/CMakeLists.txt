@@ -11,3 +11,12 @@ fsae_test(car_adapt_tests
   DEPS fsae::fsae_car_adapt fsae::fsae_msg_segments
   LABELS unit)
 
+fsae_test(car_cycle_tests
+  SOURCES cycle_test.cpp cycle_harness.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
+  DEPS fsae::fsae_car_cycle fsae::fsae_rt fsae::fsae_safety
+  LABELS unit)
+
+fsae_test(car_closed_loop_tests
+  SOURCES closed_loop_test.cpp
+  DEPS fsae_sim_drive
+  LABELS integration TIMEOUT 600)
