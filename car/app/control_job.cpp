@@ -1,9 +1,13 @@
 #include "car/app/control_job.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <thread>
 
@@ -49,6 +53,14 @@ std::string map_file_name() {
   char name[64];
   std::strftime(name, sizeof name, "recorded-%Y%m%d-%H%M%S.wyp", &tm);
   return name;
+}
+
+// A crashed run's pid may since belong to another program: only a live fsae-control counts.
+bool is_fsae_control(pid_t pid) {
+  std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+  std::string name;
+  std::getline(comm, name);
+  return name == "fsae-control";
 }
 
 }  // namespace
@@ -195,6 +207,17 @@ std::string ControlJob::start_blocking() {
   Impl& m = *impl_;
   const JobSettings& s = m.settings;
   try {
+    // A segment whose creator still runs is another car on this name: refuse, naming it.
+    try {
+      const auto other = ipc::ShmObject<msg::ControlShm>::attach(s.app.control_shm_name);
+      const auto pid = static_cast<pid_t>(other.segment().header().creator_pid);
+      if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) == 0 && is_fsae_control(pid)) {
+        return "car.app.control_shm_name " + s.app.control_shm_name +
+               ": in use by a running fsae-control (pid " + std::to_string(pid) + ")";
+      }
+    } catch (const ipc::ShmError&) {
+      // None, or not ours: replaced below.
+    }
     // Replace: a segment left by a crashed run must not keep the operator talking to nobody.
     m.control.emplace(ipc::ShmObject<msg::ControlShm>::create(s.app.control_shm_name,
                                                                ipc::IfExists::kReplace));

@@ -162,6 +162,17 @@ TEST_F(CarProcess, StartsFromDevicesJsonEveryDeviceStreamsAndCtlStatusAnswers) {
   EXPECT_EQ(ctl({"status"}).code, 2) << "the segment goes with the car";
 }
 
+TEST_F(CarProcess, ASecondCarOnTheSameControlSegmentIsRefusedNamingTheFirst) {
+  start_car();
+  const Finished second = run(control_args(dir_ / "sim" / "devices.json"), dir_);
+  EXPECT_EQ(second.code, 2) << second.err;
+  EXPECT_NE(second.err.find("in use by a running fsae-control (pid " +
+                            std::to_string(control_.pid) + ")"),
+            std::string::npos)
+      << second.err;
+  EXPECT_TRUE(all_streaming()) << "the first car is untouched";
+}
+
 TEST_F(CarProcess, AMissingDeviceIsRefusedByName) {
   std::ifstream in(dir_ / "sim" / "devices.json");
   nlohmann::json devices = nlohmann::json::parse(in);
