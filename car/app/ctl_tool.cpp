@@ -126,7 +126,15 @@ int run_ctl_blocking(const CtlOptions& o, std::span<const std::string> words, st
         err << "fsae-control ctl: no car: " << o.control_shm_name << " holds no state yet\n";
         return 2;
       }
-      out << state_json(state, rt::monotonic_now_ns()).dump() << "\n";
+      const std::int64_t now_ns = rt::monotonic_now_ns();
+      out << state_json(state, now_ns).dump() << "\n";
+      // The state is stored every cycle: one second without a store is a car that is gone.
+      if (now_ns - state.stamp_ns > rt::kNsPerSec) {
+        err << "fsae-control ctl: no car: its state is "
+            << static_cast<double>(now_ns - state.stamp_ns) * 1e-9
+            << " s old (is fsae-control running?)\n";
+        return 2;
+      }
       return 0;
     }
     CtlLock lock(o.lock_file.empty() ? default_lock_file(o.control_shm_name) : o.lock_file,

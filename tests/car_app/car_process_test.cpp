@@ -171,6 +171,14 @@ TEST_F(CarProcess, ASecondCarOnTheSameControlSegmentIsRefusedNamingTheFirst) {
             std::string::npos)
       << second.err;
   EXPECT_TRUE(all_streaming()) << "the first car is untouched";
+  // Killed, its segment stays behind: the state stops and ctl says there is no car.
+  control_.kill_and_reap();
+  std::this_thread::sleep_for(1200ms);
+  const Finished gone = ctl({"status"});
+  EXPECT_EQ(gone.code, 2) << gone.out;
+  EXPECT_NE(gone.err.find("no car: its state is"), std::string::npos) << gone.err;
+  // And its stale segment does not stop the next car.
+  start_car();
 }
 
 TEST_F(CarProcess, AMissingDeviceIsRefusedByName) {
