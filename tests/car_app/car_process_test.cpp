@@ -34,6 +34,13 @@ using safety::test::Child;
 using safety::test::spawn;
 using safety::test::wait_until;
 
+// Sanitized builds run every process several times slower: the waits scale, the checks do not.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr int kSlow = 5;
+#else
+constexpr int kSlow = 1;
+#endif
+
 struct Finished {
   int code = -1;
   std::string out, err;
@@ -71,10 +78,10 @@ class CarProcess : public ::testing::Test {
     fs::create_directories(dir_);
     control_shm_ = "/fsae_control_test_" + tag_;
     sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                  (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "120",
+                  (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600",
                   "--rt-priority", "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_},
                  (dir_ / "sim.log").string());
-    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, 20s))
+    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s))
         << "fsae-sim did not come up: " << read_all(dir_ / "sim.log");
   }
   void TearDown() override {
@@ -82,7 +89,7 @@ class CarProcess : public ::testing::Test {
     if (control_.pid > 0) (void)control_.wait_exit();
     (void)run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "quit"}, dir_);
     if (sim_.pid > 0) {
-      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, 5s)) {
+      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, kSlow * 5s)) {
         sim_.kill_and_reap();
       }
       sim_.pid = -1;
@@ -109,7 +116,7 @@ class CarProcess : public ::testing::Test {
 
   Finished ctl(const std::vector<std::string>& words) const {
     std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", control_shm_,
-                                     "--timeout-s", "5"};
+                                     "--timeout-s", std::to_string(5 * kSlow)};
     args.insert(args.end(), words.begin(), words.end());
     return run(args, dir_);
   }
@@ -131,7 +138,7 @@ class CarProcess : public ::testing::Test {
 
   void start_car() {
     control_ = spawn(control_args(dir_ / "sim" / "devices.json"), (dir_ / "control.log").string());
-    ASSERT_TRUE(wait_until([&] { return all_streaming(); }, 40s))
+    ASSERT_TRUE(wait_until([&] { return all_streaming(); }, kSlow * 40s))
         << "not every device streaming; last status: " << ctl({"status"}).out
         << ctl({"status"}).err << "\ncontrol log:\n" << read_all(dir_ / "control.log");
   }
@@ -227,7 +234,7 @@ TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
         moved_m = std::hypot(s["east_m"].get<double>() - e0, s["north_m"].get<double>() - n0);
         return moved_m > 20.0;
       },
-      60s))
+      kSlow * 60s))
       << "the estimate moved only " << moved_m << " m";
   const Finished idle = ctl({"mode", "idle"});
   EXPECT_EQ(idle.code, 0) << idle.out << idle.err;
@@ -276,7 +283,7 @@ TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
     const nlohmann::json s = status();
     return !s.is_null() && !s.is_discarded() && s["watchdog_state"] != 255;
   };
-  ASSERT_TRUE(wait_until(fresh_status, 40s)) << read_all(dir_ / "control.log");
+  ASSERT_TRUE(wait_until(fresh_status, kSlow * 40s)) << read_all(dir_ / "control.log");
   const auto beats = [&](const ipc::ShmObject<msg::SafetyShm>& shm) {
     msg::ControlHeartbeat hb{};
     (void)shm->control.try_load(hb);
@@ -284,7 +291,7 @@ TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
   };
   auto old = ipc::ShmObject<msg::SafetyShm>::attach(safety_shm);
   watchdog.kill_and_reap();  // its segment stays behind under the name, as after a crash
-  EXPECT_TRUE(wait_until([&] { return !fresh_status(); }, 10s))
+  EXPECT_TRUE(wait_until([&] { return !fresh_status(); }, kSlow * 10s))
       << "the dead watchdog's status must go stale";
   watchdog = spawn(watchdog_args, (dir_ / "watchdog.log").string());
   std::optional<ipc::ShmObject<msg::SafetyShm>> fresh;
@@ -297,15 +304,15 @@ TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
         }
         return fresh->segment().header().creator_pid == watchdog.pid;
       },
-      10s))
+      kSlow * 10s))
       << "the restarted watchdog made no segment: " << read_all(dir_ / "watchdog.log");
   const std::uint64_t at_attach = beats(*fresh);
-  EXPECT_TRUE(wait_until([&] { return beats(*fresh) > at_attach + 10; }, 10s))
+  EXPECT_TRUE(wait_until([&] { return beats(*fresh) > at_attach + 10; }, kSlow * 10s))
       << "no heartbeat in the new segment: " << read_all(dir_ / "control.log");
   const std::uint64_t old_beats = beats(old);
   std::this_thread::sleep_for(200ms);
   EXPECT_EQ(beats(old), old_beats) << "still beating into the replaced segment";
-  EXPECT_TRUE(wait_until(fresh_status, 10s));
+  EXPECT_TRUE(wait_until(fresh_status, kSlow * 10s));
   EXPECT_EQ(status()["driving_allowed"], false) << "not armed again: the car stays braked";
   control_.signal(SIGTERM);
   EXPECT_EQ(control_.wait_exit(), 0);
@@ -335,26 +342,26 @@ TEST_F(CarProcess, ALostDeviceIsNamedAndReopenedWithItsStartUp) {
   const std::string port = std::to_string(free_tcp_port());
   const auto start_sim = [&](const std::string& name) {
     return spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                  (dir_ / name).string(), "--lidar-port", port, "--duration", "120",
+                  (dir_ / name).string(), "--lidar-port", port, "--duration", "600",
                   "--rt-priority", "0", "--set",
                   "drivers.gpio.shm_name=/fsae_gpio_cartest_" + name + tag_},
                  (dir_ / (name + ".log")).string());
   };
   Child first = start_sim("sim1");
-  ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim1" / "devices.json"); }, 20s));
+  ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim1" / "devices.json"); }, kSlow * 20s));
   control_ = spawn(control_args(dir_ / "sim1" / "devices.json"), (dir_ / "control.log").string());
   const auto health = [&](const char* device) -> std::string {
     const nlohmann::json s = status();
     if (s.is_null() || s.is_discarded()) return "";
     return s["device_health"][device];
   };
-  ASSERT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, 40s))
+  ASSERT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, kSlow * 40s))
       << read_all(dir_ / "control.log");
   first.kill_and_reap();
-  EXPECT_TRUE(wait_until([&] { return health("lidar") == "lost"; }, 10s)) << health("lidar");
-  EXPECT_TRUE(wait_until([&] { return health("imu") == "lost"; }, 10s)) << health("imu");
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "lost"; }, kSlow * 10s)) << health("lidar");
+  EXPECT_TRUE(wait_until([&] { return health("imu") == "lost"; }, kSlow * 10s)) << health("imu");
   Child second = start_sim("sim2");
-  EXPECT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, 30s))
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, kSlow * 30s))
       << "the lidar was not reopened: " << health("lidar") << "\n"
       << read_all(dir_ / "control.log");
   control_.signal(SIGTERM);
