@@ -111,7 +111,11 @@ class CarProcess : public ::testing::Test {
             "--set", "drivers.readers.imu_priority=0",
             "--set", "drivers.readers.lidar_priority=0",
             "--set", "drivers.readers.lowlevel_priority=0",
-            "--set", "drivers.links.gps_fix_interval_ms=100"};
+            "--set", "drivers.links.gps_fix_interval_ms=100",
+            // A sanitized simulator answers the start-up commands slower too.
+            "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
+            "--set", "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
+            "--set", "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)};
   }
 
   Finished ctl(const std::vector<std::string>& words) const {
