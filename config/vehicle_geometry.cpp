@@ -27,6 +27,11 @@ const Section<VehicleGeometry>& vehicle_geometry_section() {
   return section;
 }
 
+const VehicleGeometry& default_vehicle_geometry() {
+  static const VehicleGeometry g = vehicle_geometry_section().defaults();
+  return g;
+}
+
 void check_vehicle_geometry(const VehicleGeometry& g) {
   if (g.cg_to_front_m >= g.wheelbase_m) {
     throw std::invalid_argument("vehicle.cg_to_front_m = " + std::to_string(g.cg_to_front_m) +

@@ -40,6 +40,11 @@ struct VehicleGeometry {
 
 const Section<VehicleGeometry>& vehicle_geometry_section();
 
+// The declared defaults, computed once: what a part's own geometry fields start from (each
+// part keeps plain fields for speed; the composition, car/cycle, sets them from the configured
+// [vehicle]).
+[[nodiscard]] const VehicleGeometry& default_vehicle_geometry();
+
 // Throws std::invalid_argument naming the keys when the points do not fit the car (a centre
 // of mass or an antenna outside the wheelbase).
 void check_vehicle_geometry(const VehicleGeometry& g);

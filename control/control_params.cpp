@@ -66,9 +66,6 @@ const Section<StanleyParams>& stanley_section() {
       {real("gain_per_s", &P::gain_per_s, "1/s", 0, 20, 2.5, "Cross-track gain k"),
        real("softening_mps", &P::softening_mps, "m/s", 0.1, 10, 1.0,
             "Speed added in the cross-track term so it stays finite at standstill"),
-       // sim/vehicle: cg_to_front_m 0.86.
-       real("front_axle_m", &P::front_axle_m, "m", 0, 3, 0.86,
-            "Front axle ahead of the estimate's reference point"),
        // Measured as above (k 3): 0.7 0.032 / 0.034 m, 1 (Hoffmann's) 0.103 / 0.069, 1.3 0.18 /
        // 0.13: the full heading term with the simulated servo's slew and lag overshoots in
        // every turn.
@@ -80,9 +77,6 @@ const Section<StanleyParams>& stanley_section() {
        // the servo's slew already damps the yaw.
        real("yaw_rate_gain_s", &P::yaw_rate_gain_s, "s", 0, 2, 0.0,
             "Road-wheel angle per rad/s of yaw rate beyond the path's (damping; 0 = none)"),
-       // sim/vehicle: wheelbase_m 1.6.
-       real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5, 1.6,
-            "Wheelbase, for the curvature feed-forward atan(wheelbase x curvature)"),
        // The heading term at the front axle already is the curve's steady steer (the front
        // wheel's velocity is along the path there), so the feed-forward counts the curve twice:
        // measured gain 1 0.75 / 0.64 m, 0.3 0.18 / 0.13, 0 0.10 / 0.07 (k 3, heading gain 1).

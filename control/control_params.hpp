@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/params.hpp"
+#include "config/vehicle_geometry.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
 #include "control/localisation/landmark_offset.hpp"
@@ -35,10 +36,11 @@ struct SteeringParams {
 struct StanleyParams {
   double gain_per_s;
   double softening_mps;
-  double front_axle_m;
+  // From [vehicle] (config/vehicle_geometry.hpp), declared once there; car/cycle sets them.
+  double front_axle_m = config::default_vehicle_geometry().front_axle_from_antenna_m();
   double heading_gain;
   double yaw_rate_gain_s;
-  double wheelbase_m;
+  double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;
   double feedforward_gain;
 };
 

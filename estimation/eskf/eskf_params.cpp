@@ -64,10 +64,6 @@ const config::Section<EskfParams>& eskf_section() {
                        0.0067,
                        "Rear tyres' slip per lateral acceleration, m l_f / (L C_r), for the "
                        "lateral-velocity constraint"),
-          config::real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5.0, 1.6,
-                       "Wheelbase: the antenna must lie between the axles"),
-          config::real("antenna_from_rear_axle_m", &P::antenna_from_rear_axle_m, "m", 0.0, 5.0, 0.8,
-                       "GPS antenna ahead of the rear axle"),
           // Chi-square at 99.9 %: 13.8 for 2 degrees of freedom, 10.8 for 1.
           config::real("gate_pos_chi2", &P::gate_pos_chi2, "", 1.0, 1000.0, 13.8,
                        "Innovation gate of a GPS position (2 dof)"),
@@ -106,7 +102,7 @@ void check_eskf_params(const EskfParams& params) {
   }
   if (params.antenna_from_rear_axle_m > params.wheelbase_m) {
     throw std::invalid_argument(
-        "estimation.eskf.antenna_from_rear_axle_m is beyond the front axle (wheelbase_m)");
+        "the GPS antenna is beyond the front axle (vehicle.antenna_x_m, vehicle.wheelbase_m)");
   }
 }
 

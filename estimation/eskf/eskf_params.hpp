@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "config/params.hpp"
+#include "config/vehicle_geometry.hpp"
 
 namespace fsae::estimation {
 
@@ -24,8 +25,9 @@ struct EskfParams {
   double rtk_pos_sigma_m;
   double nhc_sigma_mps;
   double nhc_tyre_compliance_s2pm;
-  double wheelbase_m;
-  double antenna_from_rear_axle_m;
+  // From [vehicle] (config/vehicle_geometry.hpp), declared once there; car/cycle sets them.
+  double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;
+  double antenna_from_rear_axle_m = config::default_vehicle_geometry().antenna_from_rear_axle_m();
   double gate_pos_chi2;
   double gate_vel_chi2;
   double gate_heading_chi2;

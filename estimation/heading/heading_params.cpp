@@ -21,10 +21,6 @@ const config::Section<HeadingParams>& heading_section() {
                        "Below this speed the GPS course gets no weight (paper: 0.25)"),
           config::real("imu_heading_sigma_deg", &P::imu_heading_sigma_deg, "deg", 0.01, 45.0, 2.6,
                        "Standard deviation of the IMU heading (paper: 2.6 mean deviation)"),
-          config::real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5.0, 1.6,
-                       "Wheelbase, for the course-versus-heading correction in turns"),
-          config::real("antenna_from_rear_axle_m", &P::antenna_from_rear_axle_m, "m", 0.0, 5.0, 0.8,
-                       "GPS antenna ahead of the rear axle (its slip angle in turns)"),
           config::real("stale_after_s", &P::stale_after_s, "s", 0.01, 10.0, 0.5,
                        "The heading is stale when no IMU heading came for this long"),
       }};
@@ -35,9 +31,10 @@ HeadingConfig make_heading_config(const HeadingParams& params) {
   HeadingConfig c{
       WeightTable::parse(params.gps_weight_table, "estimation.heading.gps_weight_table")};
   if (params.antenna_from_rear_axle_m > params.wheelbase_m) {
-    throw std::invalid_argument("estimation.heading.antenna_from_rear_axle_m = " +
+    throw std::invalid_argument("the GPS antenna, " +
                                 std::to_string(params.antenna_from_rear_axle_m) +
-                                " is beyond the front axle (estimation.heading.wheelbase_m = " +
+                                " m ahead of the rear axle, is beyond the front axle "
+                                "(vehicle.wheelbase_m = " +
                                 std::to_string(params.wheelbase_m) + ")");
   }
   c.gps_min_speed_mps = params.gps_min_speed_mps;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/params.hpp"
+#include "config/vehicle_geometry.hpp"
 #include "estimation/heading/weight_table.hpp"
 
 namespace fsae::estimation {
@@ -13,8 +14,9 @@ struct HeadingParams {
   std::string gps_weight_table;
   double gps_min_speed_mps;
   double imu_heading_sigma_deg;
-  double wheelbase_m;
-  double antenna_from_rear_axle_m;
+  // From [vehicle] (config/vehicle_geometry.hpp), declared once there; car/cycle sets them.
+  double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;
+  double antenna_from_rear_axle_m = config::default_vehicle_geometry().antenna_from_rear_axle_m();
   double stale_after_s;
 };
 

@@ -17,10 +17,6 @@ const config::Section<ObjectParams>& object_section() {
                        "A post not seen for this long is dropped"),
           config::integer("min_hits", &P::min_hits, "", 1, 1000, 2,
                           "Sightings before a post counts as an obstacle (one scan is noise)"),
-          config::real("lidar_forward_m", &P::lidar_forward_m, "m", -10.0, 10.0, 1.0,
-                       "Lidar ahead of the pose's reference point (the GPS antenna)"),
-          config::real("lidar_left_m", &P::lidar_left_m, "m", -10.0, 10.0, 0.0,
-                       "Lidar left of the pose's reference point"),
       }};
   return section;
 }

@@ -13,6 +13,7 @@
 #include <span>
 
 #include "config/params.hpp"
+#include "config/vehicle_geometry.hpp"
 
 namespace fsae::estimation {
 
@@ -21,8 +22,9 @@ struct ObjectParams {
   double dedup_radius_m;
   double max_age_s;
   int min_hits;
-  double lidar_forward_m;
-  double lidar_left_m;
+  // From [vehicle] (config/vehicle_geometry.hpp), declared once there; car/cycle sets them.
+  double lidar_forward_m = config::default_vehicle_geometry().lidar_from_antenna_x_m();
+  double lidar_left_m = config::default_vehicle_geometry().lidar_from_antenna_y_m();
 };
 
 const config::Section<ObjectParams>& object_section();

@@ -22,7 +22,7 @@ double clamp01(double v) {
 VehicleModel::VehicleModel(const VehicleParams& params)
     : params_(params), step_ns_(static_cast<std::int64_t>(std::llround(params.step_s * 1e9))) {
   if (params_.cg_to_front_m >= params_.wheelbase_m) {
-    throw std::invalid_argument("sim.vehicle.cg_to_front_m must be less than wheelbase_m");
+    throw std::invalid_argument("vehicle.cg_to_front_m must be less than vehicle.wheelbase_m");
   }
   if (params_.dynamic_above_mps <= params_.kinematic_below_mps) {
     throw std::invalid_argument(

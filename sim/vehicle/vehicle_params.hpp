@@ -3,14 +3,17 @@
 // vehicle_params.cpp (where each default's source is given).
 
 #include "config/params.hpp"
+#include "config/vehicle_geometry.hpp"
 
 namespace fsae::sim {
 
 struct VehicleParams {
   double mass_kg;                        // car plus driver
   double yaw_inertia_kgm2;               // about the vertical axis through the centre of mass
-  double wheelbase_m;                    // front axle to rear axle
-  double cg_to_front_m;                  // centre of mass to front axle (the rest is to the rear)
+  // From [vehicle] (config/vehicle_geometry.hpp), declared once there for the car and the
+  // simulator alike; whoever builds a VehicleModel from a configured [vehicle] sets them.
+  double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;
+  double cg_to_front_m = config::default_vehicle_geometry().cg_to_front_m;
   double cornering_stiffness_front_npr;  // both front tyres together, N per rad of slip
   double cornering_stiffness_rear_npr;   // both rear tyres together
   double friction_coefficient;           // caps each axle's lateral force at mu * its load

@@ -8,14 +8,21 @@
 
 namespace fsae::car::test {
 
+sim::Scenario fitted_scenario(sim::Scenario s, const config::VehicleGeometry& g) {
+  if (g.antenna_x_m != 0 || g.antenna_y_m != 0) {
+    throw std::invalid_argument(
+        "the simulator's GPS antenna is at the centre of mass: vehicle.antenna_x_m and "
+        "vehicle.antenna_y_m must be 0 for the in-process simulated car");
+  }
+  s.vehicle.wheelbase_m = g.wheelbase_m;
+  s.vehicle.cg_to_front_m = g.cg_to_front_m;
+  s.lidar.mount_x_m = g.lidar_x_m;
+  s.lidar.mount_y_m = g.lidar_y_m;
+  s.lidar.mount_z_m = g.lidar_z_m;
+  return s;
+}
+
 CycleConfig cycle_config_for(const sim::Scenario& scenario, CycleConfig c) {
-  c.vehicle.wheelbase_m = scenario.vehicle.wheelbase_m;
-  c.vehicle.cg_to_front_m = scenario.vehicle.cg_to_front_m;
-  c.vehicle.antenna_x_m = 0;  // the simulator's GPS is at the centre of mass
-  c.vehicle.antenna_y_m = 0;
-  c.vehicle.lidar_x_m = scenario.lidar.mount_x_m;
-  c.vehicle.lidar_y_m = scenario.lidar.mount_y_m;
-  c.vehicle.lidar_z_m = scenario.lidar.mount_z_m;
   c.road_edges.mount_pitch_deg = scenario.lidar.mount_pitch_deg;
   c.datum = estimation::Geodetic{scenario.datum_lat_deg, scenario.datum_lon_deg,
                                  scenario.datum_alt_m};
@@ -25,7 +32,7 @@ CycleConfig cycle_config_for(const sim::Scenario& scenario, CycleConfig c) {
 
 SimCycle::SimCycle(const sim::Scenario& scenario, bench::SpeedSchedule schedule,
                    const CycleConfig& base, bool with_lidar)
-    : drive_(scenario, std::move(schedule), with_lidar),
+    : drive_(fitted_scenario(scenario, base.vehicle), std::move(schedule), with_lidar),
       cycle_(cycle_config_for(scenario, base)),
       with_lidar_(with_lidar) {
   gps_.reserve(16), imu_.reserve(64), scans_.reserve(4), objects_.reserve(4);

@@ -18,8 +18,12 @@ namespace fsae::car::test {
 using bench::DriveEvents;
 using bench::SimDrive;
 
-// The cycle's configuration for a scenario: its car's geometry and its datum, its lidar's clock
-// and mount pitch, and the devices it has.
+// The simulated car built to [vehicle] (declared once: the car's geometry is the simulator's
+// too): wheelbase, centre of mass and lidar mount. Throws for an antenna off the centre of mass,
+// where the simulator's GPS cannot be put.
+[[nodiscard]] sim::Scenario fitted_scenario(sim::Scenario s, const config::VehicleGeometry& g);
+
+// The cycle's configuration for a scenario: its datum, its lidar's clock and mount pitch.
 [[nodiscard]] CycleConfig cycle_config_for(const sim::Scenario& scenario, CycleConfig base);
 
 class SimCycle {

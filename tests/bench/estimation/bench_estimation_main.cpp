@@ -66,12 +66,9 @@ NavFigures run_navigation(const sim::Scenario& scenario, const Params& params, d
   const SpeedSchedule schedule = {{0, 0},     {15, 1.0},  {35, 2.5},  {55, 4.0}, {75, 6.0},
                                   {110, 8.0}, {150, 0.0}, {170, 5.0}, {230, 0}};
   SimCycle sc(scenario, schedule, params.cycle);
-  const sim::VehicleParams& vp = scenario.vehicle;
-  const double rear_to_cg = vp.wheelbase_m - vp.cg_to_front_m;  // the sim's GPS is at the CG
-
-  estimation::HeadingParams hp = params.heading;
-  hp.wheelbase_m = vp.wheelbase_m;
-  hp.antenna_from_rear_axle_m = rear_to_cg;
+  estimation::HeadingParams hp = params.heading;  // its geometry from [vehicle], as the ESKF's
+  hp.wheelbase_m = params.cycle.vehicle.wheelbase_m;
+  hp.antenna_from_rear_axle_m = params.cycle.vehicle.antenna_from_rear_axle_m();
   estimation::PaperHeadingFusion fusion(estimation::make_heading_config(hp));
   estimation::PaperFilter paper(params.paper);
 
@@ -251,8 +248,8 @@ int run(int argc, char** argv) {
   app.add_option("--scenarios", scenarios, "Folder of the scenario files");
   std::string csv_dir;
   app.add_option("--csv-dir", csv_dir, "Write the figures' series as CSV files into this folder");
-  // The estimators' parameters come from config (--config, --set); only the vehicle geometry
-  // (wheelbase, where the GPS sits) is taken from each scenario's car.
+  // The estimators' parameters come from config (--config, --set), the geometry from [vehicle]
+  // for the estimators and the simulated car alike.
   fsae::config::CliOptions config_options;
   fsae::config::add_config_options(app, config_options);
   CLI11_PARSE(app, argc, argv);
