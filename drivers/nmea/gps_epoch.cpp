@@ -14,24 +14,24 @@ void GpsEpochAssembler::start_epoch(std::int64_t time_of_day_ns, std::int64_t rx
   first_read_ns_ = std::min(first_read_ns_, rx_time_ns);
 }
 
-std::optional<GpsEpoch> GpsEpochAssembler::on_gga(const Gga& gga) noexcept {
-  if (!gga.has_time) return std::nullopt;
-  start_epoch(gga.time_of_day_ns, gga.rx_time_ns);
-  gga_ = gga;
-  have_gga_ = true;
+template <class Sentence>
+std::optional<GpsEpoch> GpsEpochAssembler::take(const Sentence& m, Sentence& slot,
+                                                bool& have) noexcept {
+  if (!m.has_time) return std::nullopt;  // cannot be paired with the epoch's other sentence
+  start_epoch(m.time_of_day_ns, m.rx_time_ns);
+  slot = m;
+  have = true;
   auto e = try_complete();
   if (e) emitted_ = true;
   return e;
 }
 
+std::optional<GpsEpoch> GpsEpochAssembler::on_gga(const Gga& gga) noexcept {
+  return take(gga, gga_, have_gga_);
+}
+
 std::optional<GpsEpoch> GpsEpochAssembler::on_rmc(const Rmc& rmc) noexcept {
-  if (!rmc.has_time) return std::nullopt;
-  start_epoch(rmc.time_of_day_ns, rmc.rx_time_ns);
-  rmc_ = rmc;
-  have_rmc_ = true;
-  auto e = try_complete();
-  if (e) emitted_ = true;
-  return e;
+  return take(rmc, rmc_, have_rmc_);
 }
 
 void GpsEpochAssembler::on_gst(const Gst& gst) noexcept {

@@ -45,6 +45,9 @@ class GpsEpochAssembler {
   void on_gst(const Gst& gst) noexcept;
 
  private:
+  template <class Sentence>
+  [[nodiscard]] std::optional<GpsEpoch> take(const Sentence& m, Sentence& slot,
+                                             bool& have) noexcept;
   [[nodiscard]] std::optional<GpsEpoch> try_complete() const noexcept;
   void start_epoch(std::int64_t time_of_day_ns, std::int64_t rx_time_ns) noexcept;
 
