@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "control/control_step.hpp"
 #include "control/map/geo.hpp"
@@ -84,6 +86,83 @@ TEST(CarClosedLoop, TheCycleDrivesALapOfThePaperLoopWithRtkAndStopsOnTheBrake) {
   EXPECT_LT(worst, 0.5);
   const sim::VehicleState& s = sc.drive().world().vehicle().state();
   EXPECT_LT(std::hypot(s.vx_mps, s.vy_mps), 0.1) << "at rest at the end";
+}
+
+// What fsae-replay depends on: the inputs one cycle consumed, fed in the same order and times
+// to a fresh cycle of the same configuration, give every cycle's command and state bit for
+// bit. With the lidar, so the road edges, objects and fence posts are in it too.
+TEST(CarClosedLoop, ARecordedRunReplaysBitForBit) {
+  sim::Scenario scenario = sim::load_scenario("config/scenarios/paper-loop.toml");
+  scenario.gps = sim::rtk_gps_profile();
+  SimCycle sc(scenario, {{0, 0}}, default_cycle_config(), /*with_lidar=*/true);
+  sc.ghost_drives = false;
+  const msg::Map map = centre_line_map(scenario, 5.5);
+  struct Recorded {
+    std::int64_t now_ns;
+    bool offer_before;
+    std::vector<drivers::nmea::GpsEpoch> gps;
+    std::vector<drivers::xsens::XsensData> imu;
+    std::vector<drivers::ibeo::IbeoScan> scans;
+    std::vector<drivers::ibeo::IbeoObjectList> objects;
+    std::vector<drivers::lowlevel::Status> status;
+    std::vector<msg::OperatorCommand> commands;
+    SafetyInput safety;
+    std::array<msg::DeviceHealth, msg::kDeviceCount> links;
+    CycleOutputs out;
+  };
+  std::vector<Recorded> run;
+  run.reserve(2000);
+  bool offer_next = false, offered = false, asked = false;
+  sc.before_step = [&](std::int64_t t, const CycleInputs& in) {
+    run.push_back({t, offer_next, {in.gps.begin(), in.gps.end()}, {in.imu.begin(), in.imu.end()},
+                   {in.scans.begin(), in.scans.end()}, {in.objects.begin(), in.objects.end()},
+                   {in.lowlevel_status.begin(), in.lowlevel_status.end()},
+                   {in.commands.begin(), in.commands.end()}, in.safety, in.links, {}});
+    offer_next = false;
+  };
+  sc.after_step = [&](std::int64_t t, const CycleOutputs& out) {
+    run.back().out = out;
+    if (!offered && !out.state.estimate_stale && t > 5'000'000'000) {
+      offered = sc.cycle().offer_map_blocking(map, 1).empty();
+      offer_next = offered;  // the map goes in before the next step, in the replay too
+    } else if (offered && !asked && out.state.waypoints == map.waypoint_count) {
+      sc.send(sc.set_mode(msg::CarMode::autonomous, 1));
+      asked = true;
+    }
+  };
+  sc.run_until(20'000'000'000);
+  ASSERT_TRUE(asked);
+  ASSERT_GT(sc.cycle().scans_processed(), 100U);
+
+  // Replays the run; `nudged_cycle` gets one IMU sample's yaw rate changed by 1e-9 rad/s (the
+  // check that a comparison of these outputs can fail at all). Returns the cycles that differ.
+  const auto replay = [&](std::size_t nudged_cycle) {
+    ControlCycle cycle(sc.config());
+    CycleOutputs out;
+    std::size_t differing = 0;
+    for (std::size_t k = 0; k < run.size(); ++k) {
+      const Recorded& r = run[k];
+      if (r.offer_before) {
+        EXPECT_EQ(cycle.offer_map_blocking(map, 1), "");
+      }
+      std::vector<drivers::xsens::XsensData> imu = r.imu;
+      if (k == nudged_cycle && !imu.empty()) imu[0].gyro_radps[2] += 1e-9;
+      CycleInputs in;
+      in.gps = r.gps, in.imu = imu, in.scans = r.scans, in.objects = r.objects;
+      in.lowlevel_status = r.status, in.commands = r.commands;
+      in.safety = r.safety, in.links = r.links;
+      cycle.step(r.now_ns, in, out);
+      const bool same = std::memcmp(&out.command, &r.out.command, sizeof out.command) == 0 &&
+                        std::memcmp(&out.state, &r.out.state, sizeof out.state) == 0 &&
+                        out.reply_count == r.out.reply_count &&
+                        out.emergency_code == r.out.emergency_code;
+      if (!same) ++differing;
+    }
+    return differing;
+  };
+  EXPECT_EQ(replay(run.size()), 0U) << "of " << run.size() << " cycles";
+  EXPECT_GT(replay(run.size() / 2), 0U) << "a nudged sample must show";
+  EXPECT_GT(run.back().out.state.laps + run.back().out.state.next_waypoint, 0U) << "it drove";
 }
 
 }  // namespace

@@ -33,12 +33,13 @@ CycleConfig cycle_config_for(const sim::Scenario& scenario, CycleConfig c) {
 SimCycle::SimCycle(const sim::Scenario& scenario, bench::SpeedSchedule schedule,
                    const CycleConfig& base, bool with_lidar)
     : drive_(fitted_scenario(scenario, base.vehicle), std::move(schedule), with_lidar),
-      cycle_(cycle_config_for(scenario, base)),
+      config_(cycle_config_for(scenario, base)),
+      cycle_(config_),
       with_lidar_(with_lidar) {
   gps_.reserve(16), imu_.reserve(64), scans_.reserve(4), objects_.reserve(4);
   status_.reserve(4), commands_.reserve(kMaxRepliesPerCycle);
   // SimDrive ticks its every_10ms at the cycle's default period.
-  if (cycle_config_for(scenario, base).period_ns != 10'000'000) {
+  if (config_.period_ns != 10'000'000) {
     throw std::invalid_argument("SimCycle runs the cycle at 10 ms only");
   }
   events_.on_gps = [this](const drivers::nmea::GpsEpoch& e, const sim::GpsFixRecord& r) {
@@ -105,6 +106,7 @@ void SimCycle::step(std::int64_t now_ns) {
   in.links = {msg::DeviceHealth::streaming, msg::DeviceHealth::streaming,
               with_lidar_ ? msg::DeviceHealth::streaming : msg::DeviceHealth::absent,
               msg::DeviceHealth::streaming};
+  if (before_step) before_step(now_ns, in);
   const auto t0 = std::chrono::steady_clock::now();
   cycle_.step(now_ns, in, out_);
   if (time_steps) {

@@ -41,7 +41,9 @@ class SimCycle {
   bool ghost_drives = true;
   bool ghost_brake = false;
 
-  // Called after each step with its time and outputs (the benchmarks' figures).
+  // Called with each step's inputs just before it (a recorder for replays), and after each
+  // step with its time and outputs (the benchmarks' figures).
+  std::function<void(std::int64_t now_ns, const CycleInputs& in)> before_step;
   std::function<void(std::int64_t now_ns, const CycleOutputs& out)> after_step;
   DriveEvents extra;
   // When set, each step's compute time (us, steady clock) is appended: benchmark figures.
@@ -52,11 +54,13 @@ class SimCycle {
   [[nodiscard]] ControlCycle& cycle() { return cycle_; }
   [[nodiscard]] SimDrive& drive() { return drive_; }
   [[nodiscard]] const CycleOutputs& last() const { return out_; }
+  [[nodiscard]] const CycleConfig& config() const { return config_; }
 
  private:
   void step(std::int64_t now_ns);
 
   SimDrive drive_;
+  CycleConfig config_;
   ControlCycle cycle_;
   bool with_lidar_;
   std::vector<drivers::nmea::GpsEpoch> gps_;
