@@ -28,5 +28,5 @@ add_subdirectory(safety)
 if(NOT FSAE_TSAN)
   add_subdirectory(estimation)
   add_subdirectory(control)
-  add_subdirectory(car)
 endif()
+add_subdirectory(car)  # only its threaded test under TSan
