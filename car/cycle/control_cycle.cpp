@@ -136,13 +136,21 @@ void ControlCycle::Impl::on_scan(const drivers::ibeo::IbeoScan& scan) noexcept {
   in.points = {scan_points.data(), scan_point_count};
   road_edges = edges.on_scan(in);
   ++scans_processed;
+  // The IBEO sends a scan when its rotation ends: its end time minus its arrival is the clocks'
+  // offset less the transport delay; the largest seen is the closest.
+  if (!cfg.lidar_utc_at_zero_ns && scan.end_time_unix_ns != 0) {
+    const std::int64_t guess = scan.end_time_unix_ns - scan.rx_time_ns;
+    utc_at_zero_ns = std::max(utc_at_zero_ns.value_or(guess), guess);
+    clock_from_scans = true;
+  }
 }
 
 std::int64_t ControlCycle::Impl::lidar_utc_at_zero(const drivers::ibeo::IbeoObjectList& l) noexcept {
-  // Unset: the IBEO's clock minus ours at arrival; the smallest transport delay seen is the
-  // best estimate, so keep the largest (UTC - arrival) so far.
+  // Unset and no scan seen yet: from the list's arrival, early by the scan's rotation.
   const std::int64_t guess = l.scan_start_time_unix_ns - l.rx_time_ns;
-  if (!cfg.lidar_utc_at_zero_ns) utc_at_zero_ns = std::max(utc_at_zero_ns.value_or(guess), guess);
+  if (!cfg.lidar_utc_at_zero_ns && !clock_from_scans) {
+    utc_at_zero_ns = std::max(utc_at_zero_ns.value_or(guess), guess);
+  }
   return *utc_at_zero_ns;
 }
 

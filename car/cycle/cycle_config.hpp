@@ -62,9 +62,9 @@ struct CycleConfig {
   // The run's frame for the estimate; unset: the first fix with a position sets it.
   std::optional<estimation::Geodetic> datum;
   // The IBEO's clock (UTC ns) at CLOCK_MONOTONIC 0, to place each sighting at its scan time;
-  // unset: learned from the object lists' arrival (the largest scan start minus arrival seen),
-  // which places sightings early by the scan's rotation and transport (~80 ms at 12.5 Hz:
-  // 0.8 m at 10 m/s for landmarks; set it where the lidar's clock is synchronised).
+  // unset: learned from the scans' arrival (a scan is sent as its rotation ends: the largest
+  // end time minus arrival seen), so it is off by the transport delay only; before the first
+  // scan, from an object list's arrival (early by a rotation, ~80 ms at 12.5 Hz).
   std::optional<std::int64_t> lidar_utc_at_zero_ns;
 };
 

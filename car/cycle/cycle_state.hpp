@@ -124,6 +124,7 @@ struct ControlCycle::Impl {
   std::int64_t newest_imu_read_ns = 0;
   std::int64_t newest_gps_read_ns = 0;
   std::optional<std::int64_t> utc_at_zero_ns;
+  bool clock_from_scans = false;
   estimation::RoadEdges road_edges{};
   std::uint64_t scans_processed = 0;
   estimation::NavEstimate estimate{};
