@@ -14,6 +14,7 @@ if(NOT FSAE_TSAN)
 endif()
 add_subdirectory(ipc)
 add_subdirectory(msg)
+add_subdirectory(layering)
 add_subdirectory(rt)
 add_subdirectory(drivers)
 if(NOT FSAE_TSAN)
@@ -30,3 +31,5 @@ if(NOT FSAE_TSAN)
   add_subdirectory(control)
 endif()
 add_subdirectory(car)  # only its threaded test under TSan
+# fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
+add_subdirectory(car_app)
