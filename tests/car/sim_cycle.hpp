@@ -18,8 +18,12 @@ namespace fsae::car::test {
 using bench::DriveEvents;
 using bench::SimDrive;
 
-// The cycle's configuration for a scenario: its car's geometry and its datum, its lidar's clock
-// and mount pitch, and the devices it has.
+// The simulated car built to [vehicle] (declared once: the car's geometry is the simulator's
+// too): wheelbase, centre of mass and lidar mount. Throws for an antenna off the centre of mass,
+// where the simulator's GPS cannot be put.
+[[nodiscard]] sim::Scenario fitted_scenario(sim::Scenario s, const config::VehicleGeometry& g);
+
+// The cycle's configuration for a scenario: its datum, its lidar's clock and mount pitch.
 [[nodiscard]] CycleConfig cycle_config_for(const sim::Scenario& scenario, CycleConfig base);
 
 class SimCycle {
@@ -37,7 +41,9 @@ class SimCycle {
   bool ghost_drives = true;
   bool ghost_brake = false;
 
-  // Called after each step with its time and outputs (the benchmarks' figures).
+  // Called with each step's inputs just before it (a recorder for replays), and after each
+  // step with its time and outputs (the benchmarks' figures).
+  std::function<void(std::int64_t now_ns, const CycleInputs& in)> before_step;
   std::function<void(std::int64_t now_ns, const CycleOutputs& out)> after_step;
   DriveEvents extra;
   // When set, each step's compute time (us, steady clock) is appended: benchmark figures.
@@ -48,11 +54,13 @@ class SimCycle {
   [[nodiscard]] ControlCycle& cycle() { return cycle_; }
   [[nodiscard]] SimDrive& drive() { return drive_; }
   [[nodiscard]] const CycleOutputs& last() const { return out_; }
+  [[nodiscard]] const CycleConfig& config() const { return config_; }
 
  private:
   void step(std::int64_t now_ns);
 
   SimDrive drive_;
+  CycleConfig config_;
   ControlCycle cycle_;
   bool with_lidar_;
   std::vector<drivers::nmea::GpsEpoch> gps_;
