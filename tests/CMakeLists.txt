@@ -22,6 +22,7 @@ endif()
 # Benchmarks print figures from optimised code; sanitizer builds would only build them slowly.
 if(NOT FSAE_SANITIZED)
   add_subdirectory(bench)
+  add_subdirectory(mission)
 endif()
 add_subdirectory(sim)
 add_subdirectory(safety)

@@ -1,0 +1,19 @@
+# fsae-mission: the mission end to end, as processes (issue 13 item 9), behind scripts/mission.
+# Not built in sanitizer builds (it times real processes, like the benchmarks).
+fsae_executable(fsae-mission
+  SOURCES mission_main.cpp mission.cpp loop_figures.cpp car_rig.cpp run_settings.cpp
+    truth_tail.cpp brake_watch.cpp lowlevel_link.cpp laps.cpp report.cpp
+    ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
+  DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt
+    fsae::fsae_safety CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+    Threads::Threads PkgConfig::SODIUM)
+set_target_properties(fsae-mission PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_dependencies(fsae-mission fsae-sim fsae-watchdog fsae-basestation fsae-control fsae-bench-drive)
+
+# The quick mission in CI. --allow-missing while issue 13's other pieces land: a step that
+# cannot run is named and does not fail the test; a step that ran and missed its target does.
+add_test(NAME Mission.Quick
+  COMMAND fsae-mission --quick --allow-missing --run-root ${CMAKE_BINARY_DIR}/mission-runs
+    --json ${CMAKE_BINARY_DIR}/mission-runs/last-quick.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Mission.Quick PROPERTIES LABELS integration TIMEOUT 420)

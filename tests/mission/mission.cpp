@@ -1,0 +1,320 @@
+#include "tests/mission/mission.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "rt/clock.hpp"
+#include "tests/mission/laps.hpp"
+
+namespace fsae::mission {
+namespace {
+
+using namespace std::chrono_literals;
+
+void progress(const std::string& s) {
+  std::printf("mission: %s\n", s.c_str());
+  std::fflush(stdout);
+}
+
+std::string first_line(const std::string& s) {
+  const auto nl = s.find('\n');
+  return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+// The first word of fsae-control's save-recording reply that names an existing file.
+std::string existing_path_in(const std::string& text) {
+  std::string word;
+  std::istringstream in(text);
+  while (in >> word) {
+    while (!word.empty() && (word.back() == '\'' || word.back() == '"' || word.back() == ',' ||
+                             word.back() == ')' || word.back() == '.')) {
+      word.pop_back();
+    }
+    while (!word.empty() && (word.front() == '\'' || word.front() == '"' || word.front() == '(')) {
+      word.erase(0, 1);
+    }
+    if (!word.empty() && std::filesystem::is_regular_file(word)) return word;
+  }
+  return {};
+}
+
+struct ControlStatus {
+  bool ok = false;
+  unsigned laps = 0;
+  bool autonomous = false;
+};
+
+ControlStatus parse_status(const CtlResult& r) {
+  ControlStatus s;
+  if (r.exit_code != 0) return s;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+    s.laps = j.at("laps").get<unsigned>();
+    const nlohmann::json& m = j.at("car_mode");
+    s.autonomous = m.is_string() ? m.get<std::string>() == "autonomous" : m.get<int>() == 2;
+    s.ok = true;
+  } catch (const std::exception&) {
+  }
+  return s;
+}
+
+}  // namespace
+
+Mission::Mission(CarRig& rig, Report& report, const MissionOptions& options,
+                 const sim::Scenario& scenario)
+    : rig_(rig), report_(report), options_(options), scenario_(scenario) {
+  if (!rig_.control_is_whole_job()) {
+    why_no_map_ = "fsae-control refused the whole job (" + first_line(rig_.control_refusal()) + ")";
+  }
+}
+
+void Mission::missing(const std::string& step, const std::string& why) {
+  progress("NOT RUN " + step + ": " + why);
+  report_.not_run.push_back(step + ": " + why);
+}
+
+double Mission::lap_limit_s() const {
+  return 20.0 + scenario_.track.length_m() / 2.0;  // the bench's limit: 2 m/s on average
+}
+
+bool Mission::control_ok(const std::vector<std::string>& words, const std::string& step) {
+  const CtlResult r = rig_.control_ctl(words);
+  if (r.exit_code == 0) return true;
+  missing(step, "`fsae-control ctl " + words.front() + "` exit " + std::to_string(r.exit_code) +
+                    ": " + first_line(r.output));
+  return false;
+}
+
+Stopping Mission::wait_standstill(double event_time_s, double limit_s) {
+  const std::int64_t end = rt::monotonic_now_ns() + static_cast<std::int64_t>(limit_s * 1e9);
+  CarRig::SimStatus st = rig_.sim_status();
+  while (std::fabs(st.speed_mps) >= kStandstillMps && rt::monotonic_now_ns() < end) {
+    std::this_thread::sleep_for(10ms);
+    st = rig_.sim_status();
+  }
+  // truth.csv is buffered by fsae-sim: wait for the rows up to the standstill seen.
+  for (int i = 0; i < 300; ++i) {
+    rig_.poll_truth();
+    const auto& rows = rig_.all_truth();
+    if (!rows.empty() && rows.back().time_s >= st.time_s) break;
+    std::this_thread::sleep_for(10ms);
+  }
+  return stopping(rig_.all_truth(), event_time_s);
+}
+
+void Mission::record() {
+  const std::string step = "record a lap with the simulated driver";
+  if (!rig_.control_is_whole_job()) return missing(step, why_no_map_);
+  progress("arming to record a lap");
+  if (!rig_.to_driving()) return missing(step, "arming: " + rig_.why());
+  char speed[32];
+  std::snprintf(speed, sizeof speed, "%.1f", options_.record_speed_mps);
+  const std::string reply = rig_.sim_ctl({"driver", "on", speed});
+  if (reply.rfind("error", 0) == 0) {
+    why_no_map_ = "fsae-sim has no simulated driver (`ctl driver on`: " + reply + ")";
+    return missing(step, why_no_map_);
+  }
+  if (!control_ok({"mode", "record"}, step)) {
+    (void)rig_.sim_ctl({"driver", "off"});
+    why_no_map_ = "record mode refused";
+    return;
+  }
+  rig_.poll_truth();
+  const std::size_t first = rig_.all_truth().size();
+  progress("recording: the simulated driver drives a lap at " + std::string(speed) + " m/s");
+  const double lap_m = scenario_.track.length_m();
+  const std::int64_t end = rt::monotonic_now_ns() + static_cast<std::int64_t>(lap_limit_s() * 1e9);
+  double driven = 0;
+  std::size_t at = first;
+  while (driven < lap_m && rt::monotonic_now_ns() < end) {
+    std::this_thread::sleep_for(50ms);
+    rig_.poll_truth();
+    const auto& rows = rig_.all_truth();
+    for (; at + 1 < rows.size(); ++at) {
+      driven += std::hypot(rows[at + 1].east_m - rows[at].east_m, rows[at + 1].north_m - rows[at].north_m);
+    }
+  }
+  const std::vector<TruthSample> lap(rig_.all_truth().begin() + static_cast<long>(first),
+                                     rig_.all_truth().end());
+  true_path_ = thin_path(lap, 0.2);
+  const CtlResult saved = rig_.control_ctl({"save-recording"});
+  (void)rig_.sim_ctl({"driver", "off"});
+  (void)wait_standstill(rig_.sim_status().time_s, 20);
+  if (driven < lap_m) {
+    why_no_map_ = "the driver covered " + std::to_string(driven) + " m of a " +
+                  std::to_string(lap_m) + " m lap";
+    return missing(step, why_no_map_);
+  }
+  if (saved.exit_code != 0) {
+    why_no_map_ = "save-recording refused: " + first_line(saved.output);
+    return missing(step, why_no_map_);
+  }
+  map_file_ = existing_path_in(saved.output);
+  if (map_file_.empty()) {
+    why_no_map_ = "save-recording named no map file: " + first_line(saved.output);
+    return missing(step, why_no_map_);
+  }
+  if (!control_ok({"load-map", map_file_}, "load the recorded map")) {
+    why_no_map_ = "load-map refused";
+    return;
+  }
+  map_loaded_ = true;
+  progress("recorded " + std::to_string(true_path_.size()) + " path points; map " + map_file_);
+}
+
+void Mission::autonomous() {
+  const std::string step = "autonomous laps";
+  if (!map_loaded_) return missing(step, why_no_map_);
+  progress("arming for " + std::to_string(options_.laps) + " autonomous laps");
+  if (!rig_.to_driving()) return missing(step, "arming: " + rig_.why());
+  rig_.poll_truth();
+  const std::size_t first = rig_.all_truth().size();
+  if (!control_ok({"mode", "autonomous", "--laps", std::to_string(options_.laps)}, step)) return;
+  const std::int64_t end =
+      rt::monotonic_now_ns() + static_cast<std::int64_t>(options_.laps * lap_limit_s() * 1e9);
+  ControlStatus cs;
+  while (rt::monotonic_now_ns() < end) {
+    std::this_thread::sleep_for(500ms);
+    cs = parse_status(rig_.control_ctl({"status"}));
+    if (cs.ok && (!cs.autonomous || cs.laps >= static_cast<unsigned>(options_.laps))) break;
+  }
+  (void)wait_standstill(rig_.sim_status().time_s, 20);
+  const std::vector<TruthSample> rows(rig_.all_truth().begin() + static_cast<long>(first),
+                                      rig_.all_truth().end());
+  const std::vector<Lap> laps = split_laps(rows, true_path_.front(), 4.0, 15.0);
+  for (std::size_t i = 0; i < laps.size() && i < static_cast<std::size_t>(options_.laps); ++i) {
+    const CrossTrack x = cross_track(rows, laps[i], true_path_, scenario_.track.closed());
+    LapFigures f;
+    f.xtrack_rms_m = x.rms_m;
+    f.xtrack_max_m = x.max_m;
+    f.lap_s = laps[i].lap_s;
+    report_.laps.push_back(f);
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "lap %zu: %.1f s, cross-track RMS %.3f m, max %.2f m", i + 1,
+                  f.lap_s, f.xtrack_rms_m, f.xtrack_max_m);
+    progress(buf);
+  }
+  if (laps.size() < static_cast<std::size_t>(options_.laps)) {
+    missing(step, std::to_string(laps.size()) + " of " + std::to_string(options_.laps) +
+                      " laps completed (fsae-control reported " + std::to_string(cs.laps) + ")");
+  }
+}
+
+double Mission::start_lap(std::string& why_at_rest) {
+  if (!rig_.to_driving()) {
+    why_at_rest = "arming: " + rig_.why();
+    return -1;
+  }
+  if (!map_loaded_) {
+    why_at_rest = why_no_map_;
+    return 0;
+  }
+  const CtlResult r = rig_.control_ctl({"mode", "autonomous", "--laps", "1"});
+  if (r.exit_code != 0) {
+    why_at_rest = "autonomous refused: " + first_line(r.output);
+    return 0;
+  }
+  // At speed: 80 % of the autonomous laps' fastest, or 4 m/s, within 12 s.
+  double target = 4.0;
+  for (const TruthSample& t : rig_.all_truth()) target = std::max(target, 0.8 * t.speed_mps);
+  target = std::min(target, 0.8 * scenario_.vehicle.top_speed_mps);
+  const std::int64_t end = rt::monotonic_now_ns() + 12'000'000'000;
+  CarRig::SimStatus st = rig_.sim_status();
+  while (st.speed_mps < target && rt::monotonic_now_ns() < end) {
+    std::this_thread::sleep_for(20ms);
+    st = rig_.sim_status();
+  }
+  return st.speed_mps;
+}
+
+void Mission::stop_during_lap() {
+  const std::string step = "STOP at the base station during a lap";
+  progress("STOP during a lap");
+  std::string why;
+  const double v = start_lap(why);
+  if (v < 0) return missing(step, why);
+  if (rig_.brake().applied()) return missing(step, "the brake was applied before the press (" + rig_.describe() + ")");
+  const CarRig::SimStatus st = rig_.sim_status();
+  const std::int64_t t0 = rig_.press_stop();
+  const bool braked = safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
+  if (braked) report_.stop.to_brake_ms.push_back(static_cast<double>(*rig_.brake().applied_since_ns() - t0) / 1e6);
+  const Stopping s = wait_standstill(st.time_s, 20);
+  report_.stop.speed_mps = st.speed_mps;
+  if (s.reached) {
+    report_.stop.to_standstill_s = s.to_standstill_s;
+    report_.stop.distance_m = s.distance_m;
+  }
+  if (!braked) missing(step, "the brake line stayed released 2 s after STOP (" + rig_.describe() + ")");
+  if (v == 0) missing(step + " (pressed at rest)", why);
+}
+
+void Mission::stops_at_rest(int presses) {
+  for (int i = 0; i < presses; ++i) {
+    progress("STOP press " + std::to_string(i + 2) + " (in Driving, at rest)");
+    if (!rig_.to_driving()) {
+      missing("STOP press at rest", "arming: " + rig_.why());
+      continue;
+    }
+    const std::int64_t t0 = rig_.press_stop();
+    if (safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms)) {
+      report_.stop.to_brake_ms.push_back(static_cast<double>(*rig_.brake().applied_since_ns() - t0) / 1e6);
+    } else {
+      missing("STOP press at rest", "no brake within 2 s (" + rig_.describe() + ")");
+    }
+  }
+}
+
+void Mission::kills() {
+  const char* const names[] = {"fsae-control", "fsae-watchdog", "fsae-basestation", "low-level link"};
+  for (int i = 0; i < 4; ++i) {
+    const std::string name = names[i];
+    progress("kill " + name + " during a lap");
+    KillFigures k;
+    k.process = name;
+    std::string why;
+    const double v = start_lap(why);
+    if (v < 0) {
+      k.note = "set-up: " + why;
+      report_.kills.push_back(k);
+      missing("kill " + name, why);
+      continue;
+    }
+    const CarRig::SimStatus st = rig_.sim_status();
+    if (i == 3) {
+      rig_.link().cut();
+    } else {
+      rig_.kill(static_cast<Proc>(i == 0 ? Proc::control : i == 1 ? Proc::watchdog : Proc::basestation));
+    }
+    const Stopping s = wait_standstill(st.time_s, 20);
+    k.speed_mps = st.speed_mps;
+    k.stopped = s.reached;
+    k.distance_m = s.distance_m;
+    k.to_standstill_s = s.to_standstill_s;
+    k.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
+    // The supervisor's brake line as well (the Arduino's own brake is in the truth): a
+    // heartbeat timeout takes 250 ms, so it is given 2 s.
+    const bool line_braked = safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
+    k.note = std::string("supervisor brake line ") + (line_braked ? "applied" : "RELEASED");
+    if (v == 0) {
+      k.note += "; at rest: " + why;
+      missing("kill " + name + " during a lap", why);
+    }
+    report_.kills.push_back(k);
+    if (i == 3) {
+      rig_.link().restore();
+    } else {
+      rig_.restart(i == 0 ? Proc::control : i == 1 ? Proc::watchdog : Proc::basestation);
+    }
+    // A new fsae-control has no map: give it the recorded one again.
+    if (i == 0 && map_loaded_) {
+      std::this_thread::sleep_for(1s);
+      map_loaded_ = control_ok({"load-map", map_file_}, "reload the map after restarting fsae-control");
+    }
+  }
+}
+
+}  // namespace fsae::mission

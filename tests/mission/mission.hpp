@@ -1,0 +1,58 @@
+#pragma once
+// The mission's steps over one CarRig: record a lap with the simulated driver, drive it
+// autonomously, STOP during a lap and at rest, kill each process (and cut the low-level
+// cable) during a lap, and collect the loop's figures. Every step prints its progress; a step
+// whose piece is missing (fsae-sim's driver, fsae-control's whole job or a ctl word) is
+// named in Report::not_run with what refused it, and the steps after it that need it say so.
+
+#include <string>
+#include <vector>
+
+#include "control/map/map_types.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "tests/mission/car_rig.hpp"
+#include "tests/mission/laps.hpp"
+#include "tests/mission/report.hpp"
+
+namespace fsae::mission {
+
+struct MissionOptions {
+  int laps = 2;
+  bool quick = false;
+  double record_speed_mps = 6.0;
+  int stop_presses = 20;  // in all, the one during a lap included
+};
+
+class Mission {
+ public:
+  Mission(CarRig& rig, Report& report, const MissionOptions& options, const sim::Scenario& scenario);
+
+  void record();
+  void autonomous();
+  void stop_during_lap();
+  void stops_at_rest(int presses);
+  void kills();
+  void loop_figures(const std::string& cyclictest_hist, const std::string& control_report,
+                    const std::string& control_hist);
+
+ private:
+  // Arms into Driving and, when a map is loaded, starts an autonomous lap and waits until the
+  // car is at speed. Returns the speed reached (0 at rest); why_at_rest says why not moving.
+  double start_lap(std::string& why_at_rest);
+  // Waits (up to limit_s) for standstill after event_time_s and the truth rows that show it.
+  Stopping wait_standstill(double event_time_s, double limit_s);
+  bool control_ok(const std::vector<std::string>& words, const std::string& step);
+  void missing(const std::string& step, const std::string& why);
+  [[nodiscard]] double lap_limit_s() const;
+
+  CarRig& rig_;
+  Report& report_;
+  MissionOptions options_;
+  const sim::Scenario& scenario_;
+  std::vector<control::map::EnuPoint> true_path_;
+  std::string map_file_;
+  bool map_loaded_ = false;
+  std::string why_no_map_ = "no lap was recorded";
+};
+
+}  // namespace fsae::mission

@@ -1,0 +1,151 @@
+// fsae-mission: the mission end to end, as processes (issue 13 item 9). Behind scripts/mission.
+//   fsae-mission [--scenario F] [--laps N] [--quick] [--json FILE] [--allow-missing] ...
+// Starts fsae-sim, fsae-watchdog, fsae-control and fsae-basestation on one generated set of
+// settings, records a lap with the simulated driver, drives it autonomously, presses STOP,
+// kills each process during a lap, and prints the figures from the simulator's truth and the
+// GPIO bank against issue 13's targets. Exit 0 only when every target is met (with
+// --allow-missing: every target whose step ran; the steps that could not run are still named).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "sim/scenario/scenario.hpp"
+#include "tests/mission/mission.hpp"
+
+namespace {
+
+using namespace fsae;
+using namespace fsae::mission;
+
+struct LoopConfig {
+  double rate_hz = 100;
+  std::int64_t priority = 80, cpu = -1;
+};
+
+// fsae-control's effective [loop] (its --print-config is valid TOML), so cyclictest runs at
+// the loop's own period, priority and CPU.
+LoopConfig control_loop_config(const Binaries& b, const std::filesystem::path& dir) {
+  const std::string out = (dir / "control-config.toml").string();
+  safety::test::Child c = safety::test::spawn({b.control, "--print-config"}, out);
+  if (c.wait_exit() != 0) throw std::runtime_error("fsae-control --print-config failed (" + out + ")");
+  const toml::table t = toml::parse_file(out);
+  LoopConfig l;
+  l.rate_hz = t["loop"]["rate_hz"].value_or(l.rate_hz);
+  l.priority = t["loop"]["fifo_priority"].value_or(l.priority);
+  l.cpu = t["loop"]["cpu"].value_or(l.cpu);
+  return l;
+}
+
+// fsae-bench-drive on the same scenario and seed, in-process (its --quick runs the scenario it
+// finds as DIR/paper-loop.toml, so the mission's scenario is offered under that name).
+safety::test::Child start_bench(const Binaries& b, const RunSettings& s, const std::string& out) {
+  const auto dir = s.run_dir / "bench-scenarios";
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_symlink(s.scenario, dir / "paper-loop.toml");
+  return safety::test::spawn({"/usr/bin/nice", "-n", "19", b.bench_drive, "--quick", "--json",
+                              "--scenarios", dir.string()},
+                             out);
+}
+
+double bench_figure(safety::test::Child& bench, const std::string& out, Report& report) {
+  const int rc = bench.wait_exit();
+  std::ifstream in(out);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.front() == '{') last = line;
+  }
+  try {
+    if (rc != 0 || last.empty()) throw std::runtime_error("exit " + std::to_string(rc) + ", see " + out);
+    return nlohmann::json::parse(last).at("xtrack_rms_true_m_consumer").get<double>();
+  } catch (const std::exception& e) {
+    report.not_run.push_back(std::string("in-process benchmark figure: ") + e.what());
+    return NAN;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fsae-mission: the mission end to end, as processes"};
+  std::string scenario_file = "config/scenarios/paper-loop.toml", json_file, run_root = "runs";
+  std::string bin_dir = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+  MissionOptions o;
+  bool allow_missing = false, no_inprocess = false;
+  int laps = -1, presses = -1;
+  app.add_option("--scenario", scenario_file, "Scenario TOML")->check(CLI::ExistingFile);
+  app.add_option("--laps", laps, "Autonomous laps (default 2; --quick 2)")->check(CLI::Range(1, 50));
+  app.add_flag("--quick", o.quick, "At most 3 minutes: one recorded lap, two autonomous, STOP, kills");
+  app.add_option("--json", json_file, "Write the figures here");
+  app.add_option("--run-root", run_root, "Where the run directory is made");
+  app.add_option("--bin-dir", bin_dir, "Folder of fsae-sim, fsae-watchdog, ... (default: ours)");
+  app.add_option("--record-speed", o.record_speed_mps, "Simulated driver's speed (m/s)")
+      ->check(CLI::Range(1.0, 20.0));
+  app.add_option("--stop-presses", presses, "STOP presses in all (default 20; --quick 1)")
+      ->check(CLI::Range(1, 500));
+  app.add_flag("--allow-missing", allow_missing,
+               "Exit 0 when every target that could be measured is met (the CTest's mode while "
+               "pieces of issue 13 are still landing)");
+  app.add_flag("--no-inprocess", no_inprocess, "Skip the in-process benchmark (no lap ratio)");
+  CLI11_PARSE(app, argc, argv);
+  o.laps = laps > 0 ? laps : 2;
+  o.stop_presses = presses > 0 ? presses : (o.quick ? 1 : 20);
+  const Binaries bins{bin_dir + "/fsae-sim", bin_dir + "/fsae-watchdog", bin_dir + "/fsae-basestation",
+                      bin_dir + "/fsae-control", bin_dir + "/fsae-bench-drive"};
+  std::signal(SIGPIPE, SIG_IGN);  // a base station that died must not kill us at the next key
+  try {
+    const sim::Scenario scenario = sim::load_scenario(scenario_file);
+    const RunSettings s = make_run_settings(run_root, scenario_file);
+    Report report;
+    report.run_dir = s.run_dir.string();
+    report.quick = o.quick;
+    std::printf("mission: run %s, scenario %s (%.0f m lap), %d autonomous laps%s\n",
+                s.run_dir.c_str(), scenario.name.c_str(), scenario.track.length_m(), o.laps,
+                o.quick ? ", quick" : "");
+    const std::string bench_out = (s.run_dir / "bench-drive.out").string();
+    safety::test::Child bench;
+    if (!no_inprocess) bench = start_bench(bins, s, bench_out);
+    const LoopConfig loop = control_loop_config(bins, s.run_dir);
+    const std::string cyc_hist = (s.run_dir / "cyclictest.hist").string();
+    {
+      CarRig rig(bins, s);
+      std::printf("mission: processes up (fsae-control %s); brake watched on line %s\n",
+                  rig.control_is_whole_job() ? "whole job" : "--loop-only", rig.brake().line_name().c_str());
+      std::vector<std::string> cyc = {"/usr/bin/cyclictest", "-m", "-q", "-t1",
+                                      "-p", std::to_string(loop.priority),
+                                      "-i", std::to_string(std::lround(1e6 / loop.rate_hz)),
+                                      "-h", "20000", "--histfile=" + cyc_hist};
+      if (loop.cpu >= 0) cyc.insert(cyc.begin() + 1, {"-a", std::to_string(loop.cpu)});
+      safety::test::Child cyclictest = safety::test::spawn(cyc, (s.run_dir / "cyclictest.log").string());
+      Mission m(rig, report, o, scenario);
+      m.record();
+      m.autonomous();
+      m.stop_during_lap();
+      m.stops_at_rest(o.stop_presses - 1);
+      m.kills();
+      cyclictest.signal(SIGINT);
+      (void)cyclictest.wait_exit();
+      if (!rig.stop_control_for_report()) report.not_run.push_back("fsae-control did not exit on SIGTERM");
+      m.loop_figures(cyc_hist, (s.run_dir / "control-report.json").string(),
+                     (s.run_dir / "control-wake-histogram.txt").string());
+    }
+    const double inprocess = no_inprocess ? NAN : bench_figure(bench, bench_out, report);
+    report.xtrack_rms_m_inprocess = inprocess;
+    for (LapFigures& l : report.laps) l.xtrack_rms_m_inprocess = inprocess;
+    report.print_table();
+    if (!json_file.empty()) std::ofstream(json_file) << report.to_json().dump(2) << "\n";
+    std::ofstream(s.run_dir / "mission.json") << report.to_json().dump(2) << "\n";
+    const bool ok = allow_missing ? report.all_measured_met() : report.all_met();
+    std::printf("\nmission: %s\n", ok ? (report.all_met() ? "every target met"
+                                                          : "every measured target met (steps not run are listed)")
+                                      : "FAILED: targets missed");
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsae-mission: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,194 @@
+#include "tests/mission/report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace fsae::mission {
+namespace {
+
+constexpr double kGravityMps2 = 9.80665;
+// Issue 13's targets, stated again independently of the code that is measured.
+constexpr double kXtrackRatio = 1.1;        // RMS <= 1.1 x the in-process benchmark
+constexpr double kJitterRatio = 1.1;        // wake p99 <= 1.1 x cyclictest
+constexpr double kComputeShare = 0.10;      // compute p99 <= 10 % of the period
+constexpr double kReleaseToWriteUs = 1000;  // p99 <= 1 ms
+constexpr double kStopToBrakeMs = 20;       // p99 <= 20 ms ...
+constexpr std::size_t kStopPressesFull = 20;  // ... over >= 20 presses (full run)
+
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+template <class... D>
+bool finite(D... v) {
+  return (std::isfinite(v) && ...);
+}
+nlohmann::json pct_json(const Percentiles& p) {
+  return {{"p50", num(p.p50)}, {"p99", num(p.p99)}, {"max", num(p.max)}};
+}
+
+}  // namespace
+
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) {
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+    return v[std::min(rank > 0 ? rank - 1 : 0, v.size() - 1)];
+  };
+  p.p50 = at(0.5);
+  p.p99 = at(0.99);
+  p.max = v.back();
+  return p;
+}
+
+double braking_distance_m(const sim::VehicleParams& v, double speed_mps) {
+  const double decel = std::min(v.brake_force_max_n / v.mass_kg, v.friction_coefficient * kGravityMps2);
+  return speed_mps * v.brake_lag_s + speed_mps * speed_mps / (2.0 * decel);
+}
+
+std::vector<Report::Check> Report::checks() const {
+  std::vector<Check> c;
+  char buf[200];
+  for (std::size_t i = 0; i < laps.size(); ++i) {
+    const LapFigures& l = laps[i];
+    std::snprintf(buf, sizeof buf, "lap %zu: cross-track RMS %.3f m <= %.1f x in-process %.3f m",
+                  i + 1, l.xtrack_rms_m, kXtrackRatio, l.xtrack_rms_m_inprocess);
+    c.push_back({buf, l.xtrack_rms_m <= kXtrackRatio * l.xtrack_rms_m_inprocess,
+                  finite(l.xtrack_rms_m, l.xtrack_rms_m_inprocess)});
+  }
+  const Percentiles stop_p = percentiles(stop.to_brake_ms);
+  const std::size_t presses_needed = quick ? 1 : kStopPressesFull;
+  std::snprintf(buf, sizeof buf, "STOP -> brake p99 %.2f ms <= %.0f ms over %zu presses (>= %zu)",
+                stop_p.p99, kStopToBrakeMs, stop.to_brake_ms.size(), presses_needed);
+  c.push_back({buf, stop_p.p99 <= kStopToBrakeMs && stop.to_brake_ms.size() >= presses_needed,
+                finite(stop_p.p99)});
+  std::snprintf(buf, sizeof buf, "STOP during a lap: at rest (%.2f s, %.2f m from %.2f m/s)",
+                stop.to_standstill_s, stop.distance_m, stop.speed_mps);
+  c.push_back({buf, std::isfinite(stop.to_standstill_s), finite(stop.speed_mps)});
+  for (const KillFigures& k : kills) {
+    std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: stopped in %.2f m <= %.2f m", k.process.c_str(),
+                  k.speed_mps, k.distance_m, k.limit_m);
+    c.push_back({buf, k.stopped && k.distance_m <= k.limit_m, finite(k.speed_mps)});
+  }
+  // The loop's targets hold for the whole job; the loop-only stand-in's figures are printed,
+  // not judged.
+  const bool whole_job = loop.job == "whole job";
+  std::snprintf(buf, sizeof buf, "loop (%s): wake p99 %.0f us <= %.1f x cyclictest %.0f us",
+                loop.job.c_str(), loop.wake_p99_us, kJitterRatio, loop.cyclictest_p99_us);
+  c.push_back({buf, loop.wake_p99_us <= kJitterRatio * loop.cyclictest_p99_us,
+                whole_job && finite(loop.wake_p99_us, loop.cyclictest_p99_us)});
+  std::snprintf(buf, sizeof buf, "loop: compute p99 %.1f us <= 10 %% of %.0f us", loop.compute_p99_us,
+                loop.period_us);
+  c.push_back({buf, loop.compute_p99_us <= kComputeShare * loop.period_us,
+                whole_job && finite(loop.compute_p99_us, loop.period_us)});
+  std::snprintf(buf, sizeof buf, "loop: heap calls %.0f and page faults %.0f after warm-up == 0",
+                loop.heap_calls, loop.page_faults);
+  c.push_back({buf, loop.heap_calls == 0 && loop.page_faults == 0,
+                whole_job && finite(loop.heap_calls, loop.page_faults)});
+  std::snprintf(buf, sizeof buf, "release -> written p99 %.0f us <= %.0f us", loop.release_to_write.p99,
+                kReleaseToWriteUs);
+  c.push_back({buf, loop.release_to_write.p99 <= kReleaseToWriteUs, finite(loop.release_to_write.p99)});
+  std::snprintf(buf, sizeof buf, "IMU -> written p99 %.0f us <= period + 1 ms (%.0f us)",
+                loop.imu_to_write.p99, loop.period_us + 1000);
+  c.push_back({buf, loop.imu_to_write.p99 <= loop.period_us + 1000,
+                finite(loop.imu_to_write.p99, loop.period_us)});
+  for (const std::string& n : not_run) c.push_back({"not run: " + n, false, false});
+  return c;
+}
+
+bool Report::all_measured_met() const {
+  const auto c = checks();
+  return std::all_of(c.begin(), c.end(), [](const Check& x) { return x.met || !x.measured; });
+}
+
+bool Report::all_met() const {
+  const auto c = checks();
+  return std::all_of(c.begin(), c.end(), [](const Check& x) { return x.met; });
+}
+
+void Report::print_table() const {
+  std::printf("\n== mission figures (from the simulator's truth and the GPIO bank), run %s\n",
+              run_dir.c_str());
+  std::printf("%-5s %10s %10s %14s %8s\n", "lap", "xt_rms_m", "xt_max_m", "xt_rms_inproc", "lap_s");
+  for (std::size_t i = 0; i < laps.size(); ++i) {
+    const LapFigures& l = laps[i];
+    std::printf("%-5zu %10.3f %10.3f %14.3f %8.2f\n", i + 1, l.xtrack_rms_m, l.xtrack_max_m,
+                l.xtrack_rms_m_inprocess, l.lap_s);
+  }
+  std::printf("in-process benchmark (fsae-bench-drive --quick, same scenario and seed): "
+              "cross-track RMS %.3f m\n", xtrack_rms_m_inprocess);
+  const Percentiles s = percentiles(stop.to_brake_ms);
+  std::printf("\nSTOP -> brake (%zu presses): p50 %.2f  p99 %.2f  max %.2f ms; during a lap at %.2f m/s: "
+              "standstill after %.2f s and %.2f m\n",
+              stop.to_brake_ms.size(), s.p50, s.p99, s.max, stop.speed_mps, stop.to_standstill_s,
+              stop.distance_m);
+  std::printf("\n%-18s %9s %8s %11s %9s %13s  %s\n", "killed", "speed_mps", "stopped", "distance_m",
+              "limit_m", "standstill_s", "note");
+  for (const KillFigures& k : kills) {
+    std::printf("%-18s %9.2f %8s %11.2f %9.2f %13.2f  %s\n", k.process.c_str(), k.speed_mps,
+                k.stopped ? "yes" : "NO", k.distance_m, k.limit_m, k.to_standstill_s, k.note.c_str());
+  }
+  std::printf("limit = braking distance + 2 m; braking distance = v * brake_lag_s + v^2 / (2 * "
+              "min(brake_force_max_n / mass_kg, friction_coefficient * g)), from the scenario's "
+              "[sim.vehicle]\n");
+  std::printf("\nloop (%s): wake p99 %.0f us, cyclictest p99 %.0f us (same run, same priority), compute "
+              "p99 %.1f us of %.0f us, deadline misses %.0f, heap calls %.0f, page faults %.0f\n",
+              loop.job.c_str(), loop.wake_p99_us, loop.cyclictest_p99_us, loop.compute_p99_us,
+              loop.period_us, loop.deadline_misses, loop.heap_calls, loop.page_faults);
+  std::printf("latency (us): release -> written p50 %.0f p99 %.0f max %.0f; IMU -> written p50 %.0f "
+              "p99 %.0f max %.0f\n",
+              loop.release_to_write.p50, loop.release_to_write.p99, loop.release_to_write.max,
+              loop.imu_to_write.p50, loop.imu_to_write.p99, loop.imu_to_write.max);
+  std::printf("\n== targets\n");
+  for (const Check& c : checks()) std::printf("  %-4s %s\n", c.met ? "met" : c.measured ? "MISS" : "----", c.what.c_str());
+}
+
+nlohmann::json Report::to_json() const {
+  nlohmann::json j;
+  j["run_dir"] = run_dir;
+  j["quick"] = quick;
+  j["xtrack_rms_m_inprocess"] = num(xtrack_rms_m_inprocess);
+  j["laps"] = nlohmann::json::array();
+  for (const LapFigures& l : laps) {
+    j["laps"].push_back({{"xtrack_rms_m", num(l.xtrack_rms_m)},
+                         {"xtrack_max_m", num(l.xtrack_max_m)},
+                         {"xtrack_rms_m_inprocess", num(l.xtrack_rms_m_inprocess)},
+                         {"lap_s", num(l.lap_s)}});
+  }
+  const Percentiles s = percentiles(stop.to_brake_ms);
+  j["stop"] = {{"presses", stop.to_brake_ms.size()},
+               {"to_brake_ms_p50", num(s.p50)},
+               {"to_brake_ms_p99", num(s.p99)},
+               {"to_brake_ms_max", num(s.max)},
+               {"speed_mps", num(stop.speed_mps)},
+               {"to_standstill_s", num(stop.to_standstill_s)},
+               {"distance_m", num(stop.distance_m)}};
+  j["kills"] = nlohmann::json::array();
+  for (const KillFigures& k : kills) {
+    j["kills"].push_back({{"process", k.process},
+                          {"speed_mps", num(k.speed_mps)},
+                          {"stopped", k.stopped},
+                          {"distance_m", num(k.distance_m)},
+                          {"limit_m", num(k.limit_m)},
+                          {"to_standstill_s", num(k.to_standstill_s)},
+                          {"note", k.note}});
+  }
+  j["loop"] = {{"job", loop.job},
+               {"wake_p99_us", num(loop.wake_p99_us)},
+               {"cyclictest_p99_us", num(loop.cyclictest_p99_us)},
+               {"compute_p99_us", num(loop.compute_p99_us)},
+               {"period_us", num(loop.period_us)},
+               {"deadline_misses", num(loop.deadline_misses)},
+               {"heap_calls", num(loop.heap_calls)},
+               {"page_faults", num(loop.page_faults)}};
+  j["latency_us"] = {{"release_to_write", pct_json(loop.release_to_write)},
+                     {"imu_to_write", pct_json(loop.imu_to_write)}};
+  j["not_run"] = not_run;
+  j["targets"] = nlohmann::json::array();
+  for (const Check& c : checks()) j["targets"].push_back({{"what", c.what}, {"met", c.met}, {"measured", c.measured}});
+  j["all_met"] = all_met();
+  return j;
+}
+
+}  // namespace fsae::mission
