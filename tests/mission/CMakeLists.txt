@@ -17,3 +17,8 @@ add_test(NAME Mission.Quick
     --json ${CMAKE_BINARY_DIR}/mission-runs/last-quick.json
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Mission.Quick PROPERTIES LABELS integration TIMEOUT 420)
+
+fsae_test(mission_tests
+  SOURCES laps_test.cpp laps.cpp report.cpp ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
+  DEPS fsae::fsae_sim nlohmann_json::nlohmann_json
+  LABELS unit)

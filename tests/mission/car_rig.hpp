@@ -70,6 +70,7 @@ class CarRig {
   // fsae-control must find by itself; the loop-only stand-in is restarted with it).
   void restart(Proc p);
   LowLevelLink& link() { return *link_; }
+  [[nodiscard]] const RunSettings& settings() const { return s_; }
   BrakeWatch& brake() { return *brake_; }
 
   // Reads the truth rows written since the last call into all_truth().

@@ -24,17 +24,22 @@ LowLevelLink::~LowLevelLink() {
   cut();
 }
 
-void LowLevelLink::plug() {
-  std::lock_guard lock(mutex_);
+bool LowLevelLink::open_sim_tty() {
   sim_fd_ = ::open(sim_tty_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
-  if (sim_fd_ < 0) {
-    throw std::runtime_error("low-level link: cannot open " + sim_tty_ + ": " +
-                             std::strerror(errno));
-  }
+  if (sim_fd_ < 0) return false;
   termios t{};
   if (::tcgetattr(sim_fd_, &t) == 0) {
     ::cfmakeraw(&t);
     ::tcsetattr(sim_fd_, TCSANOW, &t);
+  }
+  return true;
+}
+
+void LowLevelLink::plug() {
+  std::lock_guard lock(mutex_);
+  if (!open_sim_tty()) {
+    throw std::runtime_error("low-level link: cannot open " + sim_tty_ + ": " +
+                             std::strerror(errno));
   }
   pty_ = std::make_unique<sim::app::PtyDevice>("lowlevel-link");
   // Re-pointed atomically, so fsae-control's reopen finds either the old path or the new one.
@@ -63,7 +68,13 @@ void LowLevelLink::run() {
     {
       std::lock_guard lock(mutex_);
       if (pty_ && sim_fd_ >= 0) {
-        (void)pty_->poll_opened();
+        if (pty_->poll_opened()) {
+          // fsae-control opened the port: on the car that resets the Arduino (its USB serial
+          // chip pulses DTR), so the far end is reopened too, which fsae-sim treats the same.
+          ::close(sim_fd_);
+          ::usleep(5000);  // several of fsae-sim's 1 ms ticks, so it sees the hang-up
+          if (!open_sim_tty()) continue;  // fsae-sim gone: the cable leads nowhere
+        }
         for (std::size_t n; (n = pty_->read_some(buf)) > 0;) {
           to_arduino_.fetch_add(n);
           for (std::size_t done = 0; done < n;) {

@@ -33,6 +33,7 @@ class LowLevelLink {
 
  private:
   void plug();
+  [[nodiscard]] bool open_sim_tty();  // with mutex_ held; false: errno says why
   void run();
 
   std::string sim_tty_, link_path_;

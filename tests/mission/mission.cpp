@@ -42,6 +42,22 @@ std::string existing_path_in(const std::string& text) {
   return {};
 }
 
+// The newest file under fsae-control's run directories whose name says map (the reply to
+// save-recording may not name it).
+std::string newest_map_under(const std::filesystem::path& root) {
+  std::error_code ec;
+  std::filesystem::path best;
+  std::filesystem::file_time_type best_time{};
+  for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    const auto& p = it->path();
+    if (!it->is_regular_file() || p.filename().string().find("map") == std::string::npos) continue;
+    const auto t = it->last_write_time();
+    if (best.empty() || t > best_time) best = p, best_time = t;
+  }
+  return best.string();
+}
+
 struct ControlStatus {
   bool ok = false;
   unsigned laps = 0;
@@ -154,6 +170,7 @@ void Mission::record() {
     return missing(step, why_no_map_);
   }
   map_file_ = existing_path_in(saved.output);
+  if (map_file_.empty()) map_file_ = newest_map_under(control_run_root(rig_.settings()));
   if (map_file_.empty()) {
     why_no_map_ = "save-recording named no map file: " + first_line(saved.output);
     return missing(step, why_no_map_);

@@ -72,10 +72,23 @@ std::vector<std::string> basestation_command(const Binaries& b, const RunSetting
 
 std::vector<std::string> control_command(const Binaries& b, const RunSettings& s,
                                          const std::string& devices_json) {
-  return {b.control,       "--devices",     devices_json,
-          "--safety-shm",  s.safety_shm,    "--control-shm",
-          s.control_shm,   "--report-json", (s.run_dir / "control-report.json").string(),
-          "--histogram-file", (s.run_dir / "control-wake-histogram.txt").string()};
+  return {b.control,
+          "--devices",
+          devices_json,
+          "--safety-shm",
+          s.safety_shm,
+          "--set",
+          "car.app.control_shm_name=" + s.control_shm,
+          "--set",
+          "car.app.run_dir_root=" + control_run_root(s).string(),
+          "--report-json",
+          (s.run_dir / "control-report.json").string(),
+          "--histogram-file",
+          (s.run_dir / "control-wake-histogram.txt").string()};
+}
+
+std::filesystem::path control_run_root(const RunSettings& s) {
+  return s.run_dir / "control-runs";
 }
 
 std::vector<std::string> control_loop_only_command(const Binaries& b, const RunSettings& s) {
@@ -93,7 +106,7 @@ std::vector<std::string> control_loop_only_command(const Binaries& b, const RunS
 
 std::vector<std::string> control_ctl_command(const Binaries& b, const RunSettings& s,
                                              const std::vector<std::string>& words) {
-  std::vector<std::string> cmd = {b.control, "ctl", "--control-shm", s.control_shm};
+  std::vector<std::string> cmd = {b.control, "ctl", "--shm", s.control_shm};
   cmd.insert(cmd.end(), words.begin(), words.end());
   return cmd;
 }

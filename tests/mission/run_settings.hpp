@@ -40,6 +40,8 @@ struct RunSettings {
 // wrote, whose low-level tty is the mission's cuttable link).
 [[nodiscard]] std::vector<std::string> control_command(const Binaries& b, const RunSettings& s,
                                                        const std::string& devices_json);
+// Where fsae-control makes its own run directories (car.app.run_dir_root): the recorded maps.
+[[nodiscard]] std::filesystem::path control_run_root(const RunSettings& s);
 // The loop machinery alone (--loop-only), for when the whole job is refused: it still writes
 // the heartbeat the watchdog supervises, so the safety steps run against a real process.
 [[nodiscard]] std::vector<std::string> control_loop_only_command(const Binaries& b,
