@@ -1,0 +1,5 @@
+# car/: the composition layer. adapt/ (pure adapters between the parts' types), cycle/ (the one
+# control cycle every runner steps) and app/ (fsae-control, the process shell around it).
+add_subdirectory(adapt)
+add_subdirectory(cycle)
+add_subdirectory(app)
