@@ -167,11 +167,13 @@ msg::WatchdogStatus CarRig::status() const {
 
 std::string CarRig::describe() const {
   const msg::WatchdogStatus s = status();
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "state %s, trip %s, causes 0x%x, arm step %s, brake %s",
+  char buf[260];
+  std::snprintf(buf, sizeof buf,
+                "state %s, trip %s, causes 0x%x, arm step %s, last arm fault %s, brake %s",
                 to_string(static_cast<State>(s.state)),
                 to_string(static_cast<safety::TripReason>(s.trip_reason)), s.causes,
                 to_string(static_cast<ArmStep>(s.arm_step)),
+                to_string(static_cast<safety::ArmFault>(s.last_arm_fault)),
                 brake_->applied() ? "applied" : "released");
   return buf;
 }
@@ -201,6 +203,12 @@ void CarRig::clear_stop() {
 bool CarRig::to_ready() {
   (void)sim_ctl({"arm", "up"});
   (void)base_.type("Ny");
+  // GO off in Driving trips the car (base_go_dropped); the reset below must come after that,
+  // or its edge is spent while still Driving.
+  if (state() == State::driving &&
+      !wait_until([&] { return state() != State::driving; }, 2s)) {
+    return fail("GO off");
+  }
   if ((status().causes & safety::cause_bit(safety::TripReason::base_stop)) != 0) clear_stop();
   if (state() != State::off) {
     if (!wait_until([&] { return status().causes == 0; }, 5s)) return fail("causes before reset");
@@ -210,6 +218,14 @@ bool CarRig::to_ready() {
   }
   if (!wait_until([&] { return status().causes == 0 && state() == State::off; }, 5s)) {
     return fail("causes in Off");
+  }
+  // A restarted watchdog takes the base station's arm permission only once it has adopted
+  // the base's session (safety/README.md, the link), a few heartbeats after it starts.
+  if (!wait_until([&] {
+        const msg::WatchdogStatus st = status();
+        return st.last_heartbeat_ns > 0 && st.stamp_ns - st.last_heartbeat_ns < 250'000'000;
+      }, 5s)) {
+    return fail("no base heartbeat");
   }
   (void)sim_ctl({"arm", "down"});
   const bool held = wait_until(

@@ -38,10 +38,11 @@ void Mission::loop_figures(const std::string& cyclictest_hist, const std::string
   } catch (const std::exception& e) {
     missing("cyclictest in the same run", e.what());
   }
+  std::string no_histogram;
   try {
     l.wake_p99_us = p99_of(control_hist);
   } catch (const std::exception& e) {
-    missing("fsae-control's wake-up histogram", e.what());
+    no_histogram = e.what();
   }
   nlohmann::json r;
   try {
@@ -52,6 +53,9 @@ void Mission::loop_figures(const std::string& cyclictest_hist, const std::string
     return missing("fsae-control's report", e.what());
   }
   using P = nlohmann::json::json_pointer;
+  // Without the histogram file, the report's own p99: the same LatencyHistogram percentile.
+  if (std::isnan(l.wake_p99_us)) l.wake_p99_us = number_at(r, P("/wake_latency_us/p99"));
+  if (std::isnan(l.wake_p99_us)) missing("fsae-control's wake-up latency", no_histogram);
   l.period_us = 1e6 / number_at(r, P("/rate_hz"));
   l.compute_p99_us = number_at(r, P("/compute_us/p99"));
   l.deadline_misses = number_at(r, P("/deadline_misses"));

@@ -131,7 +131,8 @@ void Mission::record() {
   std::snprintf(speed, sizeof speed, "%.1f", options_.record_speed_mps);
   const std::string reply = rig_.sim_ctl({"driver", "on", speed});
   if (reply.rfind("error", 0) == 0) {
-    why_no_map_ = "fsae-sim has no simulated driver (`ctl driver on`: " + reply + ")";
+    why_no_map_ = "fsae-sim has no simulated driver (`ctl driver on`: " +
+                  reply.substr(0, reply.find(';')) + ")";
     return missing(step, why_no_map_);
   }
   if (!control_ok({"mode", "record"}, step)) {
@@ -315,7 +316,21 @@ void Mission::kills() {
     // The supervisor's brake line as well (the Arduino's own brake is in the truth): a
     // heartbeat timeout takes 250 ms, so it is given 2 s.
     const bool line_braked = safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
-    k.note = std::string("supervisor brake line ") + (line_braked ? "applied" : "RELEASED");
+    k.note = std::string("supervisor brake line ") + (line_braked ? "applied" : "released");
+    // What the car's brake did (truth.csv, 10 ms rows): a dead process leaves its line as it
+    // was, and the fail-safe hardware brakes on its own.
+    rig_.poll_truth();
+    k.note += "; brake (truth) ";
+    bool braked = false;
+    for (const TruthSample& t : rig_.all_truth()) {
+      if (t.time_s < st.time_s || !t.brake_applied) continue;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "applied after %.0f ms", (t.time_s - st.time_s) * 1e3);
+      k.note += buf;
+      braked = true;
+      break;
+    }
+    if (!braked) k.note += "never applied";
     if (v == 0) {
       k.note += "; at rest: " + why;
       missing("kill " + name + " during a lap", why);
