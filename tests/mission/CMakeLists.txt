@@ -2,10 +2,10 @@
 # Not built in sanitizer builds (it times real processes, like the benchmarks).
 fsae_executable(fsae-mission
   SOURCES mission_main.cpp mission.cpp loop_figures.cpp car_rig.cpp run_settings.cpp
-    truth_tail.cpp brake_watch.cpp lowlevel_link.cpp laps.cpp report.cpp
+    truth_tail.cpp brake_watch.cpp lowlevel_link.cpp laps.cpp report.cpp centre_line_map.cpp
     ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
   DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt
-    fsae::fsae_safety CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+    fsae::fsae_safety fsae::fsae_control CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
     Threads::Threads PkgConfig::SODIUM)
 set_target_properties(fsae-mission PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_dependencies(fsae-mission fsae-sim fsae-watchdog fsae-basestation fsae-control fsae-bench-drive)

@@ -169,10 +169,11 @@ std::string CarRig::describe() const {
   const msg::WatchdogStatus s = status();
   char buf[260];
   std::snprintf(buf, sizeof buf,
-                "state %s, trip %s, causes 0x%x, arm step %s, last arm fault %s, brake %s",
+                "state %s, trip %s, causes 0x%x, control emergency code %u, arm step %s, last arm "
+                "fault %s, brake %s",
                 to_string(static_cast<State>(s.state)),
                 to_string(static_cast<safety::TripReason>(s.trip_reason)), s.causes,
-                to_string(static_cast<ArmStep>(s.arm_step)),
+                s.control_emergency_code, to_string(static_cast<ArmStep>(s.arm_step)),
                 to_string(static_cast<safety::ArmFault>(s.last_arm_fault)),
                 brake_->applied() ? "applied" : "released");
   return buf;
@@ -210,6 +211,11 @@ bool CarRig::to_ready() {
     return fail("GO off");
   }
   if ((status().causes & safety::cause_bit(safety::TripReason::base_stop)) != 0) clear_stop();
+  // fsae-control latches its own emergency (a fence post, a stale sensor); the operator
+  // clears it by a mode change, as on the car.
+  if (whole_job_ && (status().causes & safety::cause_bit(safety::TripReason::control_emergency)) != 0) {
+    (void)control_ctl({"mode", "idle"});
+  }
   if (state() != State::off) {
     if (!wait_until([&] { return status().causes == 0; }, 5s)) return fail("causes before reset");
     (void)base_.type("Ry");

@@ -42,6 +42,17 @@ TEST(MissionLaps, SplitsAtEachPassOfTheStartAndTimesThem) {
   EXPECT_EQ(laps[1].begin, laps[0].end);
 }
 
+TEST(MissionLaps, ARunThatStopsAtTheStartEndsItsLastLapThere) {
+  auto rows = circle(10, 5, 2.0, 0.0);
+  for (int i = 0; i < 100; ++i) {  // then a second at rest where it stopped
+    TruthSample r = rows.back();
+    r.time_s += kRowS;
+    r.speed_mps = 0;
+    rows.push_back(r);
+  }
+  EXPECT_EQ(split_laps(rows, {0, 0}, 4.0, 15.0).size(), 2U);
+}
+
 TEST(MissionLaps, APassCountsOnlyWithinTheNearDistance) {
   // Start 3.9 m and 4.1 m off a circle the car drives: inside and just outside near_m = 4.
   const auto rows = circle(10, 5, 1.5, 0.0);

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "rt/clock.hpp"
+#include "tests/mission/centre_line_map.hpp"
 #include "tests/mission/laps.hpp"
 
 namespace fsae::mission {
@@ -62,18 +63,27 @@ struct ControlStatus {
   bool ok = false;
   unsigned laps = 0;
   bool autonomous = false;
+  bool estimate_stale = true;
+  std::string summary;  // for the reasons printed
 };
 
 ControlStatus parse_status(const CtlResult& r) {
   ControlStatus s;
+  s.summary = first_line(r.output);
   if (r.exit_code != 0) return s;
   try {
     const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
     s.laps = j.at("laps").get<unsigned>();
-    const nlohmann::json& m = j.at("car_mode");
-    s.autonomous = m.is_string() ? m.get<std::string>() == "autonomous" : m.get<int>() == 2;
+    const std::string mode = j.at("car_mode").get<std::string>();
+    s.autonomous = mode == "autonomous";
+    s.estimate_stale = j.at("estimate_stale").get<bool>();
+    s.summary = "car_mode " + mode + ", laps " + std::to_string(s.laps) + ", estimate " +
+                (s.estimate_stale ? "stale" : "fresh") + ", emergency_reasons " +
+                std::to_string(j.at("emergency_reasons").get<unsigned>()) + ", devices " +
+                j.at("device_health").dump();
     s.ok = true;
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    s.summary = std::string("unreadable ctl status (") + e.what() + "): " + s.summary;
   }
   return s;
 }
@@ -122,18 +132,53 @@ Stopping Mission::wait_standstill(double event_time_s, double limit_s) {
   return stopping(rig_.all_truth(), event_time_s);
 }
 
+bool Mission::estimate_ready(std::string& why) {
+  if (!rig_.control_is_whole_job()) return true;
+  // A fresh fsae-control needs fixes before its estimate is usable; arming before that only
+  // trips on its stale-estimate emergency.
+  ControlStatus cs;
+  for (int i = 0; i < 60; ++i) {
+    cs = parse_status(rig_.control_ctl({"status"}));
+    if (cs.ok && !cs.estimate_stale) return true;
+    std::this_thread::sleep_for(300ms);
+  }
+  why = "fsae-control's estimate stayed stale for 18 s (" + cs.summary + ")";
+  return false;
+}
+
+bool Mission::arm_to_driving(std::string& why) {
+  if (!estimate_ready(why)) return false;
+  if (rig_.to_driving()) return true;
+  why = "arming: " + rig_.why();
+  const auto latched = safety::cause_bit(safety::TripReason::control_emergency);
+  if (!rig_.control_is_whole_job() || (rig_.status().causes & latched) == 0) return false;
+  // fsae-control's emergency outlived the operator's `ctl mode idle`: say so, then restart it
+  // (as a mechanic would) so the steps after this one still run.
+  missing("fsae-control's emergency cleared by `ctl mode idle`",
+          "emergency code " + std::to_string(rig_.status().control_emergency_code) +
+              " stayed latched; fsae-control restarted");
+  rig_.restart(Proc::control);
+  if (!estimate_ready(why)) return false;
+  if (map_loaded_) map_loaded_ = control_ok({"load-map", map_file_}, "reload the map");
+  if (rig_.to_driving()) return true;
+  why = "arming after restarting fsae-control: " + rig_.why();
+  return false;
+}
+
 void Mission::record() {
   const std::string step = "record a lap with the simulated driver";
   if (!rig_.control_is_whole_job()) return missing(step, why_no_map_);
   progress("arming to record a lap");
-  if (!rig_.to_driving()) return missing(step, "arming: " + rig_.why());
+  std::string why;
+  if (!arm_to_driving(why)) return missing(step, why);
   char speed[32];
   std::snprintf(speed, sizeof speed, "%.1f", options_.record_speed_mps);
   const std::string reply = rig_.sim_ctl({"driver", "on", speed});
   if (reply.rfind("error", 0) == 0) {
     why_no_map_ = "fsae-sim has no simulated driver (`ctl driver on`: " +
                   reply.substr(0, reply.find(';')) + ")";
-    return missing(step, why_no_map_);
+    missing(step, why_no_map_);
+    return load_centre_line_map();
   }
   if (!control_ok({"mode", "record"}, step)) {
     (void)rig_.sim_ctl({"driver", "off"});
@@ -184,11 +229,29 @@ void Mission::record() {
   progress("recorded " + std::to_string(true_path_.size()) + " path points; map " + map_file_);
 }
 
+void Mission::load_centre_line_map() {
+  try {
+    const CentreLine c =
+        write_centre_line_map(scenario_, rig_.settings().run_dir / "centre-line.wyp");
+    if (!control_ok({"load-map", c.map_file.string()}, "load the centre-line map")) return;
+    true_path_ = c.path;
+    map_file_ = c.map_file.string();
+    map_loaded_ = true;
+    centre_line_ = true;
+    progress("driving a map of the scenario's centre line instead (" + map_file_ +
+             "): its laps are measured against the centre line, not comparable with the "
+             "in-process benchmark");
+  } catch (const std::exception& e) {
+    missing("centre-line map", e.what());
+  }
+}
+
 void Mission::autonomous() {
   const std::string step = "autonomous laps";
   if (!map_loaded_) return missing(step, why_no_map_);
   progress("arming for " + std::to_string(options_.laps) + " autonomous laps");
-  if (!rig_.to_driving()) return missing(step, "arming: " + rig_.why());
+  std::string why;
+  if (!arm_to_driving(why)) return missing(step, why);
   rig_.poll_truth();
   const std::size_t first = rig_.all_truth().size();
   if (!control_ok({"mode", "autonomous", "--laps", std::to_string(options_.laps)}, step)) return;
@@ -199,6 +262,7 @@ void Mission::autonomous() {
     std::this_thread::sleep_for(500ms);
     cs = parse_status(rig_.control_ctl({"status"}));
     if (cs.ok && (!cs.autonomous || cs.laps >= static_cast<unsigned>(options_.laps))) break;
+    if (rig_.state() == safety::State::emergency) break;  // tripped: said below
   }
   (void)wait_standstill(rig_.sim_status().time_s, 20);
   const std::vector<TruthSample> rows(rig_.all_truth().begin() + static_cast<long>(first),
@@ -210,6 +274,7 @@ void Mission::autonomous() {
     f.xtrack_rms_m = x.rms_m;
     f.xtrack_max_m = x.max_m;
     f.lap_s = laps[i].lap_s;
+    if (centre_line_) f.against = "centre line";
     report_.laps.push_back(f);
     char buf[120];
     std::snprintf(buf, sizeof buf, "lap %zu: %.1f s, cross-track RMS %.3f m, max %.2f m", i + 1,
@@ -218,19 +283,18 @@ void Mission::autonomous() {
   }
   if (laps.size() < static_cast<std::size_t>(options_.laps)) {
     missing(step, std::to_string(laps.size()) + " of " + std::to_string(options_.laps) +
-                      " laps completed (fsae-control reported " + std::to_string(cs.laps) + ")");
+                      " laps completed (fsae-control reported " + std::to_string(cs.laps) +
+                      "; " + rig_.describe() + ")");
   }
 }
 
 double Mission::start_lap(std::string& why_at_rest) {
-  if (!rig_.to_driving()) {
-    why_at_rest = "arming: " + rig_.why();
-    return -1;
-  }
+  if (!arm_to_driving(why_at_rest)) return -1;
   if (!map_loaded_) {
     why_at_rest = why_no_map_;
     return 0;
   }
+  (void)rig_.control_ctl({"mode", "idle"});  // from stopped (a finished run), as an operator would
   const CtlResult r = rig_.control_ctl({"mode", "autonomous", "--laps", "1"});
   if (r.exit_code != 0) {
     why_at_rest = "autonomous refused: " + first_line(r.output);
@@ -245,6 +309,11 @@ double Mission::start_lap(std::string& why_at_rest) {
   while (st.speed_mps < target && rt::monotonic_now_ns() < end) {
     std::this_thread::sleep_for(20ms);
     st = rig_.sim_status();
+  }
+  if (st.speed_mps < 1.0) {
+    why_at_rest = "the car did not move within 12 s of `mode autonomous --laps 1` (" +
+                  parse_status(rig_.control_ctl({"status"})).summary + "; " + rig_.describe() + ")";
+    return 0;
   }
   return st.speed_mps;
 }
@@ -267,14 +336,15 @@ void Mission::stop_during_lap() {
     report_.stop.distance_m = s.distance_m;
   }
   if (!braked) missing(step, "the brake line stayed released 2 s after STOP (" + rig_.describe() + ")");
-  if (v == 0) missing(step + " (pressed at rest)", why);
+  if (v < 1.0) missing(step + " (pressed at rest)", why);
 }
 
 void Mission::stops_at_rest(int presses) {
   for (int i = 0; i < presses; ++i) {
     progress("STOP press " + std::to_string(i + 2) + " (in Driving, at rest)");
-    if (!rig_.to_driving()) {
-      missing("STOP press at rest", "arming: " + rig_.why());
+    std::string why;
+    if (!arm_to_driving(why)) {
+      missing("STOP press at rest", why);
       continue;
     }
     const std::int64_t t0 = rig_.press_stop();
@@ -331,7 +401,7 @@ void Mission::kills() {
       break;
     }
     if (!braked) k.note += "never applied";
-    if (v == 0) {
+    if (v < 1.0) {
       k.note += "; at rest: " + why;
       missing("kill " + name + " during a lap", why);
     }

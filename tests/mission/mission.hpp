@@ -36,11 +36,17 @@ class Mission {
                     const std::string& control_hist);
 
  private:
+  // rig.to_driving(); when fsae-control's own emergency will not clear, says so and restarts it.
+  bool arm_to_driving(std::string& why);
+  // Waits for fsae-control's estimate to be fresh (the whole job only).
+  bool estimate_ready(std::string& why);
   // Arms into Driving and, when a map is loaded, starts an autonomous lap and waits until the
   // car is at speed. Returns the speed reached (0 at rest); why_at_rest says why not moving.
   double start_lap(std::string& why_at_rest);
   // Waits (up to limit_s) for standstill after event_time_s and the truth rows that show it.
   Stopping wait_standstill(double event_time_s, double limit_s);
+  // The stand-in for a recording that could not be made (centre_line_map.hpp).
+  void load_centre_line_map();
   bool control_ok(const std::vector<std::string>& words, const std::string& step);
   void missing(const std::string& step, const std::string& why);
   [[nodiscard]] double lap_limit_s() const;
@@ -52,6 +58,7 @@ class Mission {
   std::vector<control::map::EnuPoint> true_path_;
   std::string map_file_;
   bool map_loaded_ = false;
+  bool centre_line_ = false;  // the map is the centre-line stand-in
   std::string why_no_map_ = "no lap was recorded";
 };
 

@@ -135,7 +135,9 @@ int main(int argc, char** argv) {
     }
     const double inprocess = no_inprocess ? NAN : bench_figure(bench, bench_out, report);
     report.xtrack_rms_m_inprocess = inprocess;
-    for (LapFigures& l : report.laps) l.xtrack_rms_m_inprocess = inprocess;
+    for (LapFigures& l : report.laps) {
+      if (l.against == "recorded path") l.xtrack_rms_m_inprocess = inprocess;
+    }
     report.print_table();
     if (!json_file.empty()) std::ofstream(json_file) << report.to_json().dump(2) << "\n";
     std::ofstream(s.run_dir / "mission.json") << report.to_json().dump(2) << "\n";

@@ -110,11 +110,12 @@ bool Report::all_met() const {
 void Report::print_table() const {
   std::printf("\n== mission figures (from the simulator's truth and the GPIO bank), run %s\n",
               run_dir.c_str());
-  std::printf("%-5s %10s %10s %14s %8s\n", "lap", "xt_rms_m", "xt_max_m", "xt_rms_inproc", "lap_s");
+  std::printf("%-5s %10s %10s %14s %8s  %s\n", "lap", "xt_rms_m", "xt_max_m", "xt_rms_inproc",
+              "lap_s", "against");
   for (std::size_t i = 0; i < laps.size(); ++i) {
     const LapFigures& l = laps[i];
-    std::printf("%-5zu %10.3f %10.3f %14.3f %8.2f\n", i + 1, l.xtrack_rms_m, l.xtrack_max_m,
-                l.xtrack_rms_m_inprocess, l.lap_s);
+    std::printf("%-5zu %10.3f %10.3f %14.3f %8.2f  %s\n", i + 1, l.xtrack_rms_m, l.xtrack_max_m,
+                l.xtrack_rms_m_inprocess, l.lap_s, l.against.c_str());
   }
   std::printf("in-process benchmark (fsae-bench-drive --quick, same scenario and seed): "
               "cross-track RMS %.3f m\n", xtrack_rms_m_inprocess);
@@ -154,7 +155,8 @@ nlohmann::json Report::to_json() const {
     j["laps"].push_back({{"xtrack_rms_m", num(l.xtrack_rms_m)},
                          {"xtrack_max_m", num(l.xtrack_max_m)},
                          {"xtrack_rms_m_inprocess", num(l.xtrack_rms_m_inprocess)},
-                         {"lap_s", num(l.lap_s)}});
+                         {"lap_s", num(l.lap_s)},
+                         {"against", l.against}});
   }
   const Percentiles s = percentiles(stop.to_brake_ms);
   j["stop"] = {{"presses", stop.to_brake_ms.size()},

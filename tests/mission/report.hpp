@@ -29,6 +29,9 @@ inline constexpr double kKillMarginM = 2.0;  // issue 13: braking distance + 2 m
 
 struct LapFigures {
   double xtrack_rms_m = NAN, xtrack_max_m = NAN, xtrack_rms_m_inprocess = NAN, lap_s = NAN;
+  // "recorded path" (the true path driven while recording, the benchmark's reference) or
+  // "centre line" (the stand-in map's; not comparable with the benchmark).
+  std::string against = "recorded path";
 };
 struct StopFigures {
   std::vector<double> to_brake_ms;  // every press

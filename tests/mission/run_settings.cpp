@@ -56,8 +56,9 @@ std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& 
 }
 
 std::vector<std::string> basestation_command(const Binaries& b, const RunSettings& s) {
+  // Headless: keys come from a pipe, and its status line (printed at each change when stdout
+  // is not a terminal) goes to its log, the mission's record of what the base station saw.
   return {b.basestation,
-          "--no-ui",
           "--set",
           "basestation.key_file=" + s.key_file,
           "--set",
