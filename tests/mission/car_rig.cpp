@@ -233,11 +233,17 @@ bool CarRig::to_ready() {
       }, 5s)) {
     return fail("no base heartbeat");
   }
-  (void)sim_ctl({"arm", "down"});
-  const bool held = wait_until(
-      [&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; }, 3s);
-  (void)sim_ctl({"arm", "up"});
-  if (!held) return fail("arming");
+  // A press refused by a transient (e.g. the first heartbeats after a watchdog restart) is
+  // aborted and needs a fresh press: up to three, as the fault-injection bench retries.
+  bool held = false;
+  for (int press = 0; press < 3 && !held; ++press) {
+    (void)sim_ctl({"arm", "down"});
+    held = wait_until(
+        [&] { return static_cast<ArmStep>(status().arm_step) == ArmStep::wait_release; }, 2s);
+    (void)sim_ctl({"arm", "up"});
+    if (!held) sleep_s(0.3);
+  }
+  if (!held) return fail("arming (3 presses)");
   if (!wait_until([&] { return state() == State::ready; }, 2s)) return fail("ready");
   return true;
 }

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -74,6 +75,8 @@ void LowLevelLink::run() {
           ::close(sim_fd_);
           ::usleep(5000);  // several of fsae-sim's 1 ms ticks, so it sees the hang-up
           if (!open_sim_tty()) continue;  // fsae-sim gone: the cable leads nowhere
+          resets_.fetch_add(1);
+          std::fprintf(stderr, "mission: low-level link: fsae-control opened the port, the Arduino resets\n");
         }
         for (std::size_t n; (n = pty_->read_some(buf)) > 0;) {
           to_arduino_.fetch_add(n);

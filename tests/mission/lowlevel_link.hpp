@@ -30,6 +30,7 @@ class LowLevelLink {
   void cut();
   void restore();
   [[nodiscard]] std::uint64_t bytes_to_arduino() const { return to_arduino_.load(); }
+  [[nodiscard]] std::uint64_t arduino_resets() const { return resets_.load(); }
 
  private:
   void plug();
@@ -41,6 +42,7 @@ class LowLevelLink {
   int sim_fd_ = -1;
   std::unique_ptr<sim::app::PtyDevice> pty_;
   std::atomic<std::uint64_t> to_arduino_{0};
+  std::atomic<std::uint64_t> resets_{0};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -389,7 +389,12 @@ void Mission::kills() {
     k.note = std::string("supervisor brake line ") + (line_braked ? "applied" : "released");
     // What the car's brake did (truth.csv, 10 ms rows): a dead process leaves its line as it
     // was, and the fail-safe hardware brakes on its own.
-    rig_.poll_truth();
+    // truth.csv is buffered by fsae-sim: wait for the rows up to now.
+    const double now_s = rig_.sim_status().time_s;
+    for (int w = 0; w < 300 && (rig_.all_truth().empty() || rig_.all_truth().back().time_s < now_s); ++w) {
+      std::this_thread::sleep_for(10ms);
+      rig_.poll_truth();
+    }
     k.note += "; brake (truth) ";
     bool braked = false;
     for (const TruthSample& t : rig_.all_truth()) {
