@@ -3,6 +3,9 @@
 // missing device is refused by name, a malformed ctl word is refused, and the car's estimate
 // follows the simulated car in record mode. Waits are bounded generously: the VM is shared.
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,11 +14,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include "ipc/shm_segment.hpp"
+#include "msg/safety_segment.hpp"
+#include "safety/watchdog/key_file.hpp"
 #include "tests/safety/processes.hpp"
 
 namespace fsae::car {
@@ -155,6 +162,25 @@ TEST_F(CarProcess, StartsFromDevicesJsonEveryDeviceStreamsAndCtlStatusAnswers) {
   EXPECT_EQ(ctl({"status"}).code, 2) << "the segment goes with the car";
 }
 
+TEST_F(CarProcess, ASecondCarOnTheSameControlSegmentIsRefusedNamingTheFirst) {
+  start_car();
+  const Finished second = run(control_args(dir_ / "sim" / "devices.json"), dir_);
+  EXPECT_EQ(second.code, 2) << second.err;
+  EXPECT_NE(second.err.find("in use by a running fsae-control (pid " +
+                            std::to_string(control_.pid) + ")"),
+            std::string::npos)
+      << second.err;
+  EXPECT_TRUE(all_streaming()) << "the first car is untouched";
+  // Killed, its segment stays behind: the state stops and ctl says there is no car.
+  control_.kill_and_reap();
+  std::this_thread::sleep_for(1200ms);
+  const Finished gone = ctl({"status"});
+  EXPECT_EQ(gone.code, 2) << gone.out;
+  EXPECT_NE(gone.err.find("no car: its state is"), std::string::npos) << gone.err;
+  // And its stale segment does not stop the next car.
+  start_car();
+}
+
 TEST_F(CarProcess, AMissingDeviceIsRefusedByName) {
   std::ifstream in(dir_ / "sim" / "devices.json");
   nlohmann::json devices = nlohmann::json::parse(in);
@@ -210,6 +236,158 @@ TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
   const Finished drive = ctl({"drive", "0", "0.5", "0"});
   EXPECT_EQ(drive.code, 1);
   EXPECT_NE(drive.out.find("not_in_this_mode"), std::string::npos) << drive.out;
+}
+
+TEST_F(CarProcess, LoadMapFillsTheOtherSlotEachTimeAndABadFileNeverReachesTheCar) {
+  start_car();
+  const Finished first = ctl({"load-map", "config/maps/example-loop.wyp"});
+  ASSERT_EQ(first.code, 0) << first.out << first.err;
+  EXPECT_EQ(status()["map_generation"], 1);
+  const Finished second = ctl({"load-map", "config/maps/example-legacy.wyp"});
+  ASSERT_EQ(second.code, 0) << second.out << second.err;
+  const nlohmann::json s = status();
+  EXPECT_EQ(s["map_generation"], 2);
+  const std::uint32_t legacy_waypoints = s["waypoints"];
+  std::ofstream(dir_ / "bad.wyp") << "V,2\nnot a map\n";
+  const Finished bad = ctl({"load-map", (dir_ / "bad.wyp").string()});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("load-map refused"), std::string::npos) << bad.err;
+  EXPECT_EQ(status()["map_generation"], 2) << "the previous map is kept";
+  EXPECT_EQ(status()["waypoints"], legacy_waypoints);
+}
+
+// A restarted watchdog creates a new segment; fsae-control notices it off the loop and writes
+// its heartbeat there (tried before: the old control kept writing to the replaced segment).
+TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
+  const std::string key = (dir_ / "heartbeat.key").string();
+  safety::generate_key_file(key);
+  const std::string safety_shm = "/fsae_safety_cartest_" + tag_;
+  const std::vector<std::string> watchdog_args = {
+      FSAE_WATCHDOG_BINARY, "--set", "watchdog.key_file=" + key, "--set",
+      "watchdog.port=" + std::to_string(safety::test::free_udp_port()), "--set",
+      "watchdog.bind_address=127.0.0.1", "--set", "watchdog.shm_name=" + safety_shm, "--set",
+      "watchdog.fifo_priority=0", "--set", "watchdog.lock_memory=false", "--set",
+      "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_};
+  Child watchdog = spawn(watchdog_args, (dir_ / "watchdog.log").string());
+  std::vector<std::string> args = control_args(dir_ / "sim" / "devices.json");
+  args.insert(args.end(), {"--safety-shm", safety_shm, "--set", "car.app.watchdog_poll_s=0.05"});
+  control_ = spawn(args, (dir_ / "control.log").string());
+  const auto fresh_status = [&] {
+    const nlohmann::json s = status();
+    return !s.is_null() && !s.is_discarded() && s["watchdog_state"] != 255;
+  };
+  ASSERT_TRUE(wait_until(fresh_status, 40s)) << read_all(dir_ / "control.log");
+  const auto beats = [&](const ipc::ShmObject<msg::SafetyShm>& shm) {
+    msg::ControlHeartbeat hb{};
+    (void)shm->control.try_load(hb);
+    return hb.counter;
+  };
+  auto old = ipc::ShmObject<msg::SafetyShm>::attach(safety_shm);
+  watchdog.kill_and_reap();  // its segment stays behind under the name, as after a crash
+  EXPECT_TRUE(wait_until([&] { return !fresh_status(); }, 10s))
+      << "the dead watchdog's status must go stale";
+  watchdog = spawn(watchdog_args, (dir_ / "watchdog.log").string());
+  std::optional<ipc::ShmObject<msg::SafetyShm>> fresh;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        try {
+          fresh.emplace(ipc::ShmObject<msg::SafetyShm>::attach(safety_shm));
+        } catch (const ipc::ShmError&) {
+          return false;
+        }
+        return fresh->segment().header().creator_pid == watchdog.pid;
+      },
+      10s))
+      << "the restarted watchdog made no segment: " << read_all(dir_ / "watchdog.log");
+  const std::uint64_t at_attach = beats(*fresh);
+  EXPECT_TRUE(wait_until([&] { return beats(*fresh) > at_attach + 10; }, 10s))
+      << "no heartbeat in the new segment: " << read_all(dir_ / "control.log");
+  const std::uint64_t old_beats = beats(old);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(beats(old), old_beats) << "still beating into the replaced segment";
+  EXPECT_TRUE(wait_until(fresh_status, 10s));
+  EXPECT_EQ(status()["driving_allowed"], false) << "not armed again: the car stays braked";
+  control_.signal(SIGTERM);
+  EXPECT_EQ(control_.wait_exit(), 0);
+  EXPECT_NE(read_all(dir_ / "control.log").find("\"watchdog_attachments\": 2"), std::string::npos)
+      << read_all(dir_ / "control.log");
+  watchdog.kill_and_reap();
+  ipc::ShmSegment::remove(safety_shm);
+}
+
+// A free TCP port on loopback for a simulator's lidar that a second simulator takes over.
+int free_tcp_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  (void)::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  (void)::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+// The simulator dies under the running car: every link is a named degraded state (lost), and
+// the lidar, whose address a second simulator takes over, is reopened with its start-up run
+// again and streams once more.
+TEST_F(CarProcess, ALostDeviceIsNamedAndReopenedWithItsStartUp) {
+  const std::string port = std::to_string(free_tcp_port());
+  const auto start_sim = [&](const std::string& name) {
+    return spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+                  (dir_ / name).string(), "--lidar-port", port, "--duration", "120",
+                  "--rt-priority", "0", "--set",
+                  "drivers.gpio.shm_name=/fsae_gpio_cartest_" + name + tag_},
+                 (dir_ / (name + ".log")).string());
+  };
+  Child first = start_sim("sim1");
+  ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim1" / "devices.json"); }, 20s));
+  control_ = spawn(control_args(dir_ / "sim1" / "devices.json"), (dir_ / "control.log").string());
+  const auto health = [&](const char* device) -> std::string {
+    const nlohmann::json s = status();
+    if (s.is_null() || s.is_discarded()) return "";
+    return s["device_health"][device];
+  };
+  ASSERT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, 40s))
+      << read_all(dir_ / "control.log");
+  first.kill_and_reap();
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "lost"; }, 10s)) << health("lidar");
+  EXPECT_TRUE(wait_until([&] { return health("imu") == "lost"; }, 10s)) << health("imu");
+  Child second = start_sim("sim2");
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, 30s))
+      << "the lidar was not reopened: " << health("lidar") << "\n"
+      << read_all(dir_ / "control.log");
+  control_.signal(SIGTERM);
+  EXPECT_EQ(control_.wait_exit(), 0);
+  const std::string log = read_all(dir_ / "control.log");
+  const nlohmann::json report = nlohmann::json::parse(log.substr(log.find("{\n")), nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << log;
+  EXPECT_GE(report["devices"]["lidar"]["reconnects"].get<int>(), 1);
+  EXPECT_GE(report["devices"]["lidar"]["startups_rerun"].get<int>(), 1);
+  second.kill_and_reap();
+}
+
+// A watchdog segment of another layout (a watchdog of another version) is refused at start-up
+// with both versions named, before any device is touched.
+TEST(CarProcessStartUp, AWatchdogSegmentOfAnotherLayoutIsRefusedNamingBothVersions) {
+  const std::string tag = std::to_string(::getpid());
+  const std::string name = "/fsae_safety_other_layout_" + tag;
+  constexpr std::uint32_t kOther = msg::SafetyShm::kLayoutVersion + 1;
+  ipc::ShmSegment other = ipc::ShmSegment::create(
+      name, {kOther, sizeof(msg::SafetyShm), alignof(msg::SafetyShm)}, ipc::IfExists::kReplace);
+  other.publish();
+  const fs::path dir = fs::temp_directory_path() / ("fsae-car-layout-" + tag);
+  fs::create_directories(dir);
+  const Finished r = run({FSAE_CONTROL_BINARY, "--safety-shm", name, "--set",
+                          "car.app.control_shm_name=/fsae_control_layout_" + tag},
+                         dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("expected " + std::to_string(msg::SafetyShm::kLayoutVersion) +
+                       ", found " + std::to_string(kOther)),
+            std::string::npos)
+      << r.err;
+  ipc::ShmSegment::remove(name);
+  fs::remove_all(dir);
 }
 
 }  // namespace
