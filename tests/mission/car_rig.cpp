@@ -187,6 +187,7 @@ CarRig::SimStatus CarRig::sim_status() {
   s.east_m = j.at("east_m").get<double>();
   s.north_m = j.at("north_m").get<double>();
   s.drive_power = j.at("drive_power").get<bool>();
+  s.ebrake_latched = j.value("ebrake_latched", false);
   return s;
 }
 

@@ -53,7 +53,7 @@ class CarRig {
   // The simulator's own view (`ctl status`): time_s, speed_mps, east_m, north_m, drive_power.
   struct SimStatus {
     double time_s = 0, speed_mps = 0, east_m = 0, north_m = 0;
-    bool drive_power = false;
+    bool drive_power = false, ebrake_latched = false;  // the Arduino's own latched brake
   };
   SimStatus sim_status();
 

@@ -166,6 +166,11 @@ bool Mission::arm_to_driving(std::string& why) {
 }
 
 void Mission::record() {
+  record_lap();
+  if (!map_loaded_ && rig_.control_is_whole_job()) load_centre_line_map();
+}
+
+void Mission::record_lap() {
   const std::string step = "record a lap with the simulated driver";
   if (!rig_.control_is_whole_job()) return missing(step, why_no_map_);
   progress("arming to record a lap");
@@ -177,8 +182,7 @@ void Mission::record() {
   if (reply.rfind("error", 0) == 0) {
     why_no_map_ = "fsae-sim has no simulated driver (`ctl driver on`: " +
                   reply.substr(0, reply.find(';')) + ")";
-    missing(step, why_no_map_);
-    return load_centre_line_map();
+    return missing(step, why_no_map_);
   }
   if (!control_ok({"mode", "record"}, step)) {
     (void)rig_.sim_ctl({"driver", "off"});
@@ -192,7 +196,8 @@ void Mission::record() {
   const std::int64_t end = rt::monotonic_now_ns() + static_cast<std::int64_t>(lap_limit_s() * 1e9);
   double driven = 0;
   std::size_t at = first;
-  while (driven < lap_m && rt::monotonic_now_ns() < end) {
+  while (driven < lap_m && rt::monotonic_now_ns() < end &&
+         rig_.state() != safety::State::emergency) {
     std::this_thread::sleep_for(50ms);
     rig_.poll_truth();
     const auto& rows = rig_.all_truth();
@@ -203,12 +208,15 @@ void Mission::record() {
   const std::vector<TruthSample> lap(rig_.all_truth().begin() + static_cast<long>(first),
                                      rig_.all_truth().end());
   true_path_ = thin_path(lap, 0.2);
+  const std::string state_at_end = rig_.describe();
   const CtlResult saved = rig_.control_ctl({"save-recording"});
   (void)rig_.sim_ctl({"driver", "off"});
   (void)wait_standstill(rig_.sim_status().time_s, 20);
   if (driven < lap_m) {
-    why_no_map_ = "the driver covered " + std::to_string(driven) + " m of a " +
-                  std::to_string(lap_m) + " m lap";
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "the simulated driver covered %.1f m of the %.1f m lap (",
+                  driven, lap_m);
+    why_no_map_ = buf + state_at_end + ")";
     return missing(step, why_no_map_);
   }
   if (saved.exit_code != 0) {
@@ -312,7 +320,8 @@ double Mission::start_lap(std::string& why_at_rest) {
   }
   if (st.speed_mps < 1.0) {
     why_at_rest = "the car did not move within 12 s of `mode autonomous --laps 1` (" +
-                  parse_status(rig_.control_ctl({"status"})).summary + "; " + rig_.describe() + ")";
+                  parse_status(rig_.control_ctl({"status"})).summary + "; " + rig_.describe() +
+                  (st.ebrake_latched ? "; the Arduino's e-brake is latched" : "") + ")";
     return 0;
   }
   return st.speed_mps;

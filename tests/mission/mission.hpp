@@ -27,6 +27,7 @@ class Mission {
  public:
   Mission(CarRig& rig, Report& report, const MissionOptions& options, const sim::Scenario& scenario);
 
+  // Records a lap (record_lap); when that fails, the centre-line map stands in.
   void record();
   void autonomous();
   void stop_during_lap();
@@ -45,6 +46,7 @@ class Mission {
   double start_lap(std::string& why_at_rest);
   // Waits (up to limit_s) for standstill after event_time_s and the truth rows that show it.
   Stopping wait_standstill(double event_time_s, double limit_s);
+  void record_lap();
   // The stand-in for a recording that could not be made (centre_line_map.hpp).
   void load_centre_line_map();
   bool control_ok(const std::vector<std::string>& words, const std::string& step);
