@@ -56,19 +56,21 @@ std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& 
 }
 
 std::vector<std::string> basestation_command(const Binaries& b, const RunSettings& s) {
-  // Headless: keys come from a pipe, and its status line (printed at each change when stdout
-  // is not a terminal) goes to its log, the mission's record of what the base station saw.
-  return {b.basestation,
-          "--set",
-          "basestation.key_file=" + s.key_file,
-          "--set",
-          "basestation.car_address=127.0.0.1",
-          "--set",
-          "basestation.car_port=" + std::to_string(s.watchdog_port),
-          "--set",
-          "basestation.car_id=" + std::to_string(s.car_id),
-          "--set",
-          "basestation.bind_address=127.0.0.1"};
+  // The base station runs on its own PC; on this shared machine SCHED_FIFO 10 (when we may)
+  // stands for that, as in the fault-injection bench, so a build next door does not starve its
+  // heartbeats into a base_link_lost trip. Headless: keys come from a pipe, and its status line
+  // (printed at each change when stdout is not a terminal) goes to its log.
+  std::vector<std::string> cmd;
+  if (::geteuid() == 0 && ::access("/usr/bin/chrt", X_OK) == 0) cmd = {"/usr/bin/chrt", "-f", "10"};
+  for (const std::string& a :
+       {b.basestation, std::string("--set"), "basestation.key_file=" + s.key_file,
+        std::string("--set"), std::string("basestation.car_address=127.0.0.1"), std::string("--set"),
+        "basestation.car_port=" + std::to_string(s.watchdog_port), std::string("--set"),
+        "basestation.car_id=" + std::to_string(s.car_id), std::string("--set"),
+        std::string("basestation.bind_address=127.0.0.1")}) {
+    cmd.push_back(a);
+  }
+  return cmd;
 }
 
 std::vector<std::string> control_command(const Binaries& b, const RunSettings& s,
