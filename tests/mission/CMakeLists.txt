@@ -1,7 +1,7 @@
 # fsae-mission: the mission end to end, as processes (issue 13 item 9), behind scripts/mission.
 # Not built in sanitizer builds (it times real processes, like the benchmarks).
 fsae_executable(fsae-mission
-  SOURCES mission_main.cpp mission.cpp loop_figures.cpp car_rig.cpp run_settings.cpp
+  SOURCES mission_main.cpp mission.cpp kills.cpp loop_figures.cpp car_rig.cpp run_settings.cpp
     truth_tail.cpp brake_watch.cpp lowlevel_link.cpp laps.cpp report.cpp centre_line_map.cpp
     ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
   DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt

@@ -16,11 +16,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-void progress(const std::string& s) {
-  std::printf("mission: %s\n", s.c_str());
-  std::fflush(stdout);
-}
-
 std::string first_line(const std::string& s) {
   const auto nl = s.find('\n');
   return nl == std::string::npos ? s : s.substr(0, nl);
@@ -361,74 +356,6 @@ void Mission::stops_at_rest(int presses) {
       report_.stop.to_brake_ms.push_back(static_cast<double>(*rig_.brake().applied_since_ns() - t0) / 1e6);
     } else {
       missing("STOP press at rest", "no brake within 2 s (" + rig_.describe() + ")");
-    }
-  }
-}
-
-void Mission::kills() {
-  const char* const names[] = {"fsae-control", "fsae-watchdog", "fsae-basestation", "low-level link"};
-  for (int i = 0; i < 4; ++i) {
-    const std::string name = names[i];
-    progress("kill " + name + " during a lap");
-    KillFigures k;
-    k.process = name;
-    std::string why;
-    const double v = start_lap(why);
-    if (v < 0) {
-      k.note = "set-up: " + why;
-      report_.kills.push_back(k);
-      missing("kill " + name, why);
-      continue;
-    }
-    const CarRig::SimStatus st = rig_.sim_status();
-    if (i == 3) {
-      rig_.link().cut();
-    } else {
-      rig_.kill(static_cast<Proc>(i == 0 ? Proc::control : i == 1 ? Proc::watchdog : Proc::basestation));
-    }
-    const Stopping s = wait_standstill(st.time_s, 20);
-    k.speed_mps = st.speed_mps;
-    k.stopped = s.reached;
-    k.distance_m = s.distance_m;
-    k.to_standstill_s = s.to_standstill_s;
-    k.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
-    // The supervisor's brake line as well (the Arduino's own brake is in the truth): a
-    // heartbeat timeout takes 250 ms, so it is given 2 s.
-    const bool line_braked = safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
-    k.note = std::string("supervisor brake line ") + (line_braked ? "applied" : "released");
-    // What the car's brake did (truth.csv, 10 ms rows): a dead process leaves its line as it
-    // was, and the fail-safe hardware brakes on its own.
-    // truth.csv is buffered by fsae-sim: wait for the rows up to now.
-    const double now_s = rig_.sim_status().time_s;
-    for (int w = 0; w < 300 && (rig_.all_truth().empty() || rig_.all_truth().back().time_s < now_s); ++w) {
-      std::this_thread::sleep_for(10ms);
-      rig_.poll_truth();
-    }
-    k.note += "; brake (truth) ";
-    bool braked = false;
-    for (const TruthSample& t : rig_.all_truth()) {
-      if (t.time_s < st.time_s || !t.brake_applied) continue;
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "applied after %.0f ms", (t.time_s - st.time_s) * 1e3);
-      k.note += buf;
-      braked = true;
-      break;
-    }
-    if (!braked) k.note += "never applied";
-    if (v < 1.0) {
-      k.note += "; at rest: " + why;
-      missing("kill " + name + " during a lap", why);
-    }
-    report_.kills.push_back(k);
-    if (i == 3) {
-      rig_.link().restore();
-    } else {
-      rig_.restart(i == 0 ? Proc::control : i == 1 ? Proc::watchdog : Proc::basestation);
-    }
-    // A new fsae-control has no map: give it the recorded one again.
-    if (i == 0 && map_loaded_) {
-      std::this_thread::sleep_for(1s);
-      map_loaded_ = control_ok({"load-map", map_file_}, "reload the map after restarting fsae-control");
     }
   }
 }

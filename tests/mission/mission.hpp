@@ -5,6 +5,7 @@
 // whose piece is missing (fsae-sim's driver, fsae-control's whole job or a ctl word) is
 // named in Report::not_run with what refused it, and the steps after it that need it say so.
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,12 @@
 #include "tests/mission/report.hpp"
 
 namespace fsae::mission {
+
+// One line of progress on stdout, flushed (the mission runs for minutes).
+inline void progress(const std::string& s) {
+  std::printf("mission: %s\n", s.c_str());
+  std::fflush(stdout);
+}
 
 struct MissionOptions {
   int laps = 2;
