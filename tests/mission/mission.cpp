@@ -38,8 +38,8 @@ std::string existing_path_in(const std::string& text) {
   return {};
 }
 
-// The newest file under fsae-control's run directories whose name says map (the reply to
-// save-recording may not name it).
+// The newest map file (.wyp, .geojson) under fsae-control's run directories: the reply to
+// save-recording does not name it, and the save happens after the reply, off the loop.
 std::string newest_map_under(const std::filesystem::path& root) {
   std::error_code ec;
   std::filesystem::path best;
@@ -47,7 +47,8 @@ std::string newest_map_under(const std::filesystem::path& root) {
   for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
        !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
     const auto& p = it->path();
-    if (!it->is_regular_file() || p.filename().string().find("map") == std::string::npos) continue;
+    const std::string ext = p.extension().string();
+    if (!it->is_regular_file() || (ext != ".wyp" && ext != ".geojson")) continue;
     const auto t = it->last_write_time();
     if (best.empty() || t > best_time) best = p, best_time = t;
   }
@@ -219,7 +220,10 @@ void Mission::record_lap() {
     return missing(step, why_no_map_);
   }
   map_file_ = existing_path_in(saved.output);
-  if (map_file_.empty()) map_file_ = newest_map_under(control_run_root(rig_.settings()));
+  for (int i = 0; i < 50 && map_file_.empty(); ++i) {  // up to 5 s for the non-RT save
+    map_file_ = newest_map_under(control_run_root(rig_.settings()));
+    if (map_file_.empty()) std::this_thread::sleep_for(100ms);
+  }
   if (map_file_.empty()) {
     why_no_map_ = "save-recording named no map file: " + first_line(saved.output);
     return missing(step, why_no_map_);
