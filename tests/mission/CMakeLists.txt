@@ -1,0 +1,25 @@
+# fsae-mission: the mission end to end, as processes (issue 13 item 9), behind scripts/mission.
+# Not built in sanitizer builds (it times real processes, like the benchmarks).
+fsae_executable(fsae-mission
+  SOURCES mission_main.cpp mission.cpp kills.cpp loop_figures.cpp car_rig.cpp run_settings.cpp
+    truth_tail.cpp brake_watch.cpp lowlevel_link.cpp laps.cpp report.cpp centre_line_map.cpp
+    ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
+  DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt
+    fsae::fsae_safety fsae::fsae_control CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+    Threads::Threads PkgConfig::SODIUM)
+set_target_properties(fsae-mission PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_dependencies(fsae-mission fsae-sim fsae-watchdog fsae-basestation fsae-control fsae-bench-drive)
+
+# The quick mission. Label "mission", not "integration": it does not yet meet its targets (issue
+# 13's note lists what misses), so scripts/test does not run it; `ctest -L mission` does. A
+# step that cannot run is named (--allow-missing); a step that ran and missed its target fails.
+add_test(NAME Mission.Quick
+  COMMAND fsae-mission --quick --allow-missing --run-root ${CMAKE_BINARY_DIR}/mission-runs
+    --json ${CMAKE_BINARY_DIR}/mission-runs/last-quick.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Mission.Quick PROPERTIES LABELS mission TIMEOUT 420)
+
+fsae_test(mission_tests
+  SOURCES laps_test.cpp laps.cpp report.cpp ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
+  DEPS fsae::fsae_sim nlohmann_json::nlohmann_json
+  LABELS unit)
