@@ -2,4 +2,6 @@
 # control cycle every runner steps) and app/ (fsae-control, the process shell around it).
 add_subdirectory(adapt)
 add_subdirectory(cycle)
+add_subdirectory(run)
 add_subdirectory(app)
+add_subdirectory(replay)

@@ -10,7 +10,12 @@ const config::Section<AppParams>& app_section() {
           config::text("control_shm_name", &P::control_shm_name, "/fsae_control", {},
                        "Control segment (vehicle state, operator command and reply rings, maps)"),
           config::text("run_dir_root", &P::run_dir_root, "runs", {},
-                       "Where runs are kept; recorded maps go to <root>/maps"),
+                       "Where runs are kept: each run makes <root>/<YYYYmmdd-HHMMSS>-<pid>/"),
+          // A run with every device streaming writes ~60 MB/min in the simulator (mostly the
+          // lidar's scans; summary.json reports it): 4000 MB holds an hour, longer than any
+          // event, and leaves most of a 32 GB card free for several runs.
+          config::real("run_max_mb", &P::run_max_mb, "MB", 1.0, 1e6, 4000.0,
+                       "Run directory cap: past it recording stops (named warning), the car drives on"),
           // The firmware brakes 300-500 ms after its last command (original-system.md 2.4);
           // 150 ms is three 50 ms frames, so the car brakes within ~0.65 s of a dead loop.
           config::real("writer_stale_after_s", &P::writer_stale_after_s, "s", 0.02, 0.4, 0.15,

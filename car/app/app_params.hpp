@@ -11,6 +11,7 @@ namespace fsae::car {
 struct AppParams {
   std::string control_shm_name;
   std::string run_dir_root;
+  double run_max_mb;
   double writer_stale_after_s;
   double startup_timeout_s;
   double watchdog_poll_s;

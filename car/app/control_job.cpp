@@ -8,6 +8,10 @@
 #include <thread>
 
 #include "car/app/heartbeat_writer.hpp"
+#include "car/run/run_files.hpp"
+#include "config/to_toml.hpp"
+#include "drivers/reader/link_params.hpp"
+#include "drivers/reader/reader_params.hpp"
 #include "car/app/safety_watch.hpp"
 #include "car/cycle/control_cycle.hpp"
 #include "control/map/map_file.hpp"
@@ -57,6 +61,9 @@ struct ControlJob::Impl {
   JobSettings settings;
   Log info, warn;
   ControlCycle cycle;
+  std::unique_ptr<RunRings> run_rings = std::make_unique<RunRings>();  // before devices
+  std::unique_ptr<RunWriter> run;
+  msg::CycleRecord record{};
   DeviceThreads devices;
   std::unique_ptr<SafetyWatch> watch;
   std::optional<ipc::ShmObject<msg::ControlShm>> control;
@@ -83,7 +90,7 @@ struct ControlJob::Impl {
         info(std::move(i)),
         warn(std::move(w)),
         cycle(s.cycle),
-        devices(s.devices),
+        devices(s.devices, run_rings.get()),
         accounting(rt::period_ns(s.loop), static_cast<std::uint32_t>(s.loop.histogram_bound_us)) {}
 
   // Non-RT: sleeps on its wake signal, with a bound so a stop is seen.
@@ -99,6 +106,12 @@ struct ControlJob::Impl {
     MapRequest r;
     while (map_requests.try_pop(r)) {
       *map_copy = control->get()->map_slots[r.slot];
+      // Byte for byte, before it is offered, so a replay can offer the same map.
+      try {
+        if (run) write_offered_map(run->dir(), *map_copy, r.generation);
+      } catch (const std::exception& e) {
+        warn(e.what());
+      }
       const std::string error = cycle.offer_map_blocking(*map_copy, r.generation);
       maps_offered.fetch_add(1);
       if (!error.empty()) warn("map generation " + std::to_string(r.generation) + ": " + error);
@@ -107,7 +120,8 @@ struct ControlJob::Impl {
 
   void save_recording() {
     if (!save_pending.load()) return;
-    const std::filesystem::path dir = std::filesystem::path(settings.app.run_dir_root) / "maps";
+    const std::filesystem::path dir =
+        run ? run->dir() / "maps" : std::filesystem::path(settings.app.run_dir_root) / "maps";
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     const std::filesystem::path path = dir / map_file_name();
@@ -162,15 +176,88 @@ struct ControlJob::Impl {
       save_pending.store(true);
       saver_wake.notify_rt();
     }
+    log_cycle(cx, in, now_ns - cx.wake_ns);
+  }
+
+  // RT: the cycle's record and events to the run writer's rings (full: dropped, counted).
+  void log_cycle(const rt::CycleContext& cx, const CycleInputs& in, std::int64_t compute_ns) noexcept {
+    RunRings& rr = *run_rings;
+    msg::CycleRecord& c = record;
+    c.version = msg::CycleRecord::kVersion;
+    c.cycle = out.command.cycle;
+    c.release_ns = cx.release_ns;
+    c.wake_ns = cx.wake_ns;
+    c.compute_ns = compute_ns;
+    const std::size_t counts[msg::kRunStreamCount] = {
+        in.gps.size(),     in.imu.size(),         in.scans.size(),   in.objects.size(),
+        in.lowlevel_status.size(), in.lowlevel_errors.size(), in.commands.size()};
+    for (std::size_t k = 0; k < msg::kRunStreamCount; ++k) {
+      c.consumed[k] = static_cast<std::uint16_t>(counts[k]);
+    }
+    c.safety_have = in.safety.have ? 1 : 0;
+    c.safety_status = in.safety.status;
+    for (std::size_t i = 0; i < msg::kDeviceCount; ++i) {
+      c.links[i] = static_cast<std::uint8_t>(in.links[i]);
+    }
+    c.offer_seen = static_cast<std::uint8_t>(out.offer_seen);
+    c.offer_generation = out.offer_generation;
+    c.recording_held_seen = out.recording_held_seen ? 1 : 0;
+    c.car_mode = out.state.car_mode;
+    c.control_mode = out.state.control_mode;
+    c.emergency_code = out.emergency_code;
+    c.command = out.command;
+    c.east_m = out.state.east_m;
+    c.north_m = out.state.north_m;
+    c.heading_rad = out.state.heading_rad;
+    c.speed_mps = out.state.speed_mps;
+    (void)rr.cycles.try_push(c);
+    msg::RunEvent e{};
+    e.cycle = c.cycle;
+    e.kind = static_cast<std::uint32_t>(msg::RunEventKind::command);
+    for (const msg::OperatorCommand& command : in.commands) {
+      e.command = command;
+      (void)rr.loop_events.try_push(e);
+    }
+    if (out.offer_seen == msg::OfferSeen::ready || out.offer_seen == msg::OfferSeen::rejected) {
+      e = {};
+      e.cycle = c.cycle;
+      e.kind = static_cast<std::uint32_t>(msg::RunEventKind::map_offer);
+      e.generation = out.offer_generation;
+      e.detail = c.offer_seen;
+      (void)rr.loop_events.try_push(e);
+    }
   }
 };
+
+void bind_control_sections(config::Loader& loader, rt::LoopParams& loop,
+                           LoopOnlyParams& loop_only, JobSettings& job, bool whole_job) {
+  loader.bind(rt::loop_section(), loop);
+  loader.bind(loop_only_section(), loop_only);
+  loader.bind(safety_link_section(), job.safety_link);
+  if (!whole_job) return;
+  // Every section the whole job uses, the cycle's included, so --print-config shows them.
+  loader.bind(app_section(), job.app);
+  loader.bind(drivers::reader_section(), job.devices.readers);
+  loader.bind(drivers::link_section(), job.devices.links);
+  loader.bind(drivers::nmea::nmea_section(), job.devices.nmea);
+  loader.bind(drivers::xsens::xsens_params(), job.devices.xsens);
+  loader.bind(drivers::ibeo::ibeo_section(), job.devices.ibeo);
+  loader.bind(drivers::lowlevel::lowlevel_section(), job.devices.lowlevel);
+  bind_cycle_config(loader, job.cycle);
+}
+
+CycleConfig job_cycle_config(const JobSettings& settings) {
+  CycleConfig c = settings.cycle;
+  c.period_ns = rt::period_ns(settings.loop);
+  c.lidar_layers = drivers::ibeo::make_layer_table(settings.devices.ibeo);
+  return c;
+}
 
 ControlJob::ControlJob(const JobSettings& settings, Log info, Log warn) {
   check_loop_stack(settings.loop);
   drivers::check_below_loop(settings.devices.readers, settings.loop);
   JobSettings s = settings;
-  s.cycle.period_ns = rt::period_ns(s.loop);
-  s.cycle.lidar_layers = drivers::ibeo::make_layer_table(s.devices.ibeo);
+  s.cycle = job_cycle_config(settings);
   s.devices.require_rt = s.loop.require_rt;
   s.devices.writer_stale_after_s = s.app.writer_stale_after_s;
   s.devices.startup_timeout_s = s.app.startup_timeout_s;
@@ -201,6 +288,21 @@ std::string ControlJob::start_blocking() {
   } catch (const ipc::ShmError& e) {
     return std::string("car.app.control_shm_name: ") + e.what();
   }
+  try {
+    RunSettings rs;
+    rs.root = s.app.run_dir_root;
+    rs.max_mb = s.app.run_max_mb;
+    rs.config_toml = s.config_toml;
+    rs.setup_toml = {config::to_toml(drivers::nmea::nmea_section(), s.devices.nmea),
+                     config::to_toml(drivers::xsens::xsens_params(), s.devices.xsens),
+                     config::to_toml(drivers::ibeo::ibeo_section(), s.devices.ibeo),
+                     config::to_toml(drivers::lowlevel::lowlevel_section(), s.devices.lowlevel)};
+    m.run = std::make_unique<RunWriter>(rs, *m.run_rings, m.warn);
+    m.run->start();
+    m.info("run directory " + m.run->dir().string());
+  } catch (const std::exception& e) {
+    return std::string("car.app.run_dir_root: ") + e.what();
+  }
   if (!s.safety_link.shm_name.empty()) {
     m.watch = std::make_unique<SafetyWatch>(
         s.safety_link.shm_name,
@@ -228,6 +330,11 @@ JobResult ControlJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop
   r.loop = run_rt_loop_blocking(m.settings.loop, m.accounting, max_cycles, stop_requested, log,
                                 [&m](const rt::CycleContext& cx) { m.work(cx); });
   m.devices.stop();
+  if (m.run) {
+    m.run->stop_blocking();
+    r.run = m.run->totals();
+    r.run_dir = m.run->dir().string();
+  }
   r.devices = m.devices.reports();
   const DeviceRings& rings = m.devices.rings();
   r.ring_drops = {rings.gps.drops(),     rings.imu.drops(),        rings.scans.drops(),
@@ -243,6 +350,26 @@ JobResult ControlJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop
   r.maps_saved = m.maps_saved.load();
   r.watchdog_attachments = m.watch ? m.watch->attachments() : 0;
   return r;
+}
+
+nlohmann::ordered_json to_run_json(const RunTotals& t, const std::string& dir) {
+  const double mb = static_cast<double>(t.bytes_written) * 1e-6;
+  nlohmann::ordered_json dropped = nlohmann::ordered_json::object();
+  for (std::size_t d = 0; d < msg::kDeviceCount; ++d) {
+    dropped[std::string(kDeviceFileNames[d]) + "_capture"] = t.capture_dropped[d];
+  }
+  dropped["cycles"] = t.cycles_dropped;
+  dropped["events"] = t.events_dropped;
+  dropped["after_cap"] = t.not_written_after_cap;
+  return {{"dir", dir},
+          {"bytes_written", t.bytes_written},
+          {"seconds", t.seconds},
+          {"mb_per_min", t.seconds > 0 ? mb / (t.seconds / 60.0) : 0.0},
+          {"cycles_written", t.cycles_written},
+          {"events_written", t.events_written},
+          {"capture_records_written", t.capture_records_written},
+          {"records_dropped", dropped},
+          {"recording_stopped_at_cap", t.capped}};
 }
 
 }  // namespace fsae::car

@@ -5,7 +5,8 @@
 // (and wakes it), beats the control heartbeat, publishes the vehicle state in the control
 // segment and answers operator commands there. A map thread (non-RT) fills the cycle's map
 // buffer when a load_map names a segment slot; a saver thread writes a finished recording
-// atomically into <run_dir_root>/maps. Nothing on the loop allocates, locks, formats or sleeps
+// atomically into the run directory's maps/ (car/run: one
+// writer thread records captures, cycles and events there). Nothing on the loop allocates, locks, formats or sleeps
 // except its clock_nanosleep.
 
 #include <atomic>
@@ -17,6 +18,9 @@
 
 #include "car/app/app_params.hpp"
 #include "car/app/device_threads.hpp"
+#include "car/app/loop_only_params.hpp"
+#include "car/run/run_writer.hpp"
+#include "config/params.hpp"
 #include "car/app/rt_loop.hpp"
 #include "car/app/safety_link_params.hpp"
 #include "car/cycle/cycle_config.hpp"
@@ -31,6 +35,7 @@ struct JobSettings {
   AppParams app;
   DeviceSettings devices;
   CycleConfig cycle;
+  std::string config_toml;  // the effective config, copied into the run directory
 };
 
 struct JobResult {
@@ -42,6 +47,8 @@ struct JobResult {
   std::uint64_t operator_commands = 0, replies_dropped = 0;
   std::uint64_t maps_offered = 0, maps_saved = 0;
   std::uint64_t watchdog_attachments = 0;
+  std::string run_dir;  // "" when none was made
+  RunTotals run;
 };
 
 class ControlJob {
@@ -65,7 +72,16 @@ class ControlJob {
   std::unique_ptr<Impl> impl_;
 };
 
+// Binds every section fsae-control reads (the whole job's only when whole_job), so its
+// --print-config, the run directory's config.toml and fsae-replay agree on one list.
+void bind_control_sections(config::Loader& loader, rt::LoopParams& loop,
+                           LoopOnlyParams& loop_only, JobSettings& job, bool whole_job);
+// The cycle's config as the job builds it (its period from the loop, the lidar's layers).
+CycleConfig job_cycle_config(const JobSettings& settings);
+
 // The exit report: the loop's figures (as --loop-only) plus devices, rings, writer, latencies.
 nlohmann::ordered_json to_report_json(const JobResult& result);
+// The run directory's totals for summary.json: bytes, MB per minute, records dropped, capped.
+nlohmann::ordered_json to_run_json(const RunTotals& run, const std::string& dir);
 
 }  // namespace fsae::car

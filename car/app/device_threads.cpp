@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "car/run/stream_routers.hpp"
 #include "drivers/ibeo/ibeo_parser.hpp"
 #include "drivers/lowlevel/lowlevel_parser.hpp"
 #include "drivers/nmea/nmea_parser.hpp"
@@ -16,6 +17,7 @@
 #include "drivers/transport/tcp_client.hpp"
 #include "drivers/xsens/xsens_configurator.hpp"
 #include "drivers/xsens/xsens_parser.hpp"
+#include "rt/clock.hpp"
 
 namespace fsae::car {
 namespace {
@@ -26,61 +28,41 @@ int ms(double s) {
   return static_cast<int>(std::lround(s * 1e3));
 }
 
-// Routers: each message a ring holds is stamped and pushed; anything else (parse errors, acks,
-// the other sentences) is accepted and ignored, the parser having counted it.
-struct GpsRouter {
-  DeviceRings* rings;
-  nmea::GpsEpochAssembler* epochs;
-  template <class M>
-  bool operator()(std::int64_t rx_ns, const M& m) {
-    M stamped = m;
-    if constexpr (std::is_same_v<M, nmea::Gga> || std::is_same_v<M, nmea::Rmc>) {
-      stamped.rx_time_ns = rx_ns;
-      std::optional<nmea::GpsEpoch> e;
-      if constexpr (std::is_same_v<M, nmea::Gga>) e = epochs->on_gga(stamped);
-      if constexpr (std::is_same_v<M, nmea::Rmc>) e = epochs->on_rmc(stamped);
-      return !e || rings->gps.try_push(*e);
-    } else if constexpr (std::is_same_v<M, nmea::Gst>) {
-      stamped.rx_time_ns = rx_ns;
-      epochs->on_gst(stamped);
-    }
-    return true;
+// A refused push becomes a ring_drop event for the run directory (fsae-replay removes that
+// message); without a run directory it is only counted.
+struct DropToEvents {
+  DeviceEventRing* events = nullptr;
+  void operator()(msg::RunStream stream, std::uint64_t index) const noexcept {
+    if (events == nullptr) return;
+    msg::RunEvent e{};
+    e.kind = static_cast<std::uint32_t>(msg::RunEventKind::ring_drop);
+    e.stream = static_cast<std::uint32_t>(stream);
+    e.index = index;
+    (void)events->try_push(e);  // full: counted by the ring, reported in summary.json
   }
 };
+template <class Ring>
+using Numbered = NumberedRing<Ring, DropToEvents>;
 
-struct ImuRouter {
-  DeviceRings* rings;
-  template <class M>
-  bool operator()(std::int64_t rx_ns, const M& m) {
-    return stamp_and_push(rings->imu, rx_ns, m);
-  }
+// Each device's rings, numbered (car/run/stream_routers.hpp routes into them).
+struct GpsTargets {
+  Numbered<decltype(DeviceRings::gps)> gps;
 };
-
-struct LidarRouter {
-  DeviceRings* rings;
-  template <class M>
-  bool operator()(std::int64_t rx_ns, const M& m) {
-    if constexpr (std::is_same_v<M, ibeo::IbeoScan>) return stamp_and_push(rings->scans, rx_ns, m);
-    if constexpr (std::is_same_v<M, ibeo::IbeoObjectList>) {
-      return stamp_and_push(rings->objects, rx_ns, m);
-    }
-    return true;
-  }
+struct ImuTargets {
+  Numbered<decltype(DeviceRings::imu)> imu;
 };
-
-struct LowLevelRouter {
-  DeviceRings* rings;
-  template <class M>
-  bool operator()(std::int64_t rx_ns, const M& m) {
-    if constexpr (std::is_same_v<M, lowlevel::Status>) {
-      return stamp_and_push(rings->lowlevel_status, rx_ns, m);
-    }
-    if constexpr (std::is_same_v<M, lowlevel::ErrorReport>) {
-      return stamp_and_push(rings->lowlevel_errors, rx_ns, m);
-    }
-    return true;
-  }
+struct LidarTargets {
+  Numbered<decltype(DeviceRings::scans)> scans;
+  Numbered<decltype(DeviceRings::objects)> objects;
 };
+struct LowLevelTargets {
+  Numbered<decltype(DeviceRings::lowlevel_status)> lowlevel_status;
+  Numbered<decltype(DeviceRings::lowlevel_errors)> lowlevel_errors;
+};
+using GpsRouterT = GpsRouter<GpsTargets>;
+using ImuRouterT = ImuRouter<ImuTargets>;
+using LidarRouterT = LidarRouter<LidarTargets>;
+using LowLevelRouterT = LowLevelRouter<LowLevelTargets>;
 
 enum class Phase : std::uint8_t { starting, streaming };
 
@@ -99,6 +81,7 @@ struct DeviceSlot {
   ReaderDevice which = ReaderDevice::gps;
   std::unique_ptr<StreamLink> link;
   std::function<std::string()> start_up;
+  std::function<void()> begin_stream;  // after a start-up succeeded: parser reset, marker
   std::function<void(const std::atomic<bool>&)> step;  // one reader step
   const ipc::Seqlock<ReaderStatus>* status = nullptr;
   std::atomic<std::uint8_t> phase{static_cast<std::uint8_t>(Phase::starting)};
@@ -116,6 +99,7 @@ struct DeviceSlot {
       phase.store(static_cast<std::uint8_t>(Phase::starting));
       restarts.fetch_add(1);
       if (start_up().empty()) {
+        begin_stream();
         phase.store(static_cast<std::uint8_t>(Phase::streaming));
       } else {
         link->close();
@@ -136,10 +120,14 @@ struct DeviceThreads::Impl {
   lowlevel::Parser lowlevel_parser;
   std::array<DeviceSlot, msg::kDeviceCount> slots;
   std::unique_ptr<xsens::XsensConfigurator> configurator;
-  std::unique_ptr<DeviceReader<nmea::Parser, GpsRouter>> gps_reader;
-  std::unique_ptr<DeviceReader<xsens::XsensParser, ImuRouter>> imu_reader;
-  std::unique_ptr<DeviceReader<ibeo::IbeoParser, LidarRouter>> lidar_reader;
-  std::unique_ptr<DeviceReader<lowlevel::Parser, LowLevelRouter>> lowlevel_reader;
+  GpsTargets gps_targets;
+  ImuTargets imu_targets;
+  LidarTargets lidar_targets;
+  LowLevelTargets lowlevel_targets;
+  std::unique_ptr<DeviceReader<nmea::Parser, GpsRouterT>> gps_reader;
+  std::unique_ptr<DeviceReader<xsens::XsensParser, ImuRouterT>> imu_reader;
+  std::unique_ptr<DeviceReader<ibeo::IbeoParser, LidarRouterT>> lidar_reader;
+  std::unique_ptr<DeviceReader<lowlevel::Parser, LowLevelRouterT>> lowlevel_reader;
   std::unique_ptr<StreamLink> writer_link;
   std::unique_ptr<LowLevelWriter<16>> writer;
   std::unique_ptr<ReaderThread> writer_thread;
@@ -155,19 +143,35 @@ struct DeviceThreads::Impl {
   }
 };
 
-DeviceThreads::DeviceThreads(const DeviceSettings& s)
+DeviceThreads::DeviceThreads(const DeviceSettings& s, RunRings* run)
     : impl_(std::make_unique<Impl>(s)), rings_(std::make_unique<DeviceRings>()) {
   Impl& m = *impl_;
   const DeviceEndpoints& e = s.endpoints;
   const int timeout_ms = s.readers.read_timeout_ms;
   DeviceRings* rings = rings_.get();
+  const auto drops = [run](msg::Device d) {
+    return DropToEvents{run ? &run->device_events[static_cast<std::size_t>(d)] : nullptr};
+  };
+  const auto tee = [run](msg::Device d) { return run ? &run->tee(d) : nullptr; };
+  using S = msg::RunStream;
+  m.gps_targets = {{&rings->gps, S::gps, drops(msg::Device::gps)}};
+  m.imu_targets = {{&rings->imu, S::imu, drops(msg::Device::imu)}};
+  m.lidar_targets = {{&rings->scans, S::scans, drops(msg::Device::lidar)},
+                     {&rings->objects, S::objects, drops(msg::Device::lidar)}};
+  m.lowlevel_targets = {{&rings->lowlevel_status, S::lowlevel_status, drops(msg::Device::lowlevel)},
+                        {&rings->lowlevel_errors, S::lowlevel_errors, drops(msg::Device::lowlevel)}};
 
   DeviceSlot& gps = m.slots[static_cast<std::size_t>(msg::Device::gps)];
   gps.name = "gps";
   gps.which = ReaderDevice::gps;
   gps.link = serial("gps", e.gps_path, e.gps_baud, true);
-  m.gps_reader = std::make_unique<DeviceReader<nmea::Parser, GpsRouter>>(
-      *gps.link, m.gps_parser, GpsRouter{rings, &m.epochs}, timeout_ms);
+  m.gps_reader = std::make_unique<DeviceReader<nmea::Parser, GpsRouterT>>(
+      *gps.link, m.gps_parser, GpsRouterT{&m.gps_targets, &m.epochs}, timeout_ms,
+      tee(msg::Device::gps));
+  gps.begin_stream = [&m] {
+    m.epochs.reset();
+    m.gps_reader->start_stream(rt::monotonic_now_ns());
+  };
   gps.start_up = [&m, &gps] {
     const LinkParams& l = m.settings.links;
     const int reply_ms = ms(l.gps_reply_timeout_s);
@@ -189,8 +193,9 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s)
   imu.link = serial("imu", e.imu_path, e.imu_baud, true);
   m.configurator = std::make_unique<xsens::XsensConfigurator>(
       m.imu_setup, xsens::make_timing(s.xsens), imu.link->name());
-  m.imu_reader = std::make_unique<DeviceReader<xsens::XsensParser, ImuRouter>>(
-      *imu.link, m.imu_parser, ImuRouter{rings}, timeout_ms);
+  m.imu_reader = std::make_unique<DeviceReader<xsens::XsensParser, ImuRouterT>>(
+      *imu.link, m.imu_parser, ImuRouterT{&m.imu_targets}, timeout_ms, tee(msg::Device::imu));
+  imu.begin_stream = [&m] { m.imu_reader->start_stream(rt::monotonic_now_ns()); };
   imu.start_up = [&m, &imu] {
     return configure_xsens_blocking(*imu.link, m.imu_parser, *m.configurator, m.imu_setup).error;
   };
@@ -203,8 +208,10 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s)
   const TcpSettings tcp{e.lidar_host, e.lidar_port, 1000};
   lidar.link = std::make_unique<StreamLink>(
       "lidar", [tcp](std::string& err) { return connect_tcp(tcp, err); }, BackoffParams{});
-  m.lidar_reader = std::make_unique<DeviceReader<ibeo::IbeoParser, LidarRouter>>(
-      *lidar.link, m.lidar_parser, LidarRouter{rings}, timeout_ms);
+  m.lidar_reader = std::make_unique<DeviceReader<ibeo::IbeoParser, LidarRouterT>>(
+      *lidar.link, m.lidar_parser, LidarRouterT{&m.lidar_targets}, timeout_ms,
+      tee(msg::Device::lidar));
+  lidar.begin_stream = [&m] { m.lidar_reader->start_stream(rt::monotonic_now_ns()); };
   lidar.start_up = [&m, &lidar] {
     return start_ibeo_blocking(*lidar.link, m.lidar_parser, m.scan_frequency,
                                ms(m.settings.ibeo.reply_timeout_s), m.settings.ibeo.attempts)
@@ -220,8 +227,10 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s)
   ll.which = ReaderDevice::lowlevel;
   ll.link = serial("lowlevel", e.lowlevel_path, e.lowlevel_baud, false);
   m.writer_link = serial("lowlevel", e.lowlevel_path, e.lowlevel_baud, false);
-  m.lowlevel_reader = std::make_unique<DeviceReader<lowlevel::Parser, LowLevelRouter>>(
-      *ll.link, m.lowlevel_parser, LowLevelRouter{rings}, timeout_ms);
+  m.lowlevel_reader = std::make_unique<DeviceReader<lowlevel::Parser, LowLevelRouterT>>(
+      *ll.link, m.lowlevel_parser, LowLevelRouterT{&m.lowlevel_targets}, timeout_ms,
+      tee(msg::Device::lowlevel));
+  ll.begin_stream = [&m] { m.lowlevel_reader->start_stream(rt::monotonic_now_ns()); };
   ll.start_up = [] { return std::string(); };
   ll.step = [&m](const std::atomic<bool>&) { m.lowlevel_reader->step_blocking(); };
   ll.status = &m.lowlevel_reader->status_cell();
@@ -257,6 +266,7 @@ std::string DeviceThreads::start_blocking() {
         reader_thread_config(m.settings.readers, d.which, m.settings.require_rt), stack,
         [&d] {
           std::string error = d.start_up();
+          if (error.empty()) d.begin_stream();
           if (error.empty()) d.phase.store(static_cast<std::uint8_t>(Phase::streaming));
           return error;
         },

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "car/app/device_endpoints.hpp"
+#include "car/run/run_rings.hpp"
 #include "drivers/ibeo/ibeo_messages.hpp"
 #include "drivers/ibeo/ibeo_params.hpp"
 #include "drivers/lowlevel/lowlevel_messages.hpp"
@@ -71,7 +72,9 @@ class DeviceThreads {
  public:
   // Builds links, parsers and rings (allocates; start-up only). Throws std::invalid_argument
   // for settings that cannot work (an IBEO scan frequency, an Xsens rate).
-  explicit DeviceThreads(const DeviceSettings& settings);
+  // run: where the readers tee their reads and report ring drops (the run directory's
+  // rings); nullptr records nothing.
+  explicit DeviceThreads(const DeviceSettings& settings, RunRings* run = nullptr);
   ~DeviceThreads();
   DeviceThreads(const DeviceThreads&) = delete;
   DeviceThreads& operator=(const DeviceThreads&) = delete;

@@ -128,20 +128,7 @@ int main(int argc, char** argv) {
   fsae::rt::LoopParams loop{};
   fsae::car::LoopOnlyParams loop_job{};
   fsae::car::JobSettings job{};
-  loader.bind(fsae::rt::loop_section(), loop);
-  loader.bind(fsae::car::loop_only_section(), loop_job);
-  loader.bind(fsae::car::safety_link_section(), job.safety_link);
-  if (!loop_only) {
-    // Every section the whole job uses, the cycle's included, so --print-config shows them.
-    loader.bind(fsae::car::app_section(), job.app);
-    loader.bind(fsae::drivers::reader_section(), job.devices.readers);
-    loader.bind(fsae::drivers::link_section(), job.devices.links);
-    loader.bind(fsae::drivers::nmea::nmea_section(), job.devices.nmea);
-    loader.bind(fsae::drivers::xsens::xsens_params(), job.devices.xsens);
-    loader.bind(fsae::drivers::ibeo::ibeo_section(), job.devices.ibeo);
-    loader.bind(fsae::drivers::lowlevel::lowlevel_section(), job.devices.lowlevel);
-    fsae::car::bind_cycle_config(loader, job.cycle);
-  }
+  fsae::car::bind_control_sections(loader, loop, loop_job, job, !loop_only);
   // The shortcut flags are overrides like --set, applied after it, with the same checks.
   const auto shortcut = [&](const std::string& key, const std::string& value) {
     if (!value.empty()) config_options.overrides.push_back(key + "=" + value);
@@ -155,6 +142,9 @@ int main(int argc, char** argv) {
   try {
     if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
     job.loop = loop;
+    std::ostringstream effective;
+    loader.print(effective);
+    job.config_toml = effective.str();
     job.devices.endpoints = fsae::car::endpoints_from_config(
         job.devices.links, job.devices.lowlevel, job.devices.ibeo);
     if (!devices_file.empty()) {
@@ -213,7 +203,13 @@ int main(int argc, char** argv) {
     result.loop.setup.steps.insert(result.loop.setup.steps.begin(), housekeeping);
     drain.stop();
     warn_failed_steps(logger, result.loop.setup);
-    finish(fsae::car::to_report_json(result), reports, nullptr);
+    nlohmann::ordered_json report = fsae::car::to_report_json(result);
+    if (!result.run_dir.empty()) {
+      report["run"] = fsae::car::to_run_json(result.run, result.run_dir);
+      write_file_atomically(std::filesystem::path(result.run_dir) / "summary.json",
+                            report.dump(2) + "\n");
+    }
+    finish(report, reports, nullptr);
   } catch (const std::exception& e) {
     logger->error("{}", e.what());
     return 1;

@@ -290,6 +290,8 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
 
   // Order: a map offered since the last cycle, the operator's commands, then the sensors in
   // their read order, so a command decides on what the car knew when it arrived.
+  m.held_seen = m.recording_held.load(std::memory_order_acquire);
+  out.recording_held_seen = m.held_seen;
   m.take_offered_map(now_ns, out);
   m.gate = adapt::to_safety_gate(in.safety.have, in.safety.status, now_ns, m.watchdog_max_age_ns);
   m.in_fresh_status = in.safety.have && now_ns - in.safety.status.stamp_ns <= m.watchdog_max_age_ns;

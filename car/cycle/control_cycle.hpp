@@ -23,6 +23,7 @@
 #include "drivers/nmea/gps_epoch.hpp"
 #include "drivers/xsens/xsens_messages.hpp"
 #include "msg/actuator_command.hpp"
+#include "msg/cycle_record.hpp"
 #include "msg/map.hpp"
 #include "msg/operator_command.hpp"
 #include "msg/safety_records.hpp"
@@ -79,6 +80,12 @@ struct CycleOutputs {
   std::uint32_t map_request_generation = 0;
   // Record mode ended with a map: recorded_map() holds it until release_recording().
   bool recording_ready = false;
+  // The two hand-offs from non-RT threads, as this step read them (each atomic once): the map
+  // thread's offer (with its generation when ready or rejected) and whether the saver still
+  // held the last recording. Logged per cycle, so fsae-replay reproduces both.
+  msg::OfferSeen offer_seen = msg::OfferSeen::none;
+  std::uint32_t offer_generation = 0;
+  bool recording_held_seen = false;
 };
 
 class ControlCycle {

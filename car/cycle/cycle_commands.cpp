@@ -131,7 +131,7 @@ void ControlCycle::Impl::set_mode(std::int64_t now_ns, const msg::OperatorComman
   }
   const estimation::NavEstimate e = eskf.estimate(now_ns);
   if (want == CarMode::record) {
-    if (recording_held.load(std::memory_order_acquire)) {
+    if (held_seen) {
       return reply(now_ns, c.seq, Refusal::busy, "the last recording is not saved yet", out);
     }
     if (e.stale()) {

@@ -57,6 +57,7 @@ std::string ControlCycle::offer_map_blocking(const msg::Map& map, std::uint32_t 
   const int a = m.active.load(std::memory_order_acquire);
   const std::size_t slot = a == 0 ? 1 : 0;
   std::string error = check_map(map);
+  m.offer_generation = generation;
   if (!error.empty()) {
     std::snprintf(m.offer_error.data(), m.offer_error.size(), "%s", error.c_str());
     m.offer.store(Impl::kOfferRejected, std::memory_order_release);
@@ -69,7 +70,11 @@ std::string ControlCycle::offer_map_blocking(const msg::Map& map, std::uint32_t 
 }
 
 void ControlCycle::Impl::take_offered_map(std::int64_t now_ns, CycleOutputs& out) noexcept {
+  // Read once, and reported: fsae-replay offers the same map before the same cycle.
   const int state = offer.load(std::memory_order_acquire);
+  out.offer_seen = static_cast<msg::OfferSeen>(state);
+  out.offer_generation =
+      state == kOfferReady || state == kOfferRejected ? offer_generation : 0;
   if (state == kOfferRejected) {
     if (load_pending) reply(now_ns, load_seq, msg::Refusal::map_invalid, offer_error.data(), out);
     load_pending = false;

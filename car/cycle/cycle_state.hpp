@@ -86,6 +86,8 @@ struct ControlCycle::Impl {
   std::atomic<int> active{-1};
   std::atomic<int> offer{kOfferNone};
   std::array<char, msg::OperatorReply::kTextBytes> offer_error{};
+  // The offer's generation, written before `offer` is released (ready or rejected).
+  std::uint32_t offer_generation = 0;
   std::optional<adapt::MapFrames> frames;  // run frame -> the active map's
   bool load_pending = false;
   std::uint32_t load_seq = 0;
@@ -93,6 +95,7 @@ struct ControlCycle::Impl {
   // The recording hand-off.
   std::unique_ptr<msg::Map> recorded;
   std::atomic<bool> recording_held{false};
+  bool held_seen = false;  // recording_held as this step read it (once, at its start)
 
   // Control.
   control::ControlState control_state;

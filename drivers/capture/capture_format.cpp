@@ -119,38 +119,55 @@ CaptureSummary read_capture_header(const std::filesystem::path& path) {
   return read_header(f.get(), name, header_bytes);
 }
 
-CaptureSummary read_capture(const std::filesystem::path& path, const CaptureRecordSink& sink) {
-  const std::string name = path.string();
-  FilePtr f(std::fopen(name.c_str(), "rb"), &std::fclose);
-  if (!f) throw std::runtime_error(name + ": cannot open capture");
+CaptureReader::CaptureReader(const std::filesystem::path& path) : name_(path.string()) {
+  file_ = std::fopen(name_.c_str(), "rb");
+  if (file_ == nullptr) throw std::runtime_error(name_ + ": cannot open capture");
   std::uint32_t header_bytes = 0;
-  CaptureSummary summary = read_header(f.get(), name, header_bytes);
-  std::vector<std::uint8_t> payload;
-  std::uint64_t offset = header_bytes;
-  for (;;) {
-    std::array<std::uint8_t, 12> head{};
-    const std::size_t got = std::fread(head.data(), 1, head.size(), f.get());
-    if (got == 0) break;
-    if (got != head.size()) {
-      summary.truncated = true;
-      break;
-    }
-    const auto length = le32(head.data() + 8);
-    if (length > kCaptureMaxRecordBytes) {
-      throw std::runtime_error(name + ": record at offset " + std::to_string(offset) + " claims " +
-                               std::to_string(length) + " bytes (corrupt capture)");
-    }
-    payload.resize(length);
-    if (std::fread(payload.data(), 1, length, f.get()) != length) {
-      summary.truncated = true;
-      break;
-    }
-    sink(static_cast<std::int64_t>(le64(head.data())), payload);
-    ++summary.records;
-    summary.bytes += length;
-    offset += 12 + length;
+  try {
+    summary_ = read_header(file_, name_, header_bytes);
+  } catch (...) {
+    std::fclose(file_);
+    throw;
   }
-  return summary;
+  offset_ = header_bytes;
+}
+
+CaptureReader::~CaptureReader() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+bool CaptureReader::next(std::int64_t& rx_time_ns, std::span<const std::uint8_t>& bytes) {
+  std::array<std::uint8_t, 12> head{};
+  const std::size_t got = std::fread(head.data(), 1, head.size(), file_);
+  if (got == 0) return false;
+  if (got != head.size()) {
+    summary_.truncated = true;
+    return false;
+  }
+  const auto length = le32(head.data() + 8);
+  if (length > kCaptureMaxRecordBytes) {
+    throw std::runtime_error(name_ + ": record at offset " + std::to_string(offset_) + " claims " +
+                             std::to_string(length) + " bytes (corrupt capture)");
+  }
+  payload_.resize(length);
+  if (std::fread(payload_.data(), 1, length, file_) != length) {
+    summary_.truncated = true;
+    return false;
+  }
+  rx_time_ns = static_cast<std::int64_t>(le64(head.data()));
+  bytes = {payload_.data(), payload_.size()};
+  ++summary_.records;
+  summary_.bytes += length;
+  offset_ += 12 + length;
+  return true;
+}
+
+CaptureSummary read_capture(const std::filesystem::path& path, const CaptureRecordSink& sink) {
+  CaptureReader reader(path);
+  std::int64_t rx_time_ns = 0;
+  std::span<const std::uint8_t> bytes;
+  while (reader.next(rx_time_ns, bytes)) sink(rx_time_ns, bytes);
+  return reader.summary();
 }
 
 }  // namespace fsae::drivers

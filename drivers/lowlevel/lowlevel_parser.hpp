@@ -57,6 +57,16 @@ class Parser {
 
   [[nodiscard]] const ParserCounters& counters() const noexcept { return counters_; }
 
+  // A new stream starts here (the port was reopened): a part line and a part status block are
+  // dropped, offsets restart at 0; counters are kept.
+  void reset() noexcept {
+    length_ = 0;
+    overflowed_ = false;
+    overflow_bytes_ = 0;
+    offset_ = 0;
+    pending_ = Status{};
+  }
+
   // What one complete line produced: possibly a finished status block (emitted first), then
   // at most one other item.
   struct Outcome {

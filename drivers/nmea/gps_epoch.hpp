@@ -43,6 +43,8 @@ class GpsEpochAssembler {
   [[nodiscard]] std::optional<GpsEpoch> on_gga(const Gga& gga) noexcept;
   [[nodiscard]] std::optional<GpsEpoch> on_rmc(const Rmc& rmc) noexcept;
   void on_gst(const Gst& gst) noexcept;
+  // Forgets the epoch being assembled (a new stream starts: the receiver was set up again).
+  void reset() noexcept { *this = GpsEpochAssembler{}; }
 
  private:
   [[nodiscard]] std::optional<GpsEpoch> try_complete() const noexcept;

@@ -59,6 +59,18 @@ class Parser {
 
   [[nodiscard]] const ParserCounters& counters() const noexcept { return counters_; }
 
+  // A new stream starts here (a device's start-up has finished): a part sentence is dropped
+  // and stream offsets count from 0 again, so a replay of the capture that begins at this
+  // point sees the same sentences with the same offsets. Counters and parameters are kept.
+  void reset() noexcept {
+    state_ = State::idle;
+    discarding_ = false;
+    length_ = 0;
+    star_ = kNoStar;
+    position_ = 0;
+    frame_offset_ = 0;
+  }
+
  private:
   enum class State : std::uint8_t { idle, frame, skip };
 

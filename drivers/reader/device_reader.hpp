@@ -36,7 +36,7 @@ template <class Parser, class Router>
 class DeviceReader {
  public:
   DeviceReader(StreamLink& link, Parser& parser, Router router, int read_timeout_ms,
-               CaptureWriter* tee = nullptr)
+               CaptureTee* tee = nullptr)
       : link_(link),
         parser_(parser),
         router_(std::move(router)),
@@ -60,6 +60,14 @@ class DeviceReader {
       });
     }
     publish();
+  }
+
+  // After the device's start-up succeeded (the first time and after every reconnect): the
+  // parser starts afresh and the capture gets its zero-length "stream starts here" record, so
+  // a replay resets its parser at the same byte. Start-up bytes are never captured.
+  void start_stream(std::int64_t now_ns) {
+    parser_.reset();
+    tee(now_ns, {});
   }
 
   void run_blocking(const std::atomic<bool>& stop_requested) {
@@ -90,7 +98,7 @@ class DeviceReader {
   Parser& parser_;
   Router router_;
   int timeout_ms_;
-  CaptureWriter* tee_;
+  CaptureTee* tee_;
   std::array<std::uint8_t, 4096> buffer_{};
   std::uint64_t ring_drops_ = 0;
   ReaderStatus status_;

@@ -95,6 +95,13 @@ class XbusFramer {
   [[nodiscard]] ParserCounters& counters() noexcept { return counters_; }
   [[nodiscard]] const ParserCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] std::size_t buffered_bytes() const noexcept { return len_; }
+  // A new stream starts: a part frame is dropped (counted as discarded), offsets restart at 0.
+  void reset() noexcept {
+    counters_.discarded_bytes += len_;
+    len_ = 0;
+    base_offset_ = 0;
+    resyncing_ = false;
+  }
   [[nodiscard]] std::size_t max_payload_bytes() const noexcept { return max_payload_; }
 
  private:

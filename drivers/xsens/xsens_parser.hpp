@@ -41,6 +41,9 @@ class XsensParser {
   [[nodiscard]] const LegacyLayout& legacy_layout_in_use() const noexcept { return layout_; }
 
   [[nodiscard]] ParserCounters counters() const noexcept { return framer_.counters(); }
+  // A new stream starts here (the configurator has finished): framing and stream offsets are
+  // cleared; counters and the legacy layout in use are kept.
+  void reset() noexcept { framer_.reset(); }
   // MTData2 packets skipped because their data ID is not decoded here.
   [[nodiscard]] std::uint64_t unknown_data_ids() const noexcept { return unknown_data_ids_; }
 
