@@ -33,3 +33,5 @@ if(NOT FSAE_TSAN)
 endif()
 # fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
 add_subdirectory(car_app)
+# The run directory and fsae-replay (a record/replay round trip as processes).
+add_subdirectory(replay)
