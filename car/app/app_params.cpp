@@ -11,9 +11,10 @@ const config::Section<AppParams>& app_section() {
                        "Control segment (vehicle state, operator command and reply rings, maps)"),
           config::text("run_dir_root", &P::run_dir_root, "runs", {},
                        "Where runs are kept: each run makes <root>/<YYYYmmdd-HHMMSS>-<pid>/"),
-          // A run with every device streaming writes ~60 MB/min in the simulator (mostly the
-          // lidar's scans; summary.json reports it): 4000 MB holds an hour, longer than any
-          // event, and leaves most of a 32 GB card free for several runs.
+          // Measured 2026-12-20: a simulator run with every device streaming writes 16 MB/min,
+          // 80 % of it the lidar's scans (summary.json reports it). A real Lux with more
+          // points may write a few times that: 4000 MB still holds over an hour at 60 MB/min,
+          // longer than any event, and leaves most of a 32 GB card for other runs.
           config::real("run_max_mb", &P::run_max_mb, "MB", 1.0, 1e6, 4000.0,
                        "Run directory cap: past it recording stops (named warning), the car drives on"),
           // The firmware brakes 300-500 ms after its last command (original-system.md 2.4);
