@@ -26,9 +26,6 @@ static_assert(sizeof(RunFileHeader) == 16);
 inline constexpr char kCyclesMagic[8] = {'F', 'S', 'A', 'E', 'C', 'Y', 'C', 'L'};
 inline constexpr char kEventsMagic[8] = {'F', 'S', 'A', 'E', 'E', 'V', 'N', 'T'};
 
-// What the step saw of the map thread's offer when it read it (once per step).
-enum class OfferSeen : std::uint8_t { none = 0, preparing = 1, ready = 2, rejected = 3 };
-
 // The loop's rings, in the order the records count them.
 enum class RunStream : std::uint8_t {
   gps = 0,
@@ -41,6 +38,7 @@ enum class RunStream : std::uint8_t {
 };
 inline constexpr std::size_t kRunStreamCount = 7;
 
+// 352 bytes: at the default 100 Hz, 35.2 kB/s or 2.1 MB per minute of cycles.bin.
 struct CycleRecord {
   static constexpr std::uint32_t kVersion = 1;
   std::uint32_t version;
@@ -52,7 +50,7 @@ struct CycleRecord {
   std::uint16_t consumed[kRunStreamCount];  // messages drained per RunStream this cycle
   std::uint8_t safety_have;
   std::uint8_t links[kDeviceCount];  // DeviceHealth per Device, as the readers reported
-  std::uint8_t offer_seen;           // OfferSeen
+  std::uint8_t offer_seen;           // car::OfferSeen (car/cycle/control_cycle.hpp)
   std::uint8_t recording_held_seen;  // the saver still held the last recording
   std::uint8_t car_mode;             // CarMode after the step
   std::uint8_t control_mode;         // control::ControlMode after the step

@@ -47,12 +47,7 @@ std::size_t drain(Ring& ring, Array& out) noexcept {
 }
 
 std::string map_file_name() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  ::localtime_r(&t, &tm);
-  char name[64];
-  std::strftime(name, sizeof name, "recorded-%Y%m%d-%H%M%S.wyp", &tm);
-  return name;
+  return local_time_text("recorded-%Y%m%d-%H%M%S.wyp");
 }
 
 }  // namespace
@@ -218,7 +213,7 @@ struct ControlJob::Impl {
       e.command = command;
       (void)rr.loop_events.try_push(e);
     }
-    if (out.offer_seen == msg::OfferSeen::ready || out.offer_seen == msg::OfferSeen::rejected) {
+    if (out.offer_seen == OfferSeen::ready || out.offer_seen == OfferSeen::rejected) {
       e = {};
       e.cycle = c.cycle;
       e.kind = static_cast<std::uint32_t>(msg::RunEventKind::map_offer);
@@ -288,6 +283,18 @@ std::string ControlJob::start_blocking() {
   } catch (const ipc::ShmError& e) {
     return std::string("car.app.control_shm_name: ") + e.what();
   }
+  if (!s.safety_link.shm_name.empty()) {
+    m.watch = std::make_unique<SafetyWatch>(
+        s.safety_link.shm_name,
+        std::chrono::milliseconds(std::llround(s.app.watchdog_poll_s * 1e3)), m.warn);
+    const std::string error = m.watch->attach_first_blocking(
+        std::chrono::milliseconds(std::llround(s.safety_link.attach_wait_s * 1e3)));
+    if (!error.empty()) return error;
+    m.watch->start();
+  }
+  if (std::string e = m.devices.open_or_refuse_blocking(); !e.empty()) return e;
+  // After the devices opened (a refused start leaves no run behind), before their start-ups
+  // (whose "stream starts here" markers wait in the rings for the writer).
   try {
     RunSettings rs;
     rs.root = s.app.run_dir_root;
@@ -303,16 +310,6 @@ std::string ControlJob::start_blocking() {
   } catch (const std::exception& e) {
     return std::string("car.app.run_dir_root: ") + e.what();
   }
-  if (!s.safety_link.shm_name.empty()) {
-    m.watch = std::make_unique<SafetyWatch>(
-        s.safety_link.shm_name,
-        std::chrono::milliseconds(std::llround(s.app.watchdog_poll_s * 1e3)), m.warn);
-    const std::string error = m.watch->attach_first_blocking(
-        std::chrono::milliseconds(std::llround(s.safety_link.attach_wait_s * 1e3)));
-    if (!error.empty()) return error;
-    m.watch->start();
-  }
-  if (std::string e = m.devices.open_or_refuse_blocking(); !e.empty()) return e;
   if (std::string e = m.devices.start_blocking(); !e.empty()) return e;
   if (!m.watch) m.warn("no watchdog segment (safety_link.shm_name is empty): the car stays braked");
   m.map_thread = std::thread([&m] { m.helper_loop(m.map_wake, [&m] { m.serve_maps(); }); });

@@ -23,7 +23,6 @@
 #include "drivers/nmea/gps_epoch.hpp"
 #include "drivers/xsens/xsens_messages.hpp"
 #include "msg/actuator_command.hpp"
-#include "msg/cycle_record.hpp"
 #include "msg/map.hpp"
 #include "msg/operator_command.hpp"
 #include "msg/safety_records.hpp"
@@ -68,6 +67,10 @@ enum CycleEmergency : std::uint32_t {
   kEmergencyDeviceDegraded = 1u << 9,  // a configured device stale or lost while driving
 };
 
+// What the step saw of the map thread's offer when it read it (once per step); logged in each
+// msg::CycleRecord.
+enum class OfferSeen : std::uint8_t { none = 0, preparing = 1, ready = 2, rejected = 3 };
+
 struct CycleOutputs {
   msg::ActuatorCommand command{};  // raw Arduino units, stamped (cycle, release, imu/gps read)
   msg::VehicleState state{};
@@ -83,7 +86,7 @@ struct CycleOutputs {
   // The two hand-offs from non-RT threads, as this step read them (each atomic once): the map
   // thread's offer (with its generation when ready or rejected) and whether the saver still
   // held the last recording. Logged per cycle, so fsae-replay reproduces both.
-  msg::OfferSeen offer_seen = msg::OfferSeen::none;
+  OfferSeen offer_seen = OfferSeen::none;
   std::uint32_t offer_generation = 0;
   bool recording_held_seen = false;
 };

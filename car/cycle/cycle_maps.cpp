@@ -72,7 +72,7 @@ std::string ControlCycle::offer_map_blocking(const msg::Map& map, std::uint32_t 
 void ControlCycle::Impl::take_offered_map(std::int64_t now_ns, CycleOutputs& out) noexcept {
   // Read once, and reported: fsae-replay offers the same map before the same cycle.
   const int state = offer.load(std::memory_order_acquire);
-  out.offer_seen = static_cast<msg::OfferSeen>(state);
+  out.offer_seen = static_cast<OfferSeen>(state);
   out.offer_generation =
       state == kOfferReady || state == kOfferRejected ? offer_generation : 0;
   if (state == kOfferRejected) {

@@ -199,8 +199,8 @@ ReplayResult replay_run(const fs::path& dir) {
       fail("commands", text(count(S::commands)), text(in.commands.size()) + " in events.bin");
       break;
     }
-    const auto seen = static_cast<msg::OfferSeen>(c.offer_seen);
-    if (seen == msg::OfferSeen::ready || seen == msg::OfferSeen::rejected) {
+    const auto seen = static_cast<OfferSeen>(c.offer_seen);
+    if (seen == OfferSeen::ready || seen == OfferSeen::rejected) {
       read_offered_map(dir, c.offer_generation, *map);
       (void)cycle.offer_map_blocking(*map, c.offer_generation);  // refusal reproduced by step
     }

@@ -36,13 +36,17 @@ std::FILE* open_run_file(const fs::path& path, const char (&magic)[8], std::uint
 
 }  // namespace
 
-std::string run_dir_name() {
+std::string local_time_text(const char* format) {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};
   ::localtime_r(&t, &tm);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-  return std::string(stamp) + "-" + std::to_string(::getpid());
+  char text[128];
+  std::strftime(text, sizeof text, format, &tm);
+  return text;
+}
+
+std::string run_dir_name() {
+  return local_time_text("%Y%m%d-%H%M%S") + "-" + std::to_string(::getpid());
 }
 
 RunWriter::RunWriter(const RunSettings& settings, RunRings& rings, Log warn)

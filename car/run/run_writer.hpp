@@ -87,5 +87,7 @@ class RunWriter {
 
 // "<YYYYmmdd-HHMMSS>-<pid>" for now (local time).
 std::string run_dir_name();
+// Now in local time through strftime's format (at most 127 characters).
+std::string local_time_text(const char* format);
 
 }  // namespace fsae::car

@@ -2,8 +2,8 @@
 # cap (unit), and a record/replay round trip through fsae-sim + fsae-control (integration).
 if(NOT FSAE_TSAN)
   fsae_test(replay_unit_tests
-    SOURCES parser_reset_test.cpp run_writer_test.cpp
-    DEPS fsae::fsae_car_app fsae::fsae_car_run fsae::fsae_drivers
+    SOURCES parser_reset_test.cpp run_writer_test.cpp handoff_test.cpp ../car/cycle_harness.cpp
+    DEPS fsae::fsae_car_replay fsae::fsae_car_app fsae::fsae_car_run fsae::fsae_drivers
     LABELS unit)
 endif()
 
