@@ -34,3 +34,5 @@ endif()
 add_subdirectory(car)  # only its threaded test under TSan
 # fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
 add_subdirectory(car_app)
+# The run directory and fsae-replay (a record/replay round trip as processes).
+add_subdirectory(replay)

@@ -67,6 +67,10 @@ enum CycleEmergency : std::uint32_t {
   kEmergencyDeviceDegraded = 1u << 9,  // a configured device stale or lost while driving
 };
 
+// What the step saw of the map thread's offer when it read it (once per step); logged in each
+// msg::CycleRecord.
+enum class OfferSeen : std::uint8_t { none = 0, preparing = 1, ready = 2, rejected = 3 };
+
 struct CycleOutputs {
   msg::ActuatorCommand command{};  // raw Arduino units, stamped (cycle, release, imu/gps read)
   msg::VehicleState state{};
@@ -79,6 +83,12 @@ struct CycleOutputs {
   std::uint32_t map_request_generation = 0;
   // Record mode ended with a map: recorded_map() holds it until release_recording().
   bool recording_ready = false;
+  // The two hand-offs from non-RT threads, as this step read them (each atomic once): the map
+  // thread's offer (with its generation when ready or rejected) and whether the saver still
+  // held the last recording. Logged per cycle, so fsae-replay reproduces both.
+  OfferSeen offer_seen = OfferSeen::none;
+  std::uint32_t offer_generation = 0;
+  bool recording_held_seen = false;
 };
 
 class ControlCycle {
