@@ -29,8 +29,8 @@ add_subdirectory(safety)
 if(NOT FSAE_TSAN)
   add_subdirectory(estimation)
   add_subdirectory(control)
-  add_subdirectory(car)
 endif()
+add_subdirectory(car)  # only its threaded test under TSan
 # fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
 add_subdirectory(car_app)
 # The run directory and fsae-replay (a record/replay round trip as processes).

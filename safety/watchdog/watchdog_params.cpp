@@ -40,8 +40,8 @@ const config::Section<WatchdogParams>& watchdog_section() {
                        "Mode requested while no base heartbeat says otherwise"),
           config::text("trip_relay_line", &P::trip_relay_line, "trip_relay", {},
                        "[drivers.gpio] line: trip relay (active = closed = drive power)"),
-          config::text("brake_line", &P::brake_line, "brake_interlock", {},
-                       "[drivers.gpio] line: brake interlock (active = brake applied)"),
+          config::text("brake_line", &P::brake_line, "brake_release", {},
+                       "[drivers.gpio] line: brake release (active = released; else applied)"),
           config::text("alarm_line", &P::alarm_line, "alarm", {}, "[drivers.gpio] line: alarm"),
           config::text("alive_line", &P::alive_line, "alive", {},
                        "[drivers.gpio] line toggled every cycle for the hardware watchdog"),
@@ -51,6 +51,11 @@ const config::Section<WatchdogParams>& watchdog_section() {
                        "[drivers.gpio] line: throttle-pedal switch (active = pressed)"),
           config::text("estop_line", &P::estop_line, "dash_estop", {},
                        "[drivers.gpio] line: dash e-stop (active = pressed)"),
+          // Both or neither: "" for a car without sense wiring (no read-back check).
+          config::text("drive_power_sense_line", &P::drive_power_sense_line, "drive_power_sense",
+                       {}, "[drivers.gpio] input: drive power present after the relay ('' = none)"),
+          config::text("brake_sense_line", &P::brake_sense_line, "brake_sense", {},
+                       "[drivers.gpio] input: brake applied, read back ('' = none)"),
       }};
   return section;
 }

@@ -14,6 +14,7 @@
 #include "rt/thread_setup.hpp"
 #include "sim/app/ctl_socket.hpp"
 #include "sim/app/pty_device.hpp"
+#include "sim/app/run_lock.hpp"
 #include "sim/app/tcp_server.hpp"
 #include "sim/world/sim_world.hpp"
 
@@ -63,35 +64,42 @@ double number(const std::vector<std::string>& w, std::size_t i, const char* what
 constexpr const char* kCtlHelp =
     "commands: arm SECONDS | arm down | arm up | pedal on|off | estop press|release | pause | "
     "resume | teleport EAST NORTH HEADING_DEG | gps-outage SECONDS | gps-glitch SECONDS EAST "
-    "NORTH | lidar-error ERR1 ERR2 WARN1 WARN2 | lowlevel-fault sensor|driver on|off | status | "
-    "quit";
+    "NORTH | lidar-error ERR1 ERR2 WARN1 WARN2 | lowlevel-fault sensor|driver on|off | "
+    "driver on SPEED_MPS | driver off | status | quit";
 
 }  // namespace
 
 int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
   const Scenario scenario = load_scenario(o.scenario, &o.vehicle);
   std::filesystem::create_directories(o.run_dir);
+  // Claimed before anything in the directory or the bank is touched (refused with the pid).
+  const RunDirLock run_dir_lock(o.run_dir);
+  const GpioBankClaim bank_claim(o.gpio.shm_name);
   // A devices.json left by an earlier run must not look like this run being up.
   std::filesystem::remove(o.run_dir / "devices.json");
   SimWorld world(scenario, o.safety, false);
+  world.configure_driver(o.driver);
 
   PtyDevice gps_tty("gps"), imu_tty("imu"), lowlevel_tty("lowlevel");
   TcpServer lidar_server(o.lidar_address, o.lidar_port >= 0 ? o.lidar_port : scenario.lidar.port);
   auto hw = gpio::create_sim_hardware(o.gpio);
   const auto specs = gpio::parse_line_specs(o.gpio.lines);
   const Line trip = find_line(hw, specs, "trip_relay"),
-             brake = find_line(hw, specs, "brake_interlock");
+             brake = find_line(hw, specs, "brake_release");
   const Line alarm = find_line(hw, specs, "alarm"), alive = find_line(hw, specs, "alive");
   const Line estop = find_line(hw, specs, "dash_estop"), arm = find_line(hw, specs, "arm_button");
   const Line pedal = find_line(hw, specs, "throttle_switch");
+  // The read-back the supervisor checks (issue 13 item 5): what the hardware really did.
+  const Line power_sense = find_line(hw, specs, "drive_power_sense"),
+             brake_sense = find_line(hw, specs, "brake_sense");
   CtlServer ctl((o.run_dir / "ctl.sock").string());
   const auto truth_path = o.run_dir / "truth.csv";
   std::FILE* truth = std::fopen(truth_path.c_str(), "w");
   if (!truth) throw std::runtime_error("cannot write " + truth_path.string());
   std::fprintf(truth,
                "time_s,east_m,north_m,up_m,lat_deg,lon_deg,heading_deg,vx_mps,vy_mps,"
-               "yaw_rate_radps,steer_rad,throttle_frac,brake_frac,drive_power,brake_interlock,"
-               "ebrake_latched,watchdog_tripped,alarm,paused\n");
+               "yaw_rate_radps,steer_rad,throttle_frac,brake_frac,drive_power,brake_applied,"
+               "ebrake_latched,watchdog_tripped,alarm,paused,human_driver\n");
 
   // The lidar thread: its own TCP client, its own copy of the recent truth.
   std::mutex truth_mutex;
@@ -194,6 +202,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
         } else {
           world.lowlevel_driver_fault(w[2] == "on");
         }
+      } else if (c == "driver") {
+        world.driver_command(w);  // a person takes the wheel, or stops and lets go
       } else if (c == "status") {
         const TruthRow t = world.truth_row();
         nlohmann::json j = {{"time_s", t.time_s},
@@ -202,10 +212,12 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
                             {"heading_deg", t.heading_deg},
                             {"speed_mps", t.vx_mps},
                             {"drive_power", t.drive_power},
-                            {"brake_interlock", t.brake_interlock},
+                            {"brake_applied", t.brake_applied},
                             {"ebrake_latched", t.ebrake_latched},
                             {"watchdog_tripped", t.watchdog_tripped},
                             {"paused", t.paused},
+                            {"driver", to_string(world.human_driver().phase())},
+                            {"driver_speed_mps", world.human_driver().target_speed_mps()},
                             {"lidar_client", lidar_client.load()},
                             {"pacing_p99_us", accounting.wake_latency().percentile_us(0.99)}};
         return j.dump();
@@ -256,8 +268,9 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
       const auto st = hw.state(l.offset);
       return st.requested && hw.active(l.offset);  // nobody driving it: inactive (relay open)
     };
+    // A brake_release line nobody holds active (dead process, cut wire) keeps the brake on.
     world.set_supervisor_lines(
-        {logical(trip), logical(brake), logical(alarm), hw.level(alive.offset)});
+        {logical(trip), !logical(brake), logical(alarm), hw.level(alive.offset)});
     const auto press = [&](const Line& l, bool pressed) {
       (void)hw.drive(l.offset, l.active_low ? !pressed : pressed);
     };
@@ -265,6 +278,8 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
     press(pedal, panel.pedal);
     press(estop, panel.estop);
     world.step_to(now);
+    press(power_sense, world.safety().drive_power());
+    press(brake_sense, world.safety().brake_applied());
     world.take_output(Device::gps, out);
     gps_tty.write(out);
     world.take_output(Device::imu, out);
@@ -279,10 +294,10 @@ int run_simulator_blocking(const RunOptions& o, const std::atomic<bool>& stop) {
     for (const TruthRow& t : rows) {
       std::fprintf(
           truth,
-          "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d,%d\n",
+          "%.3f,%.4f,%.4f,%.4f,%.9f,%.9f,%.3f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%d,%d,%d,%d,%d,%d,%d\n",
           t.time_s, t.east_m, t.north_m, t.up_m, t.lat_deg, t.lon_deg, t.heading_deg, t.vx_mps,
           t.vy_mps, t.yaw_rate_radps, t.steer_rad, t.throttle_frac, t.brake_frac, t.drive_power,
-          t.brake_interlock, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused);
+          t.brake_applied, t.ebrake_latched, t.watchdog_tripped, t.alarm, t.paused, t.human_driver);
     }
   });
   lidar_stop.store(true);

@@ -29,6 +29,13 @@ using safety::test::Child;
 using safety::test::spawn;
 using safety::test::wait_until;
 
+// Sanitized builds run every process several times slower: the waits scale, the checks do not.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr int kSlow = 5;
+#else
+constexpr int kSlow = 1;
+#endif
+
 struct Finished {
   int code = -1;
   std::string out;
@@ -61,7 +68,7 @@ class ReplayProcess : public ::testing::Test {
                   (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "120",
                   "--rt-priority", "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_replaytest_" + tag_},
                  (dir_ / "sim.log").string());
-    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, 20s))
+    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s))
         << read_all(dir_ / "sim.log");
   }
   void TearDown() override {
@@ -69,7 +76,7 @@ class ReplayProcess : public ::testing::Test {
     if (control_.pid > 0) (void)control_.wait_exit();
     (void)run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "quit"}, dir_ / "q");
     if (sim_.pid > 0) {
-      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, 5s)) {
+      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, kSlow * 5s)) {
         sim_.kill_and_reap();
       }
       sim_.pid = -1;
@@ -78,7 +85,8 @@ class ReplayProcess : public ::testing::Test {
   }
 
   Finished ctl(const std::vector<std::string>& words) {
-    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", shm_, "--timeout-s", "5"};
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", shm_, "--timeout-s",
+                                     std::to_string(5 * kSlow)};
     args.insert(args.end(), words.begin(), words.end());
     return run(args, dir_ / "ctl.out");
   }
@@ -101,7 +109,10 @@ TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed
                     "--set", "drivers.readers.gps_priority=0", "--set", "drivers.readers.imu_priority=0",
                     "--set", "drivers.readers.lidar_priority=0",
                     "--set", "drivers.readers.lowlevel_priority=0",
-                    "--set", "drivers.links.gps_fix_interval_ms=100"},
+                    "--set", "drivers.links.gps_fix_interval_ms=100",
+                    "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
+                    "--set", "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
+                    "--set", "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)},
                    (dir_ / "control.log").string());
   const auto streaming = [&] {
     const nlohmann::json s = status();
@@ -111,7 +122,7 @@ TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed
     }
     return true;
   };
-  ASSERT_TRUE(wait_until(streaming, 40s)) << read_all(dir_ / "control.log");
+  ASSERT_TRUE(wait_until(streaming, kSlow * 40s)) << read_all(dir_ / "control.log");
   ASSERT_EQ(ctl({"load-map", "config/maps/example-loop.wyp"}).code, 0);
   ASSERT_EQ(ctl({"mode", "record"}).code, 0) << read_all(dir_ / "ctl.out");
   const nlohmann::json before = status();
@@ -121,9 +132,9 @@ TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed
                 dir_ / "teleport.out")
                 .code,
             0);
-  std::this_thread::sleep_for(4s);
+  std::this_thread::sleep_for(kSlow * 4s);
   ASSERT_EQ(ctl({"mode", "idle"}).code, 0) << read_all(dir_ / "ctl.out");
-  std::this_thread::sleep_for(3s);
+  std::this_thread::sleep_for(kSlow * 3s);
   control_.signal(SIGTERM);
   ASSERT_EQ(control_.wait_exit(), 0) << read_all(dir_ / "control.log");
   control_.pid = -1;

@@ -111,6 +111,16 @@ void Bench::restart_watchdog() {
   watchdog_.kill_and_reap();
   ipc::ShmSegment::remove(shm_name_);
   start_watchdog();
+  // Until the new watchdog publishes, status() reads zeros ("off, no cause"), and an arm press
+  // before its first cycle counts as held from power-up; the base must also re-sync with its
+  // new session before it permits arming. Wait for both (a set-up retry otherwise).
+  (void)wait(
+      [&] {
+        const msg::WatchdogStatus s = status();
+        return s.version == msg::WatchdogStatus::kVersion && s.cycles > 0 &&
+               s.last_heartbeat_ns != 0 && (s.causes & cause_bit(TripReason::base_link_lost)) == 0;
+      },
+      3.0);
 }
 
 void Bench::restart_control() {
@@ -144,10 +154,13 @@ void Bench::pump() {
   }
   sim::SupervisorLines l;
   l.trip_relay_closed = car_.active(Lines::relay);
-  l.brake_interlock = car_.active(Lines::brake);
+  l.brake_requested = !car_.active(Lines::brake_release);
   l.alarm = car_.active(Lines::alarm);
   l.alive_level = alive_edge_level_;
   hw_.step(rt::monotonic_now_ns(), l);
+  // The read-back the watchdog checks: what the hardware did.
+  (void)car_.drive(Lines::power_sense, hw_.drive_power());
+  (void)car_.drive(Lines::brake_sense, hw_.brake_applied());
 }
 
 msg::WatchdogStatus Bench::status() const {
