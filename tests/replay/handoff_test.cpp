@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "car/replay/replay_streams.hpp"
@@ -86,6 +90,46 @@ TEST(RingDrops, TheReplayQueueLeavesOutExactlyTheMessagesTheLiveRingRefused) {
   for (const auto& r : replay.items) seen_replay.push_back(static_cast<int>(r.rx_time_ns));
   EXPECT_EQ(seen_replay, seen_live);
   EXPECT_EQ(seen_live, (std::vector<int>{0, 1, 4, 5}));
+}
+
+// A capture's zero-length record resets the replay's parser and GPS epoch assembler exactly as
+// the reader did after the receiver's start-up: a GGA before it never pairs with an RMC after.
+TEST(ReplaySource, AStreamStartMarkerResetsTheParserAndTheEpochAssembler) {
+  namespace fs = std::filesystem;
+  const auto sentence = [](const std::string& content) {
+    char tail[8];
+    std::snprintf(tail, sizeof tail, "*%02X\r\n", drivers::nmea::xor_checksum(content));
+    return "$" + content + tail;
+  };
+  const std::string gga = sentence("GPGGA,123519.00,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
+  const std::string rmc = sentence("GPRMC,123519.00,A,4807.038,N,01131.000,E,0.0,0.0,230394,,,A");
+  const auto epochs = [&](bool marker) {
+    const fs::path file = fs::temp_directory_path() /
+                          ("fsae-replay-source-" + std::to_string(::getpid()) + ".cap");
+    {
+      drivers::CaptureWriter w(file, "gps");
+      const auto bytes = [](const std::string& s) {
+        return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(s.data()),
+                                             s.size());
+      };
+      EXPECT_TRUE(w.append(1, bytes(gga)));
+      if (marker) {
+        EXPECT_TRUE(w.append(2, {}));
+      }
+      EXPECT_TRUE(w.append(3, bytes(rmc)));
+    }
+    ReplayTargets to;
+    drivers::nmea::GpsEpochAssembler assembler;
+    ReplaySource<drivers::nmea::Parser, GpsRouter<ReplayTargets>> source(
+        file, std::make_unique<drivers::nmea::Parser>(), GpsRouter<ReplayTargets>{&to, &assembler},
+        &assembler);
+    while (source.pump()) {
+    }
+    fs::remove(file);
+    return to.gps.items.size();
+  };
+  EXPECT_EQ(epochs(false), 1U) << "the pair makes an epoch without a marker between them";
+  EXPECT_EQ(epochs(true), 0U);
 }
 
 }  // namespace
