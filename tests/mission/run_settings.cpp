@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "safety/watchdog/key_file.hpp"
+#include "safety/link/key_file.hpp"
 #include "tests/safety/fast_arming.hpp"
 #include "tests/safety/processes.hpp"
 
