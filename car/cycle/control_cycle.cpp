@@ -63,17 +63,33 @@ double route_offset_m(const msg::Map& m, const control::trajectory::ProgressStat
     if (d < best) best = d, signed_best = (de * en - dn * ee) >= 0 ? d : -d;
   };
   if (s.laps == 0 && s.next <= s.first + 1 && s.first < n) consider(s.start, m.waypoints[s.first].pos);
+  // The chords within kRouteWindowM of the waypoint the car heads for, behind and ahead: the
+  // progress tracker counts a waypoint reached within its radius, so on a closed map whose
+  // last waypoint lies near the first, `next` can be two short chords past the one the car is
+  // still on. A window of chord counts would miss it; a window of length does not.
+  constexpr double kRouteWindowM = 15.0;
   const auto ni = static_cast<long>(n);
-  for (long k = -1; k <= 2; ++k) {  // segments (j - 1, j) for j = next - 1 .. next + 2
-    long j = static_cast<long>(s.next) + k;
+  const auto chord = [&](long j) {  // chord (j - 1, j), or false off an open map's ends
     if (m.closed) {
       j = ((j % ni) + ni) % ni;
     } else if (j < 1 || j >= ni) {
-      continue;
+      return false;
     }
-    consider(m.waypoints[static_cast<std::size_t>((j - 1 + ni) % ni)].pos,
-             m.waypoints[static_cast<std::size_t>(j)].pos);
-  }
+    const msg::EnuPoint& a = m.waypoints[static_cast<std::size_t>((j - 1 + ni) % ni)].pos;
+    const msg::EnuPoint& b = m.waypoints[static_cast<std::size_t>(j)].pos;
+    consider(a, b);
+    return true;
+  };
+  const auto length = [&](long j) {
+    const long k = ((j % ni) + ni) % ni, i = (k - 1 + ni) % ni;
+    const msg::EnuPoint& a = m.waypoints[static_cast<std::size_t>(i)].pos;
+    const msg::EnuPoint& b = m.waypoints[static_cast<std::size_t>(k)].pos;
+    return std::hypot(b.east_m - a.east_m, b.north_m - a.north_m);
+  };
+  const long next = static_cast<long>(s.next);
+  double behind = 0, ahead = 0;
+  for (long j = next; j > next - ni && behind < kRouteWindowM && chord(j); --j) behind += length(j);
+  for (long j = next + 1; j < next + ni && ahead < kRouteWindowM && chord(j); ++j) ahead += length(j);
   return std::isfinite(best) ? signed_best : 0;
 }
 

@@ -241,6 +241,46 @@ TEST(ControlCycle, SupervisionStopsACarBeyondTheCrossTrackLimit) {
   EXPECT_EQ(car.out.emergency_code & kEmergencyCrossTrack, 0U);
 }
 
+// As the mission's recorded lap was: waypoints 5.5 m apart round a loop and the last one 0.2 m
+// short of the first, so 2.5 m out (the waypoint radius) the car counts both reached while it
+// is still on the chord before them. The route offset must come from that chord, not from the
+// chords past `next` (2.5 m away: over the 2 m limit, the lap was stopped as off its route).
+TEST(ControlCycle, ACarOnALapMapsClosingChordsIsOnItsRoute) {
+  const double radius_m = 20, spacing_m = 5.5, pi = 3.14159265358979;
+  const double step_rad = spacing_m / radius_m;
+  const auto on_circle = [&](double a) {  // clockwise from (0, 0), heading north at a = 0
+    return msg::EnuPoint{radius_m * (1 - std::cos(a)), radius_m * std::sin(a)};
+  };
+  msg::Map lap = ScriptedCar::straight_map();
+  lap.waypoint_count = 0;
+  lap.closed = true;
+  for (double a = 0; a < 2 * pi - step_rad / 2; a += step_rad) {
+    lap.waypoints[lap.waypoint_count++] = {on_circle(a), 0.0};
+  }
+  lap.waypoints[lap.waypoint_count++] = {on_circle(2 * pi - 0.2 / radius_m), 0.0};
+  ScriptedCar car;
+  ASSERT_TRUE(car.settle());
+  (void)car.step({car.command(OperatorCommandKind::load_map)});
+  ASSERT_EQ(car.cycle.offer_map_blocking(lap, 1), "");
+  (void)car.step();
+  only_reply(car.step({car.set_mode(CarMode::autonomous, 3)}), Refusal::accepted);
+  // The car drives the circle at 4 m/s for one and a half laps, through the closing chords.
+  // The harness moves the car along its heading; the heading turns with the distance driven.
+  double a = 0, worst_m = 0;
+  for (int i = 0; a < 3 * pi; ++i) {
+    car.speed_mps = std::min(4.0, car.speed_mps + 0.02);  // 2 m/s^2, as the IMU reports it
+    a += car.speed_mps * 0.01 / radius_m;
+    car.heading_deg = a * 180 / pi;
+    const CycleOutputs& out = car.step();
+    ASSERT_EQ(out.emergency_code & kEmergencyCrossTrack, 0U)
+        << "stopped as off its route at " << a * 180 / pi << " deg round the lap, offset "
+        << out.state.cross_track_m << " m";
+    if (i > 200) worst_m = std::max(worst_m, std::fabs(out.state.cross_track_m));
+  }
+  EXPECT_GE(car.out.state.laps, 1U);
+  EXPECT_LT(worst_m, 1.0) << "the chords' sagitta is 0.19 m";
+}
+
 TEST(ControlCycle, TwoCyclesFedTheSameInputsGiveBitIdenticalOutputs) {
   ScriptedCar a, b;
   for (ScriptedCar* car : {&a, &b}) {
