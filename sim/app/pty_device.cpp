@@ -13,7 +13,9 @@
 namespace fsae::sim::app {
 
 PtyDevice::PtyDevice(std::string name) : name_(std::move(name)) {
-  fd_ = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
+  // Close-on-exec: a process started later must not hold the device open, or its hang-up
+  // (how an open of the port is seen: the Arduino's reset) never comes.
+  fd_ = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error(name_ + ": posix_openpt: " + std::strerror(errno));
   char path[128];
   if (grantpt(fd_) != 0 || unlockpt(fd_) != 0 || ptsname_r(fd_, path, sizeof path) != 0) {

@@ -26,7 +26,10 @@ LowLevelLink::~LowLevelLink() {
 }
 
 bool LowLevelLink::open_sim_tty() {
-  sim_fd_ = ::open(sim_tty_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  // Close-on-exec: a process the mission starts later (a restarted fsae-control) would
+  // otherwise inherit this end and hold the sim's tty open, so closing it here would not hang
+  // it up and the Arduino would never reset (its e-brake stayed latched after a restart).
+  sim_fd_ = ::open(sim_tty_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (sim_fd_ < 0) return false;
   termios t{};
   if (::tcgetattr(sim_fd_, &t) == 0) {
