@@ -12,6 +12,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Release, Debug, Asan (ASan+UBSan) or Tsan" FORCE)
 endif()
 
+# ccache when installed (scripts/setup installs it): a second build of any of scripts/test's
+# trees (CI again on the same machine, a rebuild after switching branches, a fresh clone)
+# recompiles only what changed. Paths are taken relative to the source tree, so clones share it.
+option(FSAE_CCACHE "Compile through ccache when it is installed" ON)
+find_program(FSAE_CCACHE_PROGRAM ccache)
+if(FSAE_CCACHE AND FSAE_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(_fsae_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${FSAE_CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_fsae_launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_fsae_launcher})
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

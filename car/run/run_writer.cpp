@@ -95,12 +95,7 @@ void RunWriter::start() {
 void RunWriter::stop_blocking() {
   stop_.store(true);
   if (thread_.joinable()) thread_.join();
-  drain_once();
-  for (auto& c : captures_) {
-    if (c) c->flush();
-  }
-  if (cycles_ != nullptr) std::fflush(cycles_);
-  if (events_ != nullptr) std::fflush(events_);
+  drain_once();  // and flushes
   totals_.seconds = static_cast<double>(now_ns() - started_ns_) * 1e-9;
 }
 
@@ -155,6 +150,14 @@ void RunWriter::drain_once() {
       ++totals_.cycles_written;
     }
   }
+  // To the kernel at every drain, captures before the logs: a killed fsae-control (the runs
+  // that matter most) leaves a run directory that replays to within one poll of its death,
+  // and no cycle on disk consumed bytes the captures lack.
+  for (auto& c : captures_) {
+    if (c) c->flush();
+  }
+  std::fflush(events_);
+  std::fflush(cycles_);
 }
 
 RunTotals RunWriter::totals() const {

@@ -26,6 +26,7 @@ inline void progress(const std::string& s) {
 struct MissionOptions {
   int laps = 2;
   bool quick = false;
+  bool functional = false;  // Report::functional
   double record_speed_mps = 6.0;
   int stop_presses = 20;  // in all, the one during a lap included
 };

@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
                "Exit 0 when every target that could be measured is met (the CTest's mode while "
                "pieces of issue 13 are still landing)");
   app.add_flag("--no-inprocess", no_inprocess, "Skip the in-process benchmark (no lap ratio)");
+  app.add_flag("--functional", o.functional,
+               "Judge only what the car did (steps, laps, stops and kills at rest, replays "
+               "identical); timed targets are printed, not judged (the CTest's mode)");
   CLI11_PARSE(app, argc, argv);
   o.laps = laps > 0 ? laps : 2;
   o.stop_presses = presses > 0 ? presses : (o.quick ? 1 : 20);
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
     Report report;
     report.run_dir = s.run_dir.string();
     report.quick = o.quick;
+    report.functional = o.functional;
     std::printf("mission: run %s, scenario %s (%.0f m lap), %d autonomous laps%s\n",
                 s.run_dir.c_str(), scenario.name.c_str(), scenario.track.length_m(), o.laps,
                 o.quick ? ", quick" : "");
@@ -138,13 +142,16 @@ int main(int argc, char** argv) {
     for (LapFigures& l : report.laps) {
       if (l.against == "recorded path") l.xtrack_rms_m_inprocess = inprocess;
     }
+    progress("replaying every run directory of fsae-control's");
+    report.replays = replay_runs(bin_dir + "/fsae-replay", control_run_root(s), s.run_dir);
     report.print_table();
     if (!json_file.empty()) std::ofstream(json_file) << report.to_json().dump(2) << "\n";
     std::ofstream(s.run_dir / "mission.json") << report.to_json().dump(2) << "\n";
     const bool ok = allow_missing ? report.all_measured_met() : report.all_met();
-    std::printf("\nmission: %s\n", ok ? (report.all_met() ? "every target met"
-                                                          : "every measured target met (steps not run are listed)")
-                                      : "FAILED: targets missed");
+    const char* met = report.all_met() ? (o.functional ? "every untimed target met (functional run)"
+                                                       : "every target met")
+                                       : "every measured target met (steps not run are listed)";
+    std::printf("\nmission: %s\n", ok ? met : "FAILED: targets missed");
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fsae-mission: %s\n", e.what());

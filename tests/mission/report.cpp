@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 namespace fsae::mission {
 namespace {
@@ -14,6 +15,7 @@ constexpr double kComputeShare = 0.10;      // compute p99 <= 10 % of the period
 constexpr double kReleaseToWriteUs = 1000;  // p99 <= 1 ms
 constexpr double kStopToBrakeMs = 20;       // p99 <= 20 ms ...
 constexpr std::size_t kStopPressesFull = 20;  // ... over >= 20 presses (full run)
+constexpr double kReplaySpeedup = 20;       // replay >= 20 x real time, 100 % identical
 
 nlohmann::json num(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -55,21 +57,23 @@ std::vector<Report::Check> Report::checks() const {
     std::snprintf(buf, sizeof buf, "lap %zu: cross-track RMS %.3f m <= %.1f x in-process %.3f m",
                   i + 1, l.xtrack_rms_m, kXtrackRatio, l.xtrack_rms_m_inprocess);
     c.push_back({buf, l.xtrack_rms_m <= kXtrackRatio * l.xtrack_rms_m_inprocess,
-                  finite(l.xtrack_rms_m, l.xtrack_rms_m_inprocess)});
+                  finite(l.xtrack_rms_m, l.xtrack_rms_m_inprocess), true});
   }
   const Percentiles stop_p = percentiles(stop.to_brake_ms);
   const std::size_t presses_needed = quick ? 1 : kStopPressesFull;
   std::snprintf(buf, sizeof buf, "STOP -> brake p99 %.2f ms <= %.0f ms over %zu presses (>= %zu)",
                 stop_p.p99, kStopToBrakeMs, stop.to_brake_ms.size(), presses_needed);
   c.push_back({buf, stop_p.p99 <= kStopToBrakeMs && stop.to_brake_ms.size() >= presses_needed,
-                finite(stop_p.p99)});
+                finite(stop_p.p99), true});
   std::snprintf(buf, sizeof buf, "STOP during a lap: at rest (%.2f s, %.2f m from %.2f m/s)",
                 stop.to_standstill_s, stop.distance_m, stop.speed_mps);
   c.push_back({buf, std::isfinite(stop.to_standstill_s), finite(stop.speed_mps)});
   for (const KillFigures& k : kills) {
+    std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: at rest", k.process.c_str(), k.speed_mps);
+    c.push_back({buf, k.stopped, finite(k.speed_mps)});
     std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: stopped in %.2f m <= %.2f m", k.process.c_str(),
                   k.speed_mps, k.distance_m, k.limit_m);
-    c.push_back({buf, k.stopped && k.distance_m <= k.limit_m, finite(k.speed_mps)});
+    c.push_back({buf, k.stopped && k.distance_m <= k.limit_m, finite(k.speed_mps), true});
   }
   // The loop's targets hold for the whole job; the loop-only stand-in's figures are printed,
   // not judged.
@@ -77,34 +81,49 @@ std::vector<Report::Check> Report::checks() const {
   std::snprintf(buf, sizeof buf, "loop (%s): wake p99 %.0f us <= %.1f x cyclictest %.0f us",
                 loop.job.c_str(), loop.wake_p99_us, kJitterRatio, loop.cyclictest_p99_us);
   c.push_back({buf, loop.wake_p99_us <= kJitterRatio * loop.cyclictest_p99_us,
-                whole_job && finite(loop.wake_p99_us, loop.cyclictest_p99_us)});
+                whole_job && finite(loop.wake_p99_us, loop.cyclictest_p99_us), true});
   std::snprintf(buf, sizeof buf, "loop: compute p99 %.1f us <= 10 %% of %.0f us", loop.compute_p99_us,
                 loop.period_us);
   c.push_back({buf, loop.compute_p99_us <= kComputeShare * loop.period_us,
-                whole_job && finite(loop.compute_p99_us, loop.period_us)});
+                whole_job && finite(loop.compute_p99_us, loop.period_us), true});
   std::snprintf(buf, sizeof buf, "loop: heap calls %.0f and page faults %.0f after warm-up == 0",
                 loop.heap_calls, loop.page_faults);
   c.push_back({buf, loop.heap_calls == 0 && loop.page_faults == 0,
-                whole_job && finite(loop.heap_calls, loop.page_faults)});
+                whole_job && finite(loop.heap_calls, loop.page_faults), true});
   std::snprintf(buf, sizeof buf, "release -> written p99 %.0f us <= %.0f us", loop.release_to_write.p99,
                 kReleaseToWriteUs);
-  c.push_back({buf, loop.release_to_write.p99 <= kReleaseToWriteUs, finite(loop.release_to_write.p99)});
+  c.push_back({buf, loop.release_to_write.p99 <= kReleaseToWriteUs, finite(loop.release_to_write.p99), true});
   std::snprintf(buf, sizeof buf, "IMU -> written p99 %.0f us <= period + 1 ms (%.0f us)",
                 loop.imu_to_write.p99, loop.period_us + 1000);
   c.push_back({buf, loop.imu_to_write.p99 <= loop.period_us + 1000,
-                finite(loop.imu_to_write.p99, loop.period_us)});
+                finite(loop.imu_to_write.p99, loop.period_us), true});
+  for (const ReplayFigures& r : replays) {
+    const std::string name = std::filesystem::path(r.run_dir).filename().string() +
+                             (r.summary_present ? "" : " (killed)");
+    std::snprintf(buf, sizeof buf, "replay %s: %.0f of %.0f cycles bit-identical%s%s",
+                  name.c_str(), r.matched, r.cycles, r.error.empty() ? "" : ": ",
+                  r.error.substr(0, 120).c_str());
+    c.push_back({buf, r.identical && r.cycles > 0 && r.matched == r.cycles, true});
+    std::snprintf(buf, sizeof buf, "replay %s: %.0f x real time >= %.0f x", name.c_str(), r.speedup,
+                  kReplaySpeedup);
+    c.push_back({buf, r.speedup >= kReplaySpeedup, r.identical, true});
+  }
+  if (replays.empty()) c.push_back({"replay: no run directory of fsae-control's to replay", false, false});
   for (const std::string& n : not_run) c.push_back({"not run: " + n, false, false});
   return c;
 }
 
 bool Report::all_measured_met() const {
   const auto c = checks();
-  return std::all_of(c.begin(), c.end(), [](const Check& x) { return x.met || !x.measured; });
+  return std::all_of(c.begin(), c.end(), [&](const Check& x) {
+    return x.met || !x.measured || (functional && x.timed);
+  });
 }
 
 bool Report::all_met() const {
   const auto c = checks();
-  return std::all_of(c.begin(), c.end(), [](const Check& x) { return x.met; });
+  return std::all_of(c.begin(), c.end(),
+                     [&](const Check& x) { return x.met || (functional && x.timed); });
 }
 
 void Report::print_table() const {
@@ -141,8 +160,17 @@ void Report::print_table() const {
               "p99 %.0f max %.0f\n",
               loop.release_to_write.p50, loop.release_to_write.p99, loop.release_to_write.max,
               loop.imu_to_write.p50, loop.imu_to_write.p99, loop.imu_to_write.max);
-  std::printf("\n== targets\n");
-  for (const Check& c : checks()) std::printf("  %-4s %s\n", c.met ? "met" : c.measured ? "MISS" : "----", c.what.c_str());
+  std::printf("\nreplay (fsae-replay, every run directory of fsae-control's):\n");
+  for (const ReplayFigures& r : replays) {
+    std::printf("  %s%s: %.0f/%.0f cycles identical, %.1f s run in %.0f x real time, %.1f MB/min\n",
+                r.run_dir.c_str(), r.summary_present ? "" : " (killed: no summary)", r.matched,
+                r.cycles, r.run_s, r.speedup, r.mb_per_min);
+  }
+  std::printf("\n== targets%s\n", functional ? " (functional run: timed targets shown, not judged)" : "");
+  for (const Check& c : checks()) {
+    const char* mark = c.met ? "met" : !c.measured ? "----" : functional && c.timed ? "info" : "MISS";
+    std::printf("  %-4s %s\n", mark, c.what.c_str());
+  }
 }
 
 nlohmann::json Report::to_json() const {
@@ -186,6 +214,19 @@ nlohmann::json Report::to_json() const {
                {"page_faults", num(loop.page_faults)}};
   j["latency_us"] = {{"release_to_write", pct_json(loop.release_to_write)},
                      {"imu_to_write", pct_json(loop.imu_to_write)}};
+  j["replay"] = nlohmann::json::array();
+  for (const ReplayFigures& r : replays) {
+    j["replay"].push_back({{"run_dir", r.run_dir},
+                           {"identical", r.identical},
+                           {"cycles", r.cycles},
+                           {"matched", r.matched},
+                           {"speedup", r.speedup},
+                           {"run_s", r.run_s},
+                           {"killed", !r.summary_present},
+                           {"mb_per_min", r.mb_per_min},
+                           {"error", r.error}});
+  }
+  j["functional"] = functional;
   j["not_run"] = not_run;
   j["targets"] = nlohmann::json::array();
   for (const Check& c : checks()) j["targets"].push_back({{"what", c.what}, {"met", c.met}, {"measured", c.measured}});

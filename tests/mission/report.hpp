@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/vehicle/vehicle_params.hpp"
+#include "tests/mission/replays.hpp"
 
 namespace fsae::mission {
 
@@ -53,11 +54,16 @@ struct LoopFigures {
 struct Report {
   std::string run_dir;
   bool quick = false;
+  // The CTest's mode: only what the car did is judged (every step ran, every lap finished,
+  // every stop and kill ended at rest, every replay bit-identical); the timed targets are
+  // printed, not judged, as a loaded CI machine moves them (the benchmark run judges them).
+  bool functional = false;
   double xtrack_rms_m_inprocess = NAN;  // fsae-bench-drive, same scenario and seed
   std::vector<LapFigures> laps;
   StopFigures stop;
   std::vector<KillFigures> kills;
   LoopFigures loop;
+  std::vector<ReplayFigures> replays;
   std::vector<std::string> not_run;  // "step: why"
   std::vector<std::string> progress_notes;
 
@@ -66,8 +72,10 @@ struct Report {
     std::string what;
     bool met;
     bool measured;  // false: a figure it needs is missing (its step did not run)
+    bool timed = false;  // a time, rate or distance (judged unless functional)
   };
   [[nodiscard]] std::vector<Check> checks() const;
+  // Every check is met (in functional mode: every untimed one).
   [[nodiscard]] bool all_met() const;
   // Every check that has its figures is met (the steps that did not run aside).
   [[nodiscard]] bool all_measured_met() const;

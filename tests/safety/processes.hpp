@@ -54,7 +54,8 @@ struct Child {
 inline Child spawn(const std::vector<std::string>& args, const std::string& log,
                    bool with_stdin = false) {
   int pipe_fds[2] = {-1, -1};
-  if (with_stdin && ::pipe(pipe_fds) != 0) return {};
+  // Close-on-exec, so only this child holds its pipe (dup2 clears the flag on its stdin).
+  if (with_stdin && ::pipe2(pipe_fds, O_CLOEXEC) != 0) return {};
   const pid_t pid = ::fork();
   if (pid == 0) {
     if (with_stdin) {
