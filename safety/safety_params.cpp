@@ -27,8 +27,11 @@ const config::Section<SafetyParams>& safety_section() {
           // FS rules T14.8.4: at least 5 s in AS Ready before GO; the floor is the rule.
           config::real("ready_delay_s", &P::ready_delay_s, "s", 5.0, 600.0, 5.0,
                        "Time in Ready, throttle pedal released, before GO is accepted"),
-          // Issue 5's target: trip 250 ms after the last valid base heartbeat.
-          config::real("base_timeout_s", &P::base_timeout_s, "s", 0.02, 10.0, 0.25,
+          // Issue 5 set 250 ms; issue 13's target (a car whose base station dies at the lap's
+          // 8.3 m/s stands still within its braking distance + 2 m) leaves 240 ms, which 250
+          // ms alone overran (6.75-6.96 m against 6.75-6.77 m). 200 ms is 1.7 m at 8.3 m/s;
+          // at 20 Hz two lost heartbeats in a row pass, three trip.
+          config::real("base_timeout_s", &P::base_timeout_s, "s", 0.02, 10.0, 0.2,
                        "Base-station heartbeat timeout (driverless mode)"),
           // The control loop runs at 100 Hz by default: 3 periods, well inside the 50 ms target.
           config::real("control_timeout_s", &P::control_timeout_s, "s", 0.005, 1.0, 0.03,

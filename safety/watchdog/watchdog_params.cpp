@@ -29,7 +29,7 @@ const config::Section<WatchdogParams>& watchdog_section() {
           // below the heartbeat timeout would shorten that timeout (scripts/fault-inject's
           // 200 ms gap tripped at 200 ms); equal to it, nothing older than the timeout is
           // believed.
-          config::real("link_max_age_s", &P::link_max_age_s, "s", 0.01, 5.0, 0.25,
+          config::real("link_max_age_s", &P::link_max_age_s, "s", 0.01, 5.0, 0.2,
                        "A heartbeat echoing a status older than this is stale"),
           config::integer("max_datagrams_per_cycle", &P::max_datagrams_per_cycle, "", 1, 1024, 64,
                           "Datagrams read per cycle at most (a flood cannot stall the loop)"),

@@ -94,10 +94,10 @@ TEST(SafetyProcess, BasestationDeathTripsAfterTheHeartbeatTimeoutNotBefore) {
   r.base.kill_and_reap();
   ASSERT_TRUE(wait_until([&] { return r.state() == State::emergency; }));
   const double reaction_ms = ms_since(t0);
-  std::printf("base station killed -> trip: %.2f ms (timeout 250 ms)\n", reaction_ms);
+  std::printf("base station killed -> trip: %.2f ms (timeout 200 ms)\n", reaction_ms);
   EXPECT_EQ(static_cast<TripReason>(r.status().trip_reason), TripReason::base_link_lost);
   // The last heartbeat left at most one 50 ms period before the kill.
-  EXPECT_GE(reaction_ms, 250.0 - 50.0);
+  EXPECT_GE(reaction_ms, 200.0 - 50.0);
 }
 
 TEST(SafetyProcess, WatchdogExitOpensTheRelay) {

@@ -20,13 +20,13 @@ TEST(SafetyTrip, BaseHeartbeatTimeoutBoundary) {
   r.auto_heartbeat = false;
   const std::int64_t last = r.in.base.last_heartbeat_ns;
   r.tick(kBaseTimeout - 1);  // 1 ns under: never earlier
-  EXPECT_EQ(r.in.now_ns - last, 250 * kMs - 1);
+  EXPECT_EQ(r.in.now_ns - last, 200 * kMs - 1);
   EXPECT_EQ(r.state(), State::driving);
   EXPECT_TRUE(r.s().base_link_fresh);
   r.tick(1);  // exactly the timeout has passed: this cycle trips, not the next one
-  EXPECT_EQ(r.in.now_ns - last, 250 * kMs);
+  EXPECT_EQ(r.in.now_ns - last, 200 * kMs);
   EXPECT_EQ(r.state(), State::emergency);
-  EXPECT_EQ(r.s().state_since_ns, last + 250 * kMs);
+  EXPECT_EQ(r.s().state_since_ns, last + 200 * kMs);
   EXPECT_EQ(r.s().trip_reason, TripReason::base_link_lost);
   EXPECT_FALSE(r.s().base_link_fresh);
 }

@@ -65,7 +65,7 @@ TEST(SafetyParams, DefaultsAreThePicAndRuleFigures) {
   EXPECT_EQ(c.arm_settle_ns, 10'000'000'000);
   EXPECT_EQ(c.release_settle_ns, 2'000'000'000);
   EXPECT_EQ(c.ready_delay_ns, 5'000'000'000);
-  EXPECT_EQ(c.base_timeout_ns, 250'000'000);
+  EXPECT_EQ(c.base_timeout_ns, 200'000'000);
   EXPECT_EQ(c.control_timeout_ns, 30'000'000);
   EXPECT_EQ(c.emergency_alarm_ns, 15'000'000'000);
   EXPECT_EQ(c.readback_debounce_ns, 100'000'000);
@@ -73,10 +73,10 @@ TEST(SafetyParams, DefaultsAreThePicAndRuleFigures) {
 
 TEST(SafetyParams, ConversionRoundsToTheNearestNanosecond) {
   SafetyParams p = safety_section().defaults();
-  p.base_timeout_s = 0.2500000004;
+  p.base_timeout_s = 0.2000000004;
   p.control_timeout_s = 0.0300000006;
   const SupervisorConfig c = to_supervisor_config(p);
-  EXPECT_EQ(c.base_timeout_ns, 250'000'000);
+  EXPECT_EQ(c.base_timeout_ns, 200'000'000);
   EXPECT_EQ(c.control_timeout_ns, 30'000'001);
 }
 

@@ -94,22 +94,22 @@ TEST(SafetyWatchdog, HeartbeatLossTripsAfterTheTimeout) {
   WatchdogRig r;
   r.to_driving();  // its last cycle read a heartbeat sent in the same instant
   const std::int64_t last = r.now;
-  for (int i = 0; i < 49; ++i) {  // 245 ms with no base datagram
+  for (int i = 0; i < 39; ++i) {  // 195 ms with no base datagram
     r.now += 5 * kMs;
     r.write_control();
     r.wd->cycle(r.now);
   }
   EXPECT_EQ(r.state(), State::driving);
-  r.now += 5 * kMs;  // 250 ms: the timeout has passed, this cycle trips
+  r.now += 5 * kMs;  // 200 ms: the timeout has passed, this cycle trips
   r.write_control();
   r.wd->cycle(r.now);
   EXPECT_EQ(r.state(), State::emergency);
   EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_link_lost);
-  EXPECT_EQ(r.wd->supervisor().state().state_since_ns - last, 250 * kMs);
+  EXPECT_EQ(r.wd->supervisor().state().state_since_ns - last, 200 * kMs);
 }
 
 // A heartbeat taken between cycles counts from its arrival: the trip comes at the first cycle
-// at or after arrival + 250 ms, not one cycle after the cycle that would have read it.
+// at or after arrival + 200 ms, not one cycle after the cycle that would have read it.
 TEST(SafetyWatchdog, HeartbeatTimeoutRunsFromTheArrivalNotTheNextCycle) {
   WatchdogRig r;
   r.to_driving();
@@ -122,16 +122,16 @@ TEST(SafetyWatchdog, HeartbeatTimeoutRunsFromTheArrivalNotTheNextCycle) {
     r.write_control();
     r.wd->cycle(r.now);
   };
-  for (std::int64_t t = r.now + 5 * kMs; t < arrival + 250 * kMs; t += 5 * kMs) cycle_at(t);
-  cycle_at(arrival + 250 * kMs - 1);  // 1 ns under the timeout: never earlier
+  for (std::int64_t t = r.now + 5 * kMs; t < arrival + 200 * kMs; t += 5 * kMs) cycle_at(t);
+  cycle_at(arrival + 200 * kMs - 1);  // 1 ns under the timeout: never earlier
   EXPECT_EQ(r.state(), State::driving);
-  cycle_at(arrival + 250 * kMs);  // exactly the timeout after the arrival
+  cycle_at(arrival + 200 * kMs);  // exactly the timeout after the arrival
   EXPECT_EQ(r.state(), State::emergency);
   EXPECT_EQ(r.wd->supervisor().state().trip_reason, TripReason::base_link_lost);
   msg::WatchdogStatus st{};
   ASSERT_TRUE(r.shm->watchdog.try_load(st));
   EXPECT_EQ(st.last_heartbeat_ns, arrival);
-  EXPECT_EQ(st.state_since_ns, arrival + 250 * kMs);
+  EXPECT_EQ(st.state_since_ns, arrival + 200 * kMs);
   EXPECT_EQ(st.link_by_result[static_cast<std::size_t>(RxResult::heartbeat)],
             r.wd->link().counters().of(RxResult::heartbeat));
 }

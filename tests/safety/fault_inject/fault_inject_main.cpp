@@ -138,7 +138,7 @@ Row base_stop(Bench& b, int n) {
 }
 
 Row heartbeat_loss(Bench& b, int n, const char* name, Fault fault, int delay_ms) {
-  Row r = make_row(name, "trip after 250 ms, before 260 ms (timeout + 2 periods)", 260.0, 250.0);
+  Row r = make_row(name, "trip after 200 ms, before 210 ms (timeout + 2 periods)", 210.0, 200.0);
   int taken_inside_sendto = 0;
   for (int i = 0; i < n; ++i) {
     if (!set_up(b, r, [&] { return b.to_ready() && b.settle_in_ready(0.1); })) {
@@ -315,7 +315,7 @@ Row link_drop(Bench& b, Fault fault, double seconds, std::uint64_t& forged_accep
   return r;
 }
 
-// A heartbeat gap of about gap_ms: expected to trip only when gap > 250 ms.
+// A heartbeat gap of about gap_ms: expected to trip only when gap > 200 ms (safety.base_timeout_s).
 Row heartbeat_gap(Bench& b, int n, int hold_ms, bool expect_trip) {
   char name[64];
   std::snprintf(name, sizeof name, "heartbeat gap ~%d ms (%s the timeout)", hold_ms + 30,
@@ -489,7 +489,7 @@ int main(int argc, char** argv) {
       add(base_stop(b, quick ? 2 : n));
       if (stop_only) throw std::runtime_error("--stop-only: done");
       add(heartbeat_loss(b, n, "link: loss (all heartbeats)", Fault::drop_all, 0));
-      // Longer than watchdog.link_max_age_s (0.25 s): every datagram arrives stale.
+      // Longer than watchdog.link_max_age_s (0.2 s): every datagram arrives stale.
       add(heartbeat_loss(b, n, "link: delay (300 ms on every datagram)", Fault::delay, 300));
       link_rows();
     }
@@ -507,7 +507,7 @@ int main(int argc, char** argv) {
       // Each trial waits the 5 s ready delay: 20 in a full run.
       add(watchdog_death(b, quick ? 3 : std::min(n, 20), SIGKILL));
       add(watchdog_death(b, quick ? 3 : std::min(n, 20), SIGSTOP));
-      add(heartbeat_gap(b, quick ? 2 : 10, 170, false));
+      add(heartbeat_gap(b, quick ? 2 : 10, 120, false));
       add(heartbeat_gap(b, quick ? 2 : 10, 270, true));
       add(control_freeze(b, quick ? 2 : 10, 15, false));
       add(control_freeze(b, quick ? 2 : 10, 45, true));

@@ -51,9 +51,9 @@ class UdpProxy {
     return last_forward_done_ns_.load();
   }
   // Faults that destroy genuine heartbeats (corruption) destroy at most this many in a row:
-  // two leave a 150 ms gap, well under the 250 ms timeout, so the row tests the drop and not
-  // a heartbeat loss. Uncapped, 30 % corruption at 20 Hz loses 4 or more in a row about once
-  // in 5 s, which trips the car (rightly) and makes the next heartbeat stale.
+  // two leave a 150 ms gap, under the 200 ms timeout, so the row tests the drop and not a
+  // heartbeat loss. Uncapped, 30 % corruption at 20 Hz loses 3 or more in a row every few
+  // seconds, which trips the car (rightly) and makes the next heartbeat stale.
   static constexpr int kDefaultMaxLostInARow = 2;
   void set_max_lost_in_a_row(int n) noexcept { max_lost_in_a_row_ = n; }
 
