@@ -52,6 +52,13 @@ std::vector<ReplayFigures> replay_runs(const std::string& replay_bin, const fs::
       } catch (const std::exception&) {
       }
     }
+    if (f.mb_per_min == 0 && f.run_s > 0) {  // killed: no summary, so from the files on disk
+      std::uintmax_t bytes = 0;
+      for (const auto& e : fs::recursive_directory_iterator(dirs[i], ec)) {
+        if (e.is_regular_file(ec)) bytes += e.file_size(ec);
+      }
+      f.mb_per_min = static_cast<double>(bytes) / 1e6 / (f.run_s / 60.0);
+    }
     out.push_back(f);
   }
   return out;
