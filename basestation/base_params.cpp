@@ -18,7 +18,8 @@ const config::Section<BaseParams>& base_section() {
                           "Id of the car to supervise (watchdog.car_id)"),
           config::text("key_file", &P::key_file, "/etc/fsae/heartbeat.key", {},
                        "Pre-shared 32-byte heartbeat key (mode 0600)"),
-          // Issue 5: 20 Hz; the car trips safety.base_timeout_s (200 ms, 4 periods) after the last one.
+          // Issue 5: 20 Hz; the car trips safety.base_timeout_s (200 ms, 4 periods) after the last
+          // one.
           config::real("rate_hz", &P::rate_hz, "Hz", 1.0, 200.0, 20.0,
                        "Heartbeat rate (STOP datagrams repeat at the same rate)"),
           config::real("confirm_timeout_s", &P::confirm_timeout_s, "s", 0.5, 10.0, 3.0,

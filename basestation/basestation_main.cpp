@@ -14,16 +14,16 @@
 #include <memory>
 #include <optional>
 
-#include "config/cli.hpp"
-#include "drivers/gpio/gpio_params.hpp"
 #include "basestation/base_controller.hpp"
 #include "basestation/base_params.hpp"
 #include "basestation/key_input.hpp"
 #include "basestation/status_line.hpp"
+#include "config/cli.hpp"
+#include "drivers/gpio/gpio_params.hpp"
 #include "rt/clock.hpp"
-#include "safety/link_peers.hpp"
 #include "safety/link/key_file.hpp"
 #include "safety/link/udp_socket.hpp"
+#include "safety/link_peers.hpp"
 
 namespace {
 

@@ -34,9 +34,9 @@ const VehicleGeometry& default_vehicle_geometry() {
 
 void check_vehicle_geometry(const VehicleGeometry& g) {
   if (g.cg_to_front_m >= g.wheelbase_m) {
-    throw std::invalid_argument("vehicle.cg_to_front_m = " + std::to_string(g.cg_to_front_m) +
-                                " m must be less than vehicle.wheelbase_m = " +
-                                std::to_string(g.wheelbase_m) + " m");
+    throw std::invalid_argument(
+        "vehicle.cg_to_front_m = " + std::to_string(g.cg_to_front_m) +
+        " m must be less than vehicle.wheelbase_m = " + std::to_string(g.wheelbase_m) + " m");
   }
   const double from_rear_m = g.antenna_from_rear_axle_m();
   if (from_rear_m <= 0 || from_rear_m >= g.wheelbase_m) {

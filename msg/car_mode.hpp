@@ -18,11 +18,16 @@ inline constexpr std::uint8_t kCarModeCount = 5;
 // "idle", "record", ...; "?" for a value no mode has.
 [[nodiscard]] constexpr const char* to_string(CarMode m) noexcept {
   switch (m) {
-    case CarMode::idle: return "idle";
-    case CarMode::record: return "record";
-    case CarMode::autonomous: return "autonomous";
-    case CarMode::manual: return "manual";
-    case CarMode::stopped: return "stopped";
+    case CarMode::idle:
+      return "idle";
+    case CarMode::record:
+      return "record";
+    case CarMode::autonomous:
+      return "autonomous";
+    case CarMode::manual:
+      return "manual";
+    case CarMode::stopped:
+      return "stopped";
   }
   return "?";
 }

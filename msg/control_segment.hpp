@@ -20,9 +20,9 @@ namespace fsae::msg {
 inline constexpr std::size_t kOperatorRingSlots = 64;
 
 struct ControlShm {
-  static constexpr std::uint32_t kLayoutVersion =
-      1'000'000 * VehicleState::kVersion + 10'000 * OperatorCommand::kVersion +
-      100 * OperatorReply::kVersion + Map::kVersion;
+  static constexpr std::uint32_t kLayoutVersion = 1'000'000 * VehicleState::kVersion +
+                                                  10'000 * OperatorCommand::kVersion +
+                                                  100 * OperatorReply::kVersion + Map::kVersion;
   ipc::Seqlock<VehicleState> state;
   ipc::SpscRing<OperatorCommand, kOperatorRingSlots> commands;  // operator -> control
   ipc::SpscRing<OperatorReply, kOperatorRingSlots> replies;     // control -> operator

@@ -18,8 +18,8 @@
 namespace fsae::msg {
 
 struct RunFileHeader {
-  char magic[8];           // "FSAECYCL" (cycles.bin) or "FSAEEVNT" (events.bin)
-  std::uint32_t version;   // the record's kVersion
+  char magic[8];          // "FSAECYCL" (cycles.bin) or "FSAEEVNT" (events.bin)
+  std::uint32_t version;  // the record's kVersion
   std::uint32_t record_bytes;
 };
 static_assert(sizeof(RunFileHeader) == 16);
@@ -44,9 +44,9 @@ struct CycleRecord {
   std::uint32_t version;
   std::uint32_t reserved;
   std::uint64_t cycle;
-  std::int64_t release_ns;  // the step's now
-  std::int64_t wake_ns;     // when the loop thread woke
-  std::int64_t compute_ns;  // wake -> command pushed
+  std::int64_t release_ns;                  // the step's now
+  std::int64_t wake_ns;                     // when the loop thread woke
+  std::int64_t compute_ns;                  // wake -> command pushed
   std::uint16_t consumed[kRunStreamCount];  // messages drained per RunStream this cycle
   std::uint8_t safety_have;
   std::uint8_t links[kDeviceCount];  // DeviceHealth per Device, as the readers reported

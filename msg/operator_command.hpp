@@ -14,9 +14,9 @@ namespace fsae::msg {
 
 enum class OperatorCommandKind : std::uint8_t {
   none = 0,
-  set_mode = 1,      // mode (and laps for autonomous: 0 = the map's own end or one lap)
-  load_map = 2,      // the map in the segment's slot map_slot, generation map_generation
-  manual_drive = 3,  // steering/throttle/brake, normalised; honoured in manual mode only
+  set_mode = 1,        // mode (and laps for autonomous: 0 = the map's own end or one lap)
+  load_map = 2,        // the map in the segment's slot map_slot, generation map_generation
+  manual_drive = 3,    // steering/throttle/brake, normalised; honoured in manual mode only
   save_recording = 4,  // stop recording and save the map to the run's maps (non-RT, atomic)
 };
 inline constexpr std::uint8_t kOperatorCommandKindCount = 5;
@@ -24,16 +24,16 @@ inline constexpr std::uint8_t kOperatorCommandKindCount = 5;
 struct OperatorCommand {
   static constexpr std::uint32_t kVersion = 1;
   std::uint32_t version;
-  std::uint32_t seq;       // the sender's, strictly increasing; echoed in the reply
-  std::int64_t sent_ns;    // CLOCK_MONOTONIC at the sender; manual drive goes stale from here
-  std::uint8_t kind;       // OperatorCommandKind
-  std::uint8_t mode;       // CarMode, for set_mode
-  std::uint16_t laps;      // autonomous: laps to drive on a closed map (0 = one)
-  std::uint32_t map_slot;  // load_map: 0 or 1
+  std::uint32_t seq;             // the sender's, strictly increasing; echoed in the reply
+  std::int64_t sent_ns;          // CLOCK_MONOTONIC at the sender; manual drive goes stale from here
+  std::uint8_t kind;             // OperatorCommandKind
+  std::uint8_t mode;             // CarMode, for set_mode
+  std::uint16_t laps;            // autonomous: laps to drive on a closed map (0 = one)
+  std::uint32_t map_slot;        // load_map: 0 or 1
   std::uint32_t map_generation;  // load_map: the operator's count, echoed in the vehicle state
-  float steering;          // manual: -1 full left .. +1 full right
-  float throttle;          // manual: 0..1
-  float brake;             // manual: 0..1
+  float steering;                // manual: -1 full left .. +1 full right
+  float throttle;                // manual: 0..1
+  float brake;                   // manual: 0..1
   std::uint32_t reserved;
 };
 static_assert(std::is_trivially_copyable_v<OperatorCommand>);
@@ -55,16 +55,26 @@ enum class Refusal : std::uint8_t {
 // "accepted", "bad_version", ...
 [[nodiscard]] constexpr const char* to_string(Refusal r) noexcept {
   switch (r) {
-    case Refusal::accepted: return "accepted";
-    case Refusal::bad_version: return "bad_version";
-    case Refusal::bad_field: return "bad_field";
-    case Refusal::not_in_this_mode: return "not_in_this_mode";
-    case Refusal::no_map: return "no_map";
-    case Refusal::map_invalid: return "map_invalid";
-    case Refusal::estimate_not_ready: return "estimate_not_ready";
-    case Refusal::watchdog_not_ready: return "watchdog_not_ready";
-    case Refusal::busy: return "busy";
-    case Refusal::nothing_recorded: return "nothing_recorded";
+    case Refusal::accepted:
+      return "accepted";
+    case Refusal::bad_version:
+      return "bad_version";
+    case Refusal::bad_field:
+      return "bad_field";
+    case Refusal::not_in_this_mode:
+      return "not_in_this_mode";
+    case Refusal::no_map:
+      return "no_map";
+    case Refusal::map_invalid:
+      return "map_invalid";
+    case Refusal::estimate_not_ready:
+      return "estimate_not_ready";
+    case Refusal::watchdog_not_ready:
+      return "watchdog_not_ready";
+    case Refusal::busy:
+      return "busy";
+    case Refusal::nothing_recorded:
+      return "nothing_recorded";
   }
   return "?";
 }
@@ -73,13 +83,13 @@ struct OperatorReply {
   static constexpr std::uint32_t kVersion = 1;
   static constexpr std::size_t kTextBytes = 80;
   std::uint32_t version;
-  std::uint32_t seq;         // the command's
-  std::int64_t stamp_ns;     // when the loop decided
-  std::uint8_t refusal;      // Refusal; accepted = 0
-  std::uint8_t mode;         // CarMode after the command
+  std::uint32_t seq;      // the command's
+  std::int64_t stamp_ns;  // when the loop decided
+  std::uint8_t refusal;   // Refusal; accepted = 0
+  std::uint8_t mode;      // CarMode after the command
   std::uint16_t reserved;
   std::uint32_t reserved2;
-  char text[kTextBytes];     // NUL-terminated: what was wrong, or what was done
+  char text[kTextBytes];  // NUL-terminated: what was wrong, or what was done
 };
 static_assert(std::is_trivially_copyable_v<OperatorReply>);
 static_assert(sizeof(OperatorReply) == 104, "ring layout: bump kVersion on change");

@@ -27,7 +27,7 @@ static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on c
 
 // Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
 struct WatchdogStatus {
-  static constexpr std::uint32_t kVersion = 4;  // 4: the hardware read-back
+  static constexpr std::uint32_t kVersion = 4;     // 4: the hardware read-back
   static constexpr std::size_t kLinkResults = 12;  // safety::kRxResultCount (asserted there)
   std::uint32_t version;
   std::int32_t watchdog_pid;

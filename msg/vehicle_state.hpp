@@ -39,20 +39,20 @@ struct VehicleState {
   double cross_track_m;
   double desired_speed_mps;
   double nearest_fence_m;
-  double left_edge_m;   // lidar road edge from the lidar, < 0 when none
+  double left_edge_m;  // lidar road edge from the lidar, < 0 when none
   double right_edge_m;
   float steering;  // the command, normalised
   float throttle;
   float brake;
-  std::uint8_t car_mode;       // CarMode
-  std::uint8_t control_mode;   // control::ControlMode
+  std::uint8_t car_mode;        // CarMode
+  std::uint8_t control_mode;    // control::ControlMode
   std::uint8_t watchdog_state;  // safety::State as last read; 255 = no fresh status
   std::uint8_t driving_allowed;
   std::uint32_t emergency_reasons;  // control's latched supervision::EmergencyReason bits
   std::uint32_t causes_now;
   std::uint32_t next_waypoint;
   std::uint32_t laps;
-  std::uint32_t waypoints;  // of the loaded map, or recorded so far in record mode
+  std::uint32_t waypoints;       // of the loaded map, or recorded so far in record mode
   std::uint32_t map_generation;  // of the loaded map (0 = none)
   std::uint8_t estimate_stale;
   std::uint8_t device_health[kDeviceCount];  // DeviceHealth per Device

@@ -56,12 +56,11 @@ std::int64_t to_ns(double s) noexcept {
 }  // namespace
 
 SupervisorConfig to_supervisor_config(const SafetyParams& p) noexcept {
-  return SupervisorConfig{to_ns(p.arm_debounce_s),    to_ns(p.arm_hold_s),
-                          to_ns(p.relay_settle_s),    to_ns(p.arm_confirm_s),
-                          to_ns(p.arm_settle_s),      to_ns(p.release_settle_s),
-                          to_ns(p.ready_delay_s),     to_ns(p.base_timeout_s),
-                          to_ns(p.control_timeout_s), to_ns(p.emergency_alarm_s),
-                          to_ns(p.readback_debounce_s)};
+  return SupervisorConfig{
+      to_ns(p.arm_debounce_s),    to_ns(p.arm_hold_s),         to_ns(p.relay_settle_s),
+      to_ns(p.arm_confirm_s),     to_ns(p.arm_settle_s),       to_ns(p.release_settle_s),
+      to_ns(p.ready_delay_s),     to_ns(p.base_timeout_s),     to_ns(p.control_timeout_s),
+      to_ns(p.emergency_alarm_s), to_ns(p.readback_debounce_s)};
 }
 
 }  // namespace fsae::safety

@@ -13,6 +13,7 @@ namespace fsae::car::adapt {
 void to_raw_command(const control::ActuatorCommand& normalised, msg::ActuatorCommand& out) noexcept;
 
 // The raw command as the low-level encoder takes it.
-[[nodiscard]] drivers::lowlevel::ActuatorCommand to_lowlevel(const msg::ActuatorCommand& c) noexcept;
+[[nodiscard]] drivers::lowlevel::ActuatorCommand to_lowlevel(
+    const msg::ActuatorCommand& c) noexcept;
 
 }  // namespace fsae::car::adapt

@@ -20,7 +20,7 @@ namespace fsae::car::adapt {
                                                     std::int64_t now_ns) noexcept;
 
 // The estimator's own staleness flags; the low-level board is judged by the cycle.
-[[nodiscard]] control::supervision::SensorHealth to_sensor_health(
-    const estimation::NavEstimate& e, bool lowlevel_stale) noexcept;
+[[nodiscard]] control::supervision::SensorHealth to_sensor_health(const estimation::NavEstimate& e,
+                                                                  bool lowlevel_stale) noexcept;
 
 }  // namespace fsae::car::adapt

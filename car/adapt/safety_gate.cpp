@@ -4,8 +4,7 @@
 
 namespace fsae::car::adapt {
 
-control::supervision::SafetyGate to_safety_gate(bool have_status,
-                                                const msg::WatchdogStatus& status,
+control::supervision::SafetyGate to_safety_gate(bool have_status, const msg::WatchdogStatus& status,
                                                 std::int64_t now_ns,
                                                 std::int64_t max_age_ns) noexcept {
   control::supervision::SafetyGate g;

@@ -9,9 +9,9 @@
 namespace fsae::car::adapt {
 
 using estimation::ImuInput;
+using estimation::kPi;
 using estimation::LidarScanPoint;
 using estimation::ObjectPoint;
-using estimation::kPi;
 using estimation::wrap_two_pi;
 namespace {
 

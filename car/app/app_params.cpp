@@ -15,8 +15,9 @@ const config::Section<AppParams>& app_section() {
           // 80 % of it the lidar's scans (summary.json reports it). A real Lux with more
           // points may write a few times that: 4000 MB still holds over an hour at 60 MB/min,
           // longer than any event, and leaves most of a 32 GB card for other runs.
-          config::real("run_max_mb", &P::run_max_mb, "MB", 1.0, 1e6, 4000.0,
-                       "Run directory cap: past it recording stops (named warning), the car drives on"),
+          config::real(
+              "run_max_mb", &P::run_max_mb, "MB", 1.0, 1e6, 4000.0,
+              "Run directory cap: past it recording stops (named warning), the car drives on"),
           // The firmware brakes 300-500 ms after its last command (original-system.md 2.4);
           // 150 ms is three 50 ms frames, so the car brakes within ~0.65 s of a dead loop.
           config::real("writer_stale_after_s", &P::writer_stale_after_s, "s", 0.02, 0.4, 0.15,

@@ -12,13 +12,13 @@
 #include <thread>
 
 #include "car/app/heartbeat_writer.hpp"
-#include "car/run/run_files.hpp"
-#include "config/to_toml.hpp"
-#include "drivers/reader/link_params.hpp"
-#include "drivers/reader/reader_params.hpp"
 #include "car/app/safety_watch.hpp"
 #include "car/cycle/control_cycle.hpp"
+#include "car/run/run_files.hpp"
+#include "config/to_toml.hpp"
 #include "control/map/map_file.hpp"
+#include "drivers/reader/link_params.hpp"
+#include "drivers/reader/reader_params.hpp"
 #include "ipc/shm_segment.hpp"
 #include "msg/control_segment.hpp"
 
@@ -132,7 +132,8 @@ struct ControlJob::Impl {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     const std::filesystem::path path = dir / map_file_name();
-    const control::map::Status st = control::map::save_map_file_blocking(path, cycle.recorded_map());
+    const control::map::Status st =
+        control::map::save_map_file_blocking(path, cycle.recorded_map());
     if (st.ok()) {
       info("recorded map saved to " + path.string());
       maps_saved.fetch_add(1);
@@ -175,8 +176,8 @@ struct ControlJob::Impl {
       if (!shm.replies.try_push(out.replies[k])) ++replies_dropped;
     }
     if (out.map_request_slot >= 0 &&
-        map_requests.try_push({static_cast<std::uint32_t>(out.map_request_slot),
-                               out.map_request_generation})) {
+        map_requests.try_push(
+            {static_cast<std::uint32_t>(out.map_request_slot), out.map_request_generation})) {
       map_wake.notify_rt();
     }
     if (out.recording_ready && !save_pending.load(std::memory_order_relaxed)) {
@@ -187,7 +188,8 @@ struct ControlJob::Impl {
   }
 
   // RT: the cycle's record and events to the run writer's rings (full: dropped, counted).
-  void log_cycle(const rt::CycleContext& cx, const CycleInputs& in, std::int64_t compute_ns) noexcept {
+  void log_cycle(const rt::CycleContext& cx, const CycleInputs& in,
+                 std::int64_t compute_ns) noexcept {
     RunRings& rr = *run_rings;
     msg::CycleRecord& c = record;
     c.version = msg::CycleRecord::kVersion;
@@ -195,9 +197,13 @@ struct ControlJob::Impl {
     c.release_ns = cx.release_ns;
     c.wake_ns = cx.wake_ns;
     c.compute_ns = compute_ns;
-    const std::size_t counts[msg::kRunStreamCount] = {
-        in.gps.size(),     in.imu.size(),         in.scans.size(),   in.objects.size(),
-        in.lowlevel_status.size(), in.lowlevel_errors.size(), in.commands.size()};
+    const std::size_t counts[msg::kRunStreamCount] = {in.gps.size(),
+                                                      in.imu.size(),
+                                                      in.scans.size(),
+                                                      in.objects.size(),
+                                                      in.lowlevel_status.size(),
+                                                      in.lowlevel_errors.size(),
+                                                      in.commands.size()};
     for (std::size_t k = 0; k < msg::kRunStreamCount; ++k) {
       c.consumed[k] = static_cast<std::uint16_t>(counts[k]);
     }
@@ -236,8 +242,8 @@ struct ControlJob::Impl {
   }
 };
 
-void bind_control_sections(config::Loader& loader, rt::LoopParams& loop,
-                           LoopOnlyParams& loop_only, JobSettings& job, bool whole_job) {
+void bind_control_sections(config::Loader& loader, rt::LoopParams& loop, LoopOnlyParams& loop_only,
+                           JobSettings& job, bool whole_job) {
   loader.bind(rt::loop_section(), loop);
   loader.bind(loop_only_section(), loop_only);
   loader.bind(safety_link_section(), job.safety_link);
@@ -301,8 +307,8 @@ std::string ControlJob::start_blocking() {
       // None, or not ours: replaced below.
     }
     // Replace: a segment left by a crashed run must not keep the operator talking to nobody.
-    m.control.emplace(ipc::ShmObject<msg::ControlShm>::create(s.app.control_shm_name,
-                                                               ipc::IfExists::kReplace));
+    m.control.emplace(
+        ipc::ShmObject<msg::ControlShm>::create(s.app.control_shm_name, ipc::IfExists::kReplace));
   } catch (const ipc::ShmError& e) {
     return std::string("car.app.control_shm_name: ") + e.what();
   }
@@ -336,8 +342,7 @@ std::string ControlJob::start_blocking() {
   if (std::string e = m.devices.start_blocking(); !e.empty()) return e;
   if (!m.watch) m.warn("no watchdog segment (safety_link.shm_name is empty): the car stays braked");
   m.map_thread = std::thread([&m] { m.helper_loop(m.map_wake, [&m] { m.serve_maps(); }); });
-  m.saver_thread =
-      std::thread([&m] { m.helper_loop(m.saver_wake, [&m] { m.save_recording(); }); });
+  m.saver_thread = std::thread([&m] { m.helper_loop(m.saver_wake, [&m] { m.save_recording(); }); });
   return "";
 }
 
@@ -357,9 +362,9 @@ JobResult ControlJob::run_blocking(rt::RtLog& log, const std::atomic<bool>& stop
   }
   r.devices = m.devices.reports();
   const DeviceRings& rings = m.devices.rings();
-  r.ring_drops = {rings.gps.drops(),     rings.imu.drops(),        rings.scans.drops(),
-                  rings.lowlevel_status.drops(), rings.objects.drops(),
-                  rings.lowlevel_errors.drops()};
+  r.ring_drops = {rings.gps.drops(),     rings.imu.drops(),
+                  rings.scans.drops(),   rings.lowlevel_status.drops(),
+                  rings.objects.drops(), rings.lowlevel_errors.drops()};
   r.writer = m.devices.writer_counters();
   r.release_to_write = m.devices.writer_latency().release_to_write.summary();
   r.imu_to_write = m.devices.writer_latency().imu_to_write.summary();

@@ -6,8 +6,8 @@
 // segment and answers operator commands there. A map thread (non-RT) fills the cycle's map
 // buffer when a load_map names a segment slot; a saver thread writes a finished recording
 // atomically into the run directory's maps/ (car/run: one
-// writer thread records captures, cycles and events there). Nothing on the loop allocates, locks, formats or sleeps
-// except its clock_nanosleep.
+// writer thread records captures, cycles and events there). Nothing on the loop allocates, locks,
+// formats or sleeps except its clock_nanosleep.
 
 #include <atomic>
 #include <cstdint>
@@ -19,11 +19,11 @@
 #include "car/app/app_params.hpp"
 #include "car/app/device_threads.hpp"
 #include "car/app/loop_only_params.hpp"
-#include "car/run/run_writer.hpp"
-#include "config/params.hpp"
 #include "car/app/rt_loop.hpp"
 #include "car/app/safety_link_params.hpp"
 #include "car/cycle/cycle_config.hpp"
+#include "car/run/run_writer.hpp"
+#include "config/params.hpp"
 #include "rt/loop_params.hpp"
 #include "rt/rt_log.hpp"
 
@@ -76,8 +76,8 @@ class ControlJob {
 
 // Binds every section fsae-control reads (the whole job's only when whole_job), so its
 // --print-config, the run directory's config.toml and fsae-replay agree on one list.
-void bind_control_sections(config::Loader& loader, rt::LoopParams& loop,
-                           LoopOnlyParams& loop_only, JobSettings& job, bool whole_job);
+void bind_control_sections(config::Loader& loader, rt::LoopParams& loop, LoopOnlyParams& loop_only,
+                           JobSettings& job, bool whole_job);
 // The cycle's config as the job builds it (its period from the loop, the lidar's layers).
 CycleConfig job_cycle_config(const JobSettings& settings);
 

@@ -165,8 +165,7 @@ int run_ctl_blocking(const CtlOptions& o, std::span<const std::string> words, st
         const auto refusal = static_cast<msg::Refusal>(reply.refusal);
         out << (refusal == msg::Refusal::accepted ? "accepted" : "refused") << " ("
             << msg::to_string(refusal) << "), mode "
-            << msg::to_string(static_cast<msg::CarMode>(reply.mode)) << ": " << reply.text
-            << "\n";
+            << msg::to_string(static_cast<msg::CarMode>(reply.mode)) << ": " << reply.text << "\n";
         return refusal == msg::Refusal::accepted ? 0 : 1;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));

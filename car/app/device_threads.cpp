@@ -158,8 +158,9 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s, RunRings* run)
   m.imu_targets = {{&rings->imu, S::imu, drops(msg::Device::imu)}};
   m.lidar_targets = {{&rings->scans, S::scans, drops(msg::Device::lidar)},
                      {&rings->objects, S::objects, drops(msg::Device::lidar)}};
-  m.lowlevel_targets = {{&rings->lowlevel_status, S::lowlevel_status, drops(msg::Device::lowlevel)},
-                        {&rings->lowlevel_errors, S::lowlevel_errors, drops(msg::Device::lowlevel)}};
+  m.lowlevel_targets = {
+      {&rings->lowlevel_status, S::lowlevel_status, drops(msg::Device::lowlevel)},
+      {&rings->lowlevel_errors, S::lowlevel_errors, drops(msg::Device::lowlevel)}};
 
   DeviceSlot& gps = m.slots[static_cast<std::size_t>(msg::Device::gps)];
   gps.name = "gps";
@@ -175,9 +176,8 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s, RunRings* run)
   gps.start_up = [&m, &gps] {
     const LinkParams& l = m.settings.links;
     const int reply_ms = ms(l.gps_reply_timeout_s);
-    MtkConfigureResult r = configure_mtk_rate_blocking(*gps.link, m.gps_parser,
-                                                       l.gps_fix_interval_ms, reply_ms,
-                                                       l.gps_attempts);
+    MtkConfigureResult r = configure_mtk_rate_blocking(
+        *gps.link, m.gps_parser, l.gps_fix_interval_ms, reply_ms, l.gps_attempts);
     if (r.ok) {
       r = configure_mtk_sentences_blocking(*gps.link, m.gps_parser, epoch_sentence_rates(),
                                            reply_ms, l.gps_attempts);
@@ -236,9 +236,9 @@ DeviceThreads::DeviceThreads(const DeviceSettings& s, RunRings* run)
   ll.status = &m.lowlevel_reader->status_cell();
   const SendPolicyConfig policy{std::llround(s.writer_stale_after_s * 1e9),
                                 std::llround(s.lowlevel.command_period_s * 1e9)};
-  m.writer = std::make_unique<LowLevelWriter<16>>(rings->commands, *m.writer_link, wake_, policy,
-                                                  ms(s.lowlevel.command_period_s),
-                                                  s.latency_from_cycle);
+  m.writer =
+      std::make_unique<LowLevelWriter<16>>(rings->commands, *m.writer_link, wake_, policy,
+                                           ms(s.lowlevel.command_period_s), s.latency_from_cycle);
 }
 
 DeviceThreads::~DeviceThreads() {
@@ -247,9 +247,10 @@ DeviceThreads::~DeviceThreads() {
 
 std::string DeviceThreads::open_or_refuse_blocking() {
   for (DeviceSlot& d : impl_->slots) {
-    if (!d.link->open_blocking()) return d.link->last_error().rfind(d.name, 0) == 0
-                                              ? d.link->last_error()
-                                              : std::string(d.name) + ": " + d.link->last_error();
+    if (!d.link->open_blocking())
+      return d.link->last_error().rfind(d.name, 0) == 0
+                 ? d.link->last_error()
+                 : std::string(d.name) + ": " + d.link->last_error();
   }
   if (!impl_->writer_link->open_blocking()) {
     return "lowlevel (writer): " + impl_->writer_link->last_error();
@@ -304,7 +305,7 @@ msg::DeviceHealth DeviceThreads::link_health_rt(msg::Device device) const noexce
   }
   ReaderStatus s;
   if (d.status->never_written()) return msg::DeviceHealth::streaming;  // just started
-  if (!d.status->try_load(s)) return msg::DeviceHealth::streaming;  // a store in progress
+  if (!d.status->try_load(s)) return msg::DeviceHealth::streaming;     // a store in progress
   return s.state == LinkState::kOpen ? msg::DeviceHealth::streaming : msg::DeviceHealth::lost;
 }
 

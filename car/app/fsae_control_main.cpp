@@ -145,8 +145,8 @@ int main(int argc, char** argv) {
     std::ostringstream effective;
     loader.print(effective);
     job.config_toml = effective.str();
-    job.devices.endpoints = fsae::car::endpoints_from_config(
-        job.devices.links, job.devices.lowlevel, job.devices.ibeo);
+    job.devices.endpoints =
+        fsae::car::endpoints_from_config(job.devices.links, job.devices.lowlevel, job.devices.ibeo);
     if (!devices_file.empty()) {
       std::ifstream in(devices_file);
       if (!in) throw std::runtime_error(devices_file + ": cannot read (is fsae-sim running?)");
@@ -172,8 +172,9 @@ int main(int argc, char** argv) {
       fsae::car::LoopOnlyJob loop_job_runner(loop, loop_job);
       std::optional<fsae::car::ControlHeartbeatWriter> heartbeat;
       if (!job.safety_link.shm_name.empty()) {
-        heartbeat.emplace(job.safety_link.shm_name,
-                          std::chrono::milliseconds(std::llround(job.safety_link.attach_wait_s * 1e3)));
+        heartbeat.emplace(
+            job.safety_link.shm_name,
+            std::chrono::milliseconds(std::llround(job.safety_link.attach_wait_s * 1e3)));
         logger->info("writing the control heartbeat into {}", job.safety_link.shm_name);
       }
       logger->info("loop-only: {} Hz for {} s, priority {}, cpu {}, synthetic load {} us",

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "car/app/heartbeat_writer.hpp"
 #include "car/app/loop_only_params.hpp"
 #include "car/app/rt_loop.hpp"
 #include "rt/latency_histogram.hpp"
@@ -17,7 +18,6 @@
 #include "rt/periodic_loop.hpp"
 #include "rt/rt_log.hpp"
 #include "rt/thread_setup.hpp"
-#include "car/app/heartbeat_writer.hpp"
 
 namespace fsae::car {
 

@@ -15,7 +15,9 @@
 namespace fsae::car {
 namespace {
 
-std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+std::int64_t to_ns(double s) {
+  return static_cast<std::int64_t>(std::llround(s * 1e9));
+}
 
 // The ESKF, control and objects take their geometry from [vehicle] (declared once).
 CycleConfig with_geometry(CycleConfig c) {
@@ -62,7 +64,8 @@ double route_offset_m(const msg::Map& m, const control::trajectory::ProgressStat
     const double d = std::hypot(ee, en);
     if (d < best) best = d, signed_best = (de * en - dn * ee) >= 0 ? d : -d;
   };
-  if (s.laps == 0 && s.next <= s.first + 1 && s.first < n) consider(s.start, m.waypoints[s.first].pos);
+  if (s.laps == 0 && s.next <= s.first + 1 && s.first < n)
+    consider(s.start, m.waypoints[s.first].pos);
   // The chords within kRouteWindowM of the waypoint the car heads for, behind and ahead: the
   // progress tracker counts a waypoint reached within its radius, so on a closed map whose
   // last waypoint lies near the first, `next` can be two short chords past the one the car is
@@ -89,7 +92,8 @@ double route_offset_m(const msg::Map& m, const control::trajectory::ProgressStat
   const long next = static_cast<long>(s.next);
   double behind = 0, ahead = 0;
   for (long j = next; j > next - ni && behind < kRouteWindowM && chord(j); --j) behind += length(j);
-  for (long j = next + 1; j < next + ni && ahead < kRouteWindowM && chord(j); ++j) ahead += length(j);
+  for (long j = next + 1; j < next + ni && ahead < kRouteWindowM && chord(j); ++j)
+    ahead += length(j);
   return std::isfinite(best) ? signed_best : 0;
 }
 
@@ -161,7 +165,8 @@ void ControlCycle::Impl::on_scan(const drivers::ibeo::IbeoScan& scan) noexcept {
   }
 }
 
-std::int64_t ControlCycle::Impl::lidar_utc_at_zero(const drivers::ibeo::IbeoObjectList& l) noexcept {
+std::int64_t ControlCycle::Impl::lidar_utc_at_zero(
+    const drivers::ibeo::IbeoObjectList& l) noexcept {
   // Unset and no scan seen yet: from the list's arrival, early by the scan's rotation.
   const std::int64_t guess = l.scan_start_time_unix_ns - l.rx_time_ns;
   if (!cfg.lidar_utc_at_zero_ns && !clock_from_scans) {
@@ -188,9 +193,8 @@ void ControlCycle::Impl::on_objects(const drivers::ibeo::IbeoObjectList& list) n
   const std::size_t n =
       adapt::place_objects(list, p, cfg.vehicle.lidar_from_antenna_x_m(),
                            cfg.vehicle.lidar_from_antenna_y_m(), cfg.limits.landmark_range_m, seen);
-  (void)control::localisation::landmark_offset_update(cfg.control.landmarks, offset,
-                                                      m.map.detected(), {seen.data(), n},
-                                                      e.pos_sigma_m, t);
+  (void)control::localisation::landmark_offset_update(
+      cfg.control.landmarks, offset, m.map.detected(), {seen.data(), n}, e.pos_sigma_m, t);
 }
 
 void ControlCycle::Impl::feed_in_time_order(const CycleInputs& in) noexcept {
@@ -238,8 +242,8 @@ void ControlCycle::Impl::judge_devices(std::int64_t now_ns, const CycleInputs& i
     // Age from the newest message, or from when the link came up if none came since.
     const std::int64_t from = seen_message[d] ? std::max(last_message_ns[d], streaming_since_ns[d])
                                               : streaming_since_ns[d];
-    health[d] = now_ns - from > stale_after_ns[d] ? msg::DeviceHealth::stale
-                                                  : msg::DeviceHealth::streaming;
+    health[d] =
+        now_ns - from > stale_after_ns[d] ? msg::DeviceHealth::stale : msg::DeviceHealth::streaming;
   }
 }
 
@@ -257,8 +261,9 @@ void ControlCycle::Impl::fill_state(std::int64_t now_ns, const estimation::NavEs
   v.version = msg::VehicleState::kVersion;
   v.cycle = cycle;
   v.stamp_ns = now_ns;
-  const control::Estimate ce = frames ? adapt::to_control_estimate(e, *frames, offset.offset, now_ns)
-                                      : adapt::to_control_estimate(e, now_ns);
+  const control::Estimate ce = frames
+                                   ? adapt::to_control_estimate(e, *frames, offset.offset, now_ns)
+                                   : adapt::to_control_estimate(e, now_ns);
   v.east_m = ce.position.east_m;
   v.north_m = ce.position.north_m;
   if (run_frame) {
@@ -286,9 +291,9 @@ void ControlCycle::Impl::fill_state(std::int64_t now_ns, const estimation::NavEs
   v.causes_now = c.causes_now;
   v.next_waypoint = static_cast<std::uint32_t>(c.next_waypoint);
   v.laps = c.laps;
-  v.waypoints = static_cast<std::uint32_t>(mode == msg::CarMode::record
-                                               ? recorder.map().waypoint_count
-                                               : active_map().map.waypoint_count);
+  v.waypoints =
+      static_cast<std::uint32_t>(mode == msg::CarMode::record ? recorder.map().waypoint_count
+                                                              : active_map().map.waypoint_count);
   const int a = active.load(std::memory_order_relaxed);
   v.map_generation = a >= 0 ? slot_generation[static_cast<std::size_t>(a)] : 0;
   v.estimate_stale = e.stale() ? 1 : 0;
@@ -385,14 +390,20 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
   m.fill_state(now_ns, e, out);
 }
 
-const estimation::NavEstimate& ControlCycle::estimate() const noexcept { return impl_->estimate; }
+const estimation::NavEstimate& ControlCycle::estimate() const noexcept {
+  return impl_->estimate;
+}
 const estimation::RoadEdges& ControlCycle::road_edges() const noexcept {
   return impl_->road_edges;
 }
-std::uint64_t ControlCycle::scans_processed() const noexcept { return impl_->scans_processed; }
+std::uint64_t ControlCycle::scans_processed() const noexcept {
+  return impl_->scans_processed;
+}
 std::span<const estimation::LidarScanPoint> ControlCycle::last_scan_points() const noexcept {
   return {impl_->scan_points.data(), impl_->scan_point_count};
 }
-msg::EnuPoint ControlCycle::landmark_offset() const noexcept { return impl_->offset.offset; }
+msg::EnuPoint ControlCycle::landmark_offset() const noexcept {
+  return impl_->offset.offset;
+}
 
 }  // namespace fsae::car

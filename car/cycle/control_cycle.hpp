@@ -22,13 +22,13 @@
 #include "drivers/lowlevel/lowlevel_messages.hpp"
 #include "drivers/nmea/gps_epoch.hpp"
 #include "drivers/xsens/xsens_messages.hpp"
+#include "estimation/eskf/eskf_types.hpp"
+#include "estimation/road_edges/road_edges.hpp"
 #include "msg/actuator_command.hpp"
 #include "msg/map.hpp"
 #include "msg/operator_command.hpp"
 #include "msg/safety_records.hpp"
 #include "msg/vehicle_state.hpp"
-#include "estimation/eskf/eskf_types.hpp"
-#include "estimation/road_edges/road_edges.hpp"
 
 namespace fsae::car {
 
@@ -63,7 +63,7 @@ inline constexpr std::size_t kMaxRepliesPerCycle = 64;
 // emergency_reasons carry them beside control's supervision::EmergencyReason bits, 1..8).
 // Latched until the operator sets idle or stopped.
 enum CycleEmergency : std::uint32_t {
-  kEmergencyCrossTrack = 1u << 8,       // autonomous: further than max_cross_track_m off the route
+  kEmergencyCrossTrack = 1u << 8,      // autonomous: further than max_cross_track_m off the route
   kEmergencyDeviceDegraded = 1u << 9,  // a configured device stale or lost while driving
 };
 

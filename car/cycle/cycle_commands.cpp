@@ -13,9 +13,13 @@ namespace {
 using msg::CarMode;
 using msg::Refusal;
 
-bool in_range(float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+bool in_range(float v, float lo, float hi) {
+  return std::isfinite(v) && v >= lo && v <= hi;
+}
 
-bool at_rest_mode(CarMode m) { return m == CarMode::idle || m == CarMode::stopped; }
+bool at_rest_mode(CarMode m) {
+  return m == CarMode::idle || m == CarMode::stopped;
+}
 
 }  // namespace
 

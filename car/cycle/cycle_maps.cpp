@@ -73,8 +73,7 @@ void ControlCycle::Impl::take_offered_map(std::int64_t now_ns, CycleOutputs& out
   // Read once, and reported: fsae-replay offers the same map before the same cycle.
   const int state = offer.load(std::memory_order_acquire);
   out.offer_seen = static_cast<OfferSeen>(state);
-  out.offer_generation =
-      state == kOfferReady || state == kOfferRejected ? offer_generation : 0;
+  out.offer_generation = state == kOfferReady || state == kOfferRejected ? offer_generation : 0;
   if (state == kOfferRejected) {
     if (load_pending) reply(now_ns, load_seq, msg::Refusal::map_invalid, offer_error.data(), out);
     load_pending = false;
@@ -122,7 +121,8 @@ void ControlCycle::Impl::record(const estimation::NavEstimate& e) noexcept {
   if (e.stale() || !run_frame) return;
   const estimation::Geodetic g = run_frame->to_geodetic({e.east_m, e.north_m, 0});
   if (!recording_started) {
-    recording_started = recorder.start_rt({g.lat_deg, g.lon_deg}) == control::map::RecordError::none;
+    recording_started =
+        recorder.start_rt({g.lat_deg, g.lon_deg}) == control::map::RecordError::none;
     return;
   }
   // A jump or a full map is counted by the recorder; recording goes on.
@@ -176,7 +176,9 @@ bool ControlCycle::Impl::end_recording(CycleOutputs& out) noexcept {
   return true;
 }
 
-const msg::Map& ControlCycle::recorded_map() const noexcept { return *impl_->recorded; }
+const msg::Map& ControlCycle::recorded_map() const noexcept {
+  return *impl_->recorded;
+}
 
 void ControlCycle::release_recording() noexcept {
   impl_->recording_held.store(false, std::memory_order_release);

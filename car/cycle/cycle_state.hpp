@@ -49,7 +49,8 @@ struct ControlCycle::Impl {
   void judge_devices(std::int64_t now_ns, const CycleInputs& in) noexcept;
   [[nodiscard]] bool degraded() const noexcept;
   [[nodiscard]] std::int64_t lidar_utc_at_zero(const drivers::ibeo::IbeoObjectList& l) noexcept;
-  void fill_state(std::int64_t now_ns, const estimation::NavEstimate& e, CycleOutputs& out) noexcept;
+  void fill_state(std::int64_t now_ns, const estimation::NavEstimate& e,
+                  CycleOutputs& out) noexcept;
 
   CycleConfig cfg;
   control::ControlConfig control_config;
@@ -109,7 +110,8 @@ struct ControlCycle::Impl {
   bool in_fresh_status = false;
   std::uint8_t last_watchdog_state = 255;
   double gated_steering = 0;
-  double route_offset_m = 0;  // the car from the route's curve, + left  // the steering last commanded with the gate open
+  double route_offset_m = 0;  // the car from the route's curve, + left  // the steering last
+                              // commanded with the gate open
 
   // Manual drive.
   bool have_manual = false;

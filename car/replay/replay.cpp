@@ -69,11 +69,13 @@ void compare(const msg::CycleRecord& want, const CycleOutputs& got, ReplayResult
   a.issued_ns = 0;  // stamped after the step
   b.issued_ns = 0;
   if (!same_bits(a, b)) {
-    if (a.steer_cmd != b.steer_cmd) return differ("command.steer_cmd", text(a.steer_cmd), text(b.steer_cmd));
+    if (a.steer_cmd != b.steer_cmd)
+      return differ("command.steer_cmd", text(a.steer_cmd), text(b.steer_cmd));
     if (a.throttle_cmd != b.throttle_cmd) {
       return differ("command.throttle_cmd", text(a.throttle_cmd), text(b.throttle_cmd));
     }
-    if (a.brake_cmd != b.brake_cmd) return differ("command.brake_cmd", text(a.brake_cmd), text(b.brake_cmd));
+    if (a.brake_cmd != b.brake_cmd)
+      return differ("command.brake_cmd", text(a.brake_cmd), text(b.brake_cmd));
     if (a.cycle != b.cycle) return differ("command.cycle", text(a.cycle), text(b.cycle));
     if (a.imu_read_ns != b.imu_read_ns) {
       return differ("command.imu_read_ns", text(a.imu_read_ns), text(b.imu_read_ns));
@@ -81,7 +83,8 @@ void compare(const msg::CycleRecord& want, const CycleOutputs& got, ReplayResult
     if (a.gps_read_ns != b.gps_read_ns) {
       return differ("command.gps_read_ns", text(a.gps_read_ns), text(b.gps_read_ns));
     }
-    if (a.release_ns != b.release_ns) return differ("command.release_ns", text(a.release_ns), text(b.release_ns));
+    if (a.release_ns != b.release_ns)
+      return differ("command.release_ns", text(a.release_ns), text(b.release_ns));
     return differ("command (version or reserved bytes)", text(a.version), text(b.version));
   }
   if (want.car_mode != got.state.car_mode) {
@@ -101,7 +104,8 @@ void compare(const msg::CycleRecord& want, const CycleOutputs& got, ReplayResult
     if (!same_bits(*w[k], *g[k])) return differ(names[k], text(*w[k]), text(*g[k]));
   }
   if (want.offer_seen != static_cast<std::uint8_t>(got.offer_seen)) {
-    return differ("offer_seen", text(want.offer_seen), text(static_cast<std::uint8_t>(got.offer_seen)));
+    return differ("offer_seen", text(want.offer_seen),
+                  text(static_cast<std::uint8_t>(got.offer_seen)));
   }
 }
 
@@ -124,13 +128,26 @@ void fill_drops(const EventLog& log, ReplayStreams& s) {
   for (const msg::RunEvent& e : log.events) {
     if (e.kind != static_cast<std::uint32_t>(msg::RunEventKind::ring_drop)) continue;
     switch (static_cast<msg::RunStream>(e.stream)) {
-      case msg::RunStream::gps: s.to.gps.dropped.push_back(e.index); break;
-      case msg::RunStream::imu: s.to.imu.dropped.push_back(e.index); break;
-      case msg::RunStream::scans: s.to.scans.dropped.push_back(e.index); break;
-      case msg::RunStream::objects: s.to.objects.dropped.push_back(e.index); break;
-      case msg::RunStream::lowlevel_status: s.to.lowlevel_status.dropped.push_back(e.index); break;
-      case msg::RunStream::lowlevel_errors: s.to.lowlevel_errors.dropped.push_back(e.index); break;
-      case msg::RunStream::commands: break;
+      case msg::RunStream::gps:
+        s.to.gps.dropped.push_back(e.index);
+        break;
+      case msg::RunStream::imu:
+        s.to.imu.dropped.push_back(e.index);
+        break;
+      case msg::RunStream::scans:
+        s.to.scans.dropped.push_back(e.index);
+        break;
+      case msg::RunStream::objects:
+        s.to.objects.dropped.push_back(e.index);
+        break;
+      case msg::RunStream::lowlevel_status:
+        s.to.lowlevel_status.dropped.push_back(e.index);
+        break;
+      case msg::RunStream::lowlevel_errors:
+        s.to.lowlevel_errors.dropped.push_back(e.index);
+        break;
+      case msg::RunStream::commands:
+        break;
     }
   }
 }
@@ -167,7 +184,8 @@ ReplayResult replay_run(const fs::path& dir) {
   std::size_t next_event = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (const msg::CycleRecord& c : cycles.cycles) {
-    const auto fail = [&](const std::string& field, const std::string& want, const std::string& got) {
+    const auto fail = [&](const std::string& field, const std::string& want,
+                          const std::string& got) {
       r.first_cycle = c.cycle;
       r.field = field;
       r.recorded = want;
@@ -175,21 +193,23 @@ ReplayResult replay_run(const fs::path& dir) {
     };
     const auto& n = c.consumed;
     using S = msg::RunStream;
-    const auto count = [&](S k) { return static_cast<std::size_t>(n[static_cast<std::size_t>(k)]); };
-    const bool fed = take(s->to.gps, *s->gps, count(S::gps), in.gps) &&
-                     take(s->to.imu, *s->imu, count(S::imu), in.imu) &&
-                     take(s->to.scans, *s->lidar, count(S::scans), in.scans) &&
-                     take(s->to.objects, *s->lidar, count(S::objects), in.objects) &&
-                     take(s->to.lowlevel_status, *s->lowlevel, count(S::lowlevel_status),
-                          in.lowlevel_status) &&
-                     take(s->to.lowlevel_errors, *s->lowlevel, count(S::lowlevel_errors),
-                          in.lowlevel_errors);
+    const auto count = [&](S k) {
+      return static_cast<std::size_t>(n[static_cast<std::size_t>(k)]);
+    };
+    const bool fed =
+        take(s->to.gps, *s->gps, count(S::gps), in.gps) &&
+        take(s->to.imu, *s->imu, count(S::imu), in.imu) &&
+        take(s->to.scans, *s->lidar, count(S::scans), in.scans) &&
+        take(s->to.objects, *s->lidar, count(S::objects), in.objects) &&
+        take(s->to.lowlevel_status, *s->lowlevel, count(S::lowlevel_status), in.lowlevel_status) &&
+        take(s->to.lowlevel_errors, *s->lowlevel, count(S::lowlevel_errors), in.lowlevel_errors);
     if (!fed) {
       fail("inputs", "messages the loop drained", "a capture ended first (truncated run?)");
       break;
     }
     in.commands.clear();
-    for (; next_event < events.events.size() && events.events[next_event].cycle <= c.cycle; ++next_event) {
+    for (; next_event < events.events.size() && events.events[next_event].cycle <= c.cycle;
+         ++next_event) {
       const msg::RunEvent& e = events.events[next_event];
       if (e.cycle == c.cycle && e.kind == static_cast<std::uint32_t>(msg::RunEventKind::command)) {
         in.commands.push_back(e.command);
@@ -229,7 +249,9 @@ ReplayResult replay_run(const fs::path& dir) {
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!cycles.cycles.empty()) {
-    r.run_s = static_cast<double>(cycles.cycles.back().release_ns - cycles.cycles.front().release_ns) * 1e-9;
+    r.run_s =
+        static_cast<double>(cycles.cycles.back().release_ns - cycles.cycles.front().release_ns) *
+        1e-9;
   }
   r.speedup = r.wall_s > 0 ? r.run_s / r.wall_s : 0;
   r.identical = r.field.empty() && r.matched == cycles.cycles.size() && !cycles.cycles.empty();
@@ -242,15 +264,20 @@ ReplayResult replay_run(const fs::path& dir) {
 }
 
 nlohmann::ordered_json to_json(const ReplayResult& r) {
-  nlohmann::ordered_json j = {{"identical", r.identical},   {"cycles", r.cycles},
-                              {"matched", r.matched},       {"wall_s", r.wall_s},
-                              {"run_s", r.run_s},           {"speedup", r.speedup},
+  nlohmann::ordered_json j = {{"identical", r.identical},
+                              {"cycles", r.cycles},
+                              {"matched", r.matched},
+                              {"wall_s", r.wall_s},
+                              {"run_s", r.run_s},
+                              {"speedup", r.speedup},
                               {"partial_bytes", r.partial_bytes},
                               {"capture_dropped", r.capture_dropped},
                               {"summary_present", r.summary_present}};
   if (!r.identical) {
-    j["first_difference"] = {{"cycle", r.first_cycle}, {"field", r.field},
-                             {"recorded", r.recorded}, {"replayed", r.replayed}};
+    j["first_difference"] = {{"cycle", r.first_cycle},
+                             {"field", r.field},
+                             {"recorded", r.recorded},
+                             {"replayed", r.replayed}};
   }
   return j;
 }
@@ -263,7 +290,8 @@ std::string describe(const ReplayResult& r) {
       << " s for " << r.run_s << " s of run (" << r.speedup << "x real time)";
   } else {
     o << "replay: cycle " << r.first_cycle << " differs in " << r.field << ": recorded "
-      << r.recorded << ", replayed " << r.replayed << " (" << r.matched << " cycles matched before it)";
+      << r.recorded << ", replayed " << r.replayed << " (" << r.matched
+      << " cycles matched before it)";
   }
   if (r.capture_dropped > 0) o << "; the run dropped " << r.capture_dropped << " capture records";
   if (!r.summary_present) o << "; no summary.json (the run did not end cleanly)";

@@ -18,9 +18,9 @@ struct ReplayResult {
   std::uint64_t first_cycle = 0;
   std::string field, recorded, replayed;
   double wall_s = 0, run_s = 0, speedup = 0;
-  std::uint64_t partial_bytes = 0;      // a trailing part record left out (power lost)
-  std::uint64_t capture_dropped = 0;    // records the run could not capture (summary.json)
-  bool summary_present = false;         // false: the run ended without its summary
+  std::uint64_t partial_bytes = 0;    // a trailing part record left out (power lost)
+  std::uint64_t capture_dropped = 0;  // records the run could not capture (summary.json)
+  bool summary_present = false;       // false: the run ended without its summary
 };
 
 // Throws std::runtime_error naming what is missing or foreign (a directory that is not a run,

@@ -45,9 +45,12 @@ std::unique_ptr<ReplayStreams> open_replay_streams(const fs::path& run_dir) {
   drivers::xsens::XsensParams xsens{};
   drivers::ibeo::IbeoParams ibeo{};
   drivers::lowlevel::LowLevelParams lowlevel{};
-  const fs::path gps = capture_with_setup(run_dir, msg::Device::gps, drivers::nmea::nmea_section(), nmea);
-  const fs::path imu = capture_with_setup(run_dir, msg::Device::imu, drivers::xsens::xsens_params(), xsens);
-  const fs::path lidar = capture_with_setup(run_dir, msg::Device::lidar, drivers::ibeo::ibeo_section(), ibeo);
+  const fs::path gps =
+      capture_with_setup(run_dir, msg::Device::gps, drivers::nmea::nmea_section(), nmea);
+  const fs::path imu =
+      capture_with_setup(run_dir, msg::Device::imu, drivers::xsens::xsens_params(), xsens);
+  const fs::path lidar =
+      capture_with_setup(run_dir, msg::Device::lidar, drivers::ibeo::ibeo_section(), ibeo);
   const fs::path ll = capture_with_setup(run_dir, msg::Device::lowlevel,
                                          drivers::lowlevel::lowlevel_section(), lowlevel);
   s->gps = std::make_unique<ReplaySource<drivers::nmea::Parser, GpsRouter<ReplayTargets>>>(

@@ -38,8 +38,10 @@ std::vector<Record> read_records(const fs::path& file, const char (&magic)[8],
   }
   if (h.version != Record::kVersion || h.record_bytes != sizeof(Record)) {
     throw std::runtime_error(file.string() + ": record version " + std::to_string(h.version) +
-                             " of " + std::to_string(h.record_bytes) + " bytes; this build reads "
-                             "version " + std::to_string(Record::kVersion) + " of " +
+                             " of " + std::to_string(h.record_bytes) +
+                             " bytes; this build reads "
+                             "version " +
+                             std::to_string(Record::kVersion) + " of " +
                              std::to_string(sizeof(Record)) + " bytes");
   }
   const std::size_t body = bytes.size() - sizeof h;

@@ -45,8 +45,8 @@ class CaptureRingTee final : public drivers::CaptureTee {
  public:
   explicit CaptureRingTee(Ring& ring) noexcept : ring_(ring) {}
   bool append(std::int64_t rx_time_ns, std::span<const std::uint8_t> bytes) override {
-    const std::size_t chunks = std::max<std::size_t>(
-        1, (bytes.size() + CaptureChunk::kBytes - 1) / CaptureChunk::kBytes);
+    const std::size_t chunks =
+        std::max<std::size_t>(1, (bytes.size() + CaptureChunk::kBytes - 1) / CaptureChunk::kBytes);
     if (Ring::capacity() - ring_.size_approx() < chunks) {
       dropped_.fetch_add(1, std::memory_order_relaxed);
       return false;
@@ -87,10 +87,14 @@ struct RunRings {
 
   [[nodiscard]] drivers::CaptureTee& tee(msg::Device d) noexcept {
     switch (d) {
-      case msg::Device::gps: return gps_tee;
-      case msg::Device::imu: return imu_tee;
-      case msg::Device::lidar: return lidar_tee;
-      case msg::Device::lowlevel: break;
+      case msg::Device::gps:
+        return gps_tee;
+      case msg::Device::imu:
+        return imu_tee;
+      case msg::Device::lidar:
+        return lidar_tee;
+      case msg::Device::lowlevel:
+        break;
     }
     return lowlevel_tee;
   }

@@ -1,12 +1,13 @@
 #include "car/run/run_writer.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <ctime>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace fsae::car {
 namespace {
@@ -55,7 +56,8 @@ RunWriter::RunWriter(const RunSettings& settings, RunRings& rings, Log warn)
   std::error_code ec;
   fs::create_directories(dir_ / "maps", ec);
   if (!ec) fs::create_directories(dir_ / "captures", ec);
-  if (ec) throw std::runtime_error(dir_.string() + ": cannot create run directory: " + ec.message());
+  if (ec)
+    throw std::runtime_error(dir_.string() + ": cannot create run directory: " + ec.message());
   {
     std::ofstream config(dir_ / "config.toml");
     config << settings.config_toml;

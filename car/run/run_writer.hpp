@@ -57,8 +57,8 @@ class RunWriter {
   RunWriter& operator=(const RunWriter&) = delete;
 
   [[nodiscard]] const std::filesystem::path& dir() const noexcept { return dir_; }
-  void start();           // the writer thread
-  void stop_blocking();   // drains what is queued, flushes, joins (idempotent)
+  void start();          // the writer thread
+  void stop_blocking();  // drains what is queued, flushes, joins (idempotent)
   // Drains every ring once on the caller's thread (the thread's body; tests call it).
   void drain_once();
   [[nodiscard]] RunTotals totals() const;
@@ -72,7 +72,7 @@ class RunWriter {
   std::filesystem::path dir_;
   std::uint64_t cap_bytes_ = 0;
   std::array<std::unique_ptr<drivers::CaptureWriter>, msg::kDeviceCount> captures_;
-  std::array<std::int64_t, msg::kDeviceCount> chunk_rx_{};   // record being reassembled
+  std::array<std::int64_t, msg::kDeviceCount> chunk_rx_{};  // record being reassembled
   std::array<std::uint32_t, msg::kDeviceCount> chunk_left_{};
   std::array<std::vector<std::uint8_t>, msg::kDeviceCount> chunk_buf_;
   CaptureChunk chunk_{};

@@ -12,13 +12,20 @@ MapRecorder::MapRecorder(const RecorderConfig& config)
 
 const char* to_string(RecordError e) noexcept {
   switch (e) {
-    case RecordError::none: return "none";
-    case RecordError::not_recording: return "not recording";
-    case RecordError::bad_position: return "position is not a valid latitude/longitude";
-    case RecordError::bad_datum: return "datum altitude is outside [-10000, 10000] m";
-    case RecordError::too_far: return "position is too far from the datum";
-    case RecordError::jump: return "position jumped";
-    case RecordError::map_full: return "too many waypoints";
+    case RecordError::none:
+      return "none";
+    case RecordError::not_recording:
+      return "not recording";
+    case RecordError::bad_position:
+      return "position is not a valid latitude/longitude";
+    case RecordError::bad_datum:
+      return "datum altitude is outside [-10000, 10000] m";
+    case RecordError::too_far:
+      return "position is too far from the datum";
+    case RecordError::jump:
+      return "position jumped";
+    case RecordError::map_full:
+      return "too many waypoints";
   }
   return "?";
 }
@@ -85,7 +92,8 @@ Status MapRecorder::update(const GeoPoint& here) {
   EnuPoint p;
   if (Status s = to_local(here, p); !s.ok()) return s;
   switch (update_rt(here)) {
-    case RecordError::none: return Status::success();
+    case RecordError::none:
+      return Status::success();
     case RecordError::jump:
       return Status::failure("position jumped " + std::to_string(last_jump_m_) + " m (at most " +
                              std::to_string(config_.max_step_m) + " m per update); ignored");
@@ -94,7 +102,8 @@ Status MapRecorder::update(const GeoPoint& here) {
     case RecordError::not_recording:
     case RecordError::bad_position:
     case RecordError::bad_datum:
-    case RecordError::too_far: break;  // to_local said so above
+    case RecordError::too_far:
+      break;  // to_local said so above
   }
   return Status::failure("position rejected");
 }

@@ -15,11 +15,11 @@
 namespace fsae::drivers::nmea {
 
 struct GpsEpoch {
-  std::int64_t rx_time_ns = 0;     // read time of the epoch's last sentence (GGA or RMC)
-  std::int64_t first_read_ns = 0;  // read time of its earliest sentence (GST included)
+  std::int64_t rx_time_ns = 0;      // read time of the epoch's last sentence (GGA or RMC)
+  std::int64_t first_read_ns = 0;   // read time of its earliest sentence (GST included)
   std::int64_t time_of_day_ns = 0;  // the receiver's UTC time of the epoch, since 00:00:00
-  bool valid = false;         // RMC status 'A' (and FAA mode not 'N') with a GGA position
-  std::uint8_t fix_quality = 0;  // GGA's, 0 when not valid
+  bool valid = false;               // RMC status 'A' (and FAA mode not 'N') with a GGA position
+  std::uint8_t fix_quality = 0;     // GGA's, 0 when not valid
   std::uint8_t num_sats = 0;
   double hdop = 99.0;  // GGA's; 99 when empty
   bool has_position = false;

@@ -26,7 +26,7 @@ struct SendPolicyConfig {
 
 struct SendDecision {
   bool send = false;
-  bool stale = false;  // a command exists but is too old (or none was ever given)
+  bool stale = false;       // a command exists but is too old (or none was ever given)
   bool first_send = false;  // this command's first send (a repeat carries old stamps)
   lowlevel::ActuatorCommand command{};
   msg::ActuatorCommand source{};  // the ring item it came from (stamps for latency)

@@ -48,9 +48,8 @@ class LowLevelWriter {
 
   // Latencies are recorded for commands of loop cycle `latency_from_cycle` on (the loop's
   // warm-up excluded, as from its own figures).
-  LowLevelWriter(Ring& commands, StreamLink& link, WakeSignal& wake,
-                 const SendPolicyConfig& policy, int write_timeout_ms,
-                 std::uint64_t latency_from_cycle = 0)
+  LowLevelWriter(Ring& commands, StreamLink& link, WakeSignal& wake, const SendPolicyConfig& policy,
+                 int write_timeout_ms, std::uint64_t latency_from_cycle = 0)
       : commands_(commands),
         link_(link),
         wake_(wake),

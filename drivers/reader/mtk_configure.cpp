@@ -13,8 +13,7 @@ namespace {
 // definite refusal is final: it will not change on a retry.
 MtkConfigureResult command_blocking(StreamLink& link, nmea::Parser& parser,
                                     const nmea::PmtkCommand& command, int number,
-                                    const std::string& what, int reply_timeout_ms,
-                                    int attempts) {
+                                    const std::string& what, int reply_timeout_ms, int attempts) {
   MtkConfigureResult result;
   const std::string_view text = command.view();
   std::array<std::uint8_t, 512> buf{};
@@ -22,8 +21,8 @@ MtkConfigureResult command_blocking(StreamLink& link, nmea::Parser& parser,
     if (!link.open_blocking() ||
         !link.write_all_blocking({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
                                  reply_timeout_ms)) {
-      result.error = link.name() + ": cannot send PMTK" + std::to_string(number) + ": " +
-                     link.last_error();
+      result.error =
+          link.name() + ": cannot send PMTK" + std::to_string(number) + ": " + link.last_error();
       return result;
     }
     const std::int64_t deadline =
@@ -66,8 +65,8 @@ MtkConfigureResult configure_mtk_rate_blocking(StreamLink& link, nmea::Parser& p
                    " ms is outside 100..10000 ms";
     return result;
   }
-  return command_blocking(link, parser, *command, 220,
-                          "PMTK220," + std::to_string(interval_ms), reply_timeout_ms, attempts);
+  return command_blocking(link, parser, *command, 220, "PMTK220," + std::to_string(interval_ms),
+                          reply_timeout_ms, attempts);
 }
 
 MtkConfigureResult configure_mtk_sentences_blocking(StreamLink& link, nmea::Parser& parser,

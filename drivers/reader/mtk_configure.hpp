@@ -1,8 +1,9 @@
 #pragma once
 // Start-up configuration of an MTK GPS: send $PMTK220 (fix interval) and $PMTK314 (which
 // sentences, how often) and wait for each $PMTK001 acknowledgement, retrying, and fail with a
-// message naming the device when it does not answer or refuses. Blocking: run once by the GPS reader thread before it streams. The
-// original car wrote PMTK220 from a shell script and never checked the answer.
+// message naming the device when it does not answer or refuses. Blocking: run once by the GPS
+// reader thread before it streams. The original car wrote PMTK220 from a shell script and never
+// checked the answer.
 
 #include <string>
 

@@ -76,7 +76,8 @@ Watchdog::Watchdog(const SupervisorConfig& supervisor, const WatchdogParams& par
   if (params.drive_power_sense_line.empty() != params.brake_sense_line.empty()) {
     throw gpio::GpioError(
         "watchdog.drive_power_sense_line and watchdog.brake_sense_line: give both sense lines "
-        "or neither ('" + params.drive_power_sense_line + "', '" + params.brake_sense_line + "')");
+        "or neither ('" +
+        params.drive_power_sense_line + "', '" + params.brake_sense_line + "')");
   }
   sense_wired_ = !params.drive_power_sense_line.empty();
   gpio::LineSpec power_sense, brake_sense;

@@ -12,13 +12,13 @@
 
 #include "drivers/gpio/gpio.hpp"
 #include "drivers/gpio/gpio_params.hpp"
+#include "msg/safety_segment.hpp"
 #include "rt/rt_log.hpp"
+#include "safety/link/udp_socket.hpp"
 #include "safety/link_peers.hpp"
 #include "safety/link_receiver.hpp"
 #include "safety/supervisor.hpp"
 #include "safety/watchdog/process_probe.hpp"
-#include "msg/safety_segment.hpp"
-#include "safety/link/udp_socket.hpp"
 #include "safety/watchdog/watchdog_params.hpp"
 
 namespace fsae::safety {

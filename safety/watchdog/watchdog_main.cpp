@@ -18,8 +18,8 @@
 #include "ipc/shm_segment.hpp"
 #include "rt/rt_log_drain.hpp"
 #include "rt/rt_thread.hpp"
-#include "safety/safety_params.hpp"
 #include "safety/link/key_file.hpp"
+#include "safety/safety_params.hpp"
 #include "safety/watchdog/watchdog.hpp"
 #include "safety/watchdog/watchdog_loop.hpp"
 

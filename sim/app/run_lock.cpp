@@ -43,7 +43,8 @@ RunDirLock::RunDirLock(const std::filesystem::path& run_dir) {
     const std::string holder = read_pid(fd_);
     ::close(fd_);
     fd_ = -1;
-    if (err != EWOULDBLOCK) throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
+    if (err != EWOULDBLOCK)
+      throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
     throw std::runtime_error("run directory " + run_dir.string() + " is in use by fsae-sim pid " +
                              holder + " (" + path +
                              " is locked); stop it or choose another --run-dir");
@@ -64,7 +65,8 @@ namespace {
 // closing any descriptor of the object would drop our POSIX lock. Linux keeps POSIX shared
 // memory in /dev/shm.
 bool still_named(int fd, const std::string& name) {
-  struct stat a {}, b {};
+  struct stat a {
+  }, b{};
   return ::fstat(fd, &a) == 0 && ::stat(("/dev/shm" + name).c_str(), &b) == 0 &&
          a.st_ino == b.st_ino && a.st_dev == b.st_dev;
 }

@@ -8,8 +8,8 @@
 namespace fsae::sim {
 
 struct VehicleParams {
-  double mass_kg;                        // car plus driver
-  double yaw_inertia_kgm2;               // about the vertical axis through the centre of mass
+  double mass_kg;           // car plus driver
+  double yaw_inertia_kgm2;  // about the vertical axis through the centre of mass
   // From [vehicle] (config/vehicle_geometry.hpp), declared once there for the car and the
   // simulator alike; whoever builds a VehicleModel from a configured [vehicle] sets them.
   double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;

@@ -112,9 +112,8 @@ ActuatorInputs HumanDriver::step(std::int64_t now_ns, const VehicleState& s, con
   const double d2 = std::max(dx * dx + dy * dy, 1e-6);
   const double wander = dt_s > 0 ? steer_wander_.step(rng_, dt_s) : steer_wander_.value();
   ActuatorInputs in;
-  in.steer_target_rad =
-      std::clamp(std::atan(2.0 * vehicle.wheelbase_m * left / d2) + wander,
-                 -vehicle.steer_lock_rad, vehicle.steer_lock_rad);
+  in.steer_target_rad = std::clamp(std::atan(2.0 * vehicle.wheelbase_m * left / d2) + wander,
+                                   -vehicle.steer_lock_rad, vehicle.steer_lock_rad);
   // The end of an open track: brake to a standstill there, as after `driver off`.
   if (!track.closed() && where.station_m + look_m >= track.length_m()) {
     phase_ = DriverPhase::stopping;

@@ -25,15 +25,15 @@
 namespace fsae::sim {
 
 struct HumanDriverParams {
-  double max_speed_mps;      // the fastest `driver on` accepts
-  double look_ahead_s;       // aim point this far ahead at the current speed
-  double min_look_ahead_m;   // and never nearer than this
-  double steer_wander_rad;   // stationary sigma of the steering wander
-  double steer_wander_tau_s; // its correlation time
-  double speed_wander_frac;  // stationary sigma of the speed, as a share of the target
+  double max_speed_mps;       // the fastest `driver on` accepts
+  double look_ahead_s;        // aim point this far ahead at the current speed
+  double min_look_ahead_m;    // and never nearer than this
+  double steer_wander_rad;    // stationary sigma of the steering wander
+  double steer_wander_tau_s;  // its correlation time
+  double speed_wander_frac;   // stationary sigma of the speed, as a share of the target
   double speed_wander_tau_s;
-  double throttle_per_mps;   // proportional speed control
-  double stop_brake_frac;    // brake share used to stop after `driver off`
+  double throttle_per_mps;  // proportional speed control
+  double stop_brake_frac;   // brake share used to stop after `driver off`
 };
 const config::Section<HumanDriverParams>& human_driver_section();
 

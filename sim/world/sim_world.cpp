@@ -46,8 +46,7 @@ void SimWorld::configure_driver(const HumanDriverParams& params) {
 
 void SimWorld::driver_on(double speed_mps) {
   if (scenario_.track.empty()) {
-    throw std::invalid_argument("driver: scenario '" + scenario_.name +
-                                "' has no track to drive");
+    throw std::invalid_argument("driver: scenario '" + scenario_.name + "' has no track to drive");
   }
   std::array<std::string, 3> words = {"driver", "on", std::to_string(speed_mps)};
   (void)parse_driver_command(words, driver_params_.max_speed_mps);  // the range check
@@ -140,7 +139,8 @@ void SimWorld::tick(std::int64_t t_ns) {
   inputs_.brake_frac = ll.brake_frac;
   if (human_.at_wheel()) {
     // A person drives: the Arduino keeps running and answering, but is not obeyed.
-    const ActuatorInputs h = human_.step(t_ns, vehicle_.state(), scenario_.track, scenario_.vehicle);
+    const ActuatorInputs h =
+        human_.step(t_ns, vehicle_.state(), scenario_.track, scenario_.vehicle);
     inputs_.steer_target_rad = h.steer_target_rad;
     inputs_.throttle_frac = h.throttle_frac;
     inputs_.brake_frac = h.brake_frac;

@@ -101,8 +101,8 @@ TEST(ControlInputAdapter, TheEstimateGoesIntoTheMapFrameWithTheLandmarkOffset) {
   // The map's datum 100 m east of the run's: a point at the run's 100 m east is the map's 0.
   const estimation::GeoFrame run({-31.98, 115.81, 20});
   const estimation::Geodetic map_origin = run.to_geodetic({100, 0, 0});
-  const MapFrames frames{run, control::map::LocalFrame({map_origin.lat_deg, map_origin.lon_deg,
-                                                        map_origin.alt_m})};
+  const MapFrames frames{
+      run, control::map::LocalFrame({map_origin.lat_deg, map_origin.lon_deg, map_origin.alt_m})};
   estimation::NavEstimate e;
   e.east_m = 100;
   e.north_m = 10;

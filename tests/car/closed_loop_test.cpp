@@ -64,8 +64,8 @@ TEST(CarClosedLoop, TheCycleDrivesALapOfThePaperLoopWithRtkAndStopsOnTheBrake) {
                 out.command.imu_read_ns <= t && out.command.gps_read_ns <= t;
     }
     laps = std::max(laps, v.laps);
-    held_after = laps >= 1 &&
-                 v.control_mode == static_cast<std::uint8_t>(control::ControlMode::holding);
+    held_after =
+        laps >= 1 && v.control_mode == static_cast<std::uint8_t>(control::ControlMode::holding);
   };
   const double limit_s = 20.0 + scenario.track.length_m() / 2.0;
   sc.run_until(static_cast<std::int64_t>(limit_s * 1e9));
@@ -78,8 +78,10 @@ TEST(CarClosedLoop, TheCycleDrivesALapOfThePaperLoopWithRtkAndStopsOnTheBrake) {
   EXPECT_TRUE(stamped) << "each command names the IMU sample and fix it used";
   ASSERT_GT(n, 1000U);
   const double rms = std::sqrt(sum2 / static_cast<double>(n));
-  std::printf("paper loop, RTK GPS: true offset from the centre line RMS %.3f m, max %.2f m, "
-              "top speed %.1f m/s\n", rms, worst, top_speed);
+  std::printf(
+      "paper loop, RTK GPS: true offset from the centre line RMS %.3f m, max %.2f m, "
+      "top speed %.1f m/s\n",
+      rms, worst, top_speed);
   // fsae-bench-drive's RTK target (true cross-track RMS <= 0.10 m); its figure on this loop is
   // 0.04-0.05 m (2026-12-20), against a recorded path.
   EXPECT_LT(rms, 0.10);
@@ -114,10 +116,17 @@ TEST(CarClosedLoop, ARecordedRunReplaysBitForBit) {
   run.reserve(2000);
   bool offer_next = false, offered = false, asked = false;
   sc.before_step = [&](std::int64_t t, const CycleInputs& in) {
-    run.push_back({t, offer_next, {in.gps.begin(), in.gps.end()}, {in.imu.begin(), in.imu.end()},
-                   {in.scans.begin(), in.scans.end()}, {in.objects.begin(), in.objects.end()},
+    run.push_back({t,
+                   offer_next,
+                   {in.gps.begin(), in.gps.end()},
+                   {in.imu.begin(), in.imu.end()},
+                   {in.scans.begin(), in.scans.end()},
+                   {in.objects.begin(), in.objects.end()},
                    {in.lowlevel_status.begin(), in.lowlevel_status.end()},
-                   {in.commands.begin(), in.commands.end()}, in.safety, in.links, {}});
+                   {in.commands.begin(), in.commands.end()},
+                   in.safety,
+                   in.links,
+                   {}});
     offer_next = false;
   };
   sc.after_step = [&](std::int64_t t, const CycleOutputs& out) {

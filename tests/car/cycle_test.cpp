@@ -42,9 +42,9 @@ TEST(ControlCycle, MalformedCommandsAreRefusedWithTheFieldNamed) {
   msg::OperatorCommand slot = car.command(OperatorCommandKind::load_map);
   slot.map_slot = 2;
   EXPECT_NE(only_reply(car.step({slot}), Refusal::bad_field).find("map_slot"), std::string::npos);
-  for (const auto& [cmd, field] :
-       {std::pair{car.manual(1.5f, 0, 0), "steering"}, std::pair{car.manual(0, -0.1f, 0), "throttle"},
-        std::pair{car.manual(0, 0, NAN), "brake"}}) {
+  for (const auto& [cmd, field] : {std::pair{car.manual(1.5f, 0, 0), "steering"},
+                                   std::pair{car.manual(0, -0.1f, 0), "throttle"},
+                                   std::pair{car.manual(0, 0, NAN), "brake"}}) {
     EXPECT_NE(only_reply(car.step({cmd}), Refusal::bad_field).find(field), std::string::npos);
   }
   EXPECT_EQ(car.out.state.car_mode, static_cast<std::uint8_t>(CarMode::idle)) << "nothing acted";
@@ -183,12 +183,14 @@ TEST(ControlCycle, ADeviceThatFallsSilentOrIsLostIsNamedAndBrakes) {
   only_reply(car.step({car.set_mode(CarMode::manual)}), Refusal::accepted);
   car.step({car.manual(0, 0.5f, 0)});
   const auto imu = static_cast<std::size_t>(msg::Device::imu);
-  EXPECT_EQ(car.out.state.device_health[imu], static_cast<std::uint8_t>(msg::DeviceHealth::streaming));
+  EXPECT_EQ(car.out.state.device_health[imu],
+            static_cast<std::uint8_t>(msg::DeviceHealth::streaming));
   // Stale after imu_stale_after_s = 0.1 s. The last sample was read 1 ms before its step: 9
   // steps on it is 91 ms (just under), 10 steps 101 ms (just over).
   car.imu_sends = false;
   for (int i = 0; i < 9; ++i) car.step({car.manual(0, 0.5f, 0)});
-  EXPECT_EQ(car.out.state.device_health[imu], static_cast<std::uint8_t>(msg::DeviceHealth::streaming));
+  EXPECT_EQ(car.out.state.device_health[imu],
+            static_cast<std::uint8_t>(msg::DeviceHealth::streaming));
   car.step({car.manual(0, 0.5f, 0)});
   EXPECT_EQ(car.out.state.device_health[imu], static_cast<std::uint8_t>(msg::DeviceHealth::stale));
   EXPECT_EQ(car.out.command.brake_cmd, 255);

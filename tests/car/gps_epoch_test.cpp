@@ -1,6 +1,8 @@
 // The GPS epoch assembly (drivers/nmea: GGA + RMC + GST of one UTC time -> one epoch) and the
 // drivers' messages into the filters' inputs (car/adapt): epochs into fixes (the QStarz
 // capture), Xsens orientation in each local frame into a compass heading and FRD rates.
+#include "drivers/nmea/gps_epoch.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 
 #include "car/adapt/gps_input.hpp"
 #include "car/adapt/sensor_inputs.hpp"
-#include "drivers/nmea/gps_epoch.hpp"
 #include "drivers/nmea/nmea_parser.hpp"
 #include "estimation/angles.hpp"
 #include "tests/support/shared_files.hpp"

@@ -24,8 +24,8 @@ sim::Scenario fitted_scenario(sim::Scenario s, const config::VehicleGeometry& g)
 
 CycleConfig cycle_config_for(const sim::Scenario& scenario, CycleConfig c) {
   c.road_edges.mount_pitch_deg = scenario.lidar.mount_pitch_deg;
-  c.datum = estimation::Geodetic{scenario.datum_lat_deg, scenario.datum_lon_deg,
-                                 scenario.datum_alt_m};
+  c.datum =
+      estimation::Geodetic{scenario.datum_lat_deg, scenario.datum_lon_deg, scenario.datum_alt_m};
   c.lidar_utc_at_zero_ns = scenario.utc_start_ns;
   return c;
 }
@@ -118,6 +118,8 @@ void SimCycle::step(std::int64_t now_ns) {
   if (after_step) after_step(now_ns, out_);
 }
 
-void SimCycle::run_until(std::int64_t end_ns) { drive_.run_until(end_ns, events_); }
+void SimCycle::run_until(std::int64_t end_ns) {
+  drive_.run_until(end_ns, events_);
+}
 
 }  // namespace fsae::car::test

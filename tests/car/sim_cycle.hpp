@@ -47,7 +47,8 @@ class SimCycle {
   std::function<void(std::int64_t now_ns, const CycleOutputs& out)> after_step;
   DriveEvents extra;
   // When set, each step's compute time (us, steady clock) is appended: benchmark figures.
-  std::vector<double>* time_steps = nullptr;  // further taps on the decoded messages (called before they are queued)
+  std::vector<double>* time_steps =
+      nullptr;  // further taps on the decoded messages (called before they are queued)
 
   void run_until(std::int64_t end_ns);
 

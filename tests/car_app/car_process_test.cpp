@@ -2,8 +2,8 @@
 // devices.json, every device streams (VehicleState.device_health), `ctl status` answers, a
 // missing device is refused by name, a malformed ctl word is refused, and the car's estimate
 // follows the simulated car in record mode. Waits are bounded generously: the VM is shared.
-#include <gtest/gtest.h>
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -14,8 +14,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -77,10 +77,11 @@ class CarProcess : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     control_shm_ = "/fsae_control_test_" + tag_;
-    sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                  (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600",
-                  "--rt-priority", "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_},
-                 (dir_ / "sim.log").string());
+    sim_ =
+        spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+               (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
+               "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_},
+              (dir_ / "sim.log").string());
     ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s))
         << "fsae-sim did not come up: " << read_all(dir_ / "sim.log");
   }
@@ -89,7 +90,8 @@ class CarProcess : public ::testing::Test {
     if (control_.pid > 0) (void)control_.wait_exit();
     (void)run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "quit"}, dir_);
     if (sim_.pid > 0) {
-      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, kSlow * 5s)) {
+      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; },
+                      kSlow * 5s)) {
         sim_.kill_and_reap();
       }
       sim_.pid = -1;
@@ -100,27 +102,22 @@ class CarProcess : public ::testing::Test {
   // fsae-control's arguments for this test's simulator: no RT priorities (the tests run
   // beside others, unprivileged), its own control segment, no watchdog.
   std::vector<std::string> control_args(const fs::path& devices) const {
-    return {FSAE_CONTROL_BINARY,
-            "--devices", devices.string(),
-            "--set", "car.app.control_shm_name=" + control_shm_,
-            "--set", "car.app.run_dir_root=" + (dir_ / "runs").string(),
-            "--set", "loop.fifo_priority=0",
-            "--set", "loop.lock_memory=false",
-            "--set", "loop.hold_cpu_dma_latency=false",
-            "--set", "drivers.readers.gps_priority=0",
-            "--set", "drivers.readers.imu_priority=0",
-            "--set", "drivers.readers.lidar_priority=0",
-            "--set", "drivers.readers.lowlevel_priority=0",
+    return {FSAE_CONTROL_BINARY, "--devices", devices.string(), "--set",
+            "car.app.control_shm_name=" + control_shm_, "--set",
+            "car.app.run_dir_root=" + (dir_ / "runs").string(), "--set", "loop.fifo_priority=0",
+            "--set", "loop.lock_memory=false", "--set", "loop.hold_cpu_dma_latency=false", "--set",
+            "drivers.readers.gps_priority=0", "--set", "drivers.readers.imu_priority=0", "--set",
+            "drivers.readers.lidar_priority=0", "--set", "drivers.readers.lowlevel_priority=0",
             "--set", "drivers.links.gps_fix_interval_ms=100",
             // A sanitized simulator answers the start-up commands slower too.
-            "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
-            "--set", "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
-            "--set", "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)};
+            "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow), "--set",
+            "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow), "--set",
+            "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)};
   }
 
   Finished ctl(const std::vector<std::string>& words) const {
-    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", control_shm_,
-                                     "--timeout-s", std::to_string(5 * kSlow)};
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl",         "--shm",
+                                     control_shm_,        "--timeout-s", std::to_string(5 * kSlow)};
     args.insert(args.end(), words.begin(), words.end());
     return run(args, dir_);
   }
@@ -143,8 +140,9 @@ class CarProcess : public ::testing::Test {
   void start_car() {
     control_ = spawn(control_args(dir_ / "sim" / "devices.json"), (dir_ / "control.log").string());
     ASSERT_TRUE(wait_until([&] { return all_streaming(); }, kSlow * 40s))
-        << "not every device streaming; last status: " << ctl({"status"}).out
-        << ctl({"status"}).err << "\ncontrol log:\n" << read_all(dir_ / "control.log");
+        << "not every device streaming; last status: " << ctl({"status"}).out << ctl({"status"}).err
+        << "\ncontrol log:\n"
+        << read_all(dir_ / "control.log");
   }
 
   std::string tag_, control_shm_;
@@ -216,7 +214,6 @@ TEST_F(CarProcess, AMalformedCtlWordIsRefusedAndNoCarIsSaid) {
   EXPECT_NE(none.err.find("no car"), std::string::npos) << none.err;
 }
 
-
 TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
   start_car();
   const Finished record = ctl({"mode", "record"});
@@ -226,9 +223,9 @@ TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
   const nlohmann::json before = status();
   const double e0 = before["east_m"].get<double>(), n0 = before["north_m"].get<double>();
   // Move the simulated car 40 m; the estimate (GPS + IMU through the real processes) follows.
-  const Finished moved = run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "teleport",
-                         std::to_string(e0 + 40.0), std::to_string(n0), "90"},
-                        dir_);
+  const Finished moved = run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(),
+                              "teleport", std::to_string(e0 + 40.0), std::to_string(n0), "90"},
+                             dir_);
   ASSERT_EQ(moved.code, 0) << moved.out << moved.err;
   double moved_m = 0;
   EXPECT_TRUE(wait_until(
@@ -274,10 +271,20 @@ TEST_F(CarProcess, FollowsARestartedWatchdogToItsNewSegment) {
   safety::generate_key_file(key);
   const std::string safety_shm = "/fsae_safety_cartest_" + tag_;
   const std::vector<std::string> watchdog_args = {
-      FSAE_WATCHDOG_BINARY, "--set", "watchdog.key_file=" + key, "--set",
-      "watchdog.port=" + std::to_string(safety::test::free_udp_port()), "--set",
-      "watchdog.bind_address=127.0.0.1", "--set", "watchdog.shm_name=" + safety_shm, "--set",
-      "watchdog.fifo_priority=0", "--set", "watchdog.lock_memory=false", "--set",
+      FSAE_WATCHDOG_BINARY,
+      "--set",
+      "watchdog.key_file=" + key,
+      "--set",
+      "watchdog.port=" + std::to_string(safety::test::free_udp_port()),
+      "--set",
+      "watchdog.bind_address=127.0.0.1",
+      "--set",
+      "watchdog.shm_name=" + safety_shm,
+      "--set",
+      "watchdog.fifo_priority=0",
+      "--set",
+      "watchdog.lock_memory=false",
+      "--set",
       "drivers.gpio.shm_name=/fsae_gpio_cartest_" + tag_};
   Child watchdog = spawn(watchdog_args, (dir_ / "watchdog.log").string());
   std::vector<std::string> args = control_args(dir_ / "sim" / "devices.json");
@@ -345,11 +352,11 @@ int free_tcp_port() {
 TEST_F(CarProcess, ALostDeviceIsNamedAndReopenedWithItsStartUp) {
   const std::string port = std::to_string(free_tcp_port());
   const auto start_sim = [&](const std::string& name) {
-    return spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                  (dir_ / name).string(), "--lidar-port", port, "--duration", "600",
-                  "--rt-priority", "0", "--set",
-                  "drivers.gpio.shm_name=/fsae_gpio_cartest_" + name + tag_},
-                 (dir_ / (name + ".log")).string());
+    return spawn(
+        {FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+         (dir_ / name).string(), "--lidar-port", port, "--duration", "600", "--rt-priority", "0",
+         "--set", "drivers.gpio.shm_name=/fsae_gpio_cartest_" + name + tag_},
+        (dir_ / (name + ".log")).string());
   };
   Child first = start_sim("sim1");
   ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim1" / "devices.json"); }, kSlow * 20s));
@@ -362,7 +369,8 @@ TEST_F(CarProcess, ALostDeviceIsNamedAndReopenedWithItsStartUp) {
   ASSERT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, kSlow * 40s))
       << read_all(dir_ / "control.log");
   first.kill_and_reap();
-  EXPECT_TRUE(wait_until([&] { return health("lidar") == "lost"; }, kSlow * 10s)) << health("lidar");
+  EXPECT_TRUE(wait_until([&] { return health("lidar") == "lost"; }, kSlow * 10s))
+      << health("lidar");
   EXPECT_TRUE(wait_until([&] { return health("imu") == "lost"; }, kSlow * 10s)) << health("imu");
   Child second = start_sim("sim2");
   EXPECT_TRUE(wait_until([&] { return health("lidar") == "streaming"; }, kSlow * 30s))
@@ -393,8 +401,8 @@ TEST(CarProcessStartUp, AWatchdogSegmentOfAnotherLayoutIsRefusedNamingBothVersio
                           "car.app.control_shm_name=/fsae_control_layout_" + tag},
                          dir);
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("expected " + std::to_string(msg::SafetyShm::kLayoutVersion) +
-                       ", found " + std::to_string(kOther)),
+  EXPECT_NE(r.err.find("expected " + std::to_string(msg::SafetyShm::kLayoutVersion) + ", found " +
+                       std::to_string(kOther)),
             std::string::npos)
       << r.err;
   ipc::ShmSegment::remove(name);

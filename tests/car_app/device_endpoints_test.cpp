@@ -61,8 +61,7 @@ TEST(DeviceEndpoints, EveryMalformedFileIsRefusedNamingTheFileAndKey) {
   const auto with_port = [](const std::string& port) {
     return R"({"gps_tty":"/g","imu_tty":"/i","lowlevel_tty":"/l","lidar_port":)" + port + "}";
   };
-  const std::string port_error =
-      "run/devices.json: \"lidar_port\" must be an integer in 1..65535";
+  const std::string port_error = "run/devices.json: \"lidar_port\" must be an integer in 1..65535";
   EXPECT_EQ(error_of(with_port("0")), port_error);
   EXPECT_EQ(error_of(with_port("65536")), port_error);
   EXPECT_EQ(error_of(with_port("\"12002\"")), port_error);

@@ -35,10 +35,14 @@ std::string read_file(const std::string& path, std::size_t last_bytes) {
 
 const char* to_string(Proc p) {
   switch (p) {
-    case Proc::sim: return "fsae-sim";
-    case Proc::watchdog: return "fsae-watchdog";
-    case Proc::control: return "fsae-control";
-    case Proc::basestation: return "fsae-basestation";
+    case Proc::sim:
+      return "fsae-sim";
+    case Proc::watchdog:
+      return "fsae-watchdog";
+    case Proc::control:
+      return "fsae-control";
+    case Proc::basestation:
+      return "fsae-basestation";
   }
   return "?";
 }
@@ -47,8 +51,7 @@ CarRig::CarRig(const Binaries& bins, const RunSettings& settings) : bins_(bins),
   start(Proc::sim);
   const auto devices = s_.sim_dir / "devices.json";
   if (!wait_until([&] { return std::filesystem::exists(devices); }, 15s)) {
-    throw std::runtime_error("fsae-sim wrote no devices.json within 15 s:\n" +
-                             log_tail(Proc::sim));
+    throw std::runtime_error("fsae-sim wrote no devices.json within 15 s:\n" + log_tail(Proc::sim));
   }
   nlohmann::json dev = nlohmann::json::parse(std::ifstream(devices));
   link_ = std::make_unique<LowLevelLink>(dev.at("lowlevel_tty").get<std::string>(),
@@ -93,12 +96,16 @@ std::string CarRig::log_tail(Proc p) const {
 
 void CarRig::start(Proc p) {
   switch (p) {
-    case Proc::sim: sim_ = safety::test::spawn(sim_command(bins_, s_), log_path(p)); break;
+    case Proc::sim:
+      sim_ = safety::test::spawn(sim_command(bins_, s_), log_path(p));
+      break;
     case Proc::watchdog:
       watchdog_ = safety::test::spawn(watchdog_command(bins_, s_), log_path(p));
       attach_safety();
       break;
-    case Proc::control: start_control(); break;
+    case Proc::control:
+      start_control();
+      break;
     case Proc::basestation:
       base_ = safety::test::spawn(basestation_command(bins_, s_), log_path(p), true);
       (void)base_.type("Ay");  // arm permission, as the operator gives it before arming
@@ -122,8 +129,8 @@ void CarRig::start_control() {
   const auto before = std::filesystem::exists(log) ? std::filesystem::file_size(log, ec) : 0;
   control_ = safety::test::spawn(control_command(bins_, s_, control_devices_), log);
   // A refusal comes at once (arguments, a missing device); 3 s is a start-up's worth.
-  const bool exited = wait_until(
-      [&] { return ::waitpid(control_.pid, nullptr, WNOHANG) == control_.pid; }, 3s);
+  const bool exited =
+      wait_until([&] { return ::waitpid(control_.pid, nullptr, WNOHANG) == control_.pid; }, 3s);
   if (!exited) {
     whole_job_ = true;
     return;
@@ -155,7 +162,8 @@ CtlResult CarRig::control_ctl(const std::vector<std::string>& words) {
   r.exit_code = c.wait_exit();
   r.output = read_file(out, 4000);
   std::ofstream(log_path(Proc::control) + ".ctl", std::ios::app)
-      << "$ ctl " << nlohmann::json(words).dump() << " -> " << r.exit_code << "\n" << r.output;
+      << "$ ctl " << nlohmann::json(words).dump() << " -> " << r.exit_code << "\n"
+      << r.output;
   return r;
 }
 
@@ -207,14 +215,14 @@ bool CarRig::to_ready() {
   (void)base_.type("Ny");
   // GO off in Driving trips the car (base_go_dropped); the reset below must come after that,
   // or its edge is spent while still Driving.
-  if (state() == State::driving &&
-      !wait_until([&] { return state() != State::driving; }, 2s)) {
+  if (state() == State::driving && !wait_until([&] { return state() != State::driving; }, 2s)) {
     return fail("GO off");
   }
   if ((status().causes & safety::cause_bit(safety::TripReason::base_stop)) != 0) clear_stop();
   // fsae-control latches its own emergency (a fence post, a stale sensor); the operator
   // clears it by a mode change, as on the car.
-  if (whole_job_ && (status().causes & safety::cause_bit(safety::TripReason::control_emergency)) != 0) {
+  if (whole_job_ &&
+      (status().causes & safety::cause_bit(safety::TripReason::control_emergency)) != 0) {
     (void)control_ctl({"mode", "idle"});
   }
   if (state() != State::off) {
@@ -228,10 +236,12 @@ bool CarRig::to_ready() {
   }
   // A restarted watchdog takes the base station's arm permission only once it has adopted
   // the base's session (safety/README.md, the link), a few heartbeats after it starts.
-  if (!wait_until([&] {
-        const msg::WatchdogStatus st = status();
-        return st.last_heartbeat_ns > 0 && st.stamp_ns - st.last_heartbeat_ns < 250'000'000;
-      }, 5s)) {
+  if (!wait_until(
+          [&] {
+            const msg::WatchdogStatus st = status();
+            return st.last_heartbeat_ns > 0 && st.stamp_ns - st.last_heartbeat_ns < 250'000'000;
+          },
+          5s)) {
     return fail("no base heartbeat");
   }
   // A press refused by a transient (e.g. the first heartbeats after a watchdog restart) is
@@ -267,10 +277,18 @@ std::int64_t CarRig::press_stop() {
 
 void CarRig::kill(Proc p) {
   switch (p) {
-    case Proc::sim: sim_.kill_and_reap(); break;
-    case Proc::watchdog: watchdog_.kill_and_reap(); break;
-    case Proc::control: control_.kill_and_reap(); break;
-    case Proc::basestation: base_.kill_and_reap(); break;
+    case Proc::sim:
+      sim_.kill_and_reap();
+      break;
+    case Proc::watchdog:
+      watchdog_.kill_and_reap();
+      break;
+    case Proc::control:
+      control_.kill_and_reap();
+      break;
+    case Proc::basestation:
+      base_.kill_and_reap();
+      break;
   }
 }
 

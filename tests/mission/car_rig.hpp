@@ -46,9 +46,7 @@ class CarRig {
   std::string sim_ctl(const std::vector<std::string>& words);
   CtlResult control_ctl(const std::vector<std::string>& words);
   [[nodiscard]] msg::WatchdogStatus status() const;
-  [[nodiscard]] safety::State state() const {
-    return static_cast<safety::State>(status().state);
-  }
+  [[nodiscard]] safety::State state() const { return static_cast<safety::State>(status().state); }
   [[nodiscard]] std::string describe() const;
   // The simulator's own view (`ctl status`): time_s, speed_mps, east_m, north_m, drive_power.
   struct SimStatus {

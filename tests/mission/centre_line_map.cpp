@@ -19,7 +19,8 @@ CentreLine write_centre_line_map(const sim::Scenario& scenario,
   std::size_t first = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto d = [&](std::size_t k) {
-      return std::hypot(pts[k].east_m - scenario.start_east_m, pts[k].north_m - scenario.start_north_m);
+      return std::hypot(pts[k].east_m - scenario.start_east_m,
+                        pts[k].north_m - scenario.start_north_m);
     };
     if (d(i) < d(first)) first = i;
   }
@@ -43,7 +44,8 @@ CentreLine write_centre_line_map(const sim::Scenario& scenario,
     const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.1)));
     for (int s = 1; s <= steps && st.ok(); ++s) {
       const double u = static_cast<double>(s) / steps;
-      const double e = a.east_m + u * (b.east_m - a.east_m), nn = a.north_m + u * (b.north_m - a.north_m);
+      const double e = a.east_m + u * (b.east_m - a.east_m),
+                   nn = a.north_m + u * (b.north_m - a.north_m);
       st = recorder.update(geo(e, nn));
       const auto& last = out.path.back();
       if (std::hypot(e - last.east_m, nn - last.north_m) >= 0.2) out.path.push_back({e, nn});

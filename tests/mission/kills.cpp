@@ -11,7 +11,8 @@ namespace fsae::mission {
 using namespace std::chrono_literals;
 
 void Mission::kills() {
-  const char* const names[] = {"fsae-control", "fsae-watchdog", "fsae-basestation", "low-level link"};
+  const char* const names[] = {"fsae-control", "fsae-watchdog", "fsae-basestation",
+                               "low-level link"};
   for (int i = 0; i < 4; ++i) {
     const std::string name = names[i];
     progress("kill " + name + " during a lap");
@@ -29,7 +30,9 @@ void Mission::kills() {
     if (i == 3) {
       rig_.link().cut();
     } else {
-      rig_.kill(static_cast<Proc>(i == 0 ? Proc::control : i == 1 ? Proc::watchdog : Proc::basestation));
+      rig_.kill(static_cast<Proc>(i == 0   ? Proc::control
+                                  : i == 1 ? Proc::watchdog
+                                           : Proc::basestation));
     }
     const Stopping s = wait_standstill(st.time_s, 20);
     k.speed_mps = st.speed_mps;
@@ -39,13 +42,15 @@ void Mission::kills() {
     k.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
     // The supervisor's brake line as well (the Arduino's own brake is in the truth): a
     // heartbeat timeout takes 250 ms, so it is given 2 s.
-    const bool line_braked = safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
+    const bool line_braked =
+        safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
     k.note = std::string("supervisor brake line ") + (line_braked ? "applied" : "released");
     // What the car's brake did (truth.csv, 10 ms rows): a dead process leaves its line as it
     // was, and the fail-safe hardware brakes on its own.
     // truth.csv is buffered by fsae-sim: wait for the rows up to now.
     const double now_s = rig_.sim_status().time_s;
-    for (int w = 0; w < 300 && (rig_.all_truth().empty() || rig_.all_truth().back().time_s < now_s); ++w) {
+    for (int w = 0; w < 300 && (rig_.all_truth().empty() || rig_.all_truth().back().time_s < now_s);
+         ++w) {
       std::this_thread::sleep_for(10ms);
       rig_.poll_truth();
     }
@@ -73,7 +78,8 @@ void Mission::kills() {
     // A new fsae-control has no map: give it the recorded one again.
     if (i == 0 && map_loaded_) {
       std::this_thread::sleep_for(1s);
-      map_loaded_ = control_ok({"load-map", map_file_}, "reload the map after restarting fsae-control");
+      map_loaded_ =
+          control_ok({"load-map", map_file_}, "reload the map after restarting fsae-control");
     }
   }
 }

@@ -33,8 +33,8 @@ std::vector<Lap> split_laps(const std::vector<TruthSample>& rows, control::map::
     const double d = dist(rows[i], start);
     if (d >= away_m) away = true;
     // The closest approach, or the car stopping there (a run that ends at the start).
-    const bool closest = i + 1 < rows.size() && (dist(rows[i + 1], start) > d ||
-                                                 rows[i + 1].speed_mps <= kStandstillMps);
+    const bool closest = i + 1 < rows.size() &&
+                         (dist(rows[i + 1], start) > d || rows[i + 1].speed_mps <= kStandstillMps);
     if (away && d <= near_m && closest) {
       laps.push_back({begin, i + 1, rows[i].time_s - rows[begin].time_s});
       begin = i + 1;

@@ -1,12 +1,13 @@
 // The mission's figures from scripted truth rows: laps split at each pass of the start, each
 // lap's cross-track error, the stopping distance and time, and the braking-distance limit.
+#include "tests/mission/laps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "sim/vehicle/vehicle_params.hpp"
-#include "tests/mission/laps.hpp"
 #include "tests/mission/report.hpp"
 
 namespace fsae::mission {

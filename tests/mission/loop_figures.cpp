@@ -31,7 +31,8 @@ void Mission::loop_figures(const std::string& cyclictest_hist, const std::string
   LoopFigures& l = report_.loop;
   l.job = rig_.control_is_whole_job() ? "whole job" : "loop-only";
   if (!rig_.control_is_whole_job()) {
-    missing("loop figures with the whole job", "fsae-control ran --loop-only (no devices, no step)");
+    missing("loop figures with the whole job",
+            "fsae-control ran --loop-only (no devices, no step)");
   }
   try {
     l.cyclictest_p99_us = p99_of(cyclictest_hist);

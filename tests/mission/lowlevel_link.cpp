@@ -79,7 +79,9 @@ void LowLevelLink::run() {
           ::usleep(5000);  // several of fsae-sim's 1 ms ticks, so it sees the hang-up
           if (!open_sim_tty()) continue;  // fsae-sim gone: the cable leads nowhere
           resets_.fetch_add(1);
-          std::fprintf(stderr, "mission: low-level link: fsae-control opened the port, the Arduino resets\n");
+          std::fprintf(
+              stderr,
+              "mission: low-level link: fsae-control opened the port, the Arduino resets\n");
         }
         for (std::size_t n; (n = pty_->read_some(buf)) > 0;) {
           to_arduino_.fetch_add(n);

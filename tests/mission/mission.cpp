@@ -176,8 +176,9 @@ void Mission::record_lap() {
   std::snprintf(speed, sizeof speed, "%.1f", options_.record_speed_mps);
   const std::string reply = rig_.sim_ctl({"driver", "on", speed});
   if (reply.rfind("error", 0) == 0) {
-    why_no_map_ = "fsae-sim has no simulated driver (`ctl driver on`: " +
-                  reply.substr(0, reply.find(';')) + ")";
+    why_no_map_ =
+        "fsae-sim has no simulated driver (`ctl driver on`: " + reply.substr(0, reply.find(';')) +
+        ")";
     return missing(step, why_no_map_);
   }
   if (!control_ok({"mode", "record"}, step)) {
@@ -198,7 +199,8 @@ void Mission::record_lap() {
     rig_.poll_truth();
     const auto& rows = rig_.all_truth();
     for (; at + 1 < rows.size(); ++at) {
-      driven += std::hypot(rows[at + 1].east_m - rows[at].east_m, rows[at + 1].north_m - rows[at].north_m);
+      driven += std::hypot(rows[at + 1].east_m - rows[at].east_m,
+                           rows[at + 1].north_m - rows[at].north_m);
     }
   }
   const std::vector<TruthSample> lap(rig_.all_truth().begin() + static_cast<long>(first),
@@ -290,8 +292,8 @@ void Mission::autonomous() {
   }
   if (laps.size() < static_cast<std::size_t>(options_.laps)) {
     missing(step, std::to_string(laps.size()) + " of " + std::to_string(options_.laps) +
-                      " laps completed (fsae-control reported " + std::to_string(cs.laps) +
-                      "; " + rig_.describe() + ")");
+                      " laps completed (fsae-control reported " + std::to_string(cs.laps) + "; " +
+                      rig_.describe() + ")");
   }
 }
 
@@ -332,18 +334,22 @@ void Mission::stop_during_lap() {
   std::string why;
   const double v = start_lap(why);
   if (v < 0) return missing(step, why);
-  if (rig_.brake().applied()) return missing(step, "the brake was applied before the press (" + rig_.describe() + ")");
+  if (rig_.brake().applied())
+    return missing(step, "the brake was applied before the press (" + rig_.describe() + ")");
   const CarRig::SimStatus st = rig_.sim_status();
   const std::int64_t t0 = rig_.press_stop();
   const bool braked = safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms);
-  if (braked) report_.stop.to_brake_ms.push_back(static_cast<double>(*rig_.brake().applied_since_ns() - t0) / 1e6);
+  if (braked)
+    report_.stop.to_brake_ms.push_back(static_cast<double>(*rig_.brake().applied_since_ns() - t0) /
+                                       1e6);
   const Stopping s = wait_standstill(st.time_s, 20);
   report_.stop.speed_mps = st.speed_mps;
   if (s.reached) {
     report_.stop.to_standstill_s = s.to_standstill_s;
     report_.stop.distance_m = s.distance_m;
   }
-  if (!braked) missing(step, "the brake line stayed released 2 s after STOP (" + rig_.describe() + ")");
+  if (!braked)
+    missing(step, "the brake line stayed released 2 s after STOP (" + rig_.describe() + ")");
   if (v < 1.0) missing(step + " (pressed at rest)", why);
 }
 
@@ -357,7 +363,8 @@ void Mission::stops_at_rest(int presses) {
     }
     const std::int64_t t0 = rig_.press_stop();
     if (safety::test::wait_until([&] { return rig_.brake().applied(); }, 2000ms)) {
-      report_.stop.to_brake_ms.push_back(static_cast<double>(*rig_.brake().applied_since_ns() - t0) / 1e6);
+      report_.stop.to_brake_ms.push_back(
+          static_cast<double>(*rig_.brake().applied_since_ns() - t0) / 1e6);
     } else {
       missing("STOP press at rest", "no brake within 2 s (" + rig_.describe() + ")");
     }

@@ -33,7 +33,8 @@ struct MissionOptions {
 
 class Mission {
  public:
-  Mission(CarRig& rig, Report& report, const MissionOptions& options, const sim::Scenario& scenario);
+  Mission(CarRig& rig, Report& report, const MissionOptions& options,
+          const sim::Scenario& scenario);
 
   // Records a lap (record_lap); when that fails, the centre-line map stands in.
   void record();

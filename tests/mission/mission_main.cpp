@@ -5,6 +5,7 @@
 // kills each process during a lap, and prints the figures from the simulator's truth and the
 // GPIO bank against issue 13's targets. Exit 0 only when every target is met (with
 // --allow-missing: every target whose step ran; the steps that could not run are still named).
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -12,7 +13,6 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "sim/scenario/scenario.hpp"
 #include "tests/mission/mission.hpp"
@@ -32,7 +32,8 @@ struct LoopConfig {
 LoopConfig control_loop_config(const Binaries& b, const std::filesystem::path& dir) {
   const std::string out = (dir / "control-config.toml").string();
   safety::test::Child c = safety::test::spawn({b.control, "--print-config"}, out);
-  if (c.wait_exit() != 0) throw std::runtime_error("fsae-control --print-config failed (" + out + ")");
+  if (c.wait_exit() != 0)
+    throw std::runtime_error("fsae-control --print-config failed (" + out + ")");
   const toml::table t = toml::parse_file(out);
   LoopConfig l;
   l.rate_hz = t["loop"]["rate_hz"].value_or(l.rate_hz);
@@ -60,7 +61,8 @@ double bench_figure(safety::test::Child& bench, const std::string& out, Report& 
     if (!line.empty() && line.front() == '{') last = line;
   }
   try {
-    if (rc != 0 || last.empty()) throw std::runtime_error("exit " + std::to_string(rc) + ", see " + out);
+    if (rc != 0 || last.empty())
+      throw std::runtime_error("exit " + std::to_string(rc) + ", see " + out);
     return nlohmann::json::parse(last).at("xtrack_rms_true_m_consumer").get<double>();
   } catch (const std::exception& e) {
     report.not_run.push_back(std::string("in-process benchmark figure: ") + e.what());
@@ -78,8 +80,10 @@ int main(int argc, char** argv) {
   bool allow_missing = false, no_inprocess = false;
   int laps = -1, presses = -1;
   app.add_option("--scenario", scenario_file, "Scenario TOML")->check(CLI::ExistingFile);
-  app.add_option("--laps", laps, "Autonomous laps (default 2; --quick 2)")->check(CLI::Range(1, 50));
-  app.add_flag("--quick", o.quick, "At most 3 minutes: one recorded lap, two autonomous, STOP, kills");
+  app.add_option("--laps", laps, "Autonomous laps (default 2; --quick 2)")
+      ->check(CLI::Range(1, 50));
+  app.add_flag("--quick", o.quick,
+               "At most 3 minutes: one recorded lap, two autonomous, STOP, kills");
   app.add_option("--json", json_file, "Write the figures here");
   app.add_option("--run-root", run_root, "Where the run directory is made");
   app.add_option("--bin-dir", bin_dir, "Folder of fsae-sim, fsae-watchdog, ... (default: ours)");
@@ -97,8 +101,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   o.laps = laps > 0 ? laps : 2;
   o.stop_presses = presses > 0 ? presses : (o.quick ? 1 : 20);
-  const Binaries bins{bin_dir + "/fsae-sim", bin_dir + "/fsae-watchdog", bin_dir + "/fsae-basestation",
-                      bin_dir + "/fsae-control", bin_dir + "/fsae-bench-drive"};
+  const Binaries bins{bin_dir + "/fsae-sim", bin_dir + "/fsae-watchdog",
+                      bin_dir + "/fsae-basestation", bin_dir + "/fsae-control",
+                      bin_dir + "/fsae-bench-drive"};
   std::signal(SIGPIPE, SIG_IGN);  // a base station that died must not kill us at the next key
   try {
     const sim::Scenario scenario = sim::load_scenario(scenario_file);
@@ -118,13 +123,22 @@ int main(int argc, char** argv) {
     {
       CarRig rig(bins, s);
       std::printf("mission: processes up (fsae-control %s); brake watched on line %s\n",
-                  rig.control_is_whole_job() ? "whole job" : "--loop-only", rig.brake().line_name().c_str());
-      std::vector<std::string> cyc = {"/usr/bin/cyclictest", "-m", "-q", "-t1",
-                                      "-p", std::to_string(loop.priority),
-                                      "-i", std::to_string(std::lround(1e6 / loop.rate_hz)),
-                                      "-h", "20000", "--histfile=" + cyc_hist};
+                  rig.control_is_whole_job() ? "whole job" : "--loop-only",
+                  rig.brake().line_name().c_str());
+      std::vector<std::string> cyc = {"/usr/bin/cyclictest",
+                                      "-m",
+                                      "-q",
+                                      "-t1",
+                                      "-p",
+                                      std::to_string(loop.priority),
+                                      "-i",
+                                      std::to_string(std::lround(1e6 / loop.rate_hz)),
+                                      "-h",
+                                      "20000",
+                                      "--histfile=" + cyc_hist};
       if (loop.cpu >= 0) cyc.insert(cyc.begin() + 1, {"-a", std::to_string(loop.cpu)});
-      safety::test::Child cyclictest = safety::test::spawn(cyc, (s.run_dir / "cyclictest.log").string());
+      safety::test::Child cyclictest =
+          safety::test::spawn(cyc, (s.run_dir / "cyclictest.log").string());
       Mission m(rig, report, o, scenario);
       m.record();
       m.autonomous();
@@ -133,7 +147,8 @@ int main(int argc, char** argv) {
       m.kills();
       cyclictest.signal(SIGINT);
       (void)cyclictest.wait_exit();
-      if (!rig.stop_control_for_report()) report.not_run.push_back("fsae-control did not exit on SIGTERM");
+      if (!rig.stop_control_for_report())
+        report.not_run.push_back("fsae-control did not exit on SIGTERM");
       m.loop_figures(cyc_hist, (s.run_dir / "control-report.json").string(),
                      (s.run_dir / "control-wake-histogram.txt").string());
     }

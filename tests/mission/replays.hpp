@@ -14,7 +14,7 @@ struct ReplayFigures {
   bool identical = false;
   double cycles = 0, matched = 0, speedup = 0, run_s = 0;
   bool summary_present = false;  // false: fsae-control was killed (no summary at exit)
-  double mb_per_min = 0;  // summary.json's; killed: the files' bytes over the run's time
+  double mb_per_min = 0;         // summary.json's; killed: the files' bytes over the run's time
   std::string error;             // fsae-replay's complaint when it could not compare
 };
 

@@ -9,13 +9,13 @@ namespace {
 
 constexpr double kGravityMps2 = 9.80665;
 // Issue 13's targets, stated again independently of the code that is measured.
-constexpr double kXtrackRatio = 1.1;        // RMS <= 1.1 x the in-process benchmark
-constexpr double kJitterRatio = 1.1;        // wake p99 <= 1.1 x cyclictest
-constexpr double kComputeShare = 0.10;      // compute p99 <= 10 % of the period
-constexpr double kReleaseToWriteUs = 1000;  // p99 <= 1 ms
-constexpr double kStopToBrakeMs = 20;       // p99 <= 20 ms ...
+constexpr double kXtrackRatio = 1.1;          // RMS <= 1.1 x the in-process benchmark
+constexpr double kJitterRatio = 1.1;          // wake p99 <= 1.1 x cyclictest
+constexpr double kComputeShare = 0.10;        // compute p99 <= 10 % of the period
+constexpr double kReleaseToWriteUs = 1000;    // p99 <= 1 ms
+constexpr double kStopToBrakeMs = 20;         // p99 <= 20 ms ...
 constexpr std::size_t kStopPressesFull = 20;  // ... over >= 20 presses (full run)
-constexpr double kReplaySpeedup = 20;       // replay >= 20 x real time, 100 % identical
+constexpr double kReplaySpeedup = 20;         // replay >= 20 x real time, 100 % identical
 
 nlohmann::json num(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -45,7 +45,8 @@ Percentiles percentiles(std::vector<double> v) {
 }
 
 double braking_distance_m(const sim::VehicleParams& v, double speed_mps) {
-  const double decel = std::min(v.brake_force_max_n / v.mass_kg, v.friction_coefficient * kGravityMps2);
+  const double decel =
+      std::min(v.brake_force_max_n / v.mass_kg, v.friction_coefficient * kGravityMps2);
   return speed_mps * v.brake_lag_s + speed_mps * speed_mps / (2.0 * decel);
 }
 
@@ -57,22 +58,22 @@ std::vector<Report::Check> Report::checks() const {
     std::snprintf(buf, sizeof buf, "lap %zu: cross-track RMS %.3f m <= %.1f x in-process %.3f m",
                   i + 1, l.xtrack_rms_m, kXtrackRatio, l.xtrack_rms_m_inprocess);
     c.push_back({buf, l.xtrack_rms_m <= kXtrackRatio * l.xtrack_rms_m_inprocess,
-                  finite(l.xtrack_rms_m, l.xtrack_rms_m_inprocess), true});
+                 finite(l.xtrack_rms_m, l.xtrack_rms_m_inprocess), true});
   }
   const Percentiles stop_p = percentiles(stop.to_brake_ms);
   const std::size_t presses_needed = quick ? 1 : kStopPressesFull;
   std::snprintf(buf, sizeof buf, "STOP -> brake p99 %.2f ms <= %.0f ms over %zu presses (>= %zu)",
                 stop_p.p99, kStopToBrakeMs, stop.to_brake_ms.size(), presses_needed);
   c.push_back({buf, stop_p.p99 <= kStopToBrakeMs && stop.to_brake_ms.size() >= presses_needed,
-                finite(stop_p.p99), true});
+               finite(stop_p.p99), true});
   std::snprintf(buf, sizeof buf, "STOP during a lap: at rest (%.2f s, %.2f m from %.2f m/s)",
                 stop.to_standstill_s, stop.distance_m, stop.speed_mps);
   c.push_back({buf, std::isfinite(stop.to_standstill_s), finite(stop.speed_mps)});
   for (const KillFigures& k : kills) {
     std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: at rest", k.process.c_str(), k.speed_mps);
     c.push_back({buf, k.stopped, finite(k.speed_mps)});
-    std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: stopped in %.2f m <= %.2f m", k.process.c_str(),
-                  k.speed_mps, k.distance_m, k.limit_m);
+    std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: stopped in %.2f m <= %.2f m",
+                  k.process.c_str(), k.speed_mps, k.distance_m, k.limit_m);
     c.push_back({buf, k.stopped && k.distance_m <= k.limit_m, finite(k.speed_mps), true});
   }
   // The loop's targets hold for the whole job; the loop-only stand-in's figures are printed,
@@ -81,34 +82,35 @@ std::vector<Report::Check> Report::checks() const {
   std::snprintf(buf, sizeof buf, "loop (%s): wake p99 %.0f us <= %.1f x cyclictest %.0f us",
                 loop.job.c_str(), loop.wake_p99_us, kJitterRatio, loop.cyclictest_p99_us);
   c.push_back({buf, loop.wake_p99_us <= kJitterRatio * loop.cyclictest_p99_us,
-                whole_job && finite(loop.wake_p99_us, loop.cyclictest_p99_us), true});
-  std::snprintf(buf, sizeof buf, "loop: compute p99 %.1f us <= 10 %% of %.0f us", loop.compute_p99_us,
-                loop.period_us);
+               whole_job && finite(loop.wake_p99_us, loop.cyclictest_p99_us), true});
+  std::snprintf(buf, sizeof buf, "loop: compute p99 %.1f us <= 10 %% of %.0f us",
+                loop.compute_p99_us, loop.period_us);
   c.push_back({buf, loop.compute_p99_us <= kComputeShare * loop.period_us,
-                whole_job && finite(loop.compute_p99_us, loop.period_us), true});
+               whole_job && finite(loop.compute_p99_us, loop.period_us), true});
   std::snprintf(buf, sizeof buf, "loop: heap calls %.0f and page faults %.0f after warm-up == 0",
                 loop.heap_calls, loop.page_faults);
   c.push_back({buf, loop.heap_calls == 0 && loop.page_faults == 0,
-                whole_job && finite(loop.heap_calls, loop.page_faults), true});
-  std::snprintf(buf, sizeof buf, "release -> written p99 %.0f us <= %.0f us", loop.release_to_write.p99,
-                kReleaseToWriteUs);
-  c.push_back({buf, loop.release_to_write.p99 <= kReleaseToWriteUs, finite(loop.release_to_write.p99), true});
+               whole_job && finite(loop.heap_calls, loop.page_faults), true});
+  std::snprintf(buf, sizeof buf, "release -> written p99 %.0f us <= %.0f us",
+                loop.release_to_write.p99, kReleaseToWriteUs);
+  c.push_back({buf, loop.release_to_write.p99 <= kReleaseToWriteUs,
+               finite(loop.release_to_write.p99), true});
   std::snprintf(buf, sizeof buf, "IMU -> written p99 %.0f us <= period + 1 ms (%.0f us)",
                 loop.imu_to_write.p99, loop.period_us + 1000);
   c.push_back({buf, loop.imu_to_write.p99 <= loop.period_us + 1000,
-                finite(loop.imu_to_write.p99, loop.period_us), true});
+               finite(loop.imu_to_write.p99, loop.period_us), true});
   for (const ReplayFigures& r : replays) {
     const std::string name = std::filesystem::path(r.run_dir).filename().string() +
                              (r.summary_present ? "" : " (killed)");
-    std::snprintf(buf, sizeof buf, "replay %s: %.0f of %.0f cycles bit-identical%s%s",
-                  name.c_str(), r.matched, r.cycles, r.error.empty() ? "" : ": ",
-                  r.error.substr(0, 120).c_str());
+    std::snprintf(buf, sizeof buf, "replay %s: %.0f of %.0f cycles bit-identical%s%s", name.c_str(),
+                  r.matched, r.cycles, r.error.empty() ? "" : ": ", r.error.substr(0, 120).c_str());
     c.push_back({buf, r.identical && r.cycles > 0 && r.matched == r.cycles, true});
     std::snprintf(buf, sizeof buf, "replay %s: %.0f x real time >= %.0f x", name.c_str(), r.speedup,
                   kReplaySpeedup);
     c.push_back({buf, r.speedup >= kReplaySpeedup, r.identical, true});
   }
-  if (replays.empty()) c.push_back({"replay: no run directory of fsae-control's to replay", false, false});
+  if (replays.empty())
+    c.push_back({"replay: no run directory of fsae-control's to replay", false, false});
   for (const std::string& n : not_run) c.push_back({"not run: " + n, false, false});
   return c;
 }
@@ -136,39 +138,50 @@ void Report::print_table() const {
     std::printf("%-5zu %10.3f %10.3f %14.3f %8.2f  %s\n", i + 1, l.xtrack_rms_m, l.xtrack_max_m,
                 l.xtrack_rms_m_inprocess, l.lap_s, l.against.c_str());
   }
-  std::printf("in-process benchmark (fsae-bench-drive --quick, same scenario and seed): "
-              "cross-track RMS %.3f m\n", xtrack_rms_m_inprocess);
+  std::printf(
+      "in-process benchmark (fsae-bench-drive --quick, same scenario and seed): "
+      "cross-track RMS %.3f m\n",
+      xtrack_rms_m_inprocess);
   const Percentiles s = percentiles(stop.to_brake_ms);
-  std::printf("\nSTOP -> brake (%zu presses): p50 %.2f  p99 %.2f  max %.2f ms; during a lap at %.2f m/s: "
-              "standstill after %.2f s and %.2f m\n",
-              stop.to_brake_ms.size(), s.p50, s.p99, s.max, stop.speed_mps, stop.to_standstill_s,
-              stop.distance_m);
+  std::printf(
+      "\nSTOP -> brake (%zu presses): p50 %.2f  p99 %.2f  max %.2f ms; during a lap at %.2f m/s: "
+      "standstill after %.2f s and %.2f m\n",
+      stop.to_brake_ms.size(), s.p50, s.p99, s.max, stop.speed_mps, stop.to_standstill_s,
+      stop.distance_m);
   std::printf("\n%-18s %9s %8s %11s %9s %13s  %s\n", "killed", "speed_mps", "stopped", "distance_m",
               "limit_m", "standstill_s", "note");
   for (const KillFigures& k : kills) {
     std::printf("%-18s %9.2f %8s %11.2f %9.2f %13.2f  %s\n", k.process.c_str(), k.speed_mps,
-                k.stopped ? "yes" : "NO", k.distance_m, k.limit_m, k.to_standstill_s, k.note.c_str());
+                k.stopped ? "yes" : "NO", k.distance_m, k.limit_m, k.to_standstill_s,
+                k.note.c_str());
   }
-  std::printf("limit = braking distance + 2 m; braking distance = v * brake_lag_s + v^2 / (2 * "
-              "min(brake_force_max_n / mass_kg, friction_coefficient * g)), from the scenario's "
-              "[sim.vehicle]\n");
-  std::printf("\nloop (%s): wake p99 %.0f us, cyclictest p99 %.0f us (same run, same priority), compute "
-              "p99 %.1f us of %.0f us, deadline misses %.0f, heap calls %.0f, page faults %.0f\n",
-              loop.job.c_str(), loop.wake_p99_us, loop.cyclictest_p99_us, loop.compute_p99_us,
-              loop.period_us, loop.deadline_misses, loop.heap_calls, loop.page_faults);
-  std::printf("latency (us): release -> written p50 %.0f p99 %.0f max %.0f; IMU -> written p50 %.0f "
-              "p99 %.0f max %.0f\n",
-              loop.release_to_write.p50, loop.release_to_write.p99, loop.release_to_write.max,
-              loop.imu_to_write.p50, loop.imu_to_write.p99, loop.imu_to_write.max);
+  std::printf(
+      "limit = braking distance + 2 m; braking distance = v * brake_lag_s + v^2 / (2 * "
+      "min(brake_force_max_n / mass_kg, friction_coefficient * g)), from the scenario's "
+      "[sim.vehicle]\n");
+  std::printf(
+      "\nloop (%s): wake p99 %.0f us, cyclictest p99 %.0f us (same run, same priority), compute "
+      "p99 %.1f us of %.0f us, deadline misses %.0f, heap calls %.0f, page faults %.0f\n",
+      loop.job.c_str(), loop.wake_p99_us, loop.cyclictest_p99_us, loop.compute_p99_us,
+      loop.period_us, loop.deadline_misses, loop.heap_calls, loop.page_faults);
+  std::printf(
+      "latency (us): release -> written p50 %.0f p99 %.0f max %.0f; IMU -> written p50 %.0f "
+      "p99 %.0f max %.0f\n",
+      loop.release_to_write.p50, loop.release_to_write.p99, loop.release_to_write.max,
+      loop.imu_to_write.p50, loop.imu_to_write.p99, loop.imu_to_write.max);
   std::printf("\nreplay (fsae-replay, every run directory of fsae-control's):\n");
   for (const ReplayFigures& r : replays) {
     std::printf("  %s%s: %.0f/%.0f cycles identical, %.1f s run in %.0f x real time, %.1f MB/min\n",
                 r.run_dir.c_str(), r.summary_present ? "" : " (killed: no summary)", r.matched,
                 r.cycles, r.run_s, r.speedup, r.mb_per_min);
   }
-  std::printf("\n== targets%s\n", functional ? " (functional run: timed targets shown, not judged)" : "");
+  std::printf("\n== targets%s\n",
+              functional ? " (functional run: timed targets shown, not judged)" : "");
   for (const Check& c : checks()) {
-    const char* mark = c.met ? "met" : !c.measured ? "----" : functional && c.timed ? "info" : "MISS";
+    const char* mark = c.met                   ? "met"
+                       : !c.measured           ? "----"
+                       : functional && c.timed ? "info"
+                                               : "MISS";
     std::printf("  %-4s %s\n", mark, c.what.c_str());
   }
 }
@@ -187,12 +200,9 @@ nlohmann::json Report::to_json() const {
                          {"against", l.against}});
   }
   const Percentiles s = percentiles(stop.to_brake_ms);
-  j["stop"] = {{"presses", stop.to_brake_ms.size()},
-               {"to_brake_ms_p50", num(s.p50)},
-               {"to_brake_ms_p99", num(s.p99)},
-               {"to_brake_ms_max", num(s.max)},
-               {"speed_mps", num(stop.speed_mps)},
-               {"to_standstill_s", num(stop.to_standstill_s)},
+  j["stop"] = {{"presses", stop.to_brake_ms.size()}, {"to_brake_ms_p50", num(s.p50)},
+               {"to_brake_ms_p99", num(s.p99)},      {"to_brake_ms_max", num(s.max)},
+               {"speed_mps", num(stop.speed_mps)},   {"to_standstill_s", num(stop.to_standstill_s)},
                {"distance_m", num(stop.distance_m)}};
   j["kills"] = nlohmann::json::array();
   for (const KillFigures& k : kills) {
@@ -229,7 +239,8 @@ nlohmann::json Report::to_json() const {
   j["functional"] = functional;
   j["not_run"] = not_run;
   j["targets"] = nlohmann::json::array();
-  for (const Check& c : checks()) j["targets"].push_back({{"what", c.what}, {"met", c.met}, {"measured", c.measured}});
+  for (const Check& c : checks())
+    j["targets"].push_back({{"what", c.what}, {"met", c.met}, {"measured", c.measured}});
   j["all_met"] = all_met();
   return j;
 }

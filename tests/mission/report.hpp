@@ -4,10 +4,9 @@
 // its reason and counts as a missed target, never as a pass.
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/vehicle/vehicle_params.hpp"
 #include "tests/mission/replays.hpp"
@@ -71,7 +70,7 @@ struct Report {
   struct Check {
     std::string what;
     bool met;
-    bool measured;  // false: a figure it needs is missing (its step did not run)
+    bool measured;       // false: a figure it needs is missing (its step did not run)
     bool timed = false;  // a time, rate or distance (judged unless functional)
   };
   [[nodiscard]] std::vector<Check> checks() const;

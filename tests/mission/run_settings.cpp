@@ -31,9 +31,9 @@ RunSettings make_run_settings(const std::filesystem::path& run_root, const std::
 }
 
 std::vector<std::string> sim_command(const Binaries& b, const RunSettings& s) {
-  return {b.sim,         "--scenario", s.scenario, "--run-dir",
-          s.sim_dir,     "--lidar-port", "0",      "--set",
-          "drivers.gpio.shm_name=" + s.gpio_shm};
+  return {b.sim,       "--scenario", s.scenario,
+          "--run-dir", s.sim_dir,    "--lidar-port",
+          "0",         "--set",      "drivers.gpio.shm_name=" + s.gpio_shm};
 }
 
 std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& s) {
@@ -64,10 +64,10 @@ std::vector<std::string> basestation_command(const Binaries& b, const RunSetting
   if (::geteuid() == 0 && ::access("/usr/bin/chrt", X_OK) == 0) cmd = {"/usr/bin/chrt", "-f", "10"};
   for (const std::string& a :
        {b.basestation, std::string("--set"), "basestation.key_file=" + s.key_file,
-        std::string("--set"), std::string("basestation.car_address=127.0.0.1"), std::string("--set"),
-        "basestation.car_port=" + std::to_string(s.watchdog_port), std::string("--set"),
-        "basestation.car_id=" + std::to_string(s.car_id), std::string("--set"),
-        std::string("basestation.bind_address=127.0.0.1")}) {
+        std::string("--set"), std::string("basestation.car_address=127.0.0.1"),
+        std::string("--set"), "basestation.car_port=" + std::to_string(s.watchdog_port),
+        std::string("--set"), "basestation.car_id=" + std::to_string(s.car_id),
+        std::string("--set"), std::string("basestation.bind_address=127.0.0.1")}) {
     cmd.push_back(a);
   }
   return cmd;
@@ -95,16 +95,11 @@ std::filesystem::path control_run_root(const RunSettings& s) {
 }
 
 std::vector<std::string> control_loop_only_command(const Binaries& b, const RunSettings& s) {
-  return {b.control,
-          "--loop-only",
-          "--duration-s",
-          "86400",
-          "--safety-shm",
-          s.safety_shm,
-          "--report-json",
-          (s.run_dir / "control-report.json").string(),
-          "--histogram-file",
-          (s.run_dir / "control-wake-histogram.txt").string()};
+  return {b.control,          "--loop-only",
+          "--duration-s",     "86400",
+          "--safety-shm",     s.safety_shm,
+          "--report-json",    (s.run_dir / "control-report.json").string(),
+          "--histogram-file", (s.run_dir / "control-wake-histogram.txt").string()};
 }
 
 std::vector<std::string> control_ctl_command(const Binaries& b, const RunSettings& s,

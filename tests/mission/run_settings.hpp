@@ -34,8 +34,7 @@ struct RunSettings {
 // The arming sequence is shortened as in the safety tests (tests/safety/fast_arming.hpp: about
 // 0.2 s instead of 20 s, so a mission can re-arm between faults); the 5 s ready delay is not.
 [[nodiscard]] std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& s);
-[[nodiscard]] std::vector<std::string> basestation_command(const Binaries& b,
-                                                           const RunSettings& s);
+[[nodiscard]] std::vector<std::string> basestation_command(const Binaries& b, const RunSettings& s);
 // fsae-control, the whole job, on the simulated devices (devices_json: the one the mission
 // wrote, whose low-level tty is the mission's cuttable link).
 [[nodiscard]] std::vector<std::string> control_command(const Binaries& b, const RunSettings& s,
@@ -47,8 +46,7 @@ struct RunSettings {
 [[nodiscard]] std::vector<std::string> control_loop_only_command(const Binaries& b,
                                                                  const RunSettings& s);
 // `fsae-control ctl WORDS...` against this run's control segment.
-[[nodiscard]] std::vector<std::string> control_ctl_command(const Binaries& b,
-                                                           const RunSettings& s,
+[[nodiscard]] std::vector<std::string> control_ctl_command(const Binaries& b, const RunSettings& s,
                                                            const std::vector<std::string>& words);
 
 }  // namespace fsae::mission

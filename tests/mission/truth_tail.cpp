@@ -14,7 +14,8 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    out.push_back(
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
@@ -60,10 +61,13 @@ void TruthTail::poll(std::vector<TruthSample>& out) {
         if (c == "drive_power") col_power_ = at;
         if (c == "brake_applied" || c == "brake_interlock") col_brake_ = at;
       }
-      for (const auto& [col, name] :
-           {std::pair{col_time_, "time_s"}, {col_e_, "east_m"}, {col_n_, "north_m"},
-            {col_vx_, "vx_mps"}, {col_vy_, "vy_mps"}, {col_power_, "drive_power"},
-            {col_brake_, "brake_applied (or brake_interlock)"}}) {
+      for (const auto& [col, name] : {std::pair{col_time_, "time_s"},
+                                      {col_e_, "east_m"},
+                                      {col_n_, "north_m"},
+                                      {col_vx_, "vx_mps"},
+                                      {col_vy_, "vy_mps"},
+                                      {col_power_, "drive_power"},
+                                      {col_brake_, "brake_applied (or brake_interlock)"}}) {
         if (col < 0) fail(std::string("no column '") + name + "' in the header");
       }
       continue;

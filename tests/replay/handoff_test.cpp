@@ -2,12 +2,12 @@
 // thread's offer with its generation, the saver's hold on the recording), and the live rings
 // and the replay's queues agree on which message a full ring dropped.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "car/replay/replay_streams.hpp"
@@ -83,8 +83,8 @@ TEST(RingDrops, TheReplayQueueLeavesOutExactlyTheMessagesTheLiveRingRefused) {
   replay.dropped = dropped;
   for (int k = 0; k < 7; ++k) {
     e.rx_time_ns = k;
-    EXPECT_EQ(replay.try_push(e), !std::binary_search(dropped.begin(), dropped.end(),
-                                                      static_cast<std::uint64_t>(k)));
+    EXPECT_EQ(replay.try_push(e),
+              !std::binary_search(dropped.begin(), dropped.end(), static_cast<std::uint64_t>(k)));
   }
   std::vector<int> seen_replay;
   for (const auto& r : replay.items) seen_replay.push_back(static_cast<int>(r.rx_time_ns));
@@ -101,11 +101,12 @@ TEST(ReplaySource, AStreamStartMarkerResetsTheParserAndTheEpochAssembler) {
     std::snprintf(tail, sizeof tail, "*%02X\r\n", drivers::nmea::xor_checksum(content));
     return "$" + content + tail;
   };
-  const std::string gga = sentence("GPGGA,123519.00,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
+  const std::string gga =
+      sentence("GPGGA,123519.00,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
   const std::string rmc = sentence("GPRMC,123519.00,A,4807.038,N,01131.000,E,0.0,0.0,230394,,,A");
   const auto epochs = [&](bool marker) {
-    const fs::path file = fs::temp_directory_path() /
-                          ("fsae-replay-source-" + std::to_string(::getpid()) + ".cap");
+    const fs::path file =
+        fs::temp_directory_path() / ("fsae-replay-source-" + std::to_string(::getpid()) + ".cap");
     {
       drivers::CaptureWriter w(file, "gps");
       const auto bytes = [](const std::string& s) {

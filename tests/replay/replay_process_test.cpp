@@ -64,10 +64,11 @@ class ReplayProcess : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     shm_ = "/fsae_control_replaytest_" + tag_;
-    sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                  (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "120",
-                  "--rt-priority", "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_replaytest_" + tag_},
-                 (dir_ / "sim.log").string());
+    sim_ =
+        spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+               (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "120", "--rt-priority",
+               "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_replaytest_" + tag_},
+              (dir_ / "sim.log").string());
     ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s))
         << read_all(dir_ / "sim.log");
   }
@@ -76,7 +77,8 @@ class ReplayProcess : public ::testing::Test {
     if (control_.pid > 0) (void)control_.wait_exit();
     (void)run({FSAE_SIM_BINARY, "ctl", "--run-dir", (dir_ / "sim").string(), "quit"}, dir_ / "q");
     if (sim_.pid > 0) {
-      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; }, kSlow * 5s)) {
+      if (!wait_until([&] { return ::waitpid(sim_.pid, nullptr, WNOHANG) == sim_.pid; },
+                      kSlow * 5s)) {
         sim_.kill_and_reap();
       }
       sim_.pid = -1;
@@ -85,7 +87,7 @@ class ReplayProcess : public ::testing::Test {
   }
 
   Finished ctl(const std::vector<std::string>& words) {
-    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", shm_, "--timeout-s",
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY,      "ctl", "--shm", shm_, "--timeout-s",
                                      std::to_string(5 * kSlow)};
     args.insert(args.end(), words.begin(), words.end());
     return run(args, dir_ / "ctl.out");
@@ -101,18 +103,35 @@ class ReplayProcess : public ::testing::Test {
 };
 
 TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed) {
-  control_ = spawn({FSAE_CONTROL_BINARY, "--devices", (dir_ / "sim" / "devices.json").string(),
-                    "--set", "car.app.control_shm_name=" + shm_,
-                    "--set", "car.app.run_dir_root=" + (dir_ / "runs").string(),
-                    "--set", "loop.fifo_priority=0", "--set", "loop.lock_memory=false",
-                    "--set", "loop.hold_cpu_dma_latency=false",
-                    "--set", "drivers.readers.gps_priority=0", "--set", "drivers.readers.imu_priority=0",
-                    "--set", "drivers.readers.lidar_priority=0",
-                    "--set", "drivers.readers.lowlevel_priority=0",
-                    "--set", "drivers.links.gps_fix_interval_ms=100",
-                    "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
-                    "--set", "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
-                    "--set", "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)},
+  control_ = spawn({FSAE_CONTROL_BINARY,
+                    "--devices",
+                    (dir_ / "sim" / "devices.json").string(),
+                    "--set",
+                    "car.app.control_shm_name=" + shm_,
+                    "--set",
+                    "car.app.run_dir_root=" + (dir_ / "runs").string(),
+                    "--set",
+                    "loop.fifo_priority=0",
+                    "--set",
+                    "loop.lock_memory=false",
+                    "--set",
+                    "loop.hold_cpu_dma_latency=false",
+                    "--set",
+                    "drivers.readers.gps_priority=0",
+                    "--set",
+                    "drivers.readers.imu_priority=0",
+                    "--set",
+                    "drivers.readers.lidar_priority=0",
+                    "--set",
+                    "drivers.readers.lowlevel_priority=0",
+                    "--set",
+                    "drivers.links.gps_fix_interval_ms=100",
+                    "--set",
+                    "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
+                    "--set",
+                    "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
+                    "--set",
+                    "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)},
                    (dir_ / "control.log").string());
   const auto streaming = [&] {
     const nlohmann::json s = status();
@@ -143,9 +162,9 @@ TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed
   for (const auto& e : fs::directory_iterator(dir_ / "runs")) runs.push_back(e.path());
   ASSERT_EQ(runs.size(), 1U);
   const fs::path run_dir = runs[0];
-  for (const char* f : {"config.toml", "cycles.bin", "events.bin", "summary.json",
-                        "captures/gps.cap", "captures/imu.cap", "captures/lidar.cap",
-                        "captures/lowlevel.cap", "maps/offer-1.map"}) {
+  for (const char* f :
+       {"config.toml", "cycles.bin", "events.bin", "summary.json", "captures/gps.cap",
+        "captures/imu.cap", "captures/lidar.cap", "captures/lowlevel.cap", "maps/offer-1.map"}) {
     EXPECT_TRUE(fs::exists(run_dir / f)) << f;
   }
   const nlohmann::json summary = nlohmann::json::parse(read_all(run_dir / "summary.json"));
@@ -155,16 +174,17 @@ TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed
   EXPECT_GT(cycles, 500U);
   EXPECT_GE(summary["run"]["events_written"].get<std::uint64_t>(), 4U) << "commands and the offer";
 
-  const Finished replay = run({FSAE_REPLAY_BINARY, run_dir.string(), "--json"}, dir_ / "replay.out");
+  const Finished replay =
+      run({FSAE_REPLAY_BINARY, run_dir.string(), "--json"}, dir_ / "replay.out");
   ASSERT_EQ(replay.code, 0) << replay.out;
   const nlohmann::json r = nlohmann::json::parse(replay.out);
   EXPECT_EQ(r["identical"], true);
   EXPECT_EQ(r["cycles"], cycles);
   EXPECT_EQ(r["matched"], cycles) << "100 % of cycles identical";
-  std::printf("replay: %llu cycles, %.3f s wall for %.2f s of run, %.1fx real time; run %.2f MB/min\n",
-              static_cast<unsigned long long>(cycles), r["wall_s"].get<double>(),
-              r["run_s"].get<double>(), r["speedup"].get<double>(),
-              summary["run"]["mb_per_min"].get<double>());
+  std::printf(
+      "replay: %llu cycles, %.3f s wall for %.2f s of run, %.1fx real time; run %.2f MB/min\n",
+      static_cast<unsigned long long>(cycles), r["wall_s"].get<double>(), r["run_s"].get<double>(),
+      r["speedup"].get<double>(), summary["run"]["mb_per_min"].get<double>());
 
   // One byte of one cycle's recorded command (its brake) flipped in a copy: named, exit 1.
   const fs::path flipped = dir_ / "flipped";

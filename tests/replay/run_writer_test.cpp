@@ -3,18 +3,19 @@
 // cap the writer stops recording with one named warning while the producers' pushes keep
 // succeeding (the loop is never blocked), and the summary says so; the logs' readers name a
 // foreign or cut-short file.
+#include "car/run/run_writer.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "car/app/control_job.hpp"
 #include "car/run/run_files.hpp"
-#include "car/run/run_writer.hpp"
 
 namespace fsae::car {
 namespace {
@@ -35,9 +36,8 @@ class RunWriterTest : public ::testing::Test {
     s.max_mb = max_mb;
     s.config_toml = "# test\n";
     s.setup_toml = {"[drivers.nmea]\n", "", "[drivers.ibeo]\n", ""};
-    return std::make_unique<RunWriter>(s, *rings_, [this](const std::string& w) {
-      warnings_.push_back(w);
-    });
+    return std::make_unique<RunWriter>(s, *rings_,
+                                       [this](const std::string& w) { warnings_.push_back(w); });
   }
 
   fs::path root_;

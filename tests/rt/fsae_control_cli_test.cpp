@@ -123,9 +123,9 @@ TEST(FsaeControlCli, MissingWatchdogSegmentIsNamedAndRefused) {
 // Without --loop-only it is the whole job: a device that is not there refuses the run by name
 // before any thread starts.
 TEST(FsaeControlCli, WithoutLoopOnlyTheJobRefusesAMissingDeviceByName) {
-  const ProcessRun r = run_control("--set car.app.control_shm_name=/fsae_cli_job_" +
-                                   std::to_string(getpid()) +
-                                   " --set drivers.links.gps_path=/dev/fsae-no-such-gps");
+  const ProcessRun r =
+      run_control("--set car.app.control_shm_name=/fsae_cli_job_" + std::to_string(getpid()) +
+                  " --set drivers.links.gps_path=/dev/fsae-no-such-gps");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("gps: serial /dev/fsae-no-such-gps"), std::string::npos) << r.output;
 }

@@ -11,8 +11,8 @@
 #include <cstdlib>
 
 #include "ipc/shm_segment.hpp"
-#include "rt/clock.hpp"
 #include "msg/safety_segment.hpp"
+#include "rt/clock.hpp"
 
 namespace {
 volatile sig_atomic_t g_frozen = 0;
@@ -38,8 +38,7 @@ int main(int argc, char** argv) {
   sp.sched_priority = 80;
   (void)::sched_setscheduler(0, SCHED_FIFO, &sp);
   try {
-    auto shm =
-        fsae::ipc::ShmObject<fsae::msg::SafetyShm>::attach(argv[1], std::chrono::seconds(5));
+    auto shm = fsae::ipc::ShmObject<fsae::msg::SafetyShm>::attach(argv[1], std::chrono::seconds(5));
     fsae::msg::ControlHeartbeat hb{};
     hb.version = fsae::msg::ControlHeartbeat::kVersion;
     hb.pid = ::getpid();

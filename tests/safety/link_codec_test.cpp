@@ -17,8 +17,8 @@ Datagram sample() {
   d.peer_session = 0x2122232425262728ULL;
   d.echo_sequence = 0x3132333435363738ULL;
   d.echo_send_time_ns = 0x4142434445464748LL;
-  d.status = StatusBody{1, 2, 3, 1, 0x51525354, 999, 0x61626364, 0x7172737475767778ULL,
-                        true, false, true};
+  d.status =
+      StatusBody{1, 2, 3, 1, 0x51525354, 999, 0x61626364, 0x7172737475767778ULL, true, false, true};
   return d;
 }
 

@@ -29,7 +29,8 @@ TEST(SafetyProcess, BasestationStopButtonTripsTheWatchdogAndAppliesTheBrake) {
   (void)r.base_hw.drive(0, false);  // the big red button on the base-station PC
   ASSERT_TRUE(wait_until([&] { return r.brake(); }));
   const double reaction_ms = ms_since(t0);
-  std::printf("base-station GPIO STOP -> brake applied (release line dropped): %.2f ms\n", reaction_ms);
+  std::printf("base-station GPIO STOP -> brake applied (release line dropped): %.2f ms\n",
+              reaction_ms);
   EXPECT_LT(reaction_ms, 1000.0);
   EXPECT_FALSE(r.car.active(Lines::relay));
   const msg::WatchdogStatus s = r.status();

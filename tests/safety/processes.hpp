@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "ipc/shm_segment.hpp"
-#include "rt/clock.hpp"
 #include "msg/safety_records.hpp"
 #include "msg/safety_segment.hpp"
+#include "rt/clock.hpp"
 #include "safety/link/udp_socket.hpp"
 
 namespace fsae::safety::test {

@@ -16,8 +16,8 @@ inline std::string unique_name(const char* what) {
 
 // Offsets of the default [drivers.gpio] lines (drivers/gpio/gpio_params.cpp).
 struct Lines {
-  static constexpr std::size_t relay = 0, brake_release = 1, alarm = 2, alive = 7, estop = 8, arm = 9,
-                               throttle = 10, power_sense = 12, brake_sense = 13;
+  static constexpr std::size_t relay = 0, brake_release = 1, alarm = 2, alive = 7, estop = 8,
+                               arm = 9, throttle = 10, power_sense = 12, brake_sense = 13;
 };
 
 }  // namespace fsae::safety::test

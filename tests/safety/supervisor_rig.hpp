@@ -24,17 +24,17 @@ inline constexpr std::int64_t kAlarm = 1500 * kMs;
 inline constexpr std::int64_t kReadbackDebounce = 80 * kMs;
 
 inline SupervisorConfig rig_config() {
-  return SupervisorConfig{kDebounce,      kHold,       kRelaySettle, kConfirm,        kSettle,
-                          kReleaseSettle, kReadyDelay, kBaseTimeout, kControlTimeout, kAlarm,
-                          kReadbackDebounce};
+  return SupervisorConfig{kDebounce,       kHold,          kRelaySettle,     kConfirm,
+                          kSettle,         kReleaseSettle, kReadyDelay,      kBaseTimeout,
+                          kControlTimeout, kAlarm,         kReadbackDebounce};
 }
 
 struct Rig {
   Supervisor sup{rig_config()};
   SupervisorInputs in;
   SupervisorOutputs out;
-  bool auto_heartbeat = true;  // base heartbeat arrives at every tick
-  bool auto_counter = true;    // control counter advances at every tick
+  bool auto_heartbeat = true;   // base heartbeat arrives at every tick
+  bool auto_counter = true;     // control counter advances at every tick
   bool ideal_hardware = false;  // read-back wired and equal to the last step's command
 
   Rig() {

@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "safety/link/key_file.hpp"
-#include "safety/watchdog/process_probe.hpp"
 #include "safety/link/udp_socket.hpp"
+#include "safety/watchdog/process_probe.hpp"
 
 namespace fsae::safety {
 namespace {

@@ -37,7 +37,7 @@ TEST(SafetyWatchdogReadback, PowerCutUnderADrivingCarTripsAfterTheDebounce) {
   ASSERT_EQ(r.state(), State::driving);
   r.mirror_hardware = false;
   (void)r.hw.drive(Lines::power_sense, false);  // the external watchdog cut drive power
-  r.cycle(5 * kMs);                              // the first cycle that reads it
+  r.cycle(5 * kMs);                             // the first cycle that reads it
   const std::int64_t first = r.now;
   while (r.now + 5 * kMs - first < kDebounceNs) r.cycle(5 * kMs);
   EXPECT_EQ(r.state(), State::driving);  // 95 ms: just under

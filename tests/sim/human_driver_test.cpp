@@ -120,9 +120,10 @@ TEST(HumanDriver, DrivesAWholeLapAtFiveMetresASecondInsideTheTrack) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double mean_mps = sum_speed / std::max(samples, 1);
-  std::printf("human driver, paper-loop at 5 m/s: lap %.1f m in %.1f s, mean %.2f m/s, true max "
-              "|offset| %.2f m (half width %.1f m); 60 s simulated in %.2f s of wall time\n",
-              distance_m, lap_s, mean_mps, max_offset_m, half_width_m, wall_s);
+  std::printf(
+      "human driver, paper-loop at 5 m/s: lap %.1f m in %.1f s, mean %.2f m/s, true max "
+      "|offset| %.2f m (half width %.1f m); 60 s simulated in %.2f s of wall time\n",
+      distance_m, lap_s, mean_mps, max_offset_m, half_width_m, wall_s);
   EXPECT_GE(distance_m, track.length_m());  // a whole lap within the minute
   EXPECT_LT(max_offset_m, half_width_m);
   EXPECT_NEAR(mean_mps, 5.0, 0.5);

@@ -1,9 +1,9 @@
 // sim::SafetyHardware at its boundaries: the external watchdog's timeout (written again here:
 // 100 ms, the [sim.safety] default), before the first toggle, a trip and its acknowledgement,
 // and the fail-safe brake (applied unless released by a live supervisor and a fresh watchdog).
-#include <gtest/gtest.h>
-
 #include "sim/world/safety_hardware.hpp"
+
+#include <gtest/gtest.h>
 
 namespace fsae::sim {
 namespace {

@@ -67,14 +67,12 @@ TEST(SimRefusal, SecondSimOnTheSameRunDirectoryIsRefusedWithThePid) {
   const std::uintmax_t before = t.truth_bytes();
   const auto [code, out] = t.second(t.dir_a, t.gpio_b);
   EXPECT_EQ(code, 1) << out;
-  EXPECT_NE(out.find("is in use by fsae-sim pid " + std::to_string(t.first.pid)),
-            std::string::npos)
+  EXPECT_NE(out.find("is in use by fsae-sim pid " + std::to_string(t.first.pid)), std::string::npos)
       << out;
   // The first is untouched: its files are there and its truth keeps growing from where it was.
   EXPECT_TRUE(fs::exists(t.dir_a / "devices.json"));
   EXPECT_TRUE(wait_until([&] { return t.truth_bytes() > before; }, 3s));
-  EXPECT_EQ(TwoSims::text((t.dir_a / "fsae-sim.pid").string()),
-            std::to_string(t.first.pid) + "\n");
+  EXPECT_EQ(TwoSims::text((t.dir_a / "fsae-sim.pid").string()), std::to_string(t.first.pid) + "\n");
   EXPECT_EQ(app::ctl_request_blocking((t.dir_a / "ctl.sock").string(), {"status"}).rfind("{", 0),
             0U);
   // Refused before it made a bank of its own.

@@ -7,13 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "drivers/gpio/gpio_sim.hpp"
+#include "safety/link/key_file.hpp"
 #include "safety/supervisor.hpp"
 #include "sim/app/ctl_socket.hpp"
-#include "safety/link/key_file.hpp"
 #include "tests/safety/fast_arming.hpp"
 #include "tests/safety/processes.hpp"
 #include "tests/safety/sim_lines.hpp"
@@ -45,15 +45,24 @@ struct SimAndWatchdog {
                  "--set", "drivers.gpio.shm_name=" + gpio},
                 log);
     (void)wait_until([&] { return fs::exists(dir / "devices.json"); }, 10s);
-    std::vector<std::string> args = {FSAE_WATCHDOG_BINARY,
-                                     "--set", "watchdog.key_file=" + key,
-                                     "--set", "watchdog.port=" + std::to_string(safety::test::free_udp_port()),
-                                     "--set", "watchdog.bind_address=127.0.0.1",
-                                     "--set", "watchdog.shm_name=" + shm_name,
-                                     "--set", "watchdog.fifo_priority=0",
-                                     "--set", "watchdog.lock_memory=false",
-                                     "--set", "watchdog.default_mode=human_on_board",
-                                     "--set", "drivers.gpio.shm_name=" + gpio};
+    std::vector<std::string> args = {
+        FSAE_WATCHDOG_BINARY,
+        "--set",
+        "watchdog.key_file=" + key,
+        "--set",
+        "watchdog.port=" + std::to_string(safety::test::free_udp_port()),
+        "--set",
+        "watchdog.bind_address=127.0.0.1",
+        "--set",
+        "watchdog.shm_name=" + shm_name,
+        "--set",
+        "watchdog.fifo_priority=0",
+        "--set",
+        "watchdog.lock_memory=false",
+        "--set",
+        "watchdog.default_mode=human_on_board",
+        "--set",
+        "drivers.gpio.shm_name=" + gpio};
     for (const std::string& a : safety::test::fast_arming_args()) args.push_back(a);
     watchdog = spawn(args, log);
     shm.emplace(ipc::ShmObject<msg::SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
@@ -111,7 +120,7 @@ TEST(SimSafetyProcess, ExternalWatchdogCutsPowerAndTheSupervisorTripsOnTheReadBa
   ASSERT_TRUE(wait_until([&] { return r.sim_status()["watchdog_tripped"] == true; }, 2s));
   const auto s = r.sim_status();
   EXPECT_EQ(s["drive_power"], false);
-  EXPECT_EQ(s["brake_applied"], true);  // fail-safe: no live supervisor, no release
+  EXPECT_EQ(s["brake_applied"], true);         // fail-safe: no live supervisor, no release
   EXPECT_EQ(r.state(), safety::State::ready);  // what it published before it stopped
   r.watchdog.signal(SIGCONT);
   ASSERT_TRUE(wait_until([&] { return r.state() == safety::State::emergency; }, 3s))

@@ -27,8 +27,8 @@
 
 #include "car/adapt/sightings.hpp"
 #include "car/cycle/control_cycle.hpp"
-#include "control/control_step.hpp"
 #include "config/cli.hpp"
+#include "control/control_step.hpp"
 #include "control/map/geo.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "tests/bench/drive/path_distance.hpp"
@@ -89,8 +89,8 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
       sc.send(sc.set_mode(msg::CarMode::record));
       asked = true;
     }
-    if (done || v.car_mode != static_cast<std::uint8_t>(msg::CarMode::record) ||
-        v.estimate_stale || v.waypoints == 0) {
+    if (done || v.car_mode != static_cast<std::uint8_t>(msg::CarMode::record) || v.estimate_stale ||
+        v.waypoints == 0) {
       return;
     }
     if (!started) {  // the cycle started the recording here
@@ -181,8 +181,8 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) 
     const cm::EnuPoint truth = frames.to_map(v.x_m, v.y_m);
     for (std::size_t i = 0; i < recorded.waypoint_count; ++i) {
       const cm::EnuPoint w = recorded.waypoints[i].pos;
-      closest_fused[i] = std::min(closest_fused[i],
-                                  std::hypot(st.east_m - w.east_m, st.north_m - w.north_m));
+      closest_fused[i] =
+          std::min(closest_fused[i], std::hypot(st.east_m - w.east_m, st.north_m - w.north_m));
       closest_true[i] =
           std::min(closest_true[i], std::hypot(truth.east_m - w.east_m, truth.north_m - w.north_m));
     }

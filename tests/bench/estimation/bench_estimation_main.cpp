@@ -37,9 +37,9 @@
 namespace fsae::bench {
 namespace {
 
+using car::test::SimCycle;
 using estimation::kDegToRad;
 using estimation::kRadToDeg;
-using car::test::SimCycle;
 
 double compass_from_yaw(double yaw_enu) {
   return estimation::wrap_two_pi(estimation::kPi / 2 - yaw_enu);

@@ -68,8 +68,9 @@ TEST_F(CaptureFormat, SetUpComesBackWithTheRecords) {
   EXPECT_EQ(h.version, 2U);
   EXPECT_EQ(h.records, 0U);
   std::string got;
-  const CaptureSummary s = read_capture(
-      path_, [&](std::int64_t, std::span<const std::uint8_t> b) { got.assign(b.begin(), b.end()); });
+  const CaptureSummary s = read_capture(path_, [&](std::int64_t, std::span<const std::uint8_t> b) {
+    got.assign(b.begin(), b.end());
+  });
   EXPECT_EQ(s.setup_toml, setup);
   EXPECT_EQ(s.records, 1U);
   EXPECT_EQ(got, "xyz");
@@ -78,8 +79,8 @@ TEST_F(CaptureFormat, SetUpComesBackWithTheRecords) {
 TEST_F(CaptureFormat, VersionOneCapturesStillRead) {
   {
     std::ofstream out(path_, std::ios::binary);
-    const unsigned char head[19] = {'F', 'S', 'A', 'E', 'C', 'A', 'P', '1', 19, 0, 0, 0,
-                                    1,   0,   0,   0,   'g', 'p', 's'};
+    const unsigned char head[19] = {'F', 'S', 'A', 'E', 'C', 'A', 'P', '1', 19, 0,
+                                    0,   0,   1,   0,   0,   0,   'g', 'p', 's'};
     out.write(reinterpret_cast<const char*>(head), 19);
     const unsigned char rec[14] = {7, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 'h', 'i'};
     out.write(reinterpret_cast<const char*>(rec), 14);

@@ -204,9 +204,9 @@ Row control_fault(Bench& b, int n, const char* name, int sig, TripReason reason)
 // process may look late, a real timer does not) with power cut; limit: the 100 ms timeout +
 // 10 ms (the alive toggle's 5 ms period and this process noticing the last edge).
 Row watchdog_death(Bench& b, int n, int sig) {
-  Row r = make_row(sig == SIGKILL ? "SIGKILL of the watchdog, Driving"
-                                  : "SIGSTOP of the watchdog, Driving",
-                   "hardware watchdog cuts drive power and applies the brake", 110.0);
+  Row r = make_row(
+      sig == SIGKILL ? "SIGKILL of the watchdog, Driving" : "SIGSTOP of the watchdog, Driving",
+      "hardware watchdog cuts drive power and applies the brake", 110.0);
   double max_seen_ms = 0;
   for (int i = 0; i < n; ++i) {
     if (!set_up(b, r, [&] { return b.to_driving(); })) {
