@@ -179,4 +179,10 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
   return out;
 }
 
+void acknowledge_emergency(ControlState& s) noexcept {
+  if (s.mode != ControlMode::emergency) return;
+  s.mode = ControlMode::holding;
+  s.latched_reasons = 0;
+}
+
 }  // namespace fsae::control

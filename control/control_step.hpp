@@ -95,4 +95,10 @@ struct ControlState {
 [[nodiscard]] ControlOutput control_step(const ControlConfig& c, const PreparedMap& m,
                                          ControlState& s, const ControlInput& in);
 
+// The operator has seen the emergency (set idle or stopped): it clears as the falling edge of
+// engage would, back to holding. An emergency raised while the car already stood disengaged
+// (holding, a sensor gone stale) has no falling edge to come and would stay latched for ever.
+// A cause that persists latches it again at the next step.
+void acknowledge_emergency(ControlState& s) noexcept;
+
 }  // namespace fsae::control

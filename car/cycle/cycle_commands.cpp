@@ -123,6 +123,7 @@ void ControlCycle::Impl::set_mode(std::int64_t now_ns, const msg::OperatorComman
     if (mode == CarMode::record) (void)end_recording(out);
     mode = want;
     cycle_reasons = 0;  // the operator has seen the stop
+    control::acknowledge_emergency(control_state);
     have_manual = false;
     std::snprintf(text, sizeof text, "%s", msg::to_string(want));
     return reply(now_ns, c.seq, Refusal::accepted, text, out);

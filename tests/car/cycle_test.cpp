@@ -283,6 +283,43 @@ TEST(ControlCycle, ACarOnALapMapsClosingChordsIsOnItsRoute) {
   EXPECT_LT(worst_m, 1.0) << "the chords' sagitta is 0.19 m";
 }
 
+// After a run the car holds, disengaged; a sensor falling silent then raises control's
+// emergency with no falling edge of engage to clear it (the mission saw codes 6 and 518 that
+// `ctl mode idle` never cleared). Idle is the operator's acknowledgement.
+TEST(ControlCycle, IdleClearsAnEmergencyRaisedWhileTheCarHeld) {
+  ScriptedCar car;
+  car.north_m = -5;
+  ASSERT_TRUE(car.settle());
+  (void)car.step({car.command(OperatorCommandKind::load_map)});
+  ASSERT_EQ(car.cycle.offer_map_blocking(ScriptedCar::straight_map(), 1), "");
+  (void)car.step();
+  only_reply(car.step({car.set_mode(CarMode::autonomous)}), Refusal::accepted);
+  for (int i = 0; i < 20; ++i) (void)car.step();
+  ASSERT_EQ(car.out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::following));
+  only_reply(car.step({car.set_mode(CarMode::stopped)}), Refusal::accepted);
+  for (int i = 0; i < 300 && car.out.state.control_mode !=
+                                 static_cast<std::uint8_t>(control::ControlMode::holding);
+       ++i) {
+    (void)car.step();
+  }
+  ASSERT_EQ(car.out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::holding));
+  car.imu_sends = false;  // held, disengaged: the IMU falls silent
+  for (int i = 0; i < 100; ++i) (void)car.step();
+  ASSERT_EQ(car.out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::emergency));
+  ASSERT_NE(car.out.emergency_code, 0U);
+  car.imu_sends = true;
+  for (int i = 0; i < 100; ++i) (void)car.step();
+  EXPECT_NE(car.out.emergency_code, 0U) << "latched while nobody acknowledged it";
+  only_reply(car.step({car.set_mode(CarMode::idle)}), Refusal::accepted);
+  (void)car.step();
+  EXPECT_EQ(car.out.emergency_code, 0U);
+  EXPECT_EQ(car.out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::holding));
+  only_reply(car.step({car.set_mode(CarMode::autonomous)}), Refusal::accepted);
+  (void)car.step();
+  EXPECT_EQ(car.out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::following))
+      << "the car can be driven again";
+}
+
 TEST(ControlCycle, TwoCyclesFedTheSameInputsGiveBitIdenticalOutputs) {
   ScriptedCar a, b;
   for (ScriptedCar* car : {&a, &b}) {
