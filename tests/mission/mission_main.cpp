@@ -107,11 +107,20 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);  // a base station that died must not kill us at the next key
   try {
     const sim::Scenario scenario = sim::load_scenario(scenario_file);
-    const RunSettings s = make_run_settings(run_root, scenario_file);
+    RunSettings s = make_run_settings(run_root, scenario_file);
+    if (o.functional) {
+      // A loaded shared VM has woken fsae-control's SCHED_FIFO loop 41 ms late (its cycle log,
+      // in CI), past the watchdog's 30 ms control timeout: a trip that tells about the machine,
+      // not the car. The functional run judges what the car does, so it allows 100 ms; the
+      // timeout itself is proven by scripts/fault-inject and judged by the full mission.
+      s.watchdog_sets.push_back("safety.control_timeout_s=0.1");
+    }
     Report report;
     report.run_dir = s.run_dir.string();
     report.quick = o.quick;
     report.functional = o.functional;
+    for (const std::string& set : s.watchdog_sets)
+      std::printf("mission: fsae-watchdog --set %s\n", set.c_str());
     std::printf("mission: run %s, scenario %s (%.0f m lap), %d autonomous laps%s\n",
                 s.run_dir.c_str(), scenario.name.c_str(), scenario.track.length_m(), o.laps,
                 o.quick ? ", quick" : "");

@@ -52,6 +52,7 @@ std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& 
                                   "drivers.gpio.shm_name=" + s.gpio_shm};
   const std::vector<std::string> fast = safety::test::fast_arming_args();
   cmd.insert(cmd.end(), fast.begin(), fast.end());
+  for (const std::string& set : s.watchdog_sets) cmd.insert(cmd.end(), {"--set", set});
   return cmd;
 }
 
