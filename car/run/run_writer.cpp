@@ -97,7 +97,8 @@ void RunWriter::start() {
 void RunWriter::stop_blocking() {
   stop_.store(true);
   if (thread_.joinable()) thread_.join();
-  drain_once();  // and flushes
+  drain_once();  // and flushes; twice, for the cycles pushed while the first one drained
+  drain_once();
   totals_.seconds = static_cast<double>(now_ns() - started_ns_) * 1e-9;
 }
 
@@ -118,6 +119,11 @@ bool RunWriter::budget(std::uint64_t bytes) {
 }
 
 void RunWriter::drain_once() {
+  // The cycles to write this time are those already pushed now: each consumed only bytes its
+  // reader had teed before, so their captures are in the rings drained next. A cycle pushed
+  // during this drain waits for the next one, or a kill between the files' flushes could leave
+  // a cycle on disk whose input is not (fsae-replay: its last cycle differed).
+  const std::size_t cycles_ready = rings_.cycles.size_approx();
   // Captures: chunks reassembled into whole records (a record is pushed all or none).
   const auto drain = [this](auto& ring, std::size_t d) {
     while (ring.try_pop(chunk_)) {
@@ -146,7 +152,7 @@ void RunWriter::drain_once() {
   };
   for (auto& ring : rings_.device_events) events(ring);
   events(rings_.loop_events);
-  while (rings_.cycles.try_pop(cycle_)) {
+  for (std::size_t k = 0; k < cycles_ready && rings_.cycles.try_pop(cycle_); ++k) {
     if (budget(sizeof(msg::CycleRecord)) &&
         std::fwrite(&cycle_, sizeof(msg::CycleRecord), 1, cycles_) == 1) {
       ++totals_.cycles_written;

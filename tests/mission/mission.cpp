@@ -144,6 +144,19 @@ bool Mission::estimate_ready(std::string& why) {
 
 bool Mission::arm_to_driving(std::string& why) {
   if (!estimate_ready(why)) return false;
+  // A trip while arming (the supervisor's read-back or timeouts, when a loaded shared machine
+  // stalls a process past them) is the safety chain doing its job; the mission notes it and
+  // arms again, twice at most, as an operator would.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (rig_.to_driving()) return true;
+    const auto trip = static_cast<safety::TripReason>(rig_.status().trip_reason);
+    if (rig_.state() != safety::State::emergency || trip == safety::TripReason::control_emergency) {
+      break;
+    }
+    report_.progress_notes.push_back("arming tripped (" + std::string(safety::to_string(trip)) +
+                                     "); armed again");
+    progress(report_.progress_notes.back());
+  }
   if (rig_.to_driving()) return true;
   why = "arming: " + rig_.why();
   const auto latched = safety::cause_bit(safety::TripReason::control_emergency);
@@ -163,6 +176,14 @@ bool Mission::arm_to_driving(std::string& why) {
 
 void Mission::record() {
   record_lap();
+  if (!map_loaded_ && rig_.control_is_whole_job() && rig_.state() == safety::State::emergency) {
+    // Cut short by a trip (noted with its reason): one more try before the stand-in map.
+    report_.progress_notes.push_back("recording cut short: " + why_no_map_ + "; recorded again");
+    progress(report_.progress_notes.back());
+    const std::string step = "record a lap with the simulated driver";
+    std::erase_if(report_.not_run, [&](const std::string& n) { return n.rfind(step, 0) == 0; });
+    record_lap();
+  }
   if (!map_loaded_ && rig_.control_is_whole_job()) load_centre_line_map();
 }
 

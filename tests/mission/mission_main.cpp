@@ -114,6 +114,11 @@ int main(int argc, char** argv) {
       // not the car. The functional run judges what the car does, so it allows 100 ms; the
       // timeout itself is proven by scripts/fault-inject and judged by the full mission.
       s.watchdog_sets.push_back("safety.control_timeout_s=0.1");
+      // Likewise the simulated hardware watchdog (0.1 s) and the read-back debounce (0.1 s),
+      // which a stall of fsae-sim's or fsae-watchdog's loop of that length trips
+      // (hardware_mismatch in Ready, seen with three builds running beside the mission).
+      s.sim_sets.push_back("sim.safety.watchdog_timeout_s=0.3");
+      s.watchdog_sets.push_back("safety.readback_debounce_s=0.3");
     }
     Report report;
     report.run_dir = s.run_dir.string();

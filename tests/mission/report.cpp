@@ -175,6 +175,10 @@ void Report::print_table() const {
                 r.run_dir.c_str(), r.summary_present ? "" : " (killed: no summary)", r.matched,
                 r.cycles, r.run_s, r.speedup, r.mb_per_min);
   }
+  if (!progress_notes.empty()) {
+    std::printf("\nnotes (what happened on the way, each said as it happened):\n");
+    for (const std::string& n : progress_notes) std::printf("  %s\n", n.c_str());
+  }
   std::printf("\n== targets%s\n",
               functional ? " (functional run: timed targets shown, not judged)" : "");
   for (const Check& c : checks()) {
@@ -237,6 +241,7 @@ nlohmann::json Report::to_json() const {
                            {"error", r.error}});
   }
   j["functional"] = functional;
+  j["notes"] = progress_notes;
   j["not_run"] = not_run;
   j["targets"] = nlohmann::json::array();
   for (const Check& c : checks())

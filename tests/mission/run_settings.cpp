@@ -31,9 +31,11 @@ RunSettings make_run_settings(const std::filesystem::path& run_root, const std::
 }
 
 std::vector<std::string> sim_command(const Binaries& b, const RunSettings& s) {
-  return {b.sim,       "--scenario", s.scenario,
-          "--run-dir", s.sim_dir,    "--lidar-port",
-          "0",         "--set",      "drivers.gpio.shm_name=" + s.gpio_shm};
+  std::vector<std::string> cmd = {b.sim,       "--scenario", s.scenario,
+                                  "--run-dir", s.sim_dir,    "--lidar-port",
+                                  "0",         "--set",      "drivers.gpio.shm_name=" + s.gpio_shm};
+  for (const std::string& set : s.sim_sets) cmd.insert(cmd.end(), {"--set", set});
+  return cmd;
 }
 
 std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& s) {

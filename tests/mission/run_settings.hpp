@@ -23,8 +23,8 @@ struct RunSettings {
   int car_id = 7;
   std::string safety_shm, control_shm, gpio_shm;
   std::string scenario;
-  // Extra --set words for fsae-watchdog (the functional CTest's relaxed control timeout).
-  std::vector<std::string> watchdog_sets;
+  // Extra --set words for fsae-watchdog and fsae-sim (the functional CTest's relaxed timeouts).
+  std::vector<std::string> watchdog_sets, sim_sets;
 };
 
 // Creates run_root/mission-<time>-<pid>/ and the key file in it; picks a free UDP port.
