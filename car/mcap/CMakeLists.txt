@@ -1,0 +1,13 @@
+# car/mcap: fsae-mcap, a run directory as an MCAP file (written from the MCAP specification,
+# no MCAP library) with Foxglove's JSON schemas; a strict reader for its checks and tests.
+fsae_library(fsae_mcap_format
+  SOURCES mcap_format.cpp mcap_writer.cpp mcap_reader.cpp)
+
+fsae_library(fsae_mcap
+  SOURCES foxglove_json.cpp run_text.cpp run_export.cpp
+  DEPS fsae::fsae_mcap_format fsae::fsae_car_replay fsae::fsae_car_run fsae::fsae_control
+       nlohmann_json::nlohmann_json)
+
+fsae_executable(fsae-mcap
+  SOURCES fsae_mcap_main.cpp
+  DEPS fsae::fsae_mcap CLI11::CLI11)
