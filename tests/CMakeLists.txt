@@ -36,3 +36,5 @@ add_subdirectory(car)  # only its threaded test under TSan
 add_subdirectory(car_app)
 # The run directory and fsae-replay (a record/replay round trip as processes).
 add_subdirectory(replay)
+# fsae-mcap: a run directory as MCAP, read back by our reader and by npm @mcap/core.
+add_subdirectory(mcap)

@@ -51,7 +51,9 @@ class Parser {
     bool in_summary = false, footer = false;
     std::uint64_t summary_start = 0;
     while (at < bytes_.size() && !footer) {
-      if (bytes_.size() - at < kRecordPrefixBytes) return cut(at, "a record's opcode and length");
+      if (bytes_.size() - at < kRecordPrefixBytes) {
+        return cut(at, op_name(static_cast<Op>(bytes_[at])) + "'s length");
+      }
       Cursor head(all().subspan(at, kRecordPrefixBytes), "record");
       const auto op = static_cast<Op>(head.u8());
       const std::uint64_t len = head.u64();

@@ -1,0 +1,218 @@
+// fsae-mcap on a real run directory (fsae-sim + fsae-control, tests/mcap/run_rig.hpp): the file
+// reads back complete through our strict reader, each topic holding exactly what the run
+// directory holds (every capture record, cycle and event; every GPS fix and lidar scan the
+// drivers' parsers decode from the captures); bad input (no run directory, a truncated
+// cycles.bin, an unwritable OUT) is named, exits 2 and leaves no OUT, no temp file and a
+// previous OUT as it was; a run cut short exports its whole records when allowed. Prints MB/s
+// and the size against the run directory's.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "car/mcap/mcap_reader.hpp"
+#include "car/mcap/run_export.hpp"
+#include "car/replay/replay_streams.hpp"
+#include "car/run/run_files.hpp"
+#include "drivers/capture/capture_format.hpp"
+#include "tests/mcap/run_rig.hpp"
+
+namespace fsae::mcap {
+namespace {
+
+namespace fs = std::filesystem;
+using test::read_all;
+using test::run_command;
+
+class McapProcess : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    work_ = fs::temp_directory_path() / ("fsae-mcap-test-" + std::to_string(::getpid()));
+    run_ = std::make_unique<test::RealRun>(test::make_real_run(work_));
+  }
+  static void TearDownTestSuite() { fs::remove_all(work_); }
+  void SetUp() override { ASSERT_TRUE(run_->error.empty()) << run_->error; }
+
+  struct Exit {
+    int code;
+    std::string out;
+  };
+  static Exit mcap(std::vector<std::string> args) {
+    args.insert(args.begin(), FSAE_MCAP_BINARY);
+    const int code = run_command(args, work_ / "mcap.out");
+    return {code, read_all(work_ / "mcap.out")};
+  }
+  // Nothing but the files named: no OUT, no temp file left beside it.
+  static std::vector<std::string> files_in(const fs::path& dir) {
+    std::vector<std::string> v;
+    for (const auto& e : fs::directory_iterator(dir)) v.push_back(e.path().filename().string());
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+  static fs::path work_;
+  static std::unique_ptr<test::RealRun> run_;
+};
+fs::path McapProcess::work_;
+std::unique_ptr<test::RealRun> McapProcess::run_;
+
+TEST_F(McapProcess, EveryRecordOfARealRunIsInTheFileOnItsTopic) {
+  const fs::path out = work_ / "out.mcap";
+  const Exit e = mcap({run_->run_dir.string(), out.string(), "--json"});
+  ASSERT_EQ(e.code, 0) << e.out;
+  const nlohmann::json j = nlohmann::json::parse(e.out);
+  const ReadResult r = read_mcap(out);
+  ASSERT_TRUE(r.complete) << r.cut_short;
+  EXPECT_EQ(r.messages, j["messages"].get<std::uint64_t>());
+  EXPECT_EQ(r.chunks, j["chunks"].get<std::uint64_t>());
+  EXPECT_GT(r.chunks, 3U) << "1 MiB chunks of a ~10 s run";
+  std::map<std::string, std::uint64_t> by_topic;
+  for (const auto& [id, ch] : r.channels) {
+    const auto n = r.channel_messages.find(id);
+    by_topic[ch.topic] = n == r.channel_messages.end() ? 0 : n->second;
+  }
+  for (const auto& [topic, n] : j["topics"].items()) EXPECT_EQ(by_topic[topic], n) << topic;
+
+  // Counted here from the run directory, independently of the exporter.
+  const fs::path dir = run_->run_dir;
+  for (const char* d : {"gps", "imu", "lidar", "lowlevel"}) {
+    const drivers::CaptureSummary s = drivers::read_capture(
+        dir / "captures" / (std::string(d) + ".cap"), [](std::int64_t, auto) {});
+    EXPECT_EQ(by_topic[std::string("/raw/") + d], s.records) << d;
+    EXPECT_GT(s.records, 10U) << d;
+  }
+  const car::CycleLog cycles = car::read_cycle_log(dir / "cycles.bin");
+  const car::EventLog events = car::read_event_log(dir / "events.bin");
+  EXPECT_EQ(by_topic["/cycle"], cycles.cycles.size());
+  EXPECT_EQ(by_topic["/estimate/pose"], cycles.cycles.size());
+  EXPECT_GT(by_topic["/estimate/fix"], cycles.cycles.size() / 2) << "from the first fix on";
+  EXPECT_LE(by_topic["/estimate/fix"], cycles.cycles.size());
+  EXPECT_EQ(by_topic["/events"], events.events.size());
+  EXPECT_GE(by_topic["/map"], 1U) << "the map loaded is offered";
+  std::unique_ptr<car::ReplayStreams> s = car::open_replay_streams(dir);
+  std::uint64_t fixes = 0, scans = 0;
+  while (s->gps->pump()) {
+  }
+  for (const auto& epoch : s->to.gps.items) fixes += epoch.has_position ? 1 : 0;
+  while (s->lidar->pump()) {
+    scans += s->to.scans.items.size();
+    s->to.scans.items.clear();
+  }
+  EXPECT_EQ(by_topic["/gps/fix"], fixes);
+  EXPECT_GT(fixes, 20U);
+  EXPECT_EQ(by_topic["/lidar/points"], scans);
+  EXPECT_GT(scans, 20U);
+  EXPECT_EQ(j["datum_known"], true);
+  EXPECT_EQ(r.metadata.at("run").at("config.toml"), read_all(dir / "config.toml"));
+
+  std::printf("fsae-mcap: %.2f MB written at %.1f MB/s, %.2fx the run directory's %.2f MB "
+              "(%llu messages, %llu chunks)\n",
+              j["bytes"].get<double>() * 1e-6, j["mb_per_s"].get<double>(),
+              j["size_ratio"].get<double>(), j["run_dir_bytes"].get<double>() * 1e-6,
+              static_cast<unsigned long long>(r.messages),
+              static_cast<unsigned long long>(r.chunks));
+  // The check subcommand reads it too.
+  const Exit c = mcap({"check", out.string()});
+  EXPECT_EQ(c.code, 0) << c.out;
+}
+
+TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
+  const fs::path out_dir = work_ / "bad-out";
+  fs::create_directories(out_dir);
+  const fs::path out = out_dir / "out.mcap";
+
+  Exit e = mcap({(work_ / "no-such-run").string(), out.string()});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("no-such-run: no such directory"), std::string::npos) << e.out;
+  e = mcap({work_.string(), out.string()});  // a directory, not a run
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("no config.toml (not an fsae-control run directory)"), std::string::npos)
+      << e.out;
+  EXPECT_EQ(files_in(out_dir), std::vector<std::string>{});
+
+  // cycles.bin cut inside its last record, as a power loss leaves it; a previous OUT stays.
+  const fs::path cut = work_ / "cut-run";
+  fs::remove_all(cut);
+  fs::copy(run_->run_dir, cut, fs::copy_options::recursive);
+  const std::uintmax_t whole = fs::file_size(cut / "cycles.bin");
+  fs::resize_file(cut / "cycles.bin", whole - 100);
+  std::ofstream(out) << "previous";
+  e = mcap({cut.string(), out.string()});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("cycles.bin: ends inside a record (252 bytes of a part record)"),
+            std::string::npos)
+      << e.out;
+  EXPECT_NE(e.out.find("tools.mcap.allow_partial=true"), std::string::npos) << e.out;
+  EXPECT_EQ(files_in(out_dir), std::vector<std::string>{"out.mcap"}) << "no temp file left";
+  EXPECT_EQ(read_all(out), "previous");
+  // Allowed, its whole records are exported and the file is complete.
+  e = mcap({cut.string(), out.string(), "--set", "tools.mcap.allow_partial=true", "--json"});
+  ASSERT_EQ(e.code, 0) << e.out;
+  const nlohmann::json j = nlohmann::json::parse(e.out);
+  EXPECT_EQ(j["cycles"].get<std::uint64_t>(), (whole - 100 - 16) / 352);
+  EXPECT_EQ(j["cut_short"].size(), 1U);
+  EXPECT_TRUE(read_mcap(out).complete);
+
+  // An OUT that cannot be written: its directory is a file.
+  e = mcap({run_->run_dir.string(), (out / "x.mcap").string()});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("out.mcap/x.mcap."), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("cannot create"), std::string::npos) << e.out;
+  // A capture gone: named.
+  fs::remove(cut / "captures" / "imu.cap");
+  e = mcap({cut.string(), (out_dir / "other.mcap").string(), "--set",
+            "tools.mcap.allow_partial=true"});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("imu.cap: missing"), std::string::npos) << e.out;
+  EXPECT_EQ(files_in(out_dir), std::vector<std::string>{"out.mcap"});
+  // A chunk size out of its declared range: named with the range.
+  e = mcap({run_->run_dir.string(), (out_dir / "other.mcap").string(), "--set",
+            "tools.mcap.chunk_kib=0"});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("chunk_kib"), std::string::npos) << e.out;
+}
+
+// What a writer killed mid-run leaves: the temp file as it stood after each chunk's flush (a
+// copy taken then), and cut again inside the next chunk; each reads as its complete chunks.
+TEST_F(McapProcess, AKilledExportLeavesATempFileReadableUpToItsLastChunk) {
+  const fs::path out = work_ / "killed.mcap";
+  ExportParams p{};
+  p.chunk_kib = 64;  // several chunks even from a short run
+  p.allow_partial = false;
+  std::vector<ChunkInfo> chunks;
+  std::vector<fs::path> snapshots;
+  fs::path temp;
+  const ExportResult r = export_run(run_->run_dir, out, p, [&](const ChunkInfo& c) {
+    chunks.push_back(c);
+    temp = out.parent_path() / (out.filename().string() + "." + std::to_string(::getpid()) +
+                                ".tmp");
+    if (chunks.size() <= 3) {
+      snapshots.push_back(work_ / ("killed-" + std::to_string(chunks.size())));
+      fs::copy_file(temp, snapshots.back(), fs::copy_options::overwrite_existing);
+    }
+  });
+  ASSERT_GT(chunks.size(), 4U);
+  EXPECT_FALSE(fs::exists(temp)) << "renamed over OUT";
+  std::uint64_t whole = 0;
+  for (std::size_t k = 0; k < snapshots.size(); ++k) {
+    whole += chunks[k].messages;
+    const ReadResult s = read_mcap(snapshots[k]);
+    EXPECT_FALSE(s.complete);
+    EXPECT_EQ(s.chunks, k + 1);
+    EXPECT_EQ(s.messages, whole);
+    // Killed inside the next chunk's write: the same messages.
+    const fs::path cut = work_ / "killed-cut";
+    fs::copy_file(out, cut, fs::copy_options::overwrite_existing);
+    fs::resize_file(cut, chunks[k + 1].start_offset + chunks[k + 1].length / 2);
+    const ReadResult c = read_mcap(cut);
+    EXPECT_EQ(c.messages, whole) << c.cut_short;
+  }
+  EXPECT_EQ(read_mcap(out).messages, r.totals.messages);
+}
+
+}  // namespace
+}  // namespace fsae::mcap
