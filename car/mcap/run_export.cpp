@@ -92,8 +92,10 @@ class Exporter {
       : dir_(run_dir), w_(w), p_(p), r_(r) {}
 
   void run() {
-    cycles_ = car::read_cycle_log(dir_ / "cycles.bin");
-    events_ = car::read_event_log(dir_ / "events.bin");
+    // A killed fsae-control can leave a log without even its header (nothing flushed yet):
+    // allowed, that log is empty.
+    if (!headless(dir_ / "cycles.bin")) cycles_ = car::read_cycle_log(dir_ / "cycles.bin");
+    if (!headless(dir_ / "events.bin")) events_ = car::read_event_log(dir_ / "events.bin");
     if (cycles_.partial_bytes > 0) {
       refuse_partial(dir_ / "cycles.bin", part_bytes(cycles_.partial_bytes), p_, r_);
     }
@@ -120,6 +122,13 @@ class Exporter {
   }
 
  private:
+  [[nodiscard]] bool headless(const fs::path& log) {
+    std::error_code ec;
+    const std::uintmax_t n = fs::file_size(log, ec);
+    if (ec || n >= sizeof(msg::RunFileHeader) || !p_.allow_partial) return false;  // the reader names it
+    r_.cut_short.push_back(log.string());
+    return true;
+  }
   [[nodiscard]] fs::path capture(std::size_t d) const {
     return dir_ / "captures" / (std::string(car::kDeviceFileNames[d]) + ".cap");
   }

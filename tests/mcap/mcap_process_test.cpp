@@ -157,6 +157,19 @@ TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
   EXPECT_EQ(j["cut_short"].size(), 1U);
   EXPECT_TRUE(read_mcap(out).complete);
 
+  // events.bin without even its header (a killed fsae-control had flushed nothing): named;
+  // allowed, the log is empty and the rest exported.
+  fs::resize_file(cut / "events.bin", 0);
+  e = mcap({cut.string(), (out_dir / "other.mcap").string()});
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("events.bin: 0 bytes, shorter than its 16-byte header"), std::string::npos)
+      << e.out;
+  e = mcap({cut.string(), (out_dir / "other.mcap").string(), "--set",
+            "tools.mcap.allow_partial=true", "--json"});
+  ASSERT_EQ(e.code, 0) << e.out;
+  EXPECT_EQ(nlohmann::json::parse(e.out)["events"], 0);
+  fs::remove(out_dir / "other.mcap");
+
   // An OUT that cannot be written: its directory is a file.
   e = mcap({run_->run_dir.string(), (out / "x.mcap").string()});
   EXPECT_EQ(e.code, 2);
