@@ -37,10 +37,12 @@ ojson pose_schema() {
                   object("foxglove.Quaternion",
                          {{"x", number()}, {"y", number()}, {"z", number()}, {"w", number()}})}});
 }
+ojson yaw_quaternion(double yaw_rad) {
+  return {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(yaw_rad / 2)}, {"w", std::cos(yaw_rad / 2)}};
+}
 ojson pose_value(double x_m, double y_m, double yaw_rad) {
   return {{"position", {{"x", x_m}, {"y", y_m}, {"z", 0.0}}},
-          {"orientation",
-           {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(yaw_rad / 2)}, {"w", std::cos(yaw_rad / 2)}}}};
+          {"orientation", yaw_quaternion(yaw_rad)}};
 }
 
 // foxglove.NumericType (PackedElementField.type).
@@ -64,6 +66,8 @@ const char* schema_name(Schema s) noexcept {
       return "foxglove.PointCloud";
     case Schema::log:
       return "foxglove.Log";
+    case Schema::frame_transform:
+      return "foxglove.FrameTransform";
     case Schema::cycle:
       break;
   }
@@ -113,6 +117,14 @@ std::string schema_text(Schema s) {
                                   {"file", string_t()},
                                   {"line", integer()}});
       break;
+    case Schema::frame_transform:
+      j = object("foxglove.FrameTransform",
+                 {{"timestamp", time_schema()},
+                  {"parent_frame_id", string_t()},
+                  {"child_frame_id", string_t()},
+                  {"translation", pose_schema()["properties"]["position"]},
+                  {"rotation", pose_schema()["properties"]["orientation"]}});
+      break;
     case Schema::cycle:
       j = object("fsae.Cycle", {{"timestamp", time_schema()},
                                 {"cycle", integer()},
@@ -152,6 +164,16 @@ std::string pose_json(std::int64_t t_ns, const char* frame_id, double x_m, doubl
   return ojson{{"timestamp", time_of(t_ns)},
                {"frame_id", frame_id},
                {"pose", pose_value(x_m, y_m, yaw_enu_rad)}}
+      .dump();
+}
+
+std::string frame_transform_json(std::int64_t t_ns, const char* parent, const char* child,
+                                 double x_m, double y_m, double z_m, double yaw_rad) {
+  return ojson{{"timestamp", time_of(t_ns)},
+               {"parent_frame_id", parent},
+               {"child_frame_id", child},
+               {"translation", {{"x", x_m}, {"y", y_m}, {"z", z_m}}},
+               {"rotation", yaw_quaternion(yaw_rad)}}
       .dump();
 }
 

@@ -21,8 +21,9 @@ enum class Schema : std::uint8_t {
   point_cloud,   // foxglove.PointCloud
   log,           // foxglove.Log
   cycle,         // fsae.Cycle: one control cycle's figures, for plots
+  frame_transform,  // foxglove.FrameTransform
 };
-inline constexpr std::size_t kSchemaCount = 6;
+inline constexpr std::size_t kSchemaCount = 7;
 
 [[nodiscard]] const char* schema_name(Schema s) noexcept;
 [[nodiscard]] std::string schema_text(Schema s);  // a JSON Schema document
@@ -41,6 +42,10 @@ struct Fix {
 // yaw_enu_rad: about up, from east, counter-clockwise.
 [[nodiscard]] std::string pose_json(std::int64_t t_ns, const char* frame_id, double x_m,
                                     double y_m, double yaw_enu_rad);
+// child in parent: translated, then turned by yaw about up.
+[[nodiscard]] std::string frame_transform_json(std::int64_t t_ns, const char* parent,
+                                               const char* child, double x_m, double y_m,
+                                               double z_m, double yaw_rad);
 [[nodiscard]] std::string geojson_json(const std::string& geojson);
 [[nodiscard]] std::string log_json(std::int64_t t_ns, LogLevel level, const std::string& name,
                                    const std::string& message);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "car/app/control_job.hpp"
 #include "car/mcap/foxglove_json.hpp"
 #include "car/mcap/run_text.hpp"
 #include "car/replay/replay_streams.hpp"
@@ -33,14 +34,16 @@ enum Topic : std::size_t {
   map_topic,
   lidar_points,
   events_topic,
+  tf_topic,
   raw0,  // then one per msg::Device, in its order
   kTopicCount = raw0 + msg::kDeviceCount,
 };
-constexpr const char* kTopics[raw0] = {"/gps/fix",    "/estimate/fix", "/estimate/pose", "/cycle",
-                                       "/map",        "/lidar/points", "/events"};
-constexpr Schema kTopicSchema[raw0] = {Schema::location_fix, Schema::location_fix,
-                                       Schema::pose_in_frame, Schema::cycle, Schema::geojson,
-                                       Schema::point_cloud,  Schema::log};
+constexpr const char* kTopics[raw0] = {"/gps/fix", "/estimate/fix", "/estimate/pose",
+                                       "/cycle",   "/map",          "/lidar/points",
+                                       "/events",  "/tf"};
+constexpr Schema kTopicSchema[raw0] = {
+    Schema::location_fix, Schema::location_fix, Schema::pose_in_frame, Schema::cycle,
+    Schema::geojson,      Schema::point_cloud,  Schema::log,           Schema::frame_transform};
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -58,6 +61,18 @@ std::uint64_t dir_bytes(const fs::path& dir) {
 }
 
 // A log or capture that ends inside a record (power lost, a killed writer).
+// The run's [vehicle] from its config.toml, loaded with every section fsae-control binds (as
+// fsae-replay does), so a config of another build is named, not half read.
+config::VehicleGeometry run_vehicle(const fs::path& dir) {
+  config::Loader loader;
+  rt::LoopParams loop{};
+  car::LoopOnlyParams loop_only{};
+  car::JobSettings job{};
+  car::bind_control_sections(loader, loop, loop_only, job, true);
+  loader.load_file(dir / "config.toml");
+  return job.cycle.vehicle;
+}
+
 void refuse_partial(const fs::path& file, const std::string& detail, const ExportParams& p,
                     ExportResult& r) {
   if (!p.allow_partial) {
@@ -105,6 +120,7 @@ class Exporter {
     datum_ = find_datum(dir_, events_);
     if (datum_) frame_.emplace(datum_->at);
     r_.datum_known = datum_.has_value();
+    vehicle_ = run_vehicle(dir_);
     decoded_ = car::open_replay_streams(dir_);  // every message decoded: no ring drops applied
     layers_ = lidar_layers();
     for (std::size_t d = 0; d < msg::kDeviceCount; ++d) {
@@ -218,6 +234,13 @@ class Exporter {
     // Compass heading (clockwise from north) to a yaw about up from east.
     const double yaw = std::numbers::pi / 2 - c.heading_rad;
     put(estimate_pose, c.release_ns, pose_json(c.release_ns, "run_enu", c.east_m, c.north_m, yaw));
+    if (next_cycle_ == 1) {  // the lidar's mount, fixed: once, from [vehicle]
+      put(tf_topic, c.release_ns,
+          frame_transform_json(c.release_ns, "car", "lidar", vehicle_.lidar_from_antenna_x_m(),
+                               vehicle_.lidar_from_antenna_y_m(), vehicle_.lidar_z_m, 0));
+    }
+    put(tf_topic, c.release_ns,
+        frame_transform_json(c.release_ns, "run_enu", "car", c.east_m, c.north_m, 0, yaw));
     put(cycle_topic, c.release_ns, cycle_json(c));
     if (frame_ && gps_taken_ > datum_->epoch_index) {  // the loop's frame exists from here
       const estimation::Geodetic g = frame_->to_geodetic({c.east_m, c.north_m, 0});
@@ -292,6 +315,7 @@ class Exporter {
   std::optional<estimation::GeoFrame> frame_;
   std::unique_ptr<car::ReplayStreams> decoded_;
   drivers::ibeo::LayerTable layers_{};
+  config::VehicleGeometry vehicle_{};
   std::array<std::unique_ptr<RawSource>, msg::kDeviceCount> raw_;
   std::array<std::uint16_t, kTopicCount> channel_{};
   std::size_t next_cycle_ = 0, next_event_ = 0;

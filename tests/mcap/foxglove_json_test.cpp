@@ -52,6 +52,12 @@ TEST(FoxgloveJson, LocationFixAndPoseCarryTheirFieldsAndUnits) {
   const double z = pose["pose"]["orientation"]["z"], w = pose["pose"]["orientation"]["w"];
   EXPECT_NEAR(2 * std::atan2(z, w), yaw, 1e-12) << "a rotation about up by the yaw";
   EXPECT_NEAR(z * z + w * w, 1.0, 1e-12);
+
+  const json tf = json::parse(frame_transform_json(5, "run_enu", "car", 1.0, 2.0, 0.5, yaw));
+  EXPECT_EQ(tf["parent_frame_id"], "run_enu");
+  EXPECT_EQ(tf["child_frame_id"], "car");
+  EXPECT_EQ(tf["translation"]["z"], 0.5);
+  EXPECT_EQ(tf["rotation"], pose["pose"]["orientation"]);
 }
 
 TEST(FoxgloveJson, PointCloudPacksEachPointInTheLidarFrameAndSkipsUnknownLayers) {

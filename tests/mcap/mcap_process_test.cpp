@@ -89,6 +89,7 @@ TEST_F(McapProcess, EveryRecordOfARealRunIsInTheFileOnItsTopic) {
   const car::EventLog events = car::read_event_log(dir / "events.bin");
   EXPECT_EQ(by_topic["/cycle"], cycles.cycles.size());
   EXPECT_EQ(by_topic["/estimate/pose"], cycles.cycles.size());
+  EXPECT_EQ(by_topic["/tf"], cycles.cycles.size() + 1) << "car in run_enu each cycle, lidar once";
   EXPECT_GT(by_topic["/estimate/fix"], cycles.cycles.size() / 2) << "from the first fix on";
   EXPECT_LE(by_topic["/estimate/fix"], cycles.cycles.size());
   EXPECT_EQ(by_topic["/events"], events.events.size());

@@ -46,6 +46,7 @@ int main() {
       {"/map", {"foxglove.GeoJSON", {"geojson"}}},
       {"/lidar/points", {"foxglove.PointCloud", {"point_stride", "fields", "data"}}},
       {"/events", {"foxglove.Log", {"level", "message"}}},
+      {"/tf", {"foxglove.FrameTransform", {"parent_frame_id", "child_frame_id", "rotation"}}},
       {"/raw/gps", {"", {}}},
       {"/raw/imu", {"", {}}},
       {"/raw/lidar", {"", {}}},
