@@ -1,7 +1,9 @@
 # car/mcap: fsae-mcap, a run directory as an MCAP file (written from the MCAP specification,
 # no MCAP library) with Foxglove's JSON schemas; a strict reader for its checks and tests.
+find_package(ZLIB REQUIRED)  # its crc32 (MCAP's CRC32) only: chunks are stored uncompressed
 fsae_library(fsae_mcap_format
-  SOURCES mcap_format.cpp mcap_writer.cpp mcap_reader.cpp)
+  SOURCES mcap_format.cpp mcap_writer.cpp mcap_reader.cpp
+  PRIVATE_DEPS ZLIB::ZLIB)
 
 fsae_library(fsae_mcap
   SOURCES foxglove_json.cpp run_text.cpp run_export.cpp

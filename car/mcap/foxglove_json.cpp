@@ -235,32 +235,40 @@ std::string point_cloud_json(const drivers::ibeo::IbeoScan& scan,
                                       {"type", kFloat32}},
                                      {{"name", "layer"}, {"offset", 16}, {"type", kUint8}},
                                      {{"name", "echo"}, {"offset", 17}, {"type", kUint8}}});
-  return ojson{{"timestamp", time_of(scan.rx_time_ns)},
-               {"frame_id", "lidar"},
-               {"pose", pose_value(0, 0, 0)},
-               {"point_stride", kPointStride},
-               {"fields", fields},
-               {"data", base64(data)}}
-      .dump();
+  // "data" goes last and is spliced in: base64 needs no escaping, and running a scan's ~20 kB
+  // of it through the serializer's escaper was a quarter of the export's time (perf, 2026-12-20).
+  std::string text = ojson{{"timestamp", time_of(scan.rx_time_ns)},
+                           {"frame_id", "lidar"},
+                           {"pose", pose_value(0, 0, 0)},
+                           {"point_stride", kPointStride},
+                           {"fields", fields},
+                           {"data", ""}}
+                         .dump();
+  text.resize(text.size() - 2);  // the closing quote of "" and the brace
+  text += base64(data);
+  text += "\"}";
+  return text;
 }
 
 std::string base64(std::span<const std::uint8_t> bytes) {
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::string out((bytes.size() + 2) / 3 * 4, '=');
+  char* o = out.data();
   std::size_t i = 0;
-  for (; i + 3 <= bytes.size(); i += 3) {
+  for (; i + 3 <= bytes.size(); i += 3, o += 4) {
     const std::uint32_t v = static_cast<std::uint32_t>(bytes[i]) << 16 |
                             static_cast<std::uint32_t>(bytes[i + 1]) << 8 | bytes[i + 2];
-    for (int s = 18; s >= 0; s -= 6) out.push_back(kBase64[(v >> s) & 0x3FU]);
+    o[0] = kBase64[v >> 18];
+    o[1] = kBase64[(v >> 12) & 0x3FU];
+    o[2] = kBase64[(v >> 6) & 0x3FU];
+    o[3] = kBase64[v & 0x3FU];
   }
   const std::size_t rest = bytes.size() - i;
   if (rest > 0) {
     std::uint32_t v = static_cast<std::uint32_t>(bytes[i]) << 16;
     if (rest == 2) v |= static_cast<std::uint32_t>(bytes[i + 1]) << 8;
-    out.push_back(kBase64[(v >> 18) & 0x3FU]);
-    out.push_back(kBase64[(v >> 12) & 0x3FU]);
-    out.push_back(rest == 2 ? kBase64[(v >> 6) & 0x3FU] : '=');
-    out.push_back('=');
+    o[0] = kBase64[v >> 18];
+    o[1] = kBase64[(v >> 12) & 0x3FU];
+    if (rest == 2) o[2] = kBase64[(v >> 6) & 0x3FU];
   }
   return out;
 }

@@ -1,42 +1,22 @@
 #include "car/mcap/mcap_format.hpp"
 
+#include <zlib.h>
+
 #include <array>
 #include <stdexcept>
 #include <string>
 
 namespace fsae::mcap {
-namespace {
-
-// Slicing by 4 bytes: the export checksums every byte three times (chunk, data section, and the
-// reader's check), so a byte-at-a-time table would be a visible share of the run time.
-constexpr std::array<std::array<std::uint32_t, 256>, 4> make_tables() {
-  std::array<std::array<std::uint32_t, 256>, 4> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1U) != 0 ? 0xEDB88320U ^ (c >> 1) : c >> 1;
-    t[0][i] = c;
-  }
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    for (std::size_t s = 1; s < 4; ++s) t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFFU];
-  }
-  return t;
-}
-constexpr auto kTables = make_tables();
-
-}  // namespace
-
 std::uint32_t crc32(std::uint32_t crc, std::span<const std::uint8_t> bytes) noexcept {
-  std::uint32_t c = ~crc;
-  std::size_t i = 0;
-  for (; i + 4 <= bytes.size(); i += 4) {
-    c ^= static_cast<std::uint32_t>(bytes[i]) | static_cast<std::uint32_t>(bytes[i + 1]) << 8 |
-         static_cast<std::uint32_t>(bytes[i + 2]) << 16 |
-         static_cast<std::uint32_t>(bytes[i + 3]) << 24;
-    c = kTables[3][c & 0xFFU] ^ kTables[2][(c >> 8) & 0xFFU] ^ kTables[1][(c >> 16) & 0xFFU] ^
-        kTables[0][c >> 24];
-  }
-  for (; i < bytes.size(); ++i) c = kTables[0][(c ^ bytes[i]) & 0xFFU] ^ (c >> 8);
-  return ~c;
+  // zlib's: the same polynomial and conditioning as MCAP's, and several times faster than a
+  // byte table (each byte of an export is checksummed at least once, and read back again).
+  return static_cast<std::uint32_t>(::crc32_z(crc, bytes.data(), bytes.size()));
+}
+
+std::uint32_t crc32_combine(std::uint32_t first, std::uint32_t second,
+                            std::uint64_t second_bytes) noexcept {
+  return static_cast<std::uint32_t>(
+      ::crc32_combine(first, second, static_cast<z_off_t>(second_bytes)));
 }
 
 void put_u8(std::vector<std::uint8_t>& out, std::uint8_t v) {

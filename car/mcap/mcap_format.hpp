@@ -40,6 +40,10 @@ inline constexpr std::size_t kFooterContentBytes = 20;
 
 // CRC32 continued over `bytes` from a previous value (0 to start).
 [[nodiscard]] std::uint32_t crc32(std::uint32_t crc, std::span<const std::uint8_t> bytes) noexcept;
+// The CRC32 of A then B from the CRC32s of A and of B (B's length given): the writer checksums
+// a chunk's records once, for the chunk and for the data section both.
+[[nodiscard]] std::uint32_t crc32_combine(std::uint32_t first, std::uint32_t second,
+                                          std::uint64_t second_bytes) noexcept;
 
 // Appending little-endian fields to a buffer (the writer builds records in memory).
 void put_u8(std::vector<std::uint8_t>& out, std::uint8_t v);

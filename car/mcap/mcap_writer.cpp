@@ -66,10 +66,11 @@ void Writer::fail(const char* doing) {
                            ")");
 }
 
-void Writer::emit(std::span<const std::uint8_t> bytes) {
+void Writer::emit(std::span<const std::uint8_t> bytes, const std::uint32_t* known_crc) {
   if (bytes.empty()) return;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail("write");
-  data_crc_ = crc32(data_crc_, bytes);
+  data_crc_ = known_crc != nullptr ? crc32_combine(data_crc_, *known_crc, bytes.size())
+                                   : crc32(data_crc_, bytes);
   offset_ += bytes.size();
 }
 
@@ -171,12 +172,13 @@ void Writer::close_chunk() {
   put_u64(scratch_, 8 + 8 + 8 + 4 + 4 + 8 + chunk_.size());
   put_u64(scratch_, chunk_start_ns_);
   put_u64(scratch_, chunk_end_ns_);
-  put_u64(scratch_, chunk_.size());                 // uncompressed_size
-  put_u32(scratch_, crc32(0, chunk_));              // uncompressed_crc
-  put_string(scratch_, "");                         // no compression
-  put_u64(scratch_, chunk_.size());                 // records length
+  const std::uint32_t records_crc = crc32(0, chunk_);
+  put_u64(scratch_, chunk_.size());  // uncompressed_size
+  put_u32(scratch_, records_crc);    // uncompressed_crc
+  put_string(scratch_, "");          // no compression
+  put_u64(scratch_, chunk_.size());  // records length
   emit(scratch_);
-  emit(chunk_);
+  emit(chunk_, &records_crc);
   ci.info.length = scratch_.size() + chunk_.size();
   const std::uint64_t index_start = offset_;
   for (const auto& [channel, entries] : chunk_index_) {

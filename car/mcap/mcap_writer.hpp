@@ -80,7 +80,8 @@ class Writer {
     ChunkInfo info;
     std::map<std::uint16_t, std::uint64_t> index_offsets;
   };
-  void emit(std::span<const std::uint8_t> bytes);  // to the file; counts offset and data CRC
+  // To the file; counts the offset and the data section's CRC (known_crc: the bytes' own).
+  void emit(std::span<const std::uint8_t> bytes, const std::uint32_t* known_crc = nullptr);
   void record(std::vector<std::uint8_t>& out, std::uint8_t op,
               std::span<const std::uint8_t> content);
   void close_chunk();
