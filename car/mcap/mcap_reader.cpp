@@ -30,6 +30,17 @@ std::map<std::string, std::string> string_map(Cursor& c) {
   return m;
 }
 
+// Map<uint16, uint64>: channel id to a count or an offset.
+std::map<std::uint16_t, std::uint64_t> id_map(Cursor& c, std::string_view what) {
+  Cursor m(c.take(c.u32()), what);
+  std::map<std::uint16_t, std::uint64_t> out;
+  while (m.left() > 0) {
+    const std::uint16_t id = m.u16();  // two statements: argument order is unspecified
+    out[id] = m.u64();
+  }
+  return out;
+}
+
 class Parser {
  public:
   Parser(const fs::path& file, const MessageSink& sink) : name_(file.string()), sink_(sink) {
@@ -291,11 +302,7 @@ class Parser {
     s.chunk_count = c.u32();
     s.start_ns = c.u64();
     s.end_ns = c.u64();
-    Cursor m(c.take(c.u32()), "Statistics");
-    while (m.left() > 0) {
-      const std::uint16_t id = m.u16();
-      s.channel_messages[id] = m.u64();
-    }
+    s.channel_messages = id_map(c, "Statistics");
     r_.has_statistics = true;
   }
 
@@ -306,11 +313,7 @@ class Parser {
     x.end_ns = c.u64();
     x.offset = c.u64();
     x.length = c.u64();
-    Cursor m(c.take(c.u32()), "Chunk Index");
-    while (m.left() > 0) {
-      const std::uint16_t id = m.u16();
-      x.index_offsets[id] = m.u64();
-    }
+    x.index_offsets = id_map(c, "Chunk Index");
     x.index_length = c.u64();
     (void)c.string();
     const std::uint64_t compressed = c.u64();
