@@ -17,22 +17,29 @@ ojson time_of(std::int64_t t_ns) {
 }
 
 // JSON Schema pieces, with Foxglove's field names and types.
-ojson number() { return {{"type", "number"}}; }
-ojson integer() { return {{"type", "integer"}}; }
-ojson string_t() { return {{"type", "string"}}; }
+ojson number() {
+  return {{"type", "number"}};
+}
+ojson integer() {
+  return {{"type", "integer"}};
+}
+ojson string_t() {
+  return {{"type", "string"}};
+}
 ojson time_schema() {
   return {{"type", "object"},
           {"title", "time"},
-          {"properties", {{"sec", {{"type", "integer"}, {"minimum", 0}}},
-                          {"nsec", {{"type", "integer"}, {"minimum", 0}, {"maximum", 999999999}}}}}};
+          {"properties",
+           {{"sec", {{"type", "integer"}, {"minimum", 0}}},
+            {"nsec", {{"type", "integer"}, {"minimum", 0}, {"maximum", 999999999}}}}}};
 }
 ojson object(const char* title, ojson properties) {
   return {{"title", title}, {"type", "object"}, {"properties", std::move(properties)}};
 }
 ojson pose_schema() {
   return object("foxglove.Pose",
-                {{"position", object("foxglove.Vector3",
-                                     {{"x", number()}, {"y", number()}, {"z", number()}})},
+                {{"position",
+                  object("foxglove.Vector3", {{"x", number()}, {"y", number()}, {"z", number()}})},
                  {"orientation",
                   object("foxglove.Quaternion",
                          {{"x", number()}, {"y", number()}, {"z", number()}, {"w", number()}})}});
@@ -78,16 +85,16 @@ std::string schema_text(Schema s) {
   ojson j;
   switch (s) {
     case Schema::location_fix:
-      j = object("foxglove.LocationFix",
-                 {{"timestamp", time_schema()},
-                  {"frame_id", string_t()},
-                  {"latitude", number()},
-                  {"longitude", number()},
-                  {"altitude", number()},
-                  {"position_covariance",
-                   {{"type", "array"}, {"items", number()}, {"minItems", 9}, {"maxItems", 9}}},
-                  {"position_covariance_type", {{"type", "integer"}, {"minimum", 0},
-                                                {"maximum", 3}}}});
+      j = object(
+          "foxglove.LocationFix",
+          {{"timestamp", time_schema()},
+           {"frame_id", string_t()},
+           {"latitude", number()},
+           {"longitude", number()},
+           {"altitude", number()},
+           {"position_covariance",
+            {{"type", "array"}, {"items", number()}, {"minItems", 9}, {"maxItems", 9}}},
+           {"position_covariance_type", {{"type", "integer"}, {"minimum", 0}, {"maximum", 3}}}});
       break;
     case Schema::pose_in_frame:
       j = object("foxglove.PoseInFrame",
@@ -102,11 +109,11 @@ std::string schema_text(Schema s) {
                   {"frame_id", string_t()},
                   {"pose", pose_schema()},
                   {"point_stride", integer()},
-                  {"fields", {{"type", "array"},
-                              {"items", object("foxglove.PackedElementField",
-                                               {{"name", string_t()},
-                                                {"offset", integer()},
-                                                {"type", integer()}})}}},
+                  {"fields",
+                   {{"type", "array"},
+                    {"items",
+                     object("foxglove.PackedElementField",
+                            {{"name", string_t()}, {"offset", integer()}, {"type", integer()}})}}},
                   {"data", {{"type", "string"}, {"contentEncoding", "base64"}}}});
       break;
     case Schema::log:
@@ -228,13 +235,13 @@ std::string point_cloud_json(const drivers::ibeo::IbeoScan& scan,
     data[at + 16] = p.layer;
     data[at + 17] = p.echo;
   }
-  const ojson fields = ojson::array({{{"name", "x"}, {"offset", 0}, {"type", kFloat32}},
-                                     {{"name", "y"}, {"offset", 4}, {"type", kFloat32}},
-                                     {{"name", "z"}, {"offset", 8}, {"type", kFloat32}},
-                                     {{"name", "echo_pulse_width_m"}, {"offset", 12},
-                                      {"type", kFloat32}},
-                                     {{"name", "layer"}, {"offset", 16}, {"type", kUint8}},
-                                     {{"name", "echo"}, {"offset", 17}, {"type", kUint8}}});
+  const ojson fields =
+      ojson::array({{{"name", "x"}, {"offset", 0}, {"type", kFloat32}},
+                    {{"name", "y"}, {"offset", 4}, {"type", kFloat32}},
+                    {{"name", "z"}, {"offset", 8}, {"type", kFloat32}},
+                    {{"name", "echo_pulse_width_m"}, {"offset", 12}, {"type", kFloat32}},
+                    {{"name", "layer"}, {"offset", 16}, {"type", kUint8}},
+                    {{"name", "echo"}, {"offset", 17}, {"type", kUint8}}});
   // "data" goes last and is spliced in: base64 needs no escaping, and running a scan's ~20 kB
   // of it through the serializer's escaper was a quarter of the export's time (perf, 2026-12-20).
   std::string text = ojson{{"timestamp", time_of(scan.rx_time_ns)},

@@ -15,12 +15,12 @@
 namespace fsae::mcap {
 
 enum class Schema : std::uint8_t {
-  location_fix,  // foxglove.LocationFix
-  pose_in_frame, // foxglove.PoseInFrame
-  geojson,       // foxglove.GeoJSON
-  point_cloud,   // foxglove.PointCloud
-  log,           // foxglove.Log
-  cycle,         // fsae.Cycle: one control cycle's figures, for plots
+  location_fix,     // foxglove.LocationFix
+  pose_in_frame,    // foxglove.PoseInFrame
+  geojson,          // foxglove.GeoJSON
+  point_cloud,      // foxglove.PointCloud
+  log,              // foxglove.Log
+  cycle,            // fsae.Cycle: one control cycle's figures, for plots
   frame_transform,  // foxglove.FrameTransform
 };
 inline constexpr std::size_t kSchemaCount = 7;
@@ -40,8 +40,8 @@ struct Fix {
 [[nodiscard]] std::string location_fix_json(std::int64_t t_ns, const char* frame_id,
                                             const Fix& fix);
 // yaw_enu_rad: about up, from east, counter-clockwise.
-[[nodiscard]] std::string pose_json(std::int64_t t_ns, const char* frame_id, double x_m,
-                                    double y_m, double yaw_enu_rad);
+[[nodiscard]] std::string pose_json(std::int64_t t_ns, const char* frame_id, double x_m, double y_m,
+                                    double yaw_enu_rad);
 // child in parent: translated, then turned by yaw about up.
 [[nodiscard]] std::string frame_transform_json(std::int64_t t_ns, const char* parent,
                                                const char* child, double x_m, double y_m,

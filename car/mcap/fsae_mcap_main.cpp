@@ -16,10 +16,8 @@ namespace {
 
 int check(const std::string& file) {
   const fsae::mcap::ReadResult r = fsae::mcap::read_mcap(file);
-  nlohmann::ordered_json j = {{"complete", r.complete},
-                              {"bytes", r.bytes},
-                              {"chunks", r.chunks},
-                              {"messages", r.messages}};
+  nlohmann::ordered_json j = {
+      {"complete", r.complete}, {"bytes", r.bytes}, {"chunks", r.chunks}, {"messages", r.messages}};
   if (!r.complete) j["cut_short"] = r.cut_short;
   for (const auto& [id, ch] : r.channels) {
     const auto n = r.channel_messages.find(id);
@@ -74,11 +72,12 @@ int main(int argc, char** argv) {
                                   {"topics", r.topic_messages}};
       std::cout << j.dump(2) << "\n";
     } else {
-      std::printf("fsae-mcap: %s: %llu messages in %llu chunks, %.2f MB (run directory %.2f MB, "
-                  "%.2fx) in %.3f s, %.1f MB/s\n",
-                  out.c_str(), static_cast<unsigned long long>(r.totals.messages),
-                  static_cast<unsigned long long>(r.totals.chunks), mb, run_mb,
-                  run_mb > 0 ? mb / run_mb : 0, r.seconds, mb_per_s);
+      std::printf(
+          "fsae-mcap: %s: %llu messages in %llu chunks, %.2f MB (run directory %.2f MB, "
+          "%.2fx) in %.3f s, %.1f MB/s\n",
+          out.c_str(), static_cast<unsigned long long>(r.totals.messages),
+          static_cast<unsigned long long>(r.totals.chunks), mb, run_mb,
+          run_mb > 0 ? mb / run_mb : 0, r.seconds, mb_per_s);
       for (const std::string& f : r.cut_short) {
         std::printf("fsae-mcap: %s was cut short: its part record left out\n", f.c_str());
       }

@@ -193,8 +193,8 @@ class Parser {
                    " before any Schema record of it");
     }
     const auto it = r_.channels.find(id);
-    if (it != r_.channels.end() && (it->second.topic != ch.topic ||
-                                    it->second.metadata != ch.metadata)) {
+    if (it != r_.channels.end() &&
+        (it->second.topic != ch.topic || it->second.metadata != ch.metadata)) {
       fail(at, "Channel " + std::to_string(id) + " differs from its earlier copy");
     }
     if (it == r_.channels.end() && summary) {
@@ -338,16 +338,16 @@ class Parser {
     if (summary_start != start) fail(at, "Footer's summary_start is not the summary's start");
     if (summary_start != 0 && want != 0) {
       const std::size_t through = at + kRecordPrefixBytes + 16;
-      const auto covered = all().subspan(static_cast<std::size_t>(summary_start),
-                                                     through - summary_start);
+      const auto covered =
+          all().subspan(static_cast<std::size_t>(summary_start), through - summary_start);
       if (crc32(0, covered) != want) fail(at, "summary CRC32 differs");
     }
   }
 
   void finish_checks() {
     if (r_.chunk_indexes != 0 && r_.chunk_indexes != chunks_.size()) {
-      fail(0, std::to_string(chunks_.size()) + " chunks but " +
-                  std::to_string(r_.chunk_indexes) + " Chunk Indexes");
+      fail(0, std::to_string(chunks_.size()) + " chunks but " + std::to_string(r_.chunk_indexes) +
+                  " Chunk Indexes");
     }
     if (!r_.has_statistics) return;
     const ReadStatistics& s = r_.statistics;

@@ -37,9 +37,7 @@ fs::path temp_path_for(const fs::path& out) {
 }  // namespace
 
 Writer::Writer(const fs::path& out, WriterOptions options)
-    : out_(out),
-      temp_(temp_path_for(out)),
-      options_(std::move(options)) {
+    : out_(out), temp_(temp_path_for(out)), options_(std::move(options)) {
   if (options_.chunk_bytes == 0) throw std::invalid_argument("mcap: chunk size must be > 0");
   file_ = std::fopen(temp_.c_str(), "wb");
   if (file_ == nullptr) {

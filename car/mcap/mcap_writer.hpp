@@ -28,7 +28,7 @@ struct WriterOptions {
   std::string library = "fsae-mcap";
 };
 
-struct ChunkInfo {  // a closed chunk, as its Chunk Index says
+struct ChunkInfo {                             // a closed chunk, as its Chunk Index says
   std::uint64_t start_offset = 0, length = 0;  // the Chunk record, opcode included
   std::uint64_t message_index_length = 0;      // the Message Index records after it
   std::uint64_t start_ns = 0, end_ns = 0;      // its messages' earliest and latest log_time

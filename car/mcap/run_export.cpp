@@ -38,9 +38,8 @@ enum Topic : std::size_t {
   raw0,  // then one per msg::Device, in its order
   kTopicCount = raw0 + msg::kDeviceCount,
 };
-constexpr const char* kTopics[raw0] = {"/gps/fix", "/estimate/fix", "/estimate/pose",
-                                       "/cycle",   "/map",          "/lidar/points",
-                                       "/events",  "/tf"};
+constexpr const char* kTopics[raw0] = {"/gps/fix", "/estimate/fix", "/estimate/pose", "/cycle",
+                                       "/map",     "/lidar/points", "/events",        "/tf"};
 constexpr Schema kTopicSchema[raw0] = {
     Schema::location_fix, Schema::location_fix, Schema::pose_in_frame, Schema::cycle,
     Schema::geojson,      Schema::point_cloud,  Schema::log,           Schema::frame_transform};
@@ -141,7 +140,8 @@ class Exporter {
   [[nodiscard]] bool headless(const fs::path& log) {
     std::error_code ec;
     const std::uintmax_t n = fs::file_size(log, ec);
-    if (ec || n >= sizeof(msg::RunFileHeader) || !p_.allow_partial) return false;  // the reader names it
+    if (ec || n >= sizeof(msg::RunFileHeader) || !p_.allow_partial)
+      return false;  // the reader names it
     r_.cut_short.push_back(log.string());
     return true;
   }
@@ -168,8 +168,8 @@ class Exporter {
                                 {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
     }
     for (std::size_t t = 0; t < raw0; ++t) {
-      channel_[t] = w_.add_channel(schema[static_cast<std::size_t>(kTopicSchema[t])], kTopics[t],
-                                   "json");
+      channel_[t] =
+          w_.add_channel(schema[static_cast<std::size_t>(kTopicSchema[t])], kTopics[t], "json");
     }
     for (std::size_t d = 0; d < msg::kDeviceCount; ++d) {
       const drivers::CaptureSummary& h = raw_[d]->reader.summary();
@@ -184,8 +184,8 @@ class Exporter {
     std::map<std::string, std::string> run = {
         {"run_dir", fs::absolute(dir_).lexically_normal().filename().string()},
         {"config.toml", read_text(dir_ / "config.toml")},
-        {"summary.json", fs::exists(summary) ? read_text(summary)
-                                             : "(missing: the run did not end cleanly)"},
+        {"summary.json",
+         fs::exists(summary) ? read_text(summary) : "(missing: the run did not end cleanly)"},
         {"clock", "log_time: CLOCK_MONOTONIC ns of the car PC, as the run recorded it"}};
     if (datum_) {
       char b[96];
@@ -198,7 +198,8 @@ class Exporter {
 
   void put(Topic t, std::int64_t t_ns, const std::string& json) {
     const auto ns = static_cast<std::uint64_t>(std::max<std::int64_t>(0, t_ns));
-    w_.write(channel_[t], ns, ns, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+    w_.write(channel_[t], ns, ns,
+             {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
   }
 
   [[nodiscard]] std::int64_t gps_next() {
@@ -220,10 +221,9 @@ class Exporter {
     if (next_event_ >= events_.events.size()) return kNever;
     const std::uint64_t c = events_.events[next_event_].cycle;
     const auto& v = cycles_.cycles;
-    const auto it = std::lower_bound(v.begin(), v.end(), c, [](const msg::CycleRecord& r,
-                                                               std::uint64_t n) {
-      return r.cycle < n;
-    });
+    const auto it =
+        std::lower_bound(v.begin(), v.end(), c,
+                         [](const msg::CycleRecord& r, std::uint64_t n) { return r.cycle < n; });
     if (c != 0 && it != v.end() && it->cycle == c) event_ns_ = it->release_ns;
     return event_ns_;
   }
@@ -276,8 +276,8 @@ class Exporter {
       next[msg::kDeviceCount + 1] = scan_next();
       next[msg::kDeviceCount + 2] = cycle_next();
       next[msg::kDeviceCount + 3] = event_next();
-      const auto k = static_cast<std::size_t>(std::min_element(next.begin(), next.end()) -
-                                              next.begin());
+      const auto k =
+          static_cast<std::size_t>(std::min_element(next.begin(), next.end()) - next.begin());
       const std::int64_t t = next[k];
       if (t == kNever) return;
       if (k < msg::kDeviceCount) {
@@ -290,8 +290,9 @@ class Exporter {
         decoded_->to.gps.items.pop_front();
         if (e.has_position) {
           put(gps_fix, t,
-              location_fix_json(t, "gps", Fix{e.lat_deg, e.lon_deg, e.has_alt ? e.alt_m : 0.0,
-                                              e.has_sigma, e.sigma_m}));
+              location_fix_json(
+                  t, "gps",
+                  Fix{e.lat_deg, e.lon_deg, e.has_alt ? e.alt_m : 0.0, e.has_sigma, e.sigma_m}));
         }
       } else if (k == msg::kDeviceCount + 1) {
         put(lidar_points, t,

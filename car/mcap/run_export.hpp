@@ -29,8 +29,8 @@ namespace fsae::mcap {
 
 // [tools.mcap]: fsae-mcap's parameters.
 struct ExportParams {
-  int chunk_kib;        // a chunk closes once its records reach this size
-  bool allow_partial;   // export a run cut short (a part record at the end of a log or capture)
+  int chunk_kib;       // a chunk closes once its records reach this size
+  bool allow_partial;  // export a run cut short (a part record at the end of a log or capture)
 };
 const config::Section<ExportParams>& export_section();
 
@@ -39,7 +39,7 @@ struct ExportResult {
   std::map<std::string, std::uint64_t> topic_messages;  // every topic, zero counts included
   std::uint64_t run_dir_bytes = 0;
   std::uint64_t cycles = 0, events = 0;
-  std::uint64_t points_skipped = 0;  // lidar points of a layer with no elevation
+  std::uint64_t points_skipped = 0;    // lidar points of a layer with no elevation
   std::vector<std::string> cut_short;  // files whose part record was left out (allow_partial)
   bool datum_known = false;
   double seconds = 0;  // wall time of the export

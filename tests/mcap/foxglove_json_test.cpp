@@ -2,15 +2,16 @@
 // (LocationFix covariance, PoseInFrame's quaternion from a yaw, PointCloud's packed points in
 // the lidar frame), every schema a JSON Schema titled with its well-known name, and the
 // events' words.
+#include "car/mcap/foxglove_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
-#include "car/mcap/foxglove_json.hpp"
 #include "car/mcap/run_text.hpp"
 
 namespace fsae::mcap {
@@ -30,8 +31,8 @@ TEST(FoxgloveJson, EverySchemaIsAJsonSchemaTitledWithItsName) {
 }
 
 TEST(FoxgloveJson, LocationFixAndPoseCarryTheirFieldsAndUnits) {
-  const json fix = json::parse(
-      location_fix_json(3'500'000'001, "gps", Fix{52.5, 13.25, 40.0, true, 0.5}));
+  const json fix =
+      json::parse(location_fix_json(3'500'000'001, "gps", Fix{52.5, 13.25, 40.0, true, 0.5}));
   EXPECT_EQ(fix["timestamp"]["sec"], 3);
   EXPECT_EQ(fix["timestamp"]["nsec"], 500'000'001);
   EXPECT_EQ(fix["latitude"], 52.5);
@@ -64,7 +65,7 @@ TEST(FoxgloveJson, PointCloudPacksEachPointInTheLidarFrameAndSkipsUnknownLayers)
   auto scan = std::make_unique<drivers::ibeo::IbeoScan>();
   scan->rx_time_ns = 42;
   scan->point_count = 3;
-  scan->points[0] = {0.0F, 10.0F, 0.3F, 0, 0, 0, 0};                          // ahead, layer 0
+  scan->points[0] = {0.0F, 10.0F, 0.3F, 0, 0, 0, 0};  // ahead, layer 0
   scan->points[1] = {static_cast<float>(std::numbers::pi / 2), 5.0F, 0.1F, 0, 2, 1, 0};  // left
   scan->points[2] = {0.0F, 7.0F, 0.1F, 0, 9, 0, 0};  // a layer the Lux has no angle for
   drivers::ibeo::LayerTable layers{};

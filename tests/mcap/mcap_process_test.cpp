@@ -110,12 +110,12 @@ TEST_F(McapProcess, EveryRecordOfARealRunIsInTheFileOnItsTopic) {
   EXPECT_EQ(j["datum_known"], true);
   EXPECT_EQ(r.metadata.at("run").at("config.toml"), read_all(dir / "config.toml"));
 
-  std::printf("fsae-mcap: %.2f MB written at %.1f MB/s, %.2fx the run directory's %.2f MB "
-              "(%llu messages, %llu chunks)\n",
-              j["bytes"].get<double>() * 1e-6, j["mb_per_s"].get<double>(),
-              j["size_ratio"].get<double>(), j["run_dir_bytes"].get<double>() * 1e-6,
-              static_cast<unsigned long long>(r.messages),
-              static_cast<unsigned long long>(r.chunks));
+  std::printf(
+      "fsae-mcap: %.2f MB written at %.1f MB/s, %.2fx the run directory's %.2f MB "
+      "(%llu messages, %llu chunks)\n",
+      j["bytes"].get<double>() * 1e-6, j["mb_per_s"].get<double>(), j["size_ratio"].get<double>(),
+      j["run_dir_bytes"].get<double>() * 1e-6, static_cast<unsigned long long>(r.messages),
+      static_cast<unsigned long long>(r.chunks));
   // The check subcommand reads it too.
   const Exit c = mcap({"check", out.string()});
   EXPECT_EQ(c.code, 0) << c.out;
@@ -178,8 +178,8 @@ TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
   EXPECT_NE(e.out.find("cannot create"), std::string::npos) << e.out;
   // A capture gone: named.
   fs::remove(cut / "captures" / "imu.cap");
-  e = mcap({cut.string(), (out_dir / "other.mcap").string(), "--set",
-            "tools.mcap.allow_partial=true"});
+  e = mcap(
+      {cut.string(), (out_dir / "other.mcap").string(), "--set", "tools.mcap.allow_partial=true"});
   EXPECT_EQ(e.code, 2);
   EXPECT_NE(e.out.find("imu.cap: missing"), std::string::npos) << e.out;
   EXPECT_EQ(files_in(out_dir), std::vector<std::string>{"out.mcap"});
@@ -202,8 +202,8 @@ TEST_F(McapProcess, AKilledExportLeavesATempFileReadableUpToItsLastChunk) {
   fs::path temp;
   const ExportResult r = export_run(run_->run_dir, out, p, [&](const ChunkInfo& c) {
     chunks.push_back(c);
-    temp = out.parent_path() / (out.filename().string() + "." + std::to_string(::getpid()) +
-                                ".tmp");
+    temp =
+        out.parent_path() / (out.filename().string() + "." + std::to_string(::getpid()) + ".tmp");
     if (chunks.size() <= 3) {
       snapshots.push_back(work_ / ("killed-" + std::to_string(chunks.size())));
       fs::copy_file(temp, snapshots.back(), fs::copy_options::overwrite_existing);

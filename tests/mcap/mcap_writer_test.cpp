@@ -4,6 +4,8 @@
 // complete chunks (what a writer killed mid-run leaves); a writer that does not finish leaves
 // neither OUT nor its temp file, and a previous OUT as it was; the CRC32 and base64 are the
 // standard ones.
+#include "car/mcap/mcap_writer.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,7 +17,6 @@
 #include "car/mcap/foxglove_json.hpp"
 #include "car/mcap/mcap_format.hpp"
 #include "car/mcap/mcap_reader.hpp"
-#include "car/mcap/mcap_writer.hpp"
 
 namespace fsae::mcap {
 namespace {
@@ -156,8 +157,8 @@ TEST_F(McapWriterTest, AFileCutAnywhereReadsAsExactlyItsCompleteChunks) {
     // As a kill inside chunk k + 1's write leaves it: cut at a few points of the next chunk.
     if (k + 1 < chunks.size()) {
       const ChunkInfo& next = chunks[k + 1];
-      for (const std::uint64_t into : {std::uint64_t{1}, std::uint64_t{9}, next.length / 2,
-                                       next.length - 1}) {
+      for (const std::uint64_t into :
+           {std::uint64_t{1}, std::uint64_t{9}, next.length / 2, next.length - 1}) {
         const fs::path cut = dir_ / "cut.mcap";
         fs::copy_file(out, cut, fs::copy_options::overwrite_existing);
         fs::resize_file(cut, next.start_offset + into);

@@ -16,7 +16,8 @@ using fsae::mcap::test::read_all;
 using fsae::mcap::test::run_command;
 
 int main() {
-  const fs::path work = fs::temp_directory_path() / ("fsae-mcap-node-" + std::to_string(::getpid()));
+  const fs::path work =
+      fs::temp_directory_path() / ("fsae-mcap-node-" + std::to_string(::getpid()));
   if (run_command({"node", "--version"}, "/dev/null") != 0) {
     std::puts("SKIP: node is not installed");
     return 77;
@@ -53,11 +54,11 @@ int main() {
       {"/raw/lowlevel", {"", {}}}};
   nlohmann::json expected = {{"chunks", got["chunks"]}, {"messages", got["messages"]}};
   for (const auto& [topic, s] : schemas) {
-    expected["topics"][topic] = {{"count", got["topics"][topic]},
-                                 {"schema", s.first},
-                                 {"message_encoding", s.first.empty() ? "application/octet-stream"
-                                                                      : "json"},
-                                 {"fields", s.second}};
+    expected["topics"][topic] = {
+        {"count", got["topics"][topic]},
+        {"schema", s.first},
+        {"message_encoding", s.first.empty() ? "application/octet-stream" : "json"},
+        {"fields", s.second}};
   }
   std::ofstream(work / "expected.json") << expected.dump(2);
   const int code = std::system(("node tests/mcap/check_mcap.mjs '" + out.string() + "' '" +

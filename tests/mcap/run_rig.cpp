@@ -43,14 +43,14 @@ RealRun make_real_run(const fs::path& work) {
   fs::create_directories(work);
   const std::string tag = std::to_string(::getpid());
   const std::string shm = "/fsae_control_mcaptest_" + tag;
-  Child sim = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml",
-                     "--run-dir", (work / "sim").string(), "--lidar-port", "0", "--duration",
-                     "120", "--rt-priority", "0", "--set",
-                     "drivers.gpio.shm_name=/fsae_gpio_mcaptest_" + tag},
-                    (work / "sim.log").string());
+  Child sim =
+      spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+             (work / "sim").string(), "--lidar-port", "0", "--duration", "120", "--rt-priority",
+             "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_mcaptest_" + tag},
+            (work / "sim.log").string());
   Child control;
   const auto ctl = [&](const std::vector<std::string>& words) {
-    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "ctl", "--shm", shm, "--timeout-s",
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY,      "ctl", "--shm", shm, "--timeout-s",
                                      std::to_string(5 * kSlow)};
     args.insert(args.end(), words.begin(), words.end());
     return run_command(args, work / "ctl.out");
@@ -108,7 +108,8 @@ RealRun make_real_run(const fs::path& work) {
   if (ctl({"mode", "idle"}) != 0) return finish("idle refused: " + read_all(work / "ctl.out"));
   std::this_thread::sleep_for(kSlow * 1s);
   control.signal(SIGTERM);
-  if (control.wait_exit() != 0) return finish("fsae-control failed: " + read_all(work / "control.log"));
+  if (control.wait_exit() != 0)
+    return finish("fsae-control failed: " + read_all(work / "control.log"));
   for (const auto& e : fs::directory_iterator(work / "runs")) r.run_dir = e.path();
   return finish(r.run_dir.empty() ? "no run directory made" : "");
 }
