@@ -43,10 +43,8 @@ std::map<std::uint16_t, std::uint64_t> id_map(Cursor& c, std::string_view what) 
 
 class Parser {
  public:
-  Parser(const fs::path& file, const MessageSink& sink) : name_(file.string()), sink_(sink) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error(name_ + ": cannot open");
-    bytes_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  Parser(std::span<const std::uint8_t> bytes, std::string_view name, const MessageSink& sink)
+      : name_(name), sink_(sink), bytes_(bytes) {
     r_.bytes = bytes_.size();
   }
 
@@ -365,7 +363,7 @@ class Parser {
 
   std::string name_;
   const MessageSink& sink_;
-  std::vector<std::uint8_t> bytes_;
+  std::span<const std::uint8_t> bytes_;
   ReadResult r_;
   std::vector<SeenChunk> chunks_;
   std::map<std::uint16_t, Entries> pending_;
@@ -374,8 +372,17 @@ class Parser {
 
 }  // namespace
 
+ReadResult read_mcap(std::span<const std::uint8_t> bytes, std::string_view name,
+                     const MessageSink& on_message) {
+  return Parser(bytes, name, on_message).run();
+}
+
 ReadResult read_mcap(const fs::path& file, const MessageSink& on_message) {
-  return Parser(file, on_message).run();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                        std::istreambuf_iterator<char>()};
+  return read_mcap(bytes, file.string(), on_message);
 }
 
 }  // namespace fsae::mcap

@@ -13,6 +13,7 @@
 #include <map>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fsae::mcap {
@@ -60,5 +61,9 @@ using MessageSink = std::function<void(const ReadMessage&)>;
 // differs). A file that merely ends early is no error: complete = false and cut_short says
 // where.
 ReadResult read_mcap(const std::filesystem::path& file, const MessageSink& on_message = {});
+// The same on bytes already in memory (parsing apart from the file: a fuzzer, a download);
+// `name` is what the errors call them.
+ReadResult read_mcap(std::span<const std::uint8_t> bytes, std::string_view name,
+                     const MessageSink& on_message = {});
 
 }  // namespace fsae::mcap

@@ -11,6 +11,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -171,6 +173,27 @@ TEST_F(McapWriterTest, AFileCutAnywhereReadsAsExactlyItsCompleteChunks) {
   }
   EXPECT_EQ(whole, 600U);
   EXPECT_TRUE(read_mcap(out).complete);
+}
+
+// Every prefix of a small file, from 0 bytes to one short of whole: never an error, never
+// complete, and exactly the messages of the chunks wholly inside the prefix.
+TEST_F(McapWriterTest, EveryPrefixOfAFileReadsAsTheChunksWhollyInsideIt) {
+  const fs::path out = dir_ / "out.mcap";
+  std::vector<ChunkInfo> chunks;
+  (void)write(out, 60, 600, &chunks);
+  ASSERT_GE(chunks.size(), 4U);
+  std::ifstream in(out, std::ios::binary);
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                        std::istreambuf_iterator<char>()};
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    std::uint64_t want = 0;
+    for (const ChunkInfo& c : chunks) want += c.start_offset + c.length <= n ? c.messages : 0;
+    const ReadResult r = read_mcap(std::span(bytes).first(n), "prefix");
+    ASSERT_FALSE(r.complete) << n;
+    ASSERT_EQ(r.messages, want) << "a prefix of " << n << " bytes";
+    ASSERT_FALSE(r.cut_short.empty()) << n;
+  }
+  EXPECT_TRUE(read_mcap(bytes, "whole").complete);
 }
 
 TEST_F(McapWriterTest, AnUnfinishedWriterLeavesNoFileAndAPreviousOutAsItWas) {
