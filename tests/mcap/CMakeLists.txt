@@ -8,15 +8,19 @@ if(NOT FSAE_TSAN)
     LABELS unit)
 endif()
 
-fsae_test(mcap_process_tests
-  SOURCES mcap_process_test.cpp run_rig.cpp
-  DEPS fsae::fsae_mcap nlohmann_json::nlohmann_json
-  LABELS integration
-  TIMEOUT 300)
-target_compile_definitions(mcap_process_tests PRIVATE
-  FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>" FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>"
-  FSAE_MCAP_BINARY="$<TARGET_FILE:fsae-mcap>")
-add_dependencies(mcap_process_tests fsae-control fsae-sim fsae-mcap)
+# fsae-mcap runs one thread: TSan would only re-test fsae-sim and fsae-control (which
+# tests/replay and tests/car_app do), so the TSan build leaves this out; ASan+UBSan runs it.
+if(NOT FSAE_TSAN)
+  fsae_test(mcap_process_tests
+    SOURCES mcap_process_test.cpp run_rig.cpp
+    DEPS fsae::fsae_mcap nlohmann_json::nlohmann_json
+    LABELS integration
+    TIMEOUT 300)
+  target_compile_definitions(mcap_process_tests PRIVATE
+    FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>" FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>"
+    FSAE_MCAP_BINARY="$<TARGET_FILE:fsae-mcap>")
+  add_dependencies(mcap_process_tests fsae-control fsae-sim fsae-mcap)
+endif()
 
 # The independent reader checks the format, not memory or threads: ordinary builds only.
 if(NOT FSAE_SANITIZED)

@@ -20,6 +20,7 @@
 #include "car/run/run_files.hpp"
 #include "drivers/capture/capture_format.hpp"
 #include "tests/mcap/run_rig.hpp"
+#include "tests/safety/processes.hpp"
 
 namespace fsae::mcap {
 namespace {
@@ -226,6 +227,47 @@ TEST_F(McapProcess, AKilledExportLeavesATempFileReadableUpToItsLastChunk) {
     EXPECT_EQ(c.messages, whole) << c.cut_short;
   }
   EXPECT_EQ(read_mcap(out).messages, r.totals.messages);
+}
+
+// A real kill: fsae-mcap as a process, SIGKILLed once its temp file has grown past 1 MB
+// chunks. Wherever the kill lands, the temp file reads (no error) as the first k chunks of the
+// same export run to the end (16 KiB chunks: the same chunking every time), and OUT is absent.
+TEST_F(McapProcess, AFsaeMcapKilledMidRunLeavesItsCompleteChunksReadable) {
+  ExportParams p{};
+  p.chunk_kib = 16;
+  p.allow_partial = false;
+  std::vector<ChunkInfo> chunks;
+  (void)export_run(run_->run_dir, work_ / "whole.mcap", p,
+                   [&](const ChunkInfo& c) { chunks.push_back(c); });
+  ASSERT_GT(chunks.size(), 20U);
+  const fs::path out = work_ / "sigkill.mcap";
+  fs::remove(out);
+  safety::test::Child child = safety::test::spawn(
+      {FSAE_MCAP_BINARY, run_->run_dir.string(), out.string(), "--set", "tools.mcap.chunk_kib=16"},
+      (work_ / "sigkill.log").string());
+  const fs::path temp = work_ / ("sigkill.mcap." + std::to_string(child.pid) + ".tmp");
+  const auto grown = [&] {
+    std::error_code ec;
+    const std::uintmax_t n = fs::file_size(temp, ec);    // (uintmax_t)-1 while it is not there
+    return (!ec && n > 1024 * 1024) || fs::exists(out);  // ~a fifth of the file
+  };
+  ASSERT_TRUE(safety::test::wait_until(grown, std::chrono::seconds(30 * test::kSlow)));
+  child.kill_and_reap();
+  if (fs::exists(out))
+    GTEST_SKIP() << "the export finished before the kill (" << read_all(work_ / "sigkill.log")
+                 << ")";
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(temp)) << read_all(work_ / "sigkill.log");
+  const ReadResult r = read_mcap(temp);
+  EXPECT_FALSE(r.complete);
+  ASSERT_GE(r.chunks, 1U) << r.cut_short;
+  ASSERT_LT(r.chunks, chunks.size());
+  std::uint64_t want = 0;
+  for (std::size_t k = 0; k < r.chunks; ++k) want += chunks[k].messages;
+  EXPECT_EQ(r.messages, want) << "killed after " << r.chunks << " chunks: " << r.cut_short;
+  std::printf("killed after %llu of %zu chunks: %llu messages readable\n",
+              static_cast<unsigned long long>(r.chunks), chunks.size(),
+              static_cast<unsigned long long>(r.messages));
 }
 
 }  // namespace
