@@ -19,6 +19,7 @@
 #include "car/replay/replay_streams.hpp"
 #include "car/run/run_files.hpp"
 #include "drivers/capture/capture_format.hpp"
+#include "tests/mcap/cut_checks.hpp"
 #include "tests/mcap/run_rig.hpp"
 #include "tests/safety/processes.hpp"
 
@@ -212,19 +213,9 @@ TEST_F(McapProcess, AKilledExportLeavesATempFileReadableUpToItsLastChunk) {
   });
   ASSERT_GT(chunks.size(), 4U);
   EXPECT_FALSE(fs::exists(temp)) << "renamed over OUT";
-  std::uint64_t whole = 0;
   for (std::size_t k = 0; k < snapshots.size(); ++k) {
-    whole += chunks[k].messages;
-    const ReadResult s = read_mcap(snapshots[k]);
-    EXPECT_FALSE(s.complete);
-    EXPECT_EQ(s.chunks, k + 1);
-    EXPECT_EQ(s.messages, whole);
-    // Killed inside the next chunk's write: the same messages.
-    const fs::path cut = work_ / "killed-cut";
-    fs::copy_file(out, cut, fs::copy_options::overwrite_existing);
-    fs::resize_file(cut, chunks[k + 1].start_offset + chunks[k + 1].length / 2);
-    const ReadResult c = read_mcap(cut);
-    EXPECT_EQ(c.messages, whole) << c.cut_short;
+    test::expect_reads_as_first_chunks(snapshots[k], out, work_ / "killed-cut", chunks, k,
+                                       {chunks[k + 1].length / 2});
   }
   EXPECT_EQ(read_mcap(out).messages, r.totals.messages);
 }
@@ -262,9 +253,8 @@ TEST_F(McapProcess, AFsaeMcapKilledMidRunLeavesItsCompleteChunksReadable) {
   EXPECT_FALSE(r.complete);
   ASSERT_GE(r.chunks, 1U) << r.cut_short;
   ASSERT_LT(r.chunks, chunks.size());
-  std::uint64_t want = 0;
-  for (std::size_t k = 0; k < r.chunks; ++k) want += chunks[k].messages;
-  EXPECT_EQ(r.messages, want) << "killed after " << r.chunks << " chunks: " << r.cut_short;
+  EXPECT_EQ(r.messages, test::messages_in_first(chunks, r.chunks))
+      << "killed after " << r.chunks << " chunks: " << r.cut_short;
   std::printf("killed after %llu of %zu chunks: %llu messages readable\n",
               static_cast<unsigned long long>(r.chunks), chunks.size(),
               static_cast<unsigned long long>(r.messages));

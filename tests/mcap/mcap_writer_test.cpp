@@ -19,6 +19,7 @@
 #include "car/mcap/foxglove_json.hpp"
 #include "car/mcap/mcap_format.hpp"
 #include "car/mcap/mcap_reader.hpp"
+#include "tests/mcap/cut_checks.hpp"
 
 namespace fsae::mcap {
 namespace {
@@ -148,30 +149,12 @@ TEST_F(McapWriterTest, AFileCutAnywhereReadsAsExactlyItsCompleteChunks) {
   std::vector<fs::path> snapshots;
   (void)write(out, 600, 3000, &chunks, &snapshots);
   ASSERT_GE(chunks.size(), 4U);
-  std::uint64_t whole = 0;
   for (std::size_t k = 0; k < snapshots.size(); ++k) {
-    whole += chunks[k].messages;
-    // As a kill right after chunk k's flush leaves it.
-    const ReadResult r = read_mcap(snapshots[k]);
-    EXPECT_FALSE(r.complete);
-    EXPECT_EQ(r.chunks, k + 1);
-    EXPECT_EQ(r.messages, whole);
-    // As a kill inside chunk k + 1's write leaves it: cut at a few points of the next chunk.
-    if (k + 1 < chunks.size()) {
-      const ChunkInfo& next = chunks[k + 1];
-      for (const std::uint64_t into :
-           {std::uint64_t{1}, std::uint64_t{9}, next.length / 2, next.length - 1}) {
-        const fs::path cut = dir_ / "cut.mcap";
-        fs::copy_file(out, cut, fs::copy_options::overwrite_existing);
-        fs::resize_file(cut, next.start_offset + into);
-        const ReadResult c = read_mcap(cut);
-        EXPECT_FALSE(c.complete);
-        EXPECT_EQ(c.messages, whole) << "cut " << into << " bytes into chunk " << k + 1;
-        EXPECT_NE(c.cut_short.find("inside a Chunk"), std::string::npos) << c.cut_short;
-      }
-    }
+    const ChunkInfo& next = chunks[std::min(k + 1, chunks.size() - 1)];
+    test::expect_reads_as_first_chunks(snapshots[k], out, dir_ / "cut.mcap", chunks, k,
+                                       {1, 9, next.length / 2, next.length - 1});
   }
-  EXPECT_EQ(whole, 600U);
+  EXPECT_EQ(test::messages_in_first(chunks, chunks.size()), 600U);
   EXPECT_TRUE(read_mcap(out).complete);
 }
 
