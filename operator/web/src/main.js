@@ -1,0 +1,77 @@
+// The console's shell: login, a hash router over the four pages, and the error banner that
+// shows every refusal the operator sends (operator/API.md: every 4xx names what was wrong).
+import './style.css';
+import { logout, onApiError, onUnauthorized, resumeSession, hasSession } from './api.js';
+import { startLive, stopLive } from './store.js';
+import { mountLogin } from './pages/login.js';
+import { mountLive } from './pages/live.js';
+import { mountEditor } from './pages/editor.js';
+import { mountDrive } from './pages/drive.js';
+import { mountRuns } from './pages/runs.js';
+
+const pages = { live: mountLive, editor: mountEditor, drive: mountDrive, runs: mountRuns };
+const app = document.getElementById('app');
+const top = document.getElementById('top');
+const errorsEl = document.getElementById('errors');
+let unmount = null;
+
+const ERROR_SHOWN_MS = 8000;
+onApiError((err) => {
+  const item = document.createElement('div');
+  item.className = 'error-item';
+  item.textContent = err.message;
+  errorsEl.append(item);
+  setTimeout(() => item.remove(), ERROR_SHOWN_MS);
+});
+onUnauthorized(() => {
+  if (location.hash !== '#/login') showLogin();
+});
+
+/** '#/editor?map=lap1' -> {page: 'editor', params: {map: 'lap1'}} */
+function parseHash() {
+  const [path, query] = location.hash.replace(/^#\/?/, '').split('?');
+  return { page: path || 'live', params: Object.fromEntries(new URLSearchParams(query ?? '')) };
+}
+
+function mount(fn, ...args) {
+  unmount?.();
+  app.replaceChildren();
+  unmount = fn(app, ...args);
+}
+
+function showLogin() {
+  stopLive();
+  top.hidden = true;
+  mount(mountLogin, {
+    onLoggedIn: () => {
+      if (location.hash === '#/login' || location.hash === '') location.hash = '#/live';
+      route();
+    },
+  });
+}
+
+function route() {
+  const { page, params } = parseHash();
+  if (!hasSession() || page === 'login') return showLogin();
+  const fn = pages[page];
+  if (!fn) {
+    location.hash = '#/live';
+    return;
+  }
+  top.hidden = false;
+  for (const a of top.querySelectorAll('a')) a.classList.toggle('active', a.dataset.page === page);
+  startLive();
+  document.body.dataset.page = page;
+  mount(fn, params);
+}
+
+document.getElementById('logout').onclick = async () => {
+  await logout().catch(() => {});
+  showLogin();
+};
+window.addEventListener('hashchange', route);
+
+resumeSession().then(
+  (ok) => (ok ? route() : showLogin()),
+  () => showLogin(),
+);
