@@ -2,17 +2,23 @@
 // which commands go out. Control rate-limits and goes stale by itself (operator/API.md); the
 // console limits too so a 60 Hz gamepad poll does not flood the operator with requests.
 
-/** Lets a call through at most once per min_interval_s; time is the caller's (seconds). */
+/**
+ * Lets calls through at one per min_interval_s on average; time is the caller's (seconds).
+ * Deadlines advance by the interval rather than from the last call, so a 60 Hz animation
+ * frame polling a 20 Hz limiter sends 20 Hz and not 15 (every third frame, not every fourth);
+ * after a pause the schedule restarts from now, so no burst makes up for it.
+ */
 export class RateLimiter {
   constructor(min_interval_s) {
     if (!(min_interval_s > 0)) throw new RangeError(`min_interval_s must be > 0, got ${min_interval_s}`);
     this.min_interval_s = min_interval_s;
-    this.last_s = -Infinity;
+    this.next_s = -Infinity;
   }
 
   allow(now_s) {
-    if (now_s - this.last_s < this.min_interval_s) return false;
-    this.last_s = now_s;
+    if (now_s < this.next_s) return false;
+    this.next_s += this.min_interval_s;
+    if (this.next_s <= now_s) this.next_s = now_s + this.min_interval_s;
     return true;
   }
 }
