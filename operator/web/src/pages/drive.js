@@ -38,6 +38,8 @@ export function mountDrive(el) {
       h('button', { id: 'auto-stop', onclick: () => send(() => api.mode('idle')) }, 'Stop (idle)')),
     h('section', {},
       h('h2', {}, 'Manual drive'),
+      h('button', { id: 'manual-start', onclick: () => send(() => api.mode('manual')) }, 'Manual mode'),
+      h('button', { id: 'manual-stop', onclick: () => send(() => api.mode('idle')) }, 'Leave manual (idle)'),
       h('label', {}, manualBox, ' send stick / gamepad commands (20 Hz)'),
       stick, padInfo),
     h('section', {}, h('h2', {}, 'Stop'), stopBtn),

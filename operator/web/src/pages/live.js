@@ -21,6 +21,12 @@ const chartSpecs = [
 
 export const LOADED_MAP_KEY = 'fsae.loaded_map';
 
+// control's latched supervision::EmergencyReason bits, a number on the wire.
+function emergencyText(bits) {
+  if (typeof bits !== 'number') return '–';
+  return bits === 0 ? 'none' : `0x${bits.toString(16)}`;
+}
+
 export function mountLive(el) {
   const mapEl = h('div', { class: 'map', id: 'live-map' });
   const side = h('aside', { class: 'side' });
@@ -112,12 +118,12 @@ export function mountLive(el) {
       commands: `${fmt(v.steering)} / ${fmt(v.throttle)} / ${fmt(v.brake)}`,
       laps: v.laps ?? '–',
       map: v.map_generation ?? '–',
-      emergency: Array.isArray(v.emergency_reasons) ? v.emergency_reasons.join(', ') || 'none' : String(v.emergency_reasons ?? '–'),
+      emergency: emergencyText(v.emergency_reasons),
     });
     setSafety({
       state: w ? w.state : 'no watchdog status',
       trip: w ? w.trip_reason : '–',
-      link: w ? String(w.link_quality ?? w.link_quality_permille ?? '–') : '–',
+      link: w && typeof w.link_quality === 'number' ? fmt(w.link_quality * 100, 1, '%') : '–',
       rtt: w ? fmt(w.link_rtt_ms, 1, 'ms') : '–',
     });
     const health = v.device_health ?? {};
