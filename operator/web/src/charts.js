@@ -45,16 +45,20 @@ export function stripCharts(container, buffer, specs) {
     return { spec, u: makeChart(el, spec.title, spec.names.map((n) => spec.labels?.[n] ?? n)) };
   });
   let pending = false;
+  let destroyed = false;
   return {
     update() {
-      if (pending) return;
+      if (pending || destroyed) return;
       pending = true;
       requestAnimationFrame(() => {
         pending = false;
+        // A frame queued before the page was left must not draw into destroyed charts.
+        if (destroyed) return;
         for (const c of charts) c.u.setData(buffer.columns(c.spec.names));
       });
     },
     destroy() {
+      destroyed = true;
       for (const c of charts) c.u.destroy();
     },
   };

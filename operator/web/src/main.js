@@ -44,8 +44,9 @@ function showLogin() {
   top.hidden = true;
   mount(mountLogin, {
     onLoggedIn: () => {
+      // A changed hash routes through hashchange; routing here too would mount the page twice.
       if (location.hash === '#/login' || location.hash === '') location.hash = '#/live';
-      route();
+      else route();
     },
   });
 }

@@ -49,7 +49,19 @@ export function createMapView(el, { center = { east_m: 0, north_m: 0 }, zoom = 2
     if (box) map.fitBounds([[box.minN, box.minE], [box.maxN, box.maxE]]);
   }
 
-  return { map, setOverlay, fit };
+  /**
+   * Leaflet's canvas renderer schedules a redraw whenever a path goes; removed in map.remove()'s
+   * arbitrary order, a path after its renderer schedules one onto a dead canvas. Paths first,
+   * then the map: the renderer's own removal cancels what they scheduled.
+   */
+  function dispose() {
+    map.eachLayer((l) => {
+      if (!(l instanceof L.Renderer)) map.removeLayer(l);
+    });
+    map.remove();
+  }
+
+  return { map, setOverlay, fit, dispose };
 }
 
 /** The overlay form: an image file and its bounds in metres, kept for the session only. */

@@ -237,7 +237,7 @@ export function mountEditor(el, params = {}) {
     clearTimeout(previewTimer);
     curvature.destroy();
     speed.destroy();
-    view.map.remove();
+    view.dispose();
     page.remove();
   };
 }

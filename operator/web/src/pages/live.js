@@ -166,7 +166,7 @@ export function mountLive(el) {
   return () => {
     unwatch();
     charts.destroy();
-    view.map.remove();
+    view.dispose();
     page.remove();
   };
 }

@@ -54,8 +54,9 @@ export function mountRuns(el, params = {}) {
     plot('Step time (µs)', ['compute_us']);
     const finite = cols.compute_us.filter(Number.isFinite);
     if (finite.length) {
-      const hi = finite.reduce((m, v) => Math.max(m, v), 0) || 1;
-      const hist = histogram(finite, 50, 0, hi);
+      const lo = finite.reduce((m, v) => Math.min(m, v), Infinity);
+      const hi = finite.reduce((m, v) => Math.max(m, v), -Infinity);
+      const hist = histogram(finite, 50, lo, hi > lo ? hi : lo + 1);
       const u = makeChart(charts.appendChild(h('div', { class: 'chart' })), 'Step-time histogram', ['cycles'], { xLabel: 'µs', bars: true });
       u.setData([hist.edges, hist.counts]);
       cleanup.push(() => u.destroy());
@@ -101,5 +102,5 @@ function scanViewer(detail, id, series) {
   slider.max = String(Math.max(0, (series.t_s?.length ?? 1) - 1));
   slider.oninput = () => show(Number(slider.value));
   show(0);
-  return () => view.map.remove();
+  return () => view.dispose();
 }
