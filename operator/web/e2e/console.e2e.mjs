@@ -122,6 +122,7 @@ test('the car moves on the live map while the simulated driver drives a recordin
 });
 
 test('a recorded lap is saved as a map in the store', async () => {
+  await page.evaluate(() => window.fsaeConsole?.drawLatency_ms.splice(0));
   let driven_m = 0;
   let last = rig.truth();
   await waitFor(() => {
@@ -130,6 +131,9 @@ test('a recorded lap is saved as a map in the store', async () => {
     last = t;
     return driven_m >= LAP_M;
   }, (3 * LAP_M) / RECORD_SPEED_MPS, `a lap of ${LAP_M.toFixed(0)} m driven (supervisor ${JSON.stringify(rig.supervisor())})`);
+  const drawn = (await page.evaluate(() => window.fsaeConsole?.drawLatency_ms.slice() ?? [])).sort((x, y) => x - y);
+  const pct = (q) => drawn[Math.min(drawn.length - 1, Math.floor(q * drawn.length))]?.toFixed(1);
+  console.log(`e2e: state written -> drawn on the live page over the lap: ${drawn.length} states, p50 ${pct(0.5)} ms, p99 ${pct(0.99)} ms, max ${pct(1)} ms (target p99 <= 100 ms)`);
   await go('#/drive');
   await page.click('#record-save');
   const reply = await page.locator('#drive-reply', { hasText: 'saved recording as' }).textContent({ timeout: 15000 });

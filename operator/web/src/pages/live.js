@@ -49,10 +49,15 @@ export function mountLive(el) {
   let follow = true;
   const followBox = h('input', { type: 'checkbox', id: 'follow', checked: true, onchange: (e) => (follow = e.target.checked) });
 
+  const drawnEl = h('p', { id: 'live-drawn' });
   side.append(
     h('h2', {}, 'Car'),
     h('p', { class: 'stale', id: 'live-link' }, 'waiting for state…'),
+    drawnEl,
   );
+  // Kept where a benchmark can read it (e2e/console.e2e.mjs prints its percentiles).
+  const latency = [];
+  window.fsaeConsole = { drawLatency_ms: latency };
   const setCar = fields(side, {
     car_mode: 'Mode', control_mode: 'Control', position: 'Position (E, N)', speed: 'Speed',
     commands: 'Steer / throttle / brake', laps: 'Laps', map: 'Map generation', emergency: 'Emergency bits',
@@ -102,6 +107,14 @@ export function mountLive(el) {
 
   function onState(s, received_s) {
     const v = s.vehicle ?? {};
+    // State written by control -> drawn here: its age when the operator sent it plus our time
+    // to the frame that shows it (issue 14's target: p99 <= 100 ms at 20 Hz).
+    requestAnimationFrame(() => {
+      const drawn_ms = (s.age_s ?? NaN) * 1000 + (performance.now() / 1000 - received_s) * 1000;
+      latency.push(drawn_ms);
+      if (latency.length > 2000) latency.shift();
+      drawnEl.textContent = `drawn ${fmt(drawn_ms, 0)} ms after control wrote it`;
+    });
     const w = s.watchdog;
     car.setLatLngs(carTriangle(v));
     trail.setLatLngs(live().trail.points.map(toLatLng));
