@@ -52,8 +52,9 @@ test('out-of-range indices and bad values are refused by name, nothing changed',
 });
 
 test('names: safe file names only', () => {
-  assert.equal(edit.rename(base(), 'paper-loop_2.v1').name, 'paper-loop_2.v1');
-  for (const bad of ['', '../x', '.hidden', 'a b', 'x'.repeat(65)]) {
+  assert.equal(edit.rename(base(), 'paper-loop_2').name, 'paper-loop_2');
+  assert.equal(edit.rename(base(), 'x'.repeat(64)).name.length, 64);
+  for (const bad of ['', '../x', '.hidden', 'a.b', 'a b', 'x'.repeat(65)]) {
     assert.throws(() => edit.rename(base(), bad), /map name/);
   }
 });

@@ -97,8 +97,9 @@ export function setClosed(map, closed) {
 }
 
 export function rename(map, name) {
-  if (!/^[A-Za-z0-9_.-]{1,64}$/.test(name) || name.startsWith('.')) {
-    throw new RangeError(`map name '${name}': use 1-64 letters, digits, '_', '-' or '.', not starting with '.'`);
+  // The store's own rule (fsae-operator's valid_map_name): a file name with no path in it.
+  if (!/^[A-Za-z0-9_-]{1,64}$/.test(name)) {
+    throw new RangeError(`map name '${name}': use 1-64 letters, digits, '_' or '-'`);
   }
   return { ...map, name };
 }

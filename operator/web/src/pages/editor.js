@@ -40,7 +40,9 @@ export function mountEditor(el, params = {}) {
     h('label', {}, 'Name ', nameInput), h('label', {}, closedBox, ' closed lap'), tool,
     undoBtn, redoBtn,
     h('button', { id: 'editor-save', onclick: () => save() }, 'Save'),
-    h('button', { id: 'editor-load', onclick: () => loadIntoControl() }, 'Load into control'));
+    h('button', { id: 'editor-load', onclick: () => loadIntoControl() }, 'Load into control'),
+    h('label', { class: 'file' }, 'Import .wyp ', h('input', { type: 'file', id: 'editor-import', accept: '.wyp,text/plain', onchange: (e) => importWyp(e.target) })),
+    h('a', { id: 'editor-geojson', onclick: (e) => (e.currentTarget.href = api.geojsonUrl(current().name)), download: true, href: '#' }, 'GeoJSON'));
   const page = h('div', { class: 'page editor' }, bar, h('div', { class: 'main' }, mapEl, side), profileEl);
   el.append(page);
 
@@ -214,6 +216,26 @@ export function mountEditor(el, params = {}) {
       select.value = r.name;
     } catch (e) {
       status.textContent = e.message; // the C++ validation's message; nothing was written
+    }
+  }
+
+  /** A legacy .wyp through the operator's C++ parser, saved in the store, opened for editing. */
+  async function importWyp(input) {
+    const file = input.files[0];
+    if (!file) return;
+    const name = file.name.replace(/\.wyp$/i, '').replace(/[^A-Za-z0-9_-]/g, '_').slice(0, 64);
+    try {
+      const m = edit.normalizeMap(await api.importWyp(name, await file.text()));
+      history.reset(m);
+      sel = null;
+      apply(m, false);
+      view.fit(bounds([...m.waypoints, ...m.fence_posts], 10));
+      status.textContent = `imported ${file.name} into the store as ${m.name}`;
+      await fillList();
+    } catch (e) {
+      status.textContent = e.message;
+    } finally {
+      input.value = '';
     }
   }
 
