@@ -110,15 +110,18 @@ test('the car moves on the live map while the simulated driver drives a recordin
   await page.locator('#live-map').waitFor();
   await waitFor(async () => (await field(page, 'car_mode')) === 'record', 10, 'car mode record on the live page');
   const a = parsePosition(await field(page, 'position'));
+  const ta = rig.truth();
   await sleep(2000);
   const b = parsePosition(await field(page, 'position'));
+  const tb = rig.truth();
   const moved_m = Math.hypot(b.east_m - a.east_m, b.north_m - a.north_m);
-  // 2 s at the driver's 6 m/s is 12 m; half of it allows for the pull-away.
+  // 2 s at the driver's 6 m/s is 12 m; a quarter of it allows for the pull-away.
   assert.ok(moved_m >= 3, `the car moved ${moved_m.toFixed(2)} m on the page in 2 s`);
-  const truth = rig.truth();
-  const off_m = Math.hypot(truth.east_m - b.east_m, truth.north_m - b.north_m);
-  // The page shows the estimate 50 ms (one SSE period) late: 0.3 m at 6 m/s, plus GPS error.
-  assert.ok(off_m < 5, `the page's position is ${off_m.toFixed(2)} m from the simulator's truth`);
+  // Control's frame has its own origin (the truth's is the scenario's datum), so compare
+  // displacements: the page's against the simulator's over the same 2 s. The page lags by
+  // an SSE period and the truth file by its buffer: 1 m at 6 m/s, plus GPS error.
+  const truth_m = Math.hypot(tb.east_m - ta.east_m, tb.north_m - ta.north_m);
+  assert.ok(Math.abs(moved_m - truth_m) < 3, `the page moved ${moved_m.toFixed(2)} m, the truth ${truth_m.toFixed(2)} m`);
 });
 
 test('a recorded lap is saved as a map in the store', async () => {
@@ -153,20 +156,33 @@ test('a waypoint moved in the editor is saved and still there after a reload', a
   await page.locator('.handle.waypoint').nth(5).waitFor({ timeout: 10000 });
   await page.fill('#editor-name', edited);
   await page.dispatchEvent('#editor-name', 'change');
-  const box = await page.locator('.handle.waypoint').nth(5).boundingBox();
+  const pickFive = async () => {
+    await page.fill('#editor-pick', '5');
+    await page.dispatchEvent('#editor-pick', 'change');
+    return page.locator('#editor-selected p', { hasText: 'Waypoint 5 at' }).textContent({ timeout: 5000 });
+  };
+  const before_drag = await pickFive();
+  // The selected handle is drawn on top, so the press lands on it even among dense waypoints.
+  const box = await page.locator('.handle.waypoint.selected').boundingBox();
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.down();
-  await page.mouse.move(box.x + box.width / 2 + 40, box.y + box.height / 2 + 10, { steps: 8 });
+  // Leaflet moves a dragged marker on animation frames: a drag at a hand's pace lets frames
+  // run between the moves (one burst of moves on a loaded machine ended before any frame).
+  for (let k = 1; k <= 8; ++k) {
+    await page.mouse.move(box.x + box.width / 2 + 5 * k, box.y + box.height / 2 + 1.25 * k);
+    await sleep(50);
+  }
+  await sleep(100);
   await page.mouse.up();
   const where = await page.locator('#editor-selected p', { hasText: 'Waypoint 5 at' }).textContent({ timeout: 5000 });
+  assert.notEqual(where, before_drag, 'the drag moved waypoint 5');
   await page.click('#editor-save');
   await page.locator('#editor-status', { hasText: `saved ${edited}` }).waitFor({ timeout: 10000 });
   const original = await page.evaluate((n) => fetch(`/api/maps/${n}`).then((r) => r.json()), recorded);
 
   await page.goto(`${rig.origin}/#/editor?map=${edited}`);
   await page.locator('.handle.waypoint').nth(5).waitFor({ timeout: 10000 });
-  await page.locator('.handle.waypoint').nth(5).click();
-  const after_reload = await page.locator('#editor-selected p', { hasText: 'Waypoint 5 at' }).textContent({ timeout: 5000 });
+  const after_reload = await pickFive();
   assert.equal(after_reload, where, 'the moved waypoint came back where it was saved');
   const saved = await page.evaluate((n) => fetch(`/api/maps/${n}`).then((r) => r.json()), edited);
   const d_m = Math.hypot(saved.waypoints[5].east_m - original.waypoints[5].east_m, saved.waypoints[5].north_m - original.waypoints[5].north_m);
@@ -225,7 +241,8 @@ test('login is rate-limited: repeated wrong passwords get 429 with Retry-After, 
   await p.goto(rig.origin + '/');
   await p.fill('#password', 'wrong');
   await p.click('#login-button');
-  await p.locator('#login-error', { hasText: '429' }).waitFor({ timeout: 10000 });
+  await waitFor(async () => (await p.locator('#login-error').textContent()).trim(), 10, 'the login error shown');
+  assert.match(await p.locator('#login-error').textContent(), /429/);
   console.log(`e2e: screenshot ${await shots.take(p, 'rate-limited login')}`);
   await fresh.close();
 });

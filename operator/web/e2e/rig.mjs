@@ -52,6 +52,11 @@ const FAST_ARMING = {
   arm_debounce_s: '0.01', arm_hold_s: '0.05', relay_settle_s: '0.01',
   arm_confirm_s: '0.05', arm_settle_s: '0.05', release_settle_s: '0.05',
 };
+// The read-back debounce (safety.readback_debounce_s, 0.1 s by default) raised for this rig:
+// under a loaded CI machine the simulator's GPIO echo lagged the relay by more than 0.1 s and
+// tripped hardware_mismatch 0.7 s into Driving (2026-12-20, load average 8 on 2 cores). The
+// read-back is the watchdog's own tests' subject, not the console's.
+const READBACK_DEBOUNCE_S = '0.5';
 const READY_DWELL_MS = 5050; // the rule's 5 s in Ready before GO, as car_rig.cpp waits
 
 export class Rig {
@@ -121,7 +126,8 @@ export class Rig {
     await waitFor(() => fs.existsSync(devices), 15, `fsae-sim's devices.json\n${this.tail('fsae-sim')}`);
     this.truthCsv = JSON.parse(fs.readFileSync(devices, 'utf8')).truth_csv;
 
-    const fast = Object.entries(FAST_ARMING).flatMap(([k, v]) => ['--set', `safety.${k}=${v}`]);
+    const fast = Object.entries({ ...FAST_ARMING, readback_debounce_s: READBACK_DEBOUNCE_S })
+      .flatMap(([k, v]) => ['--set', `safety.${k}=${v}`]);
     this.run('fsae-watchdog', ['--set', `watchdog.key_file=${this.keyFile}`, '--set', `watchdog.port=${this.watchdogPort}`,
       '--set', 'watchdog.bind_address=127.0.0.1', '--set', 'watchdog.car_id=1',
       '--set', `watchdog.shm_name=${this.shm.safety}`, '--set', `drivers.gpio.shm_name=${this.shm.gpio}`, ...fast]);

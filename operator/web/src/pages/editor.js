@@ -29,10 +29,12 @@ export function mountEditor(el, params = {}) {
   const errors = h('ul', { id: 'editor-errors', class: 'error' });
   const infeasible = h('ul', { id: 'editor-infeasible', class: 'warn' });
   const selected = h('div', { id: 'editor-selected' });
+  const pickIndex = h('input', { type: 'number', id: 'editor-pick', min: 0, step: 1, size: 5 });
+  const pick = h('label', {}, 'Waypoint # ', pickIndex);
   const lap = h('p', { id: 'editor-lap' });
   const profileEl = h('div', { class: 'profile' });
   const side = h('aside', { class: 'side' },
-    h('h2', {}, 'Selection'), selected,
+    h('h2', {}, 'Selection'), pick, selected,
     h('h2', {}, 'Validation'), errors, h('h2', {}, 'Infeasible places'), infeasible, lap, status);
   const bar = h('div', { class: 'toolbar' },
     select, h('button', { id: 'editor-open-btn', onclick: () => open(select.value) }, 'Open'),
@@ -48,6 +50,12 @@ export function mountEditor(el, params = {}) {
 
   const view = createMapView(mapEl);
   side.append(overlayControls(view));
+  // Leaflet will not start a marker drag while a text field has the focus (a name or a speed
+  // limit just typed): pressing on the map takes the focus off it first (capture phase, before
+  // Leaflet's own handlers), as a click elsewhere would in any form.
+  mapEl.addEventListener('pointerdown', () => {
+    if (document.activeElement instanceof HTMLInputElement) document.activeElement.blur();
+  }, true);
   const previewLayer = L.layerGroup().addTo(view.map);
   const handles = L.layerGroup().addTo(view.map);
   const curvature = makeChart(profileEl.appendChild(h('div', { class: 'chart' })), 'Curvature (1/m)', ['curvature_1pm'], { xLabel: 's (m)' });
@@ -86,9 +94,8 @@ export function mountEditor(el, params = {}) {
   }
 
   function handle(p, kind, index) {
-    const isSel = sel && sel.kind === kind && sel.index === index;
     const icon = L.divIcon({
-      className: `handle ${kind}${isSel ? ' selected' : ''}`,
+      className: `handle ${kind}`,
       html: kind === 'waypoint' ? String(index) : '',
       iconSize: kind === 'waypoint' ? [18, 18] : [12, 12],
     });
@@ -106,10 +113,28 @@ export function mountEditor(el, params = {}) {
     return m;
   }
 
+  // Handles are updated in place, not rebuilt: an edit can land while a handle is being
+  // dragged (a text field's change fires as the press takes its focus), and a rebuilt marker
+  // would drop the drag under the hand. Marker k always stands for point k of its kind.
+  const markers = { waypoint: [], fence: [] };
+  function syncHandles(kind, points) {
+    const list = markers[kind];
+    while (list.length > points.length) handles.removeLayer(list.pop());
+    points.forEach((p, i) => {
+      if (!list[i]) list[i] = handle(p, kind, i).addTo(handles);
+      const mk = list[i];
+      const ll = mk.getLatLng();
+      if (ll.lat !== p.north_m || ll.lng !== p.east_m) mk.setLatLng(toLatLng(p));
+      const isSel = Boolean(sel && sel.kind === kind && sel.index === i);
+      // The selected handle on top: a recorded map's waypoints are closer than a handle is wide.
+      mk.setZIndexOffset(isSel ? 1000 : 0);
+      mk.getElement()?.classList.toggle('selected', isSel);
+    });
+  }
+
   function drawHandles(m) {
-    handles.clearLayers();
-    m.waypoints.forEach((w, i) => handle(w, 'waypoint', i).addTo(handles));
-    m.fence_posts.forEach((p, i) => handle(p, 'fence', i).addTo(handles));
+    syncHandles('waypoint', m.waypoints);
+    syncHandles('fence', m.fence_posts);
   }
 
   function drawSelection(m) {
@@ -147,6 +172,17 @@ export function mountEditor(el, params = {}) {
       apply(m, false);
     }
   });
+  // Selecting by number: where handles overlap a click cannot tell them apart.
+  pickIndex.onchange = () => {
+    const i = Number(pickIndex.value);
+    if (Number.isInteger(i) && i >= 0 && i < current().waypoints.length) {
+      sel = { kind: 'waypoint', index: i };
+      apply(current(), false);
+      status.textContent = '';
+    } else {
+      status.textContent = `waypoint # ${pickIndex.value}: the map has waypoints 0..${current().waypoints.length - 1}`;
+    }
+  };
   nameInput.onchange = () => tryEdit((map) => edit.rename(map, nameInput.value.trim()));
   closedBox.onchange = () => tryEdit((map) => edit.setClosed(map, closedBox.checked));
 
