@@ -5,7 +5,8 @@ import L from 'leaflet';
 import 'leaflet/dist/leaflet.css';
 import { gridLines, gridSpacing_m, toLatLng } from './lib/geometry.js';
 
-export function createMapView(el, { center = { east_m: 0, north_m: 0 }, zoom = 2 } = {}) {
+// zoom 3 is 8 px/m in CRS.Simple (2^zoom): a 100 m track fills a laptop's map.
+export function createMapView(el, { center = { east_m: 0, north_m: 0 }, zoom = 3 } = {}) {
   const map = L.map(el, {
     crs: L.CRS.Simple,
     minZoom: -4,

@@ -28,7 +28,7 @@ export function mountDrive(el) {
       h('h2', {}, 'Record'),
       h('button', { id: 'record-start', onclick: () => send(() => api.mode('record')) }, 'Start recording'),
       h('button', { id: 'record-stop', onclick: () => send(() => api.mode('idle')) }, 'Stop recording'),
-      h('button', { id: 'record-save', onclick: () => send(() => api.saveRecording(), (r) => `saved recording as ${r.name}`) }, 'Save recording as a map')),
+      h('button', { id: 'record-save', onclick: () => send(() => api.saveRecording(), (r) => { fillMaps(r.name); return `saved recording as ${r.name}`; }) }, 'Save recording as a map')),
     h('section', {},
       h('h2', {}, 'Autonomous'),
       h('label', {}, 'Map ', mapSelect),
@@ -118,11 +118,13 @@ export function mountDrive(el) {
   const ageTimer = setInterval(refreshStop, 100);
   refreshStop();
 
-  api.maps().then((maps) => {
-    mapSelect.replaceChildren(...maps.map((m) => h('option', { value: m.name }, m.name)));
-    const last = localStorage.getItem(LOADED_MAP_KEY);
-    if (last) mapSelect.value = last;
-  }, () => {});
+  function fillMaps(choose = localStorage.getItem(LOADED_MAP_KEY)) {
+    api.maps().then((maps) => {
+      mapSelect.replaceChildren(...maps.map((m) => h('option', { value: m.name }, m.name)));
+      if (choose && maps.some((m) => m.name === choose)) mapSelect.value = choose;
+    }, () => {});
+  }
+  fillMaps();
 
   return () => {
     cancelAnimationFrame(raf);
