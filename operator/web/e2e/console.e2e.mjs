@@ -52,7 +52,14 @@ test('a wrong password is refused with its 401 shown, the right one logs in', as
   const t0 = Date.now();
   await page.goto(rig.origin + '/');
   await page.locator('#password').waitFor();
-  console.log(`e2e: first page load to the login form: ${Date.now() - t0} ms (target <= 1000 ms on loopback)`);
+  const cold_ms = Date.now() - t0;
+  // Warm: the browser process and its caches up, as an operator's second visit.
+  const t1 = Date.now();
+  await page.reload();
+  await page.locator('#password').waitFor();
+  const warm_ms = Date.now() - t1;
+  const nav = await page.evaluate(() => performance.getEntriesByType('navigation')[0]?.loadEventEnd ?? NaN);
+  console.log(`e2e: first page load to the login form: cold ${cold_ms} ms, reload ${warm_ms} ms (load event at ${nav.toFixed(0)} ms) (target <= 1000 ms on loopback)`);
   await page.fill('#password', password + 'x');
   await page.click('#login-button');
   await page.locator('#login-error', { hasText: '401' }).waitFor({ timeout: 10000 });
@@ -210,9 +217,12 @@ test('an autonomous run starts from the console and the state changes', async ()
 test("the console's stop brakes the car in the simulator's truth", async () => {
   await page.locator('#stop:not([disabled])').waitFor({ timeout: 5000 });
   const v0 = rig.truth().speed_mps;
+  const t0 = Date.now();
   await page.click('#stop');
   await waitFor(() => rig.truth().brake_frac > 0.1, 3, 'the brake in the truth');
+  const brake_ms = Date.now() - t0;
   await waitFor(() => rig.truth().speed_mps < 0.2, 30, `standstill from ${v0.toFixed(1)} m/s`);
+  console.log(`e2e: console STOP at ${v0.toFixed(1)} m/s: brake in the truth after ${brake_ms} ms, standstill after ${Date.now() - t0} ms (polled every 100 ms)`);
   await waitFor(async () => (await field(page, 'car_mode')) === 'stopped', 5, 'car mode stopped on the page');
 });
 
