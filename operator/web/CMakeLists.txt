@@ -26,6 +26,6 @@ if(NOT FSAE_SANITIZED)
   set_tests_properties(OperatorWeb.E2E PROPERTIES
     LABELS integration TIMEOUT 600 SKIP_RETURN_CODE ${FSAE_WEB_SKIP}
     ENVIRONMENT "FSAE_BUILD_DIR=${CMAKE_BINARY_DIR}"
-    # the rig's processes use fixed-name shared memory per run and the sim's ports: alone
+    # five processes, a browser and real-time waits (arming, a lap): alone, as the mission runs
     RUN_SERIAL TRUE)
 endif()

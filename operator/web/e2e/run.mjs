@@ -41,8 +41,8 @@ for (const name of needed) {
 if (!fs.existsSync(path.join(web, 'node_modules', 'playwright-core'))) {
   fail(`${web}/node_modules has no playwright-core: run scripts/web (npm ci)`);
 }
-// The console is built from its lockfile; a stale or missing dist/ is rebuilt (offline: vite
-// needs nothing but node_modules).
+// A missing dist/ is built here (offline: vite needs nothing but node_modules); scripts/web
+// rebuilds it after a change to the sources.
 if (!fs.existsSync(path.join(web, 'dist', 'index.html'))) {
   console.log('e2e: building the console (vite build)');
   execFileSync('npm', ['run', '--silent', 'build'], { cwd: web, stdio: 'inherit' });
