@@ -96,6 +96,15 @@ export async function resumeSession() {
   }
 }
 
+/** After the stream is lost: a 401 means the session is gone (login page); else nothing. */
+export async function checkSession() {
+  try {
+    await request('GET', '/api/session', undefined, { quiet: true });
+  } catch (e) {
+    if (e.status === 401) for (const fn of listeners.unauthorized) fn(e);
+  }
+}
+
 export async function logout() {
   await request('POST', '/api/logout');
   csrfToken = null;

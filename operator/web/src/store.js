@@ -1,6 +1,6 @@
 // The live telemetry, subscribed once after login and shared by every page, so switching pages
 // neither reopens the stream nor loses the trail.
-import { subscribe } from './api.js';
+import { subscribe, checkSession } from './api.js';
 import { Trail } from './lib/geometry.js';
 
 const store = {
@@ -33,6 +33,9 @@ export function startLive() {
     onStatus: (st) => {
       store.link = st;
       notify('link');
+      // EventSource retries by itself, but not past a 401 (an operator restarted without our
+      // session): asking for the session shows that as the login page, not a frozen picture.
+      if (st === 'lost') checkSession();
     },
   });
 }

@@ -174,9 +174,19 @@ export function mountLive(el) {
     if (kind === 'scan' && st.scan) onScan(st.scan);
   });
   if (live().state) onState(live().state, live().received_s);
+  // No event, no redraw: a stream gone quiet must still say so.
+  const quietTimer = setInterval(() => {
+    const quiet_s = performance.now() / 1000 - live().received_s;
+    if (live().state && quiet_s > 1) {
+      const link = side.querySelector('#live-link');
+      link.textContent = `no state for ${fmt(quiet_s, 0)} s (stream ${live().link})`;
+      link.className = 'stale';
+    }
+  }, 500);
   fillRoutes().catch(() => {});
 
   return () => {
+    clearInterval(quietTimer);
     unwatch();
     charts.destroy();
     view.dispose();
