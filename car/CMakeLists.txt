@@ -3,5 +3,6 @@
 add_subdirectory(adapt)
 add_subdirectory(cycle)
 add_subdirectory(run)
+add_subdirectory(client)
 add_subdirectory(app)
 add_subdirectory(replay)

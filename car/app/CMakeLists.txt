@@ -5,7 +5,8 @@ fsae_library(fsae_car_app
     device_endpoints.cpp device_threads.cpp safety_watch.cpp ctl_words.cpp ctl_tool.cpp
     control_job.cpp control_report.cpp
   DEPS fsae::fsae_rt fsae::fsae_ipc fsae::fsae_msg_segments fsae::fsae_config fsae::fsae_drivers
-    fsae::fsae_control fsae::fsae_car_cycle fsae::fsae_car_run nlohmann_json::nlohmann_json)
+    fsae::fsae_control fsae::fsae_car_cycle fsae::fsae_car_run fsae::fsae_control_client
+    nlohmann_json::nlohmann_json)
 
 fsae_executable(fsae-control
   SOURCES fsae_control_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>

@@ -4,7 +4,8 @@
 // it; `status` prints the vehicle state as JSON; `load-map FILE` reads and validates the file
 // first, writes it into the slot the car is not driving and sends load_map. The ring has one
 // producer, so invocations are serialised with flock on a lock file (never a lock in shared
-// memory); the lock file also keeps the last seq, so seqs increase across invocations.
+// memory); the lock file also keeps the last seq, so seqs increase across invocations
+// (car/client: the same client fsae-operator uses).
 // Exit codes: 0 accepted, 1 refused (reason printed), 2 no car or bad usage.
 
 #include <iosfwd>
