@@ -1,0 +1,120 @@
+#include "operator/car_link.hpp"
+
+#include "car/client/state_json.hpp"
+#include "rt/clock.hpp"
+
+namespace fsae::op {
+namespace cc = car::client;
+namespace {
+
+// control stores its state every cycle (100 Hz): a second without a store is a car that is
+// gone, or one that restarted into a new segment.
+constexpr std::int64_t kStaleNs = 1'000'000'000;
+// Reattaching costs system calls: at most twice a second, whatever the request rate.
+constexpr std::int64_t kRetryNs = 500'000'000;
+
+}  // namespace
+
+CarLink::CarLink(std::string control_shm_name, std::string safety_shm_name,
+                 double command_timeout_s)
+    : control_shm_name_(std::move(control_shm_name)),
+      safety_shm_name_(std::move(safety_shm_name)),
+      command_timeout_s_(command_timeout_s) {}
+
+std::shared_ptr<cc::ControlClient> CarLink::control(std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
+  bool fresh = false;
+  if (control_) {
+    msg::VehicleState s{};
+    fresh = control_->try_read_state(s) && now_ns - s.stamp_ns <= kStaleNs;
+  }
+  if (!fresh && now_ns >= control_retry_ns_) {
+    control_retry_ns_ = now_ns + kRetryNs;
+    try {
+      control_ = std::make_shared<cc::ControlClient>(control_shm_name_);
+    } catch (const ipc::ShmError&) {
+      // Keep a stale mapping rather than none: its last state is still worth showing.
+    }
+  }
+  return control_;
+}
+
+std::shared_ptr<cc::SafetyClient> CarLink::safety(std::int64_t now_ns) {
+  if (safety_shm_name_.empty()) return nullptr;
+  std::lock_guard lock(mutex_);
+  bool fresh = false;
+  if (safety_) {
+    msg::WatchdogStatus w{};
+    fresh = safety_->try_read_status(w) && now_ns - w.stamp_ns <= kStaleNs;
+  }
+  if (!fresh && now_ns >= safety_retry_ns_) {
+    safety_retry_ns_ = now_ns + kRetryNs;
+    try {
+      safety_ = std::make_shared<cc::SafetyClient>(safety_shm_name_);
+    } catch (const ipc::ShmError&) {
+    }
+  }
+  return safety_;
+}
+
+bool CarLink::try_read_state(msg::VehicleState& out, std::int64_t now_ns) {
+  const auto c = control(now_ns);
+  return c && c->try_read_state(out);
+}
+
+nlohmann::ordered_json CarLink::state_json(std::int64_t now_ns, std::int64_t* stamp_ns) {
+  nlohmann::ordered_json j = {
+      {"vehicle", nullptr}, {"watchdog", nullptr}, {"control_alive", false}, {"age_s", nullptr}};
+  msg::VehicleState s{};
+  if (stamp_ns) *stamp_ns = 0;
+  if (try_read_state(s, now_ns)) {
+    j["vehicle"] = cc::vehicle_state_json(s, now_ns);
+    j["control_alive"] = now_ns - s.stamp_ns <= kStaleNs;
+    j["age_s"] = static_cast<double>(now_ns - s.stamp_ns) * 1e-9;
+    if (stamp_ns) *stamp_ns = s.stamp_ns;
+  }
+  msg::WatchdogStatus w{};
+  if (const auto sc = safety(now_ns); sc && sc->try_read_status(w)) {
+    j["watchdog"] = cc::watchdog_status_json(w, now_ns);
+  }
+  return j;
+}
+
+Answer CarLink::answer(const cc::CommandOutcome& r) const {
+  using K = cc::CommandOutcome::Kind;
+  if (r.kind == K::ring_full) {
+    return {503, {{"error", "fsae-control's command ring is full (is its loop running?)"}}};
+  }
+  if (r.kind == K::timed_out) {
+    return {503, {{"error", "fsae-control did not answer within " +
+                                std::to_string(command_timeout_s_) + " s"}}};
+  }
+  if (!r.accepted()) {
+    return {409, {{"error", std::string(msg::to_string(r.refusal())) + ": " + r.text()},
+                  {"refusal", msg::to_string(r.refusal())}}};
+  }
+  return {200, {{"accepted", true}, {"reply", r.text()},
+                {"mode", msg::to_string(static_cast<msg::CarMode>(r.reply.mode))}}};
+}
+
+Answer CarLink::command_blocking(const msg::OperatorCommand& c) {
+  const auto client = control(rt::monotonic_now_ns());
+  if (!client) return {503, {{"error", "fsae-control is not running"}}};
+  try {
+    return answer(client->send_blocking(c, command_timeout_s_));
+  } catch (const std::exception& e) {
+    return {503, {{"error", e.what()}}};
+  }
+}
+
+Answer CarLink::load_map_blocking(const msg::Map& m) {
+  const auto client = control(rt::monotonic_now_ns());
+  if (!client) return {503, {{"error", "fsae-control is not running"}}};
+  try {
+    return answer(client->load_map_blocking(m, command_timeout_s_));
+  } catch (const std::exception& e) {
+    return {503, {{"error", e.what()}}};
+  }
+}
+
+}  // namespace fsae::op

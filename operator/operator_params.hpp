@@ -1,0 +1,32 @@
+#pragma once
+// The [operator] parameters of fsae-operator (config/README.md: declared once).
+
+#include <string>
+
+#include "config/params.hpp"
+
+namespace fsae::op {
+
+struct OperatorParams {
+  std::string listen_address;
+  int port;
+  std::string password_file;
+  std::string map_dir;
+  std::string run_dir_root;
+  std::string web_root;
+  double sse_rate_hz;
+  int sse_queue_events;
+  double sse_write_timeout_s;
+  int max_body_bytes;
+  double session_lifetime_s;
+  int login_max_failures;
+  double login_window_s;
+  double command_timeout_s;
+  std::string control_shm_name;
+  std::string safety_shm_name;
+  int http_threads;
+};
+
+const config::Section<OperatorParams>& operator_section();
+
+}  // namespace fsae::op
