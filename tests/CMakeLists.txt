@@ -36,3 +36,5 @@ add_subdirectory(car)  # only its threaded test under TSan
 add_subdirectory(car_app)
 # The run directory and fsae-replay (a record/replay round trip as processes).
 add_subdirectory(replay)
+# fsae-operator: its pure parts, and its API against real processes (issue 14).
+add_subdirectory(operator)

@@ -1,0 +1,186 @@
+// fsae-operator with a real fsae-control and fsae-sim (operator/API.md "Live" and "Driving"):
+// commands accepted and refused with control's own reason, a map loaded into control and
+// refused while driving, the live stream at operator.sse_rate_hz with a client that does not
+// read dropped, and the car independent of the operator: killed during an autonomous run,
+// control keeps driving; killed during manual driving, its last command goes stale and the
+// car brakes.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <atomic>
+#include <thread>
+
+#include "tests/operator/operator_rig.hpp"
+
+namespace fsae::op::test {
+namespace {
+
+using namespace std::chrono_literals;
+using safety::test::wait_until;
+
+class CarApi : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_NO_THROW(rig_.start_car());
+    ASSERT_NO_THROW(rig_.start_operator());
+    console_ = Console(rig_.port());
+    ASSERT_EQ(console_.login(kPassword).status, 200);
+    ASSERT_EQ(console_.send("PUT", "/api/maps/loop", example_map_json().dump()).status, 200);
+  }
+  std::string car_mode() const {
+    const nlohmann::json s = rig_.car_state();
+    return s.is_null() ? "" : s["car_mode"].get<std::string>();
+  }
+  Rig rig_;
+  Console console_{0};
+};
+
+TEST_F(CarApi, CommandsAreAcceptedOrRefusedWithControlsReason) {
+  const Http state = console_.get("/api/state");
+  ASSERT_EQ(state.status, 200);
+  EXPECT_EQ(state.json()["control_alive"], true) << state.body;
+  EXPECT_EQ(state.json()["vehicle"]["device_health"]["gps"], "streaming");
+  const Http no_map = console_.post("/api/control/mode", {{"mode", "autonomous"}});
+  EXPECT_EQ(no_map.status, 409) << no_map.body;
+  EXPECT_NE(no_map.body.find("no_map"), std::string::npos) << no_map.body;
+  const Http bad_mode = console_.post("/api/control/mode", {{"mode", "warp"}});
+  EXPECT_EQ(bad_mode.status, 400);
+  EXPECT_NE(bad_mode.body.find("mode"), std::string::npos);
+  const Http bad_laps = console_.post("/api/control/mode", {{"mode", "autonomous"}, {"laps", -1}});
+  EXPECT_EQ(bad_laps.status, 400);
+  EXPECT_NE(bad_laps.body.find("laps"), std::string::npos);
+  const Http loaded = console_.post("/api/control/load_map", {{"name", "loop"}});
+  ASSERT_EQ(loaded.status, 200) << loaded.body;
+  EXPECT_EQ(rig_.car_state()["map_generation"], 1);
+  EXPECT_EQ(console_.post("/api/control/load_map", {{"name", "nothing"}}).status, 404);
+  const Http record = console_.post("/api/control/mode", {{"mode", "record"}});
+  ASSERT_EQ(record.status, 200) << record.body;
+  EXPECT_EQ(car_mode(), "record");
+  // While driving: a map is refused by control with its reason, and so is manual drive.
+  const Http while_driving = console_.post("/api/control/load_map", {{"name", "loop"}});
+  EXPECT_EQ(while_driving.status, 409) << while_driving.body;
+  EXPECT_NE(while_driving.body.find("not_in_this_mode"), std::string::npos) << while_driving.body;
+  EXPECT_EQ(rig_.car_state()["map_generation"], 1) << "the loaded map is kept";
+  const Http drive =
+      console_.post("/api/control/drive", {{"steering", 0}, {"throttle", 0.2}, {"brake", 0}});
+  EXPECT_EQ(drive.status, 409) << drive.body;
+  const Http out_of_range =
+      console_.post("/api/control/drive", {{"steering", 1.5}, {"throttle", 0}, {"brake", 0}});
+  EXPECT_EQ(out_of_range.status, 400);
+  EXPECT_NE(out_of_range.body.find("steering"), std::string::npos);
+  const Http stop = console_.send("POST", "/api/control/stop", "");
+  EXPECT_EQ(stop.status, 200) << stop.body;
+  EXPECT_EQ(car_mode(), "stopped");
+}
+
+// Reads /api/events for `seconds`: the states' cycles, in order.
+std::vector<std::uint64_t> read_events(const Console& c, double seconds) {
+  std::vector<std::uint64_t> cycles;
+  std::string buffer;
+  httplib::Client client("127.0.0.1", c.port());
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  (void)client.Get("/api/events", {{"Cookie", c.cookie()}},
+                   [&](const char* data, std::size_t n) {
+                     buffer.append(data, n);
+                     std::size_t pos;
+                     while ((pos = buffer.find("\n\n")) != std::string::npos) {
+                       const std::string event = buffer.substr(0, pos);
+                       buffer.erase(0, pos + 2);
+                       const std::size_t d = event.find("data: ");
+                       if (event.rfind("event: state", 0) != 0 || d == std::string::npos) continue;
+                       const auto j = nlohmann::json::parse(event.substr(d + 6), nullptr, false);
+                       if (!j.is_discarded() && j["vehicle"].is_object()) {
+                         cycles.push_back(j["vehicle"]["cycle"]);
+                       }
+                     }
+                     return std::chrono::steady_clock::now() < end;
+                   });
+  return cycles;
+}
+
+TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
+  // A client that never reads: a small receive window, so the operator's writes block soon.
+  const int sock = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int small = 4096;
+  ::setsockopt(sock, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(rig_.port()));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(sock, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  const std::string get = "GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: " +
+                          console_.cookie() + "\r\n\r\n";
+  ASSERT_EQ(::send(sock, get.data(), get.size(), 0), static_cast<ssize_t>(get.size()));
+
+  constexpr double kSeconds = 4.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::uint64_t> cycles = read_events(console_, kSeconds);
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double rate_hz = static_cast<double>(cycles.size()) / elapsed_s;
+  std::printf("SSE: %zu states in %.2f s = %.1f Hz (operator.sse_rate_hz = 20)\n", cycles.size(),
+              elapsed_s, rate_hz);
+  // 20 Hz written again here; a loaded machine may delay a few wake-ups, not a fifth of them.
+  EXPECT_GE(rate_hz, 0.8 * 20.0 / kSlow);
+  for (std::size_t i = 1; i < cycles.size(); ++i) {
+    EXPECT_GE(cycles[i], cycles[i - 1]) << "states arrive in order";
+  }
+  ASSERT_GE(cycles.size(), 2U);
+  EXPECT_GT(cycles.back(), cycles.front()) << "each event is a fresh state";
+
+  bool dropped = wait_until(
+      [&] { return console_.get("/api/status").json()["sse_dropped"].get<int>() >= 1; },
+      kSlow * 60s);
+  EXPECT_TRUE(dropped) << console_.get("/api/status").body;
+  ::close(sock);
+  // A reading client is served after the drop as before.
+  EXPECT_GE(read_events(console_, 1.0).size(), 5U / kSlow);
+}
+
+TEST_F(CarApi, KillingTheOperatorLeavesControlDrivingAndStaleManualCommandsBrake) {
+  ASSERT_EQ(console_.post("/api/control/load_map", {{"name", "loop"}}).status, 200);
+  const Http go = console_.post("/api/control/mode", {{"mode", "autonomous"}, {"laps", 3}});
+  ASSERT_EQ(go.status, 200) << go.body;
+  rig_.kill_operator();
+  const std::uint64_t cycle0 = rig_.car_state()["cycle"];
+  std::this_thread::sleep_for(1s);
+  const nlohmann::json after = rig_.car_state();
+  EXPECT_EQ(after["car_mode"], "autonomous") << "control drives on without the operator";
+  EXPECT_EQ(after["control_mode"], "following") << after.dump();
+  EXPECT_GT(after["cycle"].get<std::uint64_t>(), cycle0 + 50) << "the loop keeps cycling";
+  EXPECT_LT(after["age_s"].get<double>(), 0.5 * kSlow);
+
+  // A restarted operator reattaches and stops the run; then manual driving.
+  ASSERT_NO_THROW(rig_.start_operator());
+  console_ = Console(rig_.port());
+  ASSERT_EQ(console_.login(kPassword).status, 200);
+  ASSERT_EQ(console_.send("POST", "/api/control/stop", "").status, 200);
+  ASSERT_EQ(console_.post("/api/control/mode", {{"mode", "manual"}}).status, 200);
+  // The console sends at 20 Hz while a person drives; the car follows the fresh command.
+  std::atomic<bool> driving{true};
+  std::thread sender([&] {
+    while (driving.load()) {
+      (void)console_.post("/api/control/drive", {{"steering", 0}, {"throttle", 0.3}, {"brake", 0}});
+      std::this_thread::sleep_for(50ms);
+    }
+  });
+  const bool released = wait_until(
+      [&] { return rig_.car_state()["brake"].get<double>() == 0.0; }, kSlow * 10s);
+  EXPECT_TRUE(released) << "a fresh manual command releases the brake: " << rig_.car_state();
+  rig_.kill_operator();  // mid-drive: the sender's commands stop arriving
+  driving.store(false);
+  sender.join();
+  // car.cycle.limits.manual_command_max_age_s = 0.25 s, written again here.
+  const bool braked = wait_until(
+      [&] {
+        const nlohmann::json s = rig_.car_state();
+        return s["brake"].get<double>() > 0.0 && s["throttle"].get<double>() == 0.0;
+      },
+      kSlow * 5s);
+  EXPECT_TRUE(braked) << "a stale manual command brakes: " << rig_.car_state();
+  EXPECT_EQ(car_mode(), "manual");
+}
+
+}  // namespace
+}  // namespace fsae::op::test
