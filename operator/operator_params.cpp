@@ -26,8 +26,10 @@ const config::Section<OperatorParams>& operator_section() {
                "Rate of `event: state` on /api/events (issue 14: >= 20 Hz)"),
           integer("sse_queue_events", &P::sse_queue_events, "", 2, 1000, 40,
                   "Events queued per SSE client before it is dropped as too slow (2 s at 20 Hz)"),
-          real("sse_write_timeout_s", &P::sse_write_timeout_s, "s", 0.1, 30, 1,
-               "A socket write to a client blocked this long drops the client"),
+          // Longer than the queue lasts (40 events at 20 Hz: 2 s), so a stalled reader is
+          // dropped by its queue, counted, before its write gives up.
+          real("sse_write_timeout_s", &P::sse_write_timeout_s, "s", 0.1, 30, 5,
+               "A socket write blocked this long ends the response (any HTTP client)"),
           integer("max_body_bytes", &P::max_body_bytes, "B", 1024, 64 << 20, 2 << 20,
                   "Largest request body (a full map as JSON is ~0.5 MB); larger: 413"),
           real("session_lifetime_s", &P::session_lifetime_s, "s", 60, 7 * 86400, 12 * 3600,

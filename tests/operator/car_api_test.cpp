@@ -1,15 +1,13 @@
 // fsae-operator with a real fsae-control and fsae-sim (operator/API.md "Live" and "Driving"):
 // commands accepted and refused with control's own reason, a map loaded into control and
 // refused while driving, the live stream at operator.sse_rate_hz with a client that does not
-// read dropped, and the car independent of the operator: killed during an autonomous run,
-// control keeps driving; killed during manual driving, its last command goes stale and the
-// car brakes.
+// read dropped, and control independent of the operator (killed, restarted). No watchdog
+// here: driving itself is driving_test.cpp, on tests/mission's whole car.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
-#include <atomic>
 #include <thread>
 
 #include "tests/operator/operator_rig.hpp"
@@ -138,7 +136,10 @@ TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
   EXPECT_GE(read_events(console_, 1.0).size(), 5U / kSlow);
 }
 
-TEST_F(CarApi, KillingTheOperatorLeavesControlDrivingAndStaleManualCommandsBrake) {
+// The car never depends on the operator: killed mid-command-stream, control keeps its mode
+// and its loop; a restarted operator finds the segment again and its commands are answered.
+// (Driving and braking with the watchdog permitting: driving_test.cpp.)
+TEST_F(CarApi, AKilledOperatorLeavesControlInItsModeAndARestartedOneReattaches) {
   ASSERT_EQ(console_.post("/api/control/load_map", {{"name", "loop"}}).status, 200);
   const Http go = console_.post("/api/control/mode", {{"mode", "autonomous"}, {"laps", 3}});
   ASSERT_EQ(go.status, 200) << go.body;
@@ -146,40 +147,15 @@ TEST_F(CarApi, KillingTheOperatorLeavesControlDrivingAndStaleManualCommandsBrake
   const std::uint64_t cycle0 = rig_.car_state()["cycle"];
   std::this_thread::sleep_for(1s);
   const nlohmann::json after = rig_.car_state();
-  EXPECT_EQ(after["car_mode"], "autonomous") << "control drives on without the operator";
-  EXPECT_EQ(after["control_mode"], "following") << after.dump();
+  EXPECT_EQ(after["car_mode"], "autonomous") << "control runs on without the operator";
   EXPECT_GT(after["cycle"].get<std::uint64_t>(), cycle0 + 50) << "the loop keeps cycling";
   EXPECT_LT(after["age_s"].get<double>(), 0.5 * kSlow);
-
-  // A restarted operator reattaches and stops the run; then manual driving.
   ASSERT_NO_THROW(rig_.start_operator());
   console_ = Console(rig_.port());
   ASSERT_EQ(console_.login(kPassword).status, 200);
-  ASSERT_EQ(console_.send("POST", "/api/control/stop", "").status, 200);
-  ASSERT_EQ(console_.post("/api/control/mode", {{"mode", "manual"}}).status, 200);
-  // The console sends at 20 Hz while a person drives; the car follows the fresh command.
-  std::atomic<bool> driving{true};
-  std::thread sender([&] {
-    while (driving.load()) {
-      (void)console_.post("/api/control/drive", {{"steering", 0}, {"throttle", 0.3}, {"brake", 0}});
-      std::this_thread::sleep_for(50ms);
-    }
-  });
-  const bool released = wait_until(
-      [&] { return rig_.car_state()["brake"].get<double>() == 0.0; }, kSlow * 10s);
-  EXPECT_TRUE(released) << "a fresh manual command releases the brake: " << rig_.car_state();
-  rig_.kill_operator();  // mid-drive: the sender's commands stop arriving
-  driving.store(false);
-  sender.join();
-  // car.cycle.limits.manual_command_max_age_s = 0.25 s, written again here.
-  const bool braked = wait_until(
-      [&] {
-        const nlohmann::json s = rig_.car_state();
-        return s["brake"].get<double>() > 0.0 && s["throttle"].get<double>() == 0.0;
-      },
-      kSlow * 5s);
-  EXPECT_TRUE(braked) << "a stale manual command brakes: " << rig_.car_state();
-  EXPECT_EQ(car_mode(), "manual");
+  const Http stop = console_.send("POST", "/api/control/stop", "");
+  EXPECT_EQ(stop.status, 200) << stop.body;
+  EXPECT_EQ(car_mode(), "stopped");
 }
 
 }  // namespace

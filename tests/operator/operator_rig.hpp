@@ -75,6 +75,8 @@ class Rig {
   [[nodiscard]] const fs::path& dir() const { return dir_; }
   [[nodiscard]] fs::path map_dir() const { return dir_ / "maps"; }
   [[nodiscard]] const std::string& control_shm() const { return control_shm_; }
+  // Another car's segment (tests/mission's CarRig): car_state() and the operator use it.
+  void use_control_shm(const std::string& name) { control_shm_ = name; }
   // The car's state from its segment (car/client), null when it has none.
   [[nodiscard]] nlohmann::json car_state() const;
   [[nodiscard]] std::string log(const std::string& name) const;

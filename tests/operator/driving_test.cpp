@@ -1,0 +1,107 @@
+// The car never depends on the operator (issue 14 §1), on the whole car as tests/mission runs
+// it (fsae-sim, fsae-watchdog, fsae-control, fsae-basestation; CarRig arms it and gives GO):
+// a map saved and loaded through fsae-operator, an autonomous run started from it, then
+// fsae-operator killed mid-run: the simulated car keeps driving and stops at the map's end.
+// Then manual driving from a restarted operator, killed mid-drive: its last command goes stale
+// and control brakes the car to rest. The simulator's truth says what the car did.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "tests/mission/car_rig.hpp"
+#include "tests/operator/operator_rig.hpp"
+
+namespace fsae::op::test {
+namespace {
+
+using namespace std::chrono_literals;
+using safety::test::wait_until;
+
+// An open straight up the paper loop's west straight, from just ahead of the start (0, -30)
+// heading north: the car drives 45 m and stops at the last waypoint.
+nlohmann::json straight_map() {
+  nlohmann::json wps = nlohmann::json::array();
+  for (int n = -20; n <= 25; n += 5) wps.push_back({{"east_m", 0}, {"north_m", n}});
+  return {{"closed", false},
+          {"datum", {{"lat_deg", -31.980569}, {"lon_deg", 115.817807}, {"alt_m", 20.0}}},
+          {"waypoints", wps}};
+}
+
+TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
+  const std::string bin = FSAE_BIN_DIR;
+  const mission::Binaries bins{bin + "/fsae-sim", bin + "/fsae-watchdog",
+                               bin + "/fsae-basestation", bin + "/fsae-control", ""};
+  Rig op;
+  const mission::RunSettings settings =
+      mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml");
+  mission::CarRig car(bins, settings);
+  ASSERT_TRUE(car.control_is_whole_job()) << car.control_refusal();
+  op.use_control_shm(settings.control_shm);
+  const std::vector<std::string> sets = {"operator.safety_shm_name=" + settings.safety_shm,
+                                         "operator.run_dir_root=" +
+                                             mission::control_run_root(settings).string()};
+  ASSERT_NO_THROW(op.start_operator(sets));
+  Console console(op.port());
+  ASSERT_EQ(console.login(kPassword).status, 200);
+  ASSERT_EQ(console.send("PUT", "/api/maps/straight", straight_map().dump()).status, 200);
+  const Http loaded = console.post("/api/control/load_map", {{"name", "straight"}});
+  ASSERT_EQ(loaded.status, 200) << loaded.body;
+  ASSERT_TRUE(wait_until([&] { return op.car_state()["estimate_stale"] == false; }, 30s));
+  ASSERT_TRUE(car.to_driving()) << car.why() << "\n" << car.describe();
+  const nlohmann::json seen = console.get("/api/state").json();
+  EXPECT_EQ(seen["watchdog"]["state"], "driving") << seen.dump();
+  const Http go = console.post("/api/control/mode", {{"mode", "autonomous"}});
+  ASSERT_EQ(go.status, 200) << go.body;
+  ASSERT_TRUE(wait_until([&] { return car.sim_status().speed_mps > 1.0; }, 20s))
+      << "the car did not set off: " << op.car_state();
+
+  op.kill_operator();
+  std::this_thread::sleep_for(500ms);
+  const auto moving = car.sim_status();
+  EXPECT_GT(moving.speed_mps, 0.5) << "the car drives on without the operator";
+  EXPECT_EQ(op.car_state()["car_mode"], "autonomous");
+  // It stops at the map's end by itself and holds there (control's own end of run), the
+  // watchdog still permitting (no trip).
+  const bool at_rest = wait_until(
+      [&] { return op.car_state()["control_mode"] == "holding" && car.sim_status().speed_mps < 0.1; },
+      60s);
+  EXPECT_TRUE(at_rest) << op.car_state() << "\n" << car.describe();
+  EXPECT_GT(car.sim_status().north_m, moving.north_m) << "it went on up the straight";
+  EXPECT_EQ(car.state(), safety::State::driving) << "no trip: the operator is not a safety input";
+
+  // Manual driving from a restarted operator, 20 Hz commands, then the operator killed.
+  ASSERT_NO_THROW(op.start_operator(sets));
+  console = Console(op.port());
+  ASSERT_EQ(console.login(kPassword).status, 200);
+  ASSERT_EQ(console.send("POST", "/api/control/stop", "").status, 200);
+  const Http manual = console.post("/api/control/mode", {{"mode", "manual"}});
+  ASSERT_EQ(manual.status, 200) << manual.body;
+  std::atomic<bool> sending{true};
+  std::thread sender([&] {
+    while (sending.load()) {
+      (void)console.post("/api/control/drive", {{"steering", 0}, {"throttle", 0.3}, {"brake", 0}});
+      std::this_thread::sleep_for(50ms);
+    }
+  });
+  const bool throttling = wait_until(
+      [&] { return op.car_state()["throttle"].get<double>() > 0.0; }, 10s);
+  EXPECT_TRUE(throttling) << "fresh manual commands drive: " << op.car_state();
+  op.kill_operator();
+  sending.store(false);
+  sender.join();
+  // car.cycle.limits.manual_command_max_age_s = 0.25 s: then the hold brake, no throttle.
+  const bool braked = wait_until(
+      [&] {
+        const nlohmann::json s = op.car_state();
+        return s["brake"].get<double>() > 0.0 && s["throttle"].get<double>() == 0.0;
+      },
+      5s);
+  EXPECT_TRUE(braked) << "a stale manual command brakes: " << op.car_state();
+  EXPECT_TRUE(wait_until([&] { return car.sim_status().speed_mps < 0.1; }, 20s))
+      << "the car comes to rest: " << car.sim_status().speed_mps << " m/s";
+  EXPECT_EQ(op.car_state()["car_mode"], "manual");
+}
+
+}  // namespace
+}  // namespace fsae::op::test
