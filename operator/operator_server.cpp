@@ -61,6 +61,10 @@ OperatorServer::OperatorServer(const OperatorParams& p, const control::ControlPa
     const int bytes = 64 * 1024;
     ::setsockopt(sock, SOL_SOCKET, SO_SNDBUF, &bytes, sizeof bytes);
   });
+  // An SSE event goes out as a chunk in several small writes: with Nagle on, the last waits
+  // for the ACK of the first, which the client delays (40-200 ms on Linux). Measured with
+  // fsae-bench-operator, 2 clients, 2026-12-20: state -> event p99 111 ms, max 204 ms before.
+  svr_->set_tcp_nodelay(true);
   svr_->set_default_headers({{"X-Content-Type-Options", "nosniff"},
                              {"X-Frame-Options", "DENY"},
                              {"Referrer-Policy", "no-referrer"},

@@ -37,3 +37,14 @@ if(NOT FSAE_SANITIZED)
   add_dependencies(operator_driving_tests fsae-operator fsae-control fsae-sim fsae-watchdog
     fsae-basestation)
 endif()
+
+# fsae-bench-operator: a benchmark that prints figures (operator CPU, state -> SSE latency).
+if(NOT FSAE_SANITIZED)
+  fsae_executable(fsae-bench-operator
+    SOURCES bench_operator.cpp operator_rig.cpp
+    DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link)
+  target_compile_definitions(fsae-bench-operator PRIVATE
+    FSAE_OPERATOR_BINARY="$<TARGET_FILE:fsae-operator>" FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>"
+    FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
+  add_dependencies(fsae-bench-operator fsae-operator fsae-control fsae-sim)
+endif()

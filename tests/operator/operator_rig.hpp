@@ -72,6 +72,7 @@ class Rig {
   void start_operator(const std::vector<std::string>& extra_sets = {});
   void kill_operator() { operator_.kill_and_reap(); }
   [[nodiscard]] int port() const { return port_; }
+  [[nodiscard]] pid_t operator_pid() const { return operator_.pid; }
   [[nodiscard]] const fs::path& dir() const { return dir_; }
   [[nodiscard]] fs::path map_dir() const { return dir_ / "maps"; }
   [[nodiscard]] const std::string& control_shm() const { return control_shm_; }
