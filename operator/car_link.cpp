@@ -1,5 +1,7 @@
 #include "operator/car_link.hpp"
 
+#include <algorithm>
+
 #include "car/client/state_json.hpp"
 #include "rt/clock.hpp"
 
@@ -60,6 +62,22 @@ std::shared_ptr<cc::SafetyClient> CarLink::safety(std::int64_t now_ns) {
 bool CarLink::try_read_state(msg::VehicleState& out, std::int64_t now_ns) {
   const auto c = control(now_ns);
   return c && c->try_read_state(out);
+}
+
+nlohmann::ordered_json CarLink::new_scan_json(std::uint64_t& after, std::int64_t now_ns) {
+  const auto c = control(now_ns);
+  // Called from the publisher thread only, so scan_ is not shared.
+  if (!c || !c->try_read_scan(*scan_) || scan_->scans == after) return nullptr;
+  after = scan_->scans;
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  const std::uint32_t n = std::min(scan_->count, msg::ScanSnapshot::kMaxPoints);
+  for (std::uint32_t i = 0; i < n; ++i) points.push_back({scan_->east_m[i], scan_->north_m[i]});
+  return {{"stamp_ns", scan_->stamp_ns},
+          {"scans", scan_->scans},
+          {"total_points", scan_->total_points},
+          {"points", points},
+          {"left_edge_m", scan_->left_edge_m},
+          {"right_edge_m", scan_->right_edge_m}};
 }
 
 nlohmann::ordered_json CarLink::state_json(std::int64_t now_ns, std::int64_t* stamp_ns) {

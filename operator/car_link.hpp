@@ -29,6 +29,9 @@ class CarLink {
   // no state can be read. `stamp_ns` gets the state's stamp (0 without one).
   [[nodiscard]] nlohmann::ordered_json state_json(std::int64_t now_ns, std::int64_t* stamp_ns);
   [[nodiscard]] bool try_read_state(msg::VehicleState& out, std::int64_t now_ns);
+  // The `event: scan` body of API.md when control has stored a scan other than `after`
+  // (its `scans` count), else null; `after` is then updated.
+  [[nodiscard]] nlohmann::ordered_json new_scan_json(std::uint64_t& after, std::int64_t now_ns);
 
   [[nodiscard]] Answer command_blocking(const msg::OperatorCommand& c);
   [[nodiscard]] Answer load_map_blocking(const msg::Map& m);
@@ -44,6 +47,7 @@ class CarLink {
   std::shared_ptr<car::client::ControlClient> control_;
   std::shared_ptr<car::client::SafetyClient> safety_;
   std::int64_t control_retry_ns_ = 0, safety_retry_ns_ = 0;
+  std::unique_ptr<msg::ScanSnapshot> scan_ = std::make_unique<msg::ScanSnapshot>();
 };
 
 }  // namespace fsae::op

@@ -110,11 +110,17 @@ void OperatorServer::publish_loop() {
   const auto period = std::chrono::duration_cast<clock::duration>(
       std::chrono::duration<double>(1.0 / ctx_->params.sse_rate_hz));
   auto next = clock::now();
+  std::uint64_t scans_sent = 0;
   while (!stopping_.load()) {
     next += period;
     if (ctx_->hub.has_clients()) {
-      const nlohmann::ordered_json state = ctx_->car.state_json(rt::monotonic_now_ns(), nullptr);
+      const std::int64_t now_ns = rt::monotonic_now_ns();
+      const nlohmann::ordered_json state = ctx_->car.state_json(now_ns, nullptr);
       ctx_->hub.publish("event: state\ndata: " + state.dump() + "\n\n");
+      // Scans come at the lidar's 12.5 Hz, below the state's rate: each is sent once.
+      if (const auto scan = ctx_->car.new_scan_json(scans_sent, now_ns); !scan.is_null()) {
+        ctx_->hub.publish("event: scan\ndata: " + scan.dump() + "\n\n");
+      }
     }
     std::this_thread::sleep_until(next);
     // After a stall (a suspended laptop) start again from now rather than burst to catch up.

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "car/app/heartbeat_writer.hpp"
+#include "car/app/scan_publish.hpp"
 #include "car/app/safety_watch.hpp"
 #include "car/cycle/control_cycle.hpp"
 #include "car/run/run_files.hpp"
@@ -77,6 +78,9 @@ struct ControlJob::Impl {
   rt::LoopAccounting accounting;
   std::unique_ptr<Drained> drained = std::make_unique<Drained>();
   CycleOutputs out{};
+  // The live view's scan, built on the loop when the cycle processed a new one (issue 14).
+  std::unique_ptr<msg::ScanSnapshot> scan_snapshot = std::make_unique<msg::ScanSnapshot>();
+  std::uint64_t scans_published = 0;
   HeartbeatBeat beat;
   std::uint64_t operator_commands = 0, replies_dropped = 0;
 
@@ -172,6 +176,11 @@ struct ControlJob::Impl {
     out.state.compute_ns = now_ns - cx.wake_ns;
     out.state.deadline_misses = static_cast<std::uint64_t>(accounting.counters().deadline_misses);
     shm.state.store(out.state);
+    if (cycle.scans_processed() != scans_published) {
+      scans_published = cycle.scans_processed();
+      fill_scan_snapshot(cycle.last_scan_points(), out.state, scans_published, *scan_snapshot);
+      shm.scan.store(*scan_snapshot);
+    }
     for (std::size_t k = 0; k < out.reply_count; ++k) {
       if (!shm.replies.try_push(out.replies[k])) ++replies_dropped;
     }

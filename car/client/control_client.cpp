@@ -18,6 +18,10 @@ bool ControlClient::try_read_state(msg::VehicleState& out) const {
   return !shm_->state.never_written() && shm_->state.try_load(out);
 }
 
+bool ControlClient::try_read_scan(msg::ScanSnapshot& out) const {
+  return !shm_->scan.never_written() && shm_->scan.try_load(out);
+}
+
 CommandOutcome ControlClient::send_blocking(msg::OperatorCommand c, double timeout_s) {
   CommandLock lock(lock_file_, timeout_s);
   c.seq = lock.next_seq();

@@ -43,6 +43,8 @@ class ControlClient {
 
   // False while control has not stored a state yet (or the read kept tearing).
   [[nodiscard]] bool try_read_state(msg::VehicleState& out) const;
+  // The latest lidar scan for displays; false before the first.
+  [[nodiscard]] bool try_read_scan(msg::ScanSnapshot& out) const;
 
   // Blocking up to timeout_s: takes the ring (CommandLock), numbers the command, drops replies
   // left by senders that gave up, pushes, waits for the reply with its seq. `c.version`,

@@ -34,7 +34,8 @@ TEST(msg_Contract, LayoutVersionsChangeWithEveryRecord) {
   EXPECT_EQ(ControlShm::kLayoutVersion % 100, Map::kVersion);
   EXPECT_EQ(ControlShm::kLayoutVersion / 100 % 100, OperatorReply::kVersion);
   EXPECT_EQ(ControlShm::kLayoutVersion / 10'000 % 100, OperatorCommand::kVersion);
-  EXPECT_EQ(ControlShm::kLayoutVersion / 1'000'000, VehicleState::kVersion);
+  EXPECT_EQ(ControlShm::kLayoutVersion / 1'000'000 % 100, VehicleState::kVersion);
+  EXPECT_EQ(ControlShm::kLayoutVersion / 100'000'000, ScanSnapshot::kVersion);
   EXPECT_EQ(SafetyShm::kLayoutVersion,
             1000 * ControlHeartbeat::kVersion + WatchdogStatus::kVersion);
 }

@@ -5,7 +5,8 @@
 if(NOT FSAE_TSAN)
   fsae_test(operator_tests
     SOURCES sessions_test.cpp map_json_test.cpp sse_hub_test.cpp map_store_test.cpp
-    DEPS fsae::fsae_operator
+      scan_publish_test.cpp
+    DEPS fsae::fsae_operator fsae::fsae_car_app
     LABELS unit)
 endif()
 

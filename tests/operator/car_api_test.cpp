@@ -73,9 +73,15 @@ TEST_F(CarApi, CommandsAreAcceptedOrRefusedWithControlsReason) {
   EXPECT_EQ(car_mode(), "stopped");
 }
 
-// Reads /api/events for `seconds`: the states' cycles, in order.
-std::vector<std::uint64_t> read_events(const Console& c, double seconds) {
-  std::vector<std::uint64_t> cycles;
+struct Events {
+  std::vector<std::uint64_t> cycles;  // of the states, in arrival order
+  std::size_t scans = 0, scan_points = 0;
+};
+
+// Reads /api/events for `seconds`.
+Events read_events(const Console& c, double seconds) {
+  Events ev;
+  std::vector<std::uint64_t>& cycles = ev.cycles;
   std::string buffer;
   httplib::Client client("127.0.0.1", c.port());
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -87,15 +93,21 @@ std::vector<std::uint64_t> read_events(const Console& c, double seconds) {
                        const std::string event = buffer.substr(0, pos);
                        buffer.erase(0, pos + 2);
                        const std::size_t d = event.find("data: ");
-                       if (event.rfind("event: state", 0) != 0 || d == std::string::npos) continue;
+                       if (d == std::string::npos) continue;
                        const auto j = nlohmann::json::parse(event.substr(d + 6), nullptr, false);
+                       if (event.rfind("event: scan", 0) == 0 && j.is_object()) {
+                         ++ev.scans;
+                         ev.scan_points += j["points"].size();
+                         continue;
+                       }
+                       if (event.rfind("event: state", 0) != 0) continue;
                        if (!j.is_discarded() && j["vehicle"].is_object()) {
                          cycles.push_back(j["vehicle"]["cycle"]);
                        }
                      }
                      return std::chrono::steady_clock::now() < end;
                    });
-  return cycles;
+  return ev;
 }
 
 TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
@@ -114,7 +126,8 @@ TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
 
   constexpr double kSeconds = 4.0;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<std::uint64_t> cycles = read_events(console_, kSeconds);
+  const Events events = read_events(console_, kSeconds);
+  const std::vector<std::uint64_t>& cycles = events.cycles;
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate_hz = static_cast<double>(cycles.size()) / elapsed_s;
   std::printf("SSE: %zu states in %.2f s = %.1f Hz (operator.sse_rate_hz = 20)\n", cycles.size(),
@@ -126,6 +139,11 @@ TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
   }
   ASSERT_GE(cycles.size(), 2U);
   EXPECT_GT(cycles.back(), cycles.front()) << "each event is a fresh state";
+  // The simulated Lux scans at 12.5 Hz; each scan control processed is sent once.
+  std::printf("SSE: %zu scans, %zu points\n", events.scans, events.scan_points);
+  EXPECT_GE(events.scans, 1U);
+  EXPECT_GT(events.scan_points, 0U);
+  EXPECT_LE(events.scan_points, events.scans * 1024) << "ScanSnapshot::kMaxPoints = 1024";
 
   bool dropped = wait_until(
       [&] { return console_.get("/api/status").json()["sse_dropped"].get<int>() >= 1; },
@@ -133,7 +151,7 @@ TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
   EXPECT_TRUE(dropped) << console_.get("/api/status").body;
   ::close(sock);
   // A reading client is served after the drop as before.
-  EXPECT_GE(read_events(console_, 1.0).size(), 5U / kSlow);
+  EXPECT_GE(read_events(console_, 1.0).cycles.size(), 5U / kSlow);
 }
 
 // The car never depends on the operator: killed mid-command-stream, control keeps its mode
