@@ -23,39 +23,49 @@ CarLink::CarLink(std::string control_shm_name, std::string safety_shm_name,
       safety_shm_name_(std::move(safety_shm_name)),
       command_timeout_s_(command_timeout_s) {}
 
+namespace {
+
+// Keeps `client` while its cell's stamp ages less than kStaleNs; otherwise (none yet, or a
+// restarted writer's new segment) attaches again, at most every kRetryNs. `stamp_of` reads the
+// cell's stamp into its argument and says whether it could.
+template <class Client, class StampOf>
+void keep_fresh(std::shared_ptr<Client>& client, const std::string& name, std::int64_t now_ns,
+                std::int64_t& retry_ns, StampOf stamp_of) {
+  std::int64_t stamp_ns = 0;
+  if (client && stamp_of(*client, stamp_ns) && now_ns - stamp_ns <= kStaleNs) return;
+  if (now_ns < retry_ns) return;
+  retry_ns = now_ns + kRetryNs;
+  try {
+    client = std::make_shared<Client>(name);
+  } catch (const ipc::ShmError&) {
+    // Keep a stale mapping rather than none: its last values are still worth showing.
+  }
+}
+
+}  // namespace
+
 std::shared_ptr<cc::ControlClient> CarLink::control(std::int64_t now_ns) {
   std::lock_guard lock(mutex_);
-  bool fresh = false;
-  if (control_) {
-    msg::VehicleState s{};
-    fresh = control_->try_read_state(s) && now_ns - s.stamp_ns <= kStaleNs;
-  }
-  if (!fresh && now_ns >= control_retry_ns_) {
-    control_retry_ns_ = now_ns + kRetryNs;
-    try {
-      control_ = std::make_shared<cc::ControlClient>(control_shm_name_);
-    } catch (const ipc::ShmError&) {
-      // Keep a stale mapping rather than none: its last state is still worth showing.
-    }
-  }
+  keep_fresh(control_, control_shm_name_, now_ns, control_retry_ns_,
+             [](const cc::ControlClient& c, std::int64_t& stamp_ns) {
+               msg::VehicleState s{};
+               if (!c.try_read_state(s)) return false;
+               stamp_ns = s.stamp_ns;
+               return true;
+             });
   return control_;
 }
 
 std::shared_ptr<cc::SafetyClient> CarLink::safety(std::int64_t now_ns) {
   if (safety_shm_name_.empty()) return nullptr;
   std::lock_guard lock(mutex_);
-  bool fresh = false;
-  if (safety_) {
-    msg::WatchdogStatus w{};
-    fresh = safety_->try_read_status(w) && now_ns - w.stamp_ns <= kStaleNs;
-  }
-  if (!fresh && now_ns >= safety_retry_ns_) {
-    safety_retry_ns_ = now_ns + kRetryNs;
-    try {
-      safety_ = std::make_shared<cc::SafetyClient>(safety_shm_name_);
-    } catch (const ipc::ShmError&) {
-    }
-  }
+  keep_fresh(safety_, safety_shm_name_, now_ns, safety_retry_ns_,
+             [](const cc::SafetyClient& c, std::int64_t& stamp_ns) {
+               msg::WatchdogStatus w{};
+               if (!c.try_read_status(w)) return false;
+               stamp_ns = w.stamp_ns;
+               return true;
+             });
   return safety_;
 }
 

@@ -63,34 +63,20 @@ int main(int argc, char** argv) {
   std::mutex mutex;
   std::vector<double> latency_ms;
   std::size_t events = 0;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   const double cpu0 = cpu_s(rig.operator_pid());
   const std::int64_t t0 = fsae::rt::monotonic_now_ns();
   std::vector<std::thread> readers;
   for (int c = 0; c < clients; ++c) {
     readers.emplace_back([&] {
-      httplib::Client client("127.0.0.1", console.port());
-      std::string buffer;
-      (void)client.Get("/api/events", {{"Cookie", console.cookie()}},
-                       [&](const char* data, std::size_t n) {
-                         const std::int64_t now_ns = fsae::rt::monotonic_now_ns();
-                         buffer.append(data, n);
-                         std::size_t pos;
-                         while ((pos = buffer.find("\n\n")) != std::string::npos) {
-                           const std::string ev = buffer.substr(0, pos);
-                           buffer.erase(0, pos + 2);
-                           const std::size_t d = ev.find("data: ");
-                           if (d == std::string::npos) continue;
-                           const auto j = nlohmann::json::parse(ev.substr(d + 6), nullptr, false);
-                           if (j.is_discarded() || !j["vehicle"].is_object()) continue;
-                           const double ms =
-                               static_cast<double>(now_ns - j["vehicle"]["stamp_ns"].get<std::int64_t>()) * 1e-6;
-                           std::lock_guard lock(mutex);
-                           latency_ms.push_back(ms);
-                           ++events;
-                         }
-                         return std::chrono::steady_clock::now() < end;
-                       });
+      fsae::op::test::read_sse_blocking(
+          console, seconds,
+          [&](const std::string& name, const nlohmann::json& j, std::int64_t arrival_ns) {
+            if (name != "state" || !j["vehicle"].is_object()) return;
+            const std::int64_t stamp_ns = j["vehicle"]["stamp_ns"];
+            std::lock_guard lock(mutex);
+            latency_ms.push_back(static_cast<double>(arrival_ns - stamp_ns) * 1e-6);
+            ++events;
+          });
     });
   }
   for (auto& r : readers) r.join();

@@ -81,32 +81,15 @@ struct Events {
 // Reads /api/events for `seconds`.
 Events read_events(const Console& c, double seconds) {
   Events ev;
-  std::vector<std::uint64_t>& cycles = ev.cycles;
-  std::string buffer;
-  httplib::Client client("127.0.0.1", c.port());
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  (void)client.Get("/api/events", {{"Cookie", c.cookie()}},
-                   [&](const char* data, std::size_t n) {
-                     buffer.append(data, n);
-                     std::size_t pos;
-                     while ((pos = buffer.find("\n\n")) != std::string::npos) {
-                       const std::string event = buffer.substr(0, pos);
-                       buffer.erase(0, pos + 2);
-                       const std::size_t d = event.find("data: ");
-                       if (d == std::string::npos) continue;
-                       const auto j = nlohmann::json::parse(event.substr(d + 6), nullptr, false);
-                       if (event.rfind("event: scan", 0) == 0 && j.is_object()) {
-                         ++ev.scans;
-                         ev.scan_points += j["points"].size();
-                         continue;
-                       }
-                       if (event.rfind("event: state", 0) != 0) continue;
-                       if (!j.is_discarded() && j["vehicle"].is_object()) {
-                         cycles.push_back(j["vehicle"]["cycle"]);
-                       }
-                     }
-                     return std::chrono::steady_clock::now() < end;
-                   });
+  read_sse_blocking(c, seconds,
+                    [&](const std::string& name, const nlohmann::json& j, std::int64_t) {
+                      if (name == "scan") {
+                        ++ev.scans;
+                        ev.scan_points += j["points"].size();
+                      } else if (name == "state" && j["vehicle"].is_object()) {
+                        ev.cycles.push_back(j["vehicle"]["cycle"]);
+                      }
+                    });
   return ev;
 }
 

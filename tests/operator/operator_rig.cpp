@@ -177,6 +177,29 @@ void Rig::start_operator(const std::vector<std::string>& extra_sets) {
   port_ = std::stoi(text.substr(text.find(marker) + marker.size()));
 }
 
+void read_sse_blocking(
+    const Console& console, double seconds,
+    const std::function<void(const std::string&, const nlohmann::json&, std::int64_t)>& on_event) {
+  httplib::Client client("127.0.0.1", console.port());
+  std::string buffer;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  (void)client.Get("/api/events", {{"Cookie", console.cookie()}},
+                   [&](const char* data, std::size_t n) {
+                     const std::int64_t arrival_ns = rt::monotonic_now_ns();
+                     buffer.append(data, n);
+                     std::size_t pos;
+                     while ((pos = buffer.find("\n\n")) != std::string::npos) {
+                       const std::string event = buffer.substr(0, pos);
+                       buffer.erase(0, pos + 2);
+                       const std::size_t d = event.find("\ndata: ");
+                       if (event.rfind("event: ", 0) != 0 || d == std::string::npos) continue;
+                       const auto j = nlohmann::json::parse(event.substr(d + 7), nullptr, false);
+                       if (!j.is_discarded()) on_event(event.substr(7, d - 7), j, arrival_ns);
+                     }
+                     return std::chrono::steady_clock::now() < end;
+                   });
+}
+
 nlohmann::json example_map_json() {
   auto m = std::make_unique<msg::Map>();
   const auto s = control::map::load_map_file_blocking("config/maps/example-loop.wyp", *m);

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -88,6 +89,12 @@ class Rig {
   int port_ = 0;
   safety::test::Child sim_, control_, operator_;
 };
+
+// Reads /api/events as `console` for `seconds`, calling on_event(name, data, arrival_ns) for
+// each event with a JSON data line (arrival: CLOCK_MONOTONIC when its bytes came in).
+void read_sse_blocking(
+    const Console& console, double seconds,
+    const std::function<void(const std::string&, const nlohmann::json&, std::int64_t)>& on_event);
 
 // A map of the example lap (config/maps/example-loop.wyp) as the API's Map JSON.
 [[nodiscard]] nlohmann::json example_map_json();
