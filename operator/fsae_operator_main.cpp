@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     if (const auto s = fsae::control::make_control_config(control, checked); !s.ok()) {
       throw std::runtime_error(s.error);
     }
+    const fsae::op::ListenAddress at = fsae::op::parse_listen(params.listen);
     const std::string hash = fsae::op::read_password_file_blocking(params.password_file);
     // The signals go to one thread that stops the server, not to whichever thread they hit.
     sigset_t stop_signals;
@@ -55,8 +56,7 @@ int main(int argc, char** argv) {
       sigwait(&stop_signals, &sig);
       server.stop();
     });
-    std::printf("fsae-operator: serving http://%s:%d\n", params.listen_address.c_str(),
-                server.port());
+    std::printf("fsae-operator: serving http://%s:%d\n", at.host.c_str(), server.port());
     std::fflush(stdout);
     server.serve_blocking();
     // Stopped otherwise than by a signal (the listener failed): wake the stopper to end.

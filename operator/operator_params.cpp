@@ -1,5 +1,7 @@
 #include "operator/operator_params.hpp"
 
+#include <stdexcept>
+
 #ifndef FSAE_OPERATOR_WEB_DIST
 #define FSAE_OPERATOR_WEB_DIST "operator/web/dist"
 #endif
@@ -12,9 +14,8 @@ const config::Section<OperatorParams>& operator_section() {
   static const Section<P> section{
       "operator",
       {
-          text("listen_address", &P::listen_address, "127.0.0.1", {},
-               "Address the HTTP server binds (loopback: the console runs on the car PC)"),
-          integer("port", &P::port, "", 0, 65535, 8080, "HTTP port (0 = any free port, printed)"),
+          text("listen", &P::listen, "127.0.0.1:8080", {},
+               "HOST:PORT the HTTP server binds (loopback by default; port 0 = any, printed)"),
           text("password_file", &P::password_file, "operator-password", {},
                "libsodium crypto_pwhash_str hash, written by `fsae-operator passwd FILE`"),
           text("map_dir", &P::map_dir, "maps", {}, "The map store: one NAME.wyp per map"),
@@ -48,6 +49,22 @@ const config::Section<OperatorParams>& operator_section() {
                   "HTTP worker threads: each SSE client holds one"),
       }};
   return section;
+}
+
+ListenAddress parse_listen(const std::string& listen) {
+  const std::size_t colon = listen.rfind(':');
+  const auto bad = [&] {
+    return std::runtime_error("operator.listen: '" + listen +
+                              "' is not HOST:PORT with PORT in [0, 65535] (e.g. 127.0.0.1:8080)");
+  };
+  if (colon == std::string::npos || colon == 0 || colon + 1 == listen.size()) throw bad();
+  ListenAddress a;
+  a.host = listen.substr(0, colon);
+  const std::string port = listen.substr(colon + 1);
+  if (port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) throw bad();
+  a.port = std::stoi(port);
+  if (a.port > 65535) throw bad();
+  return a;
 }
 
 }  // namespace fsae::op

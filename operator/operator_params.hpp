@@ -8,8 +8,7 @@
 namespace fsae::op {
 
 struct OperatorParams {
-  std::string listen_address;
-  int port;
+  std::string listen;  // "HOST:PORT"
   std::string password_file;
   std::string map_dir;
   std::string run_dir_root;
@@ -28,5 +27,12 @@ struct OperatorParams {
 };
 
 const config::Section<OperatorParams>& operator_section();
+
+struct ListenAddress {
+  std::string host;
+  int port = 0;  // 0 = any free port
+};
+// "127.0.0.1:8080" -> {127.0.0.1, 8080}; throws std::runtime_error naming operator.listen.
+[[nodiscard]] ListenAddress parse_listen(const std::string& listen);
 
 }  // namespace fsae::op

@@ -78,15 +78,13 @@ OperatorServer::OperatorServer(const OperatorParams& p, const control::ControlPa
   install_map_routes(*svr_, *ctx_);
   install_car_routes(*svr_, *ctx_);
   install_run_routes(*svr_, *ctx_);
-  if (p.port == 0) {
-    port_ = svr_->bind_to_any_port(p.listen_address);
+  const ListenAddress at = parse_listen(p.listen);
+  if (at.port == 0) {
+    port_ = svr_->bind_to_any_port(at.host);
   } else {
-    port_ = svr_->bind_to_port(p.listen_address, p.port) ? p.port : -1;
+    port_ = svr_->bind_to_port(at.host, at.port) ? at.port : -1;
   }
-  if (port_ <= 0) {
-    throw std::runtime_error("operator.listen_address " + p.listen_address + ":" +
-                             std::to_string(p.port) + ": cannot bind");
-  }
+  if (port_ <= 0) throw std::runtime_error("operator.listen " + p.listen + ": cannot bind");
   publisher_ = std::thread([this] { publish_loop(); });
 }
 

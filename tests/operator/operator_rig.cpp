@@ -155,7 +155,7 @@ void Rig::start_operator(const std::vector<std::string>& extra_sets) {
       "echo '" + std::string(kPassword) + "' | " + FSAE_OPERATOR_BINARY + " passwd " + pw;
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("fsae-operator passwd failed");
   std::vector<std::string> args = {FSAE_OPERATOR_BINARY,
-                                   "--set", "operator.port=0",
+                                   "--set", "operator.listen=127.0.0.1:0",
                                    "--set", "operator.password_file=" + pw,
                                    "--set", "operator.map_dir=" + map_dir().string(),
                                    "--set", "operator.run_dir_root=" + (dir_ / "runs").string(),

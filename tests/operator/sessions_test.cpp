@@ -3,6 +3,7 @@
 // rounded up; cookies picked out of a Cookie header.
 #include <gtest/gtest.h>
 
+#include "operator/operator_params.hpp"
 #include "operator/sessions.hpp"
 
 namespace fsae::op {
@@ -50,6 +51,22 @@ TEST(Tokens, AreLongAndDifferent) {
   const std::string a = random_token(), b = random_token();
   EXPECT_EQ(a.size(), 64U);
   EXPECT_NE(a, b);
+}
+
+TEST(Listen, HostAndPortOrAnErrorNamingTheKey) {
+  const ListenAddress a = parse_listen("127.0.0.1:8080");
+  EXPECT_EQ(a.host, "127.0.0.1");
+  EXPECT_EQ(a.port, 8080);
+  EXPECT_EQ(parse_listen("0.0.0.0:0").port, 0);
+  EXPECT_EQ(parse_listen("h:65535").port, 65535);
+  for (const char* bad : {"127.0.0.1", ":80", "h:", "h:65536", "h:8o", "h:-1", "h:123456"}) {
+    try {
+      (void)parse_listen(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("operator.listen"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
