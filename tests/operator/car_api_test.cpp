@@ -159,5 +159,41 @@ TEST_F(CarApi, AKilledOperatorLeavesControlInItsModeAndARestartedOneReattaches) 
   EXPECT_EQ(car_mode(), "stopped");
 }
 
+// The runs (operator/API.md "Runs") of the live fsae-control: listed, its series from
+// cycles.bin, its directory as a tar; bad ids and parameters refused.
+TEST_F(CarApi, TheRunningCarsRunIsListedWithItsSeriesAndDownload) {
+  nlohmann::json runs;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        runs = console_.get("/api/runs").json();
+        return runs.is_array() && !runs.empty() && runs[0]["cycles"].get<int>() > 20;
+      },
+      kSlow * 20s))
+      << runs.dump();
+  const std::string id = runs[0]["id"];
+  EXPECT_EQ(runs[0]["killed"], true) << "no summary.json while it runs";
+  const nlohmann::json series = console_.get("/api/runs/" + id + "/series?every=5").json();
+  ASSERT_TRUE(series["t_s"].is_array()) << series.dump();
+  const std::size_t n = series["t_s"].size();
+  EXPECT_GT(n, 3U);
+  for (const char* k : {"east_m", "north_m", "speed_mps", "steering", "brake", "compute_us"}) {
+    EXPECT_EQ(series[k].size(), n) << k;
+  }
+  // every=5 at 100 Hz: 50 ms apart.
+  EXPECT_NEAR(series["t_s"][1].get<double>() - series["t_s"][0].get<double>(), 0.05, 0.001);
+  EXPECT_EQ(console_.get("/api/runs/" + id + "/series?every=0").status, 400);
+  EXPECT_EQ(console_.get("/api/runs/no-such-run/series").status, 404);
+  EXPECT_EQ(console_.get("/api/runs/../maps/series").status, 404);
+  const Http tar = console_.get("/api/runs/" + id + "/download");
+  ASSERT_EQ(tar.status, 200);
+  EXPECT_EQ(tar.body.substr(0, id.size()), id) << "the first member is under the run's name";
+  EXPECT_EQ(tar.body.substr(257, 5), "ustar");
+  EXPECT_EQ(tar.body.size() % 512, 0U);
+  // Nothing was recorded: control refuses to save, and the store gets nothing.
+  const Http save = console_.send("POST", "/api/control/save_recording", "");
+  EXPECT_EQ(save.status, 409) << save.body;
+  EXPECT_NE(save.body.find("nothing_recorded"), std::string::npos) << save.body;
+}
+
 }  // namespace
 }  // namespace fsae::op::test
