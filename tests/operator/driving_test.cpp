@@ -1,6 +1,7 @@
 // The car never depends on the operator (issue 14 §1), on the whole car as tests/mission runs
 // it (fsae-sim, fsae-watchdog, fsae-control, fsae-basestation; CarRig arms it and gives GO):
-// a map saved and loaded through fsae-operator, an autonomous run started from it, then
+// a lap recorded from the console and saved into the store; a map saved and loaded through
+// fsae-operator, an autonomous run started from it, then
 // fsae-operator killed mid-run: the simulated car keeps driving and stops at the map's end.
 // Then manual driving from a restarted operator, killed mid-drive: its last command goes stale
 // and control brakes the car to rest. The simulator's truth says what the car did.
@@ -28,19 +29,59 @@ nlohmann::json straight_map() {
           {"waypoints", wps}};
 }
 
-TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
-  const std::string bin = FSAE_BIN_DIR;
-  const mission::Binaries bins{bin + "/fsae-sim", bin + "/fsae-watchdog",
-                               bin + "/fsae-basestation", bin + "/fsae-control", ""};
+// Shared by the cases: the whole car, armed to Driving, and fsae-operator on it, logged in.
+struct WholeCar {
+  WholeCar()
+      : settings(mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml")),
+        car(binaries(), settings) {}
+  static mission::Binaries binaries() {
+    const std::string bin = FSAE_BIN_DIR;
+    return {bin + "/fsae-sim", bin + "/fsae-watchdog", bin + "/fsae-basestation",
+            bin + "/fsae-control", ""};
+  }
+  std::vector<std::string> operator_sets() const {
+    return {"operator.safety_shm_name=" + settings.safety_shm,
+            "operator.run_dir_root=" + mission::control_run_root(settings).string()};
+  }
   Rig op;
-  const mission::RunSettings settings =
-      mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml");
-  mission::CarRig car(bins, settings);
+  mission::RunSettings settings;
+  mission::CarRig car;
+};
+
+TEST(Driving, ALapRecordedThroughTheConsoleIsSavedIntoTheStore) {
+  WholeCar w;
+  ASSERT_TRUE(w.car.control_is_whole_job()) << w.car.control_refusal();
+  w.op.use_control_shm(w.settings.control_shm);
+  ASSERT_NO_THROW(w.op.start_operator(w.operator_sets()));
+  Console console(w.op.port());
+  ASSERT_EQ(console.login(kPassword).status, 200);
+  ASSERT_TRUE(wait_until([&] { return w.op.car_state()["estimate_stale"] == false; }, 30s));
+  ASSERT_TRUE(w.car.to_driving()) << w.car.why() << "\n" << w.car.describe();
+  const Http record = console.post("/api/control/mode", {{"mode", "record"}});
+  ASSERT_EQ(record.status, 200) << record.body;
+  // The simulator's driver drives 25 m of the straight at 3 m/s (waypoints every 5.5 m).
+  ASSERT_EQ(w.car.sim_ctl({"driver", "on", "3.0"}).rfind("error", 0), std::string::npos);
+  const double north0 = w.car.sim_status().north_m;
+  EXPECT_TRUE(wait_until([&] { return w.car.sim_status().north_m > north0 + 25.0; }, 60s))
+      << w.car.sim_status().north_m;
+  const Http saved = console.send("POST", "/api/control/save_recording", "");
+  (void)w.car.sim_ctl({"driver", "off"});
+  ASSERT_EQ(saved.status, 200) << saved.body;
+  const std::string name = saved.json()["name"];
+  EXPECT_EQ(name.rfind("recorded-", 0), 0U) << name;
+  const nlohmann::json map = console.get("/api/maps/" + name).json();
+  ASSERT_TRUE(map["waypoints"].is_array()) << map.dump();
+  EXPECT_GE(map["waypoints"].size(), 3U) << map.dump();
+  EXPECT_EQ(console.get("/api/maps").json()[0]["name"], name);
+}
+
+TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
+  WholeCar w;
+  Rig& op = w.op;
+  mission::CarRig& car = w.car;
   ASSERT_TRUE(car.control_is_whole_job()) << car.control_refusal();
-  op.use_control_shm(settings.control_shm);
-  const std::vector<std::string> sets = {"operator.safety_shm_name=" + settings.safety_shm,
-                                         "operator.run_dir_root=" +
-                                             mission::control_run_root(settings).string()};
+  op.use_control_shm(w.settings.control_shm);
+  const std::vector<std::string> sets = w.operator_sets();
   ASSERT_NO_THROW(op.start_operator(sets));
   Console console(op.port());
   ASSERT_EQ(console.login(kPassword).status, 200);
