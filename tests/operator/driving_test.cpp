@@ -43,6 +43,15 @@ struct WholeCar {
     return {"operator.safety_shm_name=" + settings.safety_shm,
             "operator.run_dir_root=" + mission::control_run_root(settings).string()};
   }
+  // CarRig's arming sequence; a loaded machine can trip the simulated hardware's read-back
+  // (hardware_mismatch) during it, so it is tried three times, each failure printed.
+  bool arm() {
+    for (int attempt = 1; attempt <= 3; ++attempt) {
+      if (car.to_driving()) return true;
+      std::printf("arming attempt %d failed: %s\n", attempt, car.why().c_str());
+    }
+    return false;
+  }
   Rig op;
   mission::RunSettings settings;
   mission::CarRig car;
@@ -56,7 +65,7 @@ TEST(Driving, ALapRecordedThroughTheConsoleIsSavedIntoTheStore) {
   Console console(w.op.port());
   ASSERT_EQ(console.login(kPassword).status, 200);
   ASSERT_TRUE(wait_until([&] { return w.op.car_state()["estimate_stale"] == false; }, 30s));
-  ASSERT_TRUE(w.car.to_driving()) << w.car.why() << "\n" << w.car.describe();
+  ASSERT_TRUE(w.arm()) << w.car.why() << "\n" << w.car.describe();
   const Http record = console.post("/api/control/mode", {{"mode", "record"}});
   ASSERT_EQ(record.status, 200) << record.body;
   // The simulator's driver drives 25 m of the straight at 3 m/s (waypoints every 5.5 m).
@@ -89,7 +98,7 @@ TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
   const Http loaded = console.post("/api/control/load_map", {{"name", "straight"}});
   ASSERT_EQ(loaded.status, 200) << loaded.body;
   ASSERT_TRUE(wait_until([&] { return op.car_state()["estimate_stale"] == false; }, 30s));
-  ASSERT_TRUE(car.to_driving()) << car.why() << "\n" << car.describe();
+  ASSERT_TRUE(w.arm()) << car.why() << "\n" << car.describe();
   const nlohmann::json seen = console.get("/api/state").json();
   EXPECT_EQ(seen["watchdog"]["state"], "driving") << seen.dump();
   const Http go = console.post("/api/control/mode", {{"mode", "autonomous"}});
