@@ -12,6 +12,7 @@ endif()
 
 fsae_test(operator_process_tests
   SOURCES operator_rig.cpp security_test.cpp maps_api_test.cpp car_api_test.cpp
+    control_client_test.cpp
   DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link
   LABELS integration
   TIMEOUT 300)
