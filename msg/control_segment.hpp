@@ -29,7 +29,7 @@ struct ControlShm {
   ipc::Seqlock<VehicleState> state;
   ipc::SpscRing<OperatorCommand, kOperatorRingSlots> commands;  // operator -> control
   ipc::SpscRing<OperatorReply, kOperatorRingSlots> replies;     // control -> operator
-  std::array<Map, 2> map_slots;  // written by the operator, read by control on load_map
+  std::array<Map, 2> map_slots;     // written by the operator, read by control on load_map
   ipc::Seqlock<ScanSnapshot> scan;  // control -> operator, at the scan rate
 };
 

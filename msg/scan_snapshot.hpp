@@ -14,9 +14,9 @@ struct ScanSnapshot {
   static constexpr std::uint32_t kVersion = 1;
   static constexpr std::uint32_t kMaxPoints = 1024;
   std::uint32_t version;
-  std::uint32_t count;     // points used
-  std::uint64_t scans;     // scans the loop has processed (changes with each new scan)
-  std::int64_t stamp_ns;   // the cycle release that processed it (CLOCK_MONOTONIC)
+  std::uint32_t count;         // points used
+  std::uint64_t scans;         // scans the loop has processed (changes with each new scan)
+  std::int64_t stamp_ns;       // the cycle release that processed it (CLOCK_MONOTONIC)
   std::uint32_t total_points;  // before decimation
   std::uint32_t reserved;
   double left_edge_m;  // road edges from that scan, < 0 when none (as in VehicleState)

@@ -82,12 +82,9 @@ nlohmann::ordered_json CarLink::new_scan_json(std::uint64_t& after, std::int64_t
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   const std::uint32_t n = std::min(scan_->count, msg::ScanSnapshot::kMaxPoints);
   for (std::uint32_t i = 0; i < n; ++i) points.push_back({scan_->east_m[i], scan_->north_m[i]});
-  return {{"stamp_ns", scan_->stamp_ns},
-          {"scans", scan_->scans},
-          {"total_points", scan_->total_points},
-          {"points", points},
-          {"left_edge_m", scan_->left_edge_m},
-          {"right_edge_m", scan_->right_edge_m}};
+  return {{"stamp_ns", scan_->stamp_ns},         {"scans", scan_->scans},
+          {"total_points", scan_->total_points}, {"points", points},
+          {"left_edge_m", scan_->left_edge_m},   {"right_edge_m", scan_->right_edge_m}};
 }
 
 nlohmann::ordered_json CarLink::state_json(std::int64_t now_ns, std::int64_t* stamp_ns) {
@@ -114,15 +111,19 @@ Answer CarLink::answer(const cc::CommandOutcome& r) const {
     return {503, {{"error", "fsae-control's command ring is full (is its loop running?)"}}};
   }
   if (r.kind == K::timed_out) {
-    return {503, {{"error", "fsae-control did not answer within " +
-                                std::to_string(command_timeout_s_) + " s"}}};
+    return {503,
+            {{"error",
+              "fsae-control did not answer within " + std::to_string(command_timeout_s_) + " s"}}};
   }
   if (!r.accepted()) {
-    return {409, {{"error", std::string(msg::to_string(r.refusal())) + ": " + r.text()},
-                  {"refusal", msg::to_string(r.refusal())}}};
+    return {409,
+            {{"error", std::string(msg::to_string(r.refusal())) + ": " + r.text()},
+             {"refusal", msg::to_string(r.refusal())}}};
   }
-  return {200, {{"accepted", true}, {"reply", r.text()},
-                {"mode", msg::to_string(static_cast<msg::CarMode>(r.reply.mode))}}};
+  return {200,
+          {{"accepted", true},
+           {"reply", r.text()},
+           {"mode", msg::to_string(static_cast<msg::CarMode>(r.reply.mode))}}};
 }
 
 Answer CarLink::command_blocking(const msg::OperatorCommand& c) {

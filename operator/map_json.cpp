@@ -64,16 +64,19 @@ nlohmann::ordered_json map_to_json(const std::string& name, const msg::Map& m) {
   if (m.has_datum) {
     datum = {{"lat_deg", m.datum.lat_deg}, {"lon_deg", m.datum.lon_deg}, {"alt_m", m.datum.alt_m}};
   }
-  return {{"name", name},           {"closed", m.closed},
-          {"datum", datum},         {"waypoints", wps},
-          {"fence_posts", enu_list(m.fences())}, {"detected_posts", enu_list(m.detected())}};
+  return {{"name", name},
+          {"closed", m.closed},
+          {"datum", datum},
+          {"waypoints", wps},
+          {"fence_posts", enu_list(m.fences())},
+          {"detected_posts", enu_list(m.detected())}};
 }
 
 Status map_from_json(const nlohmann::json& j, msg::Map& out) {
   msg::clear(out);
   if (!j.is_object()) return Status::failure("map: expected a JSON object");
-  static const char* const kKnown[] = {"name",        "closed",         "datum", "waypoints",
-                                       "fence_posts", "detected_posts"};
+  static const char* const kKnown[] = {"name",      "closed",      "datum",
+                                       "waypoints", "fence_posts", "detected_posts"};
   for (const auto& [key, value] : j.items()) {
     if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
       return Status::failure(key + ": unknown field");

@@ -11,9 +11,9 @@
 namespace fsae::op {
 
 struct PreviewConfig {
-  control::trajectory::SpeedConfig speed;    // [control.speed]
-  double max_curvature_1pm;          // tan(max steer angle) / wheelbase
-  int samples_per_segment;           // points of the curve between two waypoints
+  control::trajectory::SpeedConfig speed;  // [control.speed]
+  double max_curvature_1pm;                // tan(max steer angle) / wheelbase
+  int samples_per_segment;                 // points of the curve between two waypoints
 };
 
 [[nodiscard]] PreviewConfig preview_config(const control::ControlParams& p);

@@ -78,8 +78,9 @@ cm::Status MapStore::save_blocking(const std::string& name, const msg::Map& m,
     fs::create_directories(kept, ec);
     const fs::path to = kept / (std::to_string(versions_locked(name)) + ".wyp");
     fs::copy_file(file, to, fs::copy_options::overwrite_existing, ec);
-    if (ec) return cm::Status::failure(to.string() + ": cannot keep the previous version: " +
-                                       ec.message());
+    if (ec)
+      return cm::Status::failure(to.string() +
+                                 ": cannot keep the previous version: " + ec.message());
   }
   if (cm::Status s = cm::write_file_atomic_blocking(file, text); !s.ok()) return s;
   versions = versions_locked(name);

@@ -16,7 +16,7 @@ struct MapEntry {
   std::string name;
   std::size_t waypoints = 0;
   bool closed = false;
-  double modified_s = 0;  // since the epoch
+  double modified_s = 0;     // since the epoch
   std::size_t versions = 0;  // the current file and every kept previous one
 };
 

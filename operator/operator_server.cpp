@@ -11,8 +11,7 @@
 
 namespace fsae::op {
 
-Context::Context(const OperatorParams& p, const control::ControlParams& c,
-                 std::string hash)
+Context::Context(const OperatorParams& p, const control::ControlParams& c, std::string hash)
     : params(p),
       preview(preview_config(c)),
       password_hash(std::move(hash)),

@@ -25,8 +25,7 @@ void start_sodium() {
 std::string hash_password_blocking(const std::string& password) {
   start_sodium();
   char out[crypto_pwhash_STRBYTES];
-  if (crypto_pwhash_str(out, password.data(), password.size(),
-                        crypto_pwhash_OPSLIMIT_INTERACTIVE,
+  if (crypto_pwhash_str(out, password.data(), password.size(), crypto_pwhash_OPSLIMIT_INTERACTIVE,
                         crypto_pwhash_MEMLIMIT_INTERACTIVE) != 0) {
     throw std::runtime_error("crypto_pwhash_str failed (out of memory?)");
   }
@@ -55,8 +54,11 @@ void write_password_file_blocking(const std::string& path, const std::string& ha
 
 std::string read_password_file_blocking(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the password file (set it with "
-                                           "`fsae-operator passwd " + path + "`)");
+  if (!in)
+    throw std::runtime_error(path +
+                             ": cannot open the password file (set it with "
+                             "`fsae-operator passwd " +
+                             path + "`)");
   std::string hash;
   std::getline(in, hash);
   if (hash.rfind("$argon2", 0) != 0) {

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 bool valid_run_id(const std::string& id) {
   if (id.empty() || id.size() > 128 || id == "." || id == "..") return false;
   return std::all_of(id.begin(), id.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
   });
 }
 
@@ -35,10 +35,11 @@ nlohmann::ordered_json list_runs_blocking(const fs::path& root) {
     try {
       const car::CycleLog log = car::read_cycle_log(d / "cycles.bin");
       r["cycles"] = log.cycles.size();
-      r["seconds"] = log.cycles.empty() ? 0.0
-                                        : static_cast<double>(log.cycles.back().release_ns -
-                                                              log.cycles.front().release_ns) *
-                                              1e-9;
+      r["seconds"] =
+          log.cycles.empty()
+              ? 0.0
+              : static_cast<double>(log.cycles.back().release_ns - log.cycles.front().release_ns) *
+                    1e-9;
     } catch (const std::exception& e) {
       r["cycles"] = 0;
       r["seconds"] = 0.0;
@@ -70,9 +71,10 @@ nlohmann::ordered_json run_series_blocking(const fs::path& run_dir, std::size_t 
     br.push_back(c.command.brake_cmd / 255.0);
     cu.push_back(static_cast<double>(c.compute_ns) * 1e-3);
   }
-  return {{"t_s", t},         {"east_m", e},    {"north_m", n},  {"speed_mps", v},
-          {"cross_track_m", xt}, {"heading_error_rad", he}, {"steering", st},
-          {"throttle", th},   {"brake", br},    {"compute_us", cu}};
+  return {{"t_s", t},        {"east_m", e},         {"north_m", n},
+          {"speed_mps", v},  {"cross_track_m", xt}, {"heading_error_rad", he},
+          {"steering", st},  {"throttle", th},      {"brake", br},
+          {"compute_us", cu}};
 }
 
 namespace {
@@ -117,8 +119,7 @@ std::string tar_directory_blocking(const fs::path& dir) {
   return out;
 }
 
-std::optional<fs::path> newest_recording_blocking(const fs::path& root,
-                                                  fs::file_time_type since) {
+std::optional<fs::path> newest_recording_blocking(const fs::path& root, fs::file_time_type since) {
   std::optional<fs::path> best;
   fs::file_time_type best_time = since;
   std::error_code ec;

@@ -48,8 +48,9 @@ void mode_route(Context& ctx, const httplib::Request& req, httplib::Response& re
     if (*mode == msg::to_string(static_cast<msg::CarMode>(m))) found = m;
   }
   if (found < 0) {
-    return send_error(res, 400, "mode: '" + mode->get<std::string>() +
-                                    "' is not one of idle, record, autonomous, manual, stopped");
+    return send_error(res, 400,
+                      "mode: '" + mode->get<std::string>() +
+                          "' is not one of idle, record, autonomous, manual, stopped");
   }
   double laps = 0;
   if (body.contains("laps")) {
@@ -66,9 +67,9 @@ void drive_route(Context& ctx, const httplib::Request& req, httplib::Response& r
   nlohmann::json body;
   if (!parse_json_body(req, res, body)) return;
   double steering = 0, throttle = 0, brake = 0;
-  for (const auto& [field, lo, out] : {std::tuple{"steering", -1.0, &steering},
-                                       std::tuple{"throttle", 0.0, &throttle},
-                                       std::tuple{"brake", 0.0, &brake}}) {
+  for (const auto& [field, lo, out] :
+       {std::tuple{"steering", -1.0, &steering}, std::tuple{"throttle", 0.0, &throttle},
+        std::tuple{"brake", 0.0, &brake}}) {
     if (const auto s = require_number(body, field, lo, 1.0, *out); !s.ok()) {
       return send_error(res, 400, s.error);
     }
@@ -104,8 +105,9 @@ void save_recording_route(Context& ctx, httplib::Response& res) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  send_error(res, 409, "control accepted save_recording but wrote no recording under " +
-                           ctx.params.run_dir_root + " within 10 s");
+  send_error(res, 409,
+             "control accepted save_recording but wrote no recording under " +
+                 ctx.params.run_dir_root + " within 10 s");
 }
 
 void events_route(Context& ctx, httplib::Response& res) {

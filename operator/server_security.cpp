@@ -31,8 +31,8 @@ void login(Context& ctx, const httplib::Request& req, httplib::Response& res) {
     if (const std::int64_t wait_s = ctx.limiter.retry_after_s(req.remote_addr, now_ns);
         wait_s > 0) {
       res.set_header("Retry-After", std::to_string(wait_s));
-      return send_error(res, 429, "too many failed logins: try again in " +
-                                      std::to_string(wait_s) + " s");
+      return send_error(res, 429,
+                        "too many failed logins: try again in " + std::to_string(wait_s) + " s");
     }
   }
   nlohmann::json body;
@@ -97,19 +97,19 @@ void install_security(httplib::Server& svr, Context& ctx) {
   });
   // cpp-httplib answers some refusals itself (413 over max_body_bytes, 404): give them the
   // API's JSON error body; answers that have one keep it.
-  svr.set_error_handler(httplib::Server::HandlerWithResponse(
-      [&ctx](const httplib::Request&, httplib::Response& res) {
-    using H = httplib::Server::HandlerResponse;
-    if (!res.body.empty()) return H::Unhandled;
-    if (res.status == 413) {
-      send_error(res, 413,
-                 "body: over operator.max_body_bytes (" +
-                     std::to_string(ctx.params.max_body_bytes) + " bytes)");
-    } else {
-      send_error(res, res.status, "no such thing");
-    }
-    return H::Handled;
-  }));
+  svr.set_error_handler(
+      httplib::Server::HandlerWithResponse([&ctx](const httplib::Request&, httplib::Response& res) {
+        using H = httplib::Server::HandlerResponse;
+        if (!res.body.empty()) return H::Unhandled;
+        if (res.status == 413) {
+          send_error(res, 413,
+                     "body: over operator.max_body_bytes (" +
+                         std::to_string(ctx.params.max_body_bytes) + " bytes)");
+        } else {
+          send_error(res, res.status, "no such thing");
+        }
+        return H::Handled;
+      }));
   svr.Post("/api/login",
            [&ctx](const httplib::Request& req, httplib::Response& res) { login(ctx, req, res); });
   svr.Post("/api/logout", [&ctx](const httplib::Request& req, httplib::Response& res) {

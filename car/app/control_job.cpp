@@ -12,8 +12,8 @@
 #include <thread>
 
 #include "car/app/heartbeat_writer.hpp"
-#include "car/app/scan_publish.hpp"
 #include "car/app/safety_watch.hpp"
+#include "car/app/scan_publish.hpp"
 #include "car/cycle/control_cycle.hpp"
 #include "car/run/run_files.hpp"
 #include "config/to_toml.hpp"

@@ -61,8 +61,8 @@ int run_ctl_blocking(const CtlOptions& o, std::span<const std::string> words, st
       return 2;
     }
     out << (r.accepted() ? "accepted" : "refused") << " (" << msg::to_string(r.refusal())
-        << "), mode " << msg::to_string(static_cast<msg::CarMode>(r.reply.mode)) << ": "
-        << r.text() << "\n";
+        << "), mode " << msg::to_string(static_cast<msg::CarMode>(r.reply.mode)) << ": " << r.text()
+        << "\n";
     return r.accepted() ? 0 : 1;
   } catch (const ipc::ShmError& e) {
     err << "fsae-control ctl: no car: " << e.what() << "\n";

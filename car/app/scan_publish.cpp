@@ -14,12 +14,11 @@ void fill_scan_snapshot(std::span<const estimation::LidarScanPoint> points,
   out.left_edge_m = state.left_edge_m;
   out.right_edge_m = state.right_edge_m;
   // Every k-th point, k the least that fits: an even thinning across the scan's angles.
-  const std::size_t k = (points.size() + msg::ScanSnapshot::kMaxPoints - 1) /
-                        msg::ScanSnapshot::kMaxPoints;
+  const std::size_t k =
+      (points.size() + msg::ScanSnapshot::kMaxPoints - 1) / msg::ScanSnapshot::kMaxPoints;
   const double s = std::sin(state.heading_rad), c = std::cos(state.heading_rad);
   std::uint32_t n = 0;
-  for (std::size_t i = 0; k > 0 && i < points.size() && n < msg::ScanSnapshot::kMaxPoints;
-       i += k) {
+  for (std::size_t i = 0; k > 0 && i < points.size() && n < msg::ScanSnapshot::kMaxPoints; i += k) {
     const double x = points[i].x_m, y = points[i].y_m;
     // Compass heading: forward is (sin h, cos h) in (east, north), left is (-cos h, sin h).
     out.east_m[n] = static_cast<float>(state.east_m + x * s - y * c);

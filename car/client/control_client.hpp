@@ -28,7 +28,8 @@ struct CommandOutcome {
   msg::OperatorReply reply{};  // text NUL-terminated when answered
 
   [[nodiscard]] bool accepted() const {
-    return kind == Kind::answered && reply.refusal == static_cast<std::uint8_t>(msg::Refusal::accepted);
+    return kind == Kind::answered &&
+           reply.refusal == static_cast<std::uint8_t>(msg::Refusal::accepted);
   }
   [[nodiscard]] msg::Refusal refusal() const { return static_cast<msg::Refusal>(reply.refusal); }
   [[nodiscard]] std::string text() const { return kind == Kind::answered ? reply.text : ""; }

@@ -86,9 +86,9 @@ int main(int argc, char** argv) {
               clients, wall_s, events, static_cast<double>(events) / wall_s / clients);
   std::printf("  fsae-operator CPU: %.2f %% of one core (target <= 5 %% with two clients)\n",
               cpu_pct);
-  std::printf("  state stamped -> SSE event at the client: p50 %.1f ms, p99 %.1f ms, max %.1f ms "
-              "(target p99 <= 100 ms to the browser)\n",
-              percentile(latency_ms, 0.5), percentile(latency_ms, 0.99),
-              percentile(latency_ms, 1.0));
+  std::printf(
+      "  state stamped -> SSE event at the client: p50 %.1f ms, p99 %.1f ms, max %.1f ms "
+      "(target p99 <= 100 ms to the browser)\n",
+      percentile(latency_ms, 0.5), percentile(latency_ms, 0.99), percentile(latency_ms, 1.0));
   return 0;
 }

@@ -103,15 +103,16 @@ TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
   addr.sin_port = htons(static_cast<std::uint16_t>(rig_.port()));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   ASSERT_EQ(::connect(sock, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  const std::string get = "GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: " +
-                          console_.cookie() + "\r\n\r\n";
+  const std::string get =
+      "GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: " + console_.cookie() + "\r\n\r\n";
   ASSERT_EQ(::send(sock, get.data(), get.size(), 0), static_cast<ssize_t>(get.size()));
 
   constexpr double kSeconds = 4.0;
   const auto t0 = std::chrono::steady_clock::now();
   const Events events = read_events(console_, kSeconds);
   const std::vector<std::uint64_t>& cycles = events.cycles;
-  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate_hz = static_cast<double>(cycles.size()) / elapsed_s;
   std::printf("SSE: %zu states in %.2f s = %.1f Hz (operator.sse_rate_hz = 20)\n", cycles.size(),
               elapsed_s, rate_hz);
@@ -128,9 +129,9 @@ TEST_F(CarApi, EventsDeliverStatesAtTheRateAndAClientThatDoesNotReadIsDropped) {
   EXPECT_GT(events.scan_points, 0U);
   EXPECT_LE(events.scan_points, events.scans * 1024) << "ScanSnapshot::kMaxPoints = 1024";
 
-  bool dropped = wait_until(
-      [&] { return console_.get("/api/status").json()["sse_dropped"].get<int>() >= 1; },
-      kSlow * 60s);
+  bool dropped =
+      wait_until([&] { return console_.get("/api/status").json()["sse_dropped"].get<int>() >= 1; },
+                 kSlow * 60s);
   EXPECT_TRUE(dropped) << console_.get("/api/status").body;
   ::close(sock);
   // A reading client is served after the drop as before.

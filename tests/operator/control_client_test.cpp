@@ -3,6 +3,8 @@
 // replies left by senders that gave up are skipped; no reply is a timeout; seqs increase
 // across clients through the lock file; a map goes into the slot after the loaded generation;
 // a segment of another layout is refused naming both versions.
+#include "car/client/control_client.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,7 +14,6 @@
 #include <thread>
 
 #include "car/client/command_lock.hpp"
-#include "car/client/control_client.hpp"
 
 namespace fsae::car::client {
 namespace {
@@ -21,8 +22,8 @@ class Client : public ::testing::Test {
  protected:
   void SetUp() override {
     name_ = "/fsae_client_test_" + std::to_string(::getpid());
-    lock_ = (std::filesystem::temp_directory_path() / ("fsae-client-test-" +
-                                                       std::to_string(::getpid()) + ".lock"))
+    lock_ = (std::filesystem::temp_directory_path() /
+             ("fsae-client-test-" + std::to_string(::getpid()) + ".lock"))
                 .string();
     ipc::ShmSegment::remove(name_);
     shm_.emplace(ipc::ShmObject<msg::ControlShm>::create(name_));
@@ -105,7 +106,8 @@ TEST(ClientLayout, ASegmentOfAnotherLayoutIsRefusedNamingBothVersions) {
     ADD_FAILURE() << "attached to another layout";
   } catch (const ipc::ShmError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find(std::to_string(msg::ControlShm::kLayoutVersion)), std::string::npos) << what;
+    EXPECT_NE(what.find(std::to_string(msg::ControlShm::kLayoutVersion)), std::string::npos)
+        << what;
     EXPECT_NE(what.find(std::to_string(OtherLayout::kLayoutVersion)), std::string::npos) << what;
   }
   ipc::ShmSegment::remove(name);

@@ -114,7 +114,9 @@ TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
   // It stops at the map's end by itself and holds there (control's own end of run), the
   // watchdog still permitting (no trip).
   const bool at_rest = wait_until(
-      [&] { return op.car_state()["control_mode"] == "holding" && car.sim_status().speed_mps < 0.1; },
+      [&] {
+        return op.car_state()["control_mode"] == "holding" && car.sim_status().speed_mps < 0.1;
+      },
       60s);
   EXPECT_TRUE(at_rest) << op.car_state() << "\n" << car.describe();
   EXPECT_GT(car.sim_status().north_m, moving.north_m) << "it went on up the straight";
@@ -134,8 +136,8 @@ TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
       std::this_thread::sleep_for(50ms);
     }
   });
-  const bool throttling = wait_until(
-      [&] { return op.car_state()["throttle"].get<double>() > 0.0; }, 10s);
+  const bool throttling =
+      wait_until([&] { return op.car_state()["throttle"].get<double>() > 0.0; }, 10s);
   EXPECT_TRUE(throttling) << "fresh manual commands drive: " << op.car_state();
   op.kill_operator();
   sending.store(false);

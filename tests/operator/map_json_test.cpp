@@ -1,21 +1,21 @@
 // The Map JSON: a round trip keeps every field; each bad field is named; bounds just inside
 // and just outside (speed limit 30 m/s, range 20 km from the datum, written again here).
+#include "operator/map_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
-
-#include "operator/map_json.hpp"
 
 namespace fsae::op {
 namespace {
 
 nlohmann::json small_map() {
-  return {{"closed", true},
-          {"datum", {{"lat_deg", -31.98}, {"lon_deg", 115.81}, {"alt_m", 20}}},
-          {"waypoints",
-           {{{"east_m", 0}, {"north_m", 0}, {"speed_limit_mps", 4}},
-            {{"east_m", 0}, {"north_m", 10}}}},
-          {"fence_posts", {{{"east_m", 5}, {"north_m", 5}}}}};
+  return {
+      {"closed", true},
+      {"datum", {{"lat_deg", -31.98}, {"lon_deg", 115.81}, {"alt_m", 20}}},
+      {"waypoints",
+       {{{"east_m", 0}, {"north_m", 0}, {"speed_limit_mps", 4}}, {{"east_m", 0}, {"north_m", 10}}}},
+      {"fence_posts", {{{"east_m", 5}, {"north_m", 5}}}}};
 }
 
 TEST(MapJson, RoundTripsEveryField) {

@@ -1,5 +1,7 @@
 // The map store on a temporary directory: save, reload, versions kept in order, and a map the
 // format refuses leaves the store as it was.
+#include "operator/map_store.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,7 +11,6 @@
 
 #include "control/map/map_build.hpp"
 #include "control/map/map_file.hpp"
-#include "operator/map_store.hpp"
 
 namespace fsae::op {
 namespace {

@@ -101,14 +101,16 @@ TEST_F(MapsApi, MalformedOrInvalidMapsAre400NamingTheFieldAndTheStoreIsUnchanged
 TEST_F(MapsApi, ALegacyWypIsImportedAndExportedAsGeoJson) {
   std::stringstream text;
   text << std::ifstream("config/maps/example-legacy.wyp").rdbuf();
-  const Http imported = console_.post("/api/maps/import", {{"name", "legacy"}, {"wyp", text.str()}});
+  const Http imported =
+      console_.post("/api/maps/import", {{"name", "legacy"}, {"wyp", text.str()}});
   ASSERT_EQ(imported.status, 200) << imported.body;
   EXPECT_GE(imported.json()["waypoints"].size(), 2U);
   const Http geo = console_.get("/api/maps/legacy/geojson");
   ASSERT_EQ(geo.status, 200);
   const nlohmann::json g = geo.json();
   EXPECT_EQ(g["type"], "FeatureCollection");
-  const Http bad = console_.post("/api/maps/import", {{"name", "bad"}, {"wyp", "V,2\nnot a map\n"}});
+  const Http bad =
+      console_.post("/api/maps/import", {{"name", "bad"}, {"wyp", "V,2\nnot a map\n"}});
   EXPECT_EQ(bad.status, 400);
   EXPECT_NE(bad.body.find("wyp:2"), std::string::npos) << "file:line of the parser: " << bad.body;
   const Http bad_name = console_.post("/api/maps/import", {{"name", "../x"}, {"wyp", text.str()}});

@@ -44,8 +44,7 @@ httplib::Client client(int port) {
 Http Console::login(const std::string& password) {
   auto c = client(port_);
   const Http h = to_http(c.Post("/api/login", {{"Origin", origin()}},
-                                nlohmann::json{{"password", password}}.dump(),
-                                "application/json"));
+                                nlohmann::json{{"password", password}}.dump(), "application/json"));
   if (h.status == 200) {
     const std::string set = h.header("Set-Cookie");
     cookie_ = set.substr(0, set.find(';'));
@@ -116,8 +115,8 @@ nlohmann::json Rig::car_state() const {
 
 void Rig::start_car() {
   sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600",
-                "--rt-priority", "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
+                (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
+                "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
                (dir_ / "sim.log").string());
   if (!wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s)) {
     throw std::runtime_error("fsae-sim did not come up: " + log("sim.log"));
@@ -125,17 +124,36 @@ void Rig::start_car() {
   // No RT priorities (the tests run beside others, unprivileged), this test's segment and
   // runs, no watchdog: as tests/car_app runs the car.
   const std::string slow_s = std::to_string(0.5 * kSlow);
-  control_ = spawn(
-      {FSAE_CONTROL_BINARY, "--devices", (dir_ / "sim" / "devices.json").string(), "--set",
-       "car.app.control_shm_name=" + control_shm_, "--set",
-       "car.app.run_dir_root=" + (dir_ / "runs").string(), "--set", "loop.fifo_priority=0",
-       "--set", "loop.lock_memory=false", "--set", "loop.hold_cpu_dma_latency=false", "--set",
-       "drivers.readers.gps_priority=0", "--set", "drivers.readers.imu_priority=0", "--set",
-       "drivers.readers.lidar_priority=0", "--set", "drivers.readers.lowlevel_priority=0",
-       "--set", "drivers.links.gps_fix_interval_ms=100", "--set",
-       "drivers.links.gps_reply_timeout_s=" + slow_s, "--set",
-       "drivers.xsens.reply_timeout_s=" + slow_s, "--set", "drivers.ibeo.reply_timeout_s=" + slow_s},
-      (dir_ / "control.log").string());
+  control_ = spawn({FSAE_CONTROL_BINARY,
+                    "--devices",
+                    (dir_ / "sim" / "devices.json").string(),
+                    "--set",
+                    "car.app.control_shm_name=" + control_shm_,
+                    "--set",
+                    "car.app.run_dir_root=" + (dir_ / "runs").string(),
+                    "--set",
+                    "loop.fifo_priority=0",
+                    "--set",
+                    "loop.lock_memory=false",
+                    "--set",
+                    "loop.hold_cpu_dma_latency=false",
+                    "--set",
+                    "drivers.readers.gps_priority=0",
+                    "--set",
+                    "drivers.readers.imu_priority=0",
+                    "--set",
+                    "drivers.readers.lidar_priority=0",
+                    "--set",
+                    "drivers.readers.lowlevel_priority=0",
+                    "--set",
+                    "drivers.links.gps_fix_interval_ms=100",
+                    "--set",
+                    "drivers.links.gps_reply_timeout_s=" + slow_s,
+                    "--set",
+                    "drivers.xsens.reply_timeout_s=" + slow_s,
+                    "--set",
+                    "drivers.ibeo.reply_timeout_s=" + slow_s},
+                   (dir_ / "control.log").string());
   const bool streaming = wait_until(
       [&] {
         const nlohmann::json s = car_state();
@@ -155,13 +173,20 @@ void Rig::start_operator(const std::vector<std::string>& extra_sets) {
       "echo '" + std::string(kPassword) + "' | " + FSAE_OPERATOR_BINARY + " passwd " + pw;
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("fsae-operator passwd failed");
   std::vector<std::string> args = {FSAE_OPERATOR_BINARY,
-                                   "--set", "operator.listen=127.0.0.1:0",
-                                   "--set", "operator.password_file=" + pw,
-                                   "--set", "operator.map_dir=" + map_dir().string(),
-                                   "--set", "operator.run_dir_root=" + (dir_ / "runs").string(),
-                                   "--set", "operator.control_shm_name=" + control_shm_,
-                                   "--set", "operator.safety_shm_name=",
-                                   "--set", "operator.command_timeout_s=" + std::to_string(5 * kSlow)};
+                                   "--set",
+                                   "operator.listen=127.0.0.1:0",
+                                   "--set",
+                                   "operator.password_file=" + pw,
+                                   "--set",
+                                   "operator.map_dir=" + map_dir().string(),
+                                   "--set",
+                                   "operator.run_dir_root=" + (dir_ / "runs").string(),
+                                   "--set",
+                                   "operator.control_shm_name=" + control_shm_,
+                                   "--set",
+                                   "operator.safety_shm_name=",
+                                   "--set",
+                                   "operator.command_timeout_s=" + std::to_string(5 * kSlow)};
   for (const auto& s : extra_sets) {
     args.push_back("--set");
     args.push_back(s);

@@ -1,13 +1,13 @@
 // The live view's scan as the loop builds it (car/app/scan_publish.hpp): thinned evenly to at
 // most ScanSnapshot::kMaxPoints (1024, written again here), every point kept below that, and
 // placed in ENU at the car's pose and compass heading.
+#include "car/app/scan_publish.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <numbers>
 #include <vector>
-
-#include "car/app/scan_publish.hpp"
 
 namespace fsae::car {
 namespace {

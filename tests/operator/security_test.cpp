@@ -19,8 +19,8 @@ class Security : public ::testing::Test {
 
 TEST_F(Security, EveryApiPathAnswers401WithoutASession) {
   Console anonymous(rig_.port());
-  for (const char* path : {"/api/state", "/api/events", "/api/maps", "/api/maps/loop",
-                           "/api/runs", "/api/session", "/api/status", "/api/nothing-here"}) {
+  for (const char* path : {"/api/state", "/api/events", "/api/maps", "/api/maps/loop", "/api/runs",
+                           "/api/session", "/api/status", "/api/nothing-here"}) {
     const Http h = anonymous.get(path);
     EXPECT_EQ(h.status, 401) << path << ": " << h.body;
     EXPECT_NE(h.json()["error"].get<std::string>().find("session"), std::string::npos) << path;

@@ -1,10 +1,11 @@
 // Sessions and the login limit, on scripted time: expiry just before and just after the
 // lifetime, the limit's boundary (max_failures - 1, max_failures) and its window, Retry-After
 // rounded up; cookies picked out of a Cookie header.
+#include "operator/sessions.hpp"
+
 #include <gtest/gtest.h>
 
 #include "operator/operator_params.hpp"
-#include "operator/sessions.hpp"
 
 namespace fsae::op {
 namespace {

@@ -1,8 +1,8 @@
 // The live stream's fan-out: a client that keeps up gets every event; one whose queue is full
 // is dropped at the next event (counted), never queued beyond its capacity; others unharmed.
-#include <gtest/gtest.h>
-
 #include "operator/sse_hub.hpp"
+
+#include <gtest/gtest.h>
 
 namespace fsae::op {
 namespace {
