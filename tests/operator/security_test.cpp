@@ -5,6 +5,9 @@
 // and the store unchanged; the cookie HttpOnly and SameSite=Strict. No car is needed for
 // these: with none, a command that passed the checks answers 503, one that did not 401/403.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <fstream>
 
 #include "tests/operator/operator_rig.hpp"
 
@@ -106,6 +109,25 @@ TEST_F(Security, ABodyOverTheLimitIs413) {
   const Http under = console.send("PUT", "/api/maps/big", std::string(kLimit - 1, ' '));
   EXPECT_EQ(under.status, 400) << under.body;
   EXPECT_FALSE(std::filesystem::exists(rig_.map_dir() / "big.wyp"));
+}
+
+TEST_F(Security, ThePasswordFileIsAnArgon2HashOnlyItsOwnerCanRead) {
+  namespace fs = std::filesystem;
+  const fs::path pw = rig_.dir() / "password";
+  EXPECT_EQ(fs::status(pw).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+  std::ifstream in(pw);
+  std::string hash;
+  std::getline(in, hash);
+  EXPECT_EQ(hash.rfind("$argon2id$", 0), 0U) << hash;
+  EXPECT_EQ(hash.find(kPassword), std::string::npos);
+  // Under 8 characters is refused and writes nothing.
+  const fs::path other = rig_.dir() / "short";
+  const std::string cmd = std::string("echo 1234567 | ") + FSAE_OPERATOR_BINARY + " passwd " +
+                          other.string() + " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_FALSE(fs::exists(other));
 }
 
 }  // namespace
