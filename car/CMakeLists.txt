@@ -3,6 +3,7 @@
 add_subdirectory(adapt)
 add_subdirectory(cycle)
 add_subdirectory(run)
+add_subdirectory(client)
 add_subdirectory(app)
 add_subdirectory(replay)
 add_subdirectory(mcap)

@@ -38,3 +38,5 @@ add_subdirectory(car_app)
 add_subdirectory(replay)
 # fsae-mcap: a run directory as MCAP, read back by our reader and by npm @mcap/core.
 add_subdirectory(mcap)
+# fsae-operator: its pure parts, and its API against real processes (issue 14).
+add_subdirectory(operator)
