@@ -146,7 +146,7 @@ export class Rig {
     this.passwordFile = path.join(this.dir, 'operator-password');
     execFileSync(this.exe('fsae-operator'), ['passwd', this.passwordFile], { input: `${password}\n` });
     this.run('fsae-operator', [
-      '--set', 'operator.listen_address=127.0.0.1', '--set', `operator.port=${this.httpPort}`,
+      '--set', `operator.listen=127.0.0.1:${this.httpPort}`,
       '--set', `operator.password_file=${this.passwordFile}`, '--set', `operator.map_dir=${this.mapDir}`,
       '--set', `operator.run_dir_root=${this.runRoot}`, '--set', `operator.web_root=${this.webRoot}`,
       '--set', `operator.control_shm_name=${this.shm.control}`, '--set', `operator.safety_shm_name=${this.shm.safety}`]);
