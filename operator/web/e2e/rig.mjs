@@ -120,13 +120,16 @@ export class Rig {
 
     const simDir = path.join(this.dir, 'sim');
     this.simDir = simDir;
+    // The simulated hardware watchdog and the control timeout relaxed as in the mission's
+    // functional run (tests/mission/mission_main.cpp): a loaded shared VM stalls a SCHED_FIFO
+    // loop past 0.1 s and 30 ms, a trip that says nothing about the console under test.
     this.run('fsae-sim', ['--scenario', this.scenario, '--run-dir', simDir, '--lidar-port', '0',
-      '--set', `drivers.gpio.shm_name=${this.shm.gpio}`]);
+      '--set', `drivers.gpio.shm_name=${this.shm.gpio}`, '--set', 'sim.safety.watchdog_timeout_s=0.3']);
     const devices = path.join(simDir, 'devices.json');
     await waitFor(() => fs.existsSync(devices), 15, `fsae-sim's devices.json\n${this.tail('fsae-sim')}`);
     this.truthCsv = JSON.parse(fs.readFileSync(devices, 'utf8')).truth_csv;
 
-    const fast = Object.entries({ ...FAST_ARMING, readback_debounce_s: READBACK_DEBOUNCE_S })
+    const fast = Object.entries({ ...FAST_ARMING, readback_debounce_s: READBACK_DEBOUNCE_S, control_timeout_s: 0.1 })
       .flatMap(([k, v]) => ['--set', `safety.${k}=${v}`]);
     this.run('fsae-watchdog', ['--set', `watchdog.key_file=${this.keyFile}`, '--set', `watchdog.port=${this.watchdogPort}`,
       '--set', 'watchdog.bind_address=127.0.0.1', '--set', 'watchdog.car_id=1',
@@ -147,6 +150,9 @@ export class Rig {
     execFileSync(this.exe('fsae-operator'), ['passwd', this.passwordFile], { input: `${password}\n` });
     this.run('fsae-operator', [
       '--set', `operator.listen=127.0.0.1:${this.httpPort}`,
+      // Longer than the whole suite: test 1's wrong password must not slide out of the window
+      // between test 9's API tries reaching 429 and its browser try (it did, on a loaded CI).
+      '--set', 'operator.login_window_s=600',
       '--set', `operator.password_file=${this.passwordFile}`, '--set', `operator.map_dir=${this.mapDir}`,
       '--set', `operator.run_dir_root=${this.runRoot}`, '--set', `operator.web_root=${this.webRoot}`,
       '--set', `operator.control_shm_name=${this.shm.control}`, '--set', `operator.safety_shm_name=${this.shm.safety}`]);
