@@ -28,6 +28,15 @@ std::string only_reply(const CycleOutputs& out, Refusal want) {
   return out.replies[0].text;
 }
 
+// The supervision tests' set-up: `map` loaded as the operator and the map thread load it, then
+// an autonomous run started on it.
+void start_autonomous_on(ScriptedCar& car, const msg::Map& map, std::uint16_t laps = 0) {
+  (void)car.step({car.command(OperatorCommandKind::load_map)});
+  ASSERT_EQ(car.cycle.offer_map_blocking(map, 1), "");
+  (void)car.step();
+  only_reply(car.step({car.set_mode(CarMode::autonomous, laps)}), Refusal::accepted);
+}
+
 TEST(ControlCycle, MalformedCommandsAreRefusedWithTheFieldNamed) {
   ScriptedCar car;
   msg::OperatorCommand v = car.set_mode(CarMode::manual);
@@ -215,10 +224,7 @@ TEST(ControlCycle, SupervisionStopsACarBeyondTheCrossTrackLimit) {
   ScriptedCar car;
   car.north_m = -5;
   ASSERT_TRUE(car.settle());
-  (void)car.step({car.command(OperatorCommandKind::load_map)});
-  ASSERT_EQ(car.cycle.offer_map_blocking(ScriptedCar::straight_map(), 1), "");
-  (void)car.step();
-  only_reply(car.step({car.set_mode(CarMode::autonomous)}), Refusal::accepted);
+  ASSERT_NO_FATAL_FAILURE(start_autonomous_on(car, ScriptedCar::straight_map()));
   car.heading_deg = 10;
   bool stopped = false;
   double offset_at_stop_m = 0;
@@ -262,10 +268,7 @@ TEST(ControlCycle, ACarOnALapMapsClosingChordsIsOnItsRoute) {
   lap.waypoints[lap.waypoint_count++] = {on_circle(2 * pi - 0.2 / radius_m), 0.0};
   ScriptedCar car;
   ASSERT_TRUE(car.settle());
-  (void)car.step({car.command(OperatorCommandKind::load_map)});
-  ASSERT_EQ(car.cycle.offer_map_blocking(lap, 1), "");
-  (void)car.step();
-  only_reply(car.step({car.set_mode(CarMode::autonomous, 3)}), Refusal::accepted);
+  ASSERT_NO_FATAL_FAILURE(start_autonomous_on(car, lap, 3));
   // The car drives the circle at 4 m/s for one and a half laps, through the closing chords.
   // The harness moves the car along its heading; the heading turns with the distance driven.
   double a = 0, worst_m = 0;
@@ -290,10 +293,7 @@ TEST(ControlCycle, IdleClearsAnEmergencyRaisedWhileTheCarHeld) {
   ScriptedCar car;
   car.north_m = -5;
   ASSERT_TRUE(car.settle());
-  (void)car.step({car.command(OperatorCommandKind::load_map)});
-  ASSERT_EQ(car.cycle.offer_map_blocking(ScriptedCar::straight_map(), 1), "");
-  (void)car.step();
-  only_reply(car.step({car.set_mode(CarMode::autonomous)}), Refusal::accepted);
+  ASSERT_NO_FATAL_FAILURE(start_autonomous_on(car, ScriptedCar::straight_map()));
   for (int i = 0; i < 20; ++i) (void)car.step();
   ASSERT_EQ(car.out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::following));
   only_reply(car.step({car.set_mode(CarMode::stopped)}), Refusal::accepted);
