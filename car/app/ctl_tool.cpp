@@ -35,8 +35,15 @@ int run_ctl_blocking(const CtlOptions& o, std::span<const std::string> words, st
     msg::VehicleState state{};
     const bool have_state = car.try_read_state(state);
     if (req.action == CtlAction::status) {
-      if (!have_state) {
+      if (!have_state && car.state_never_written()) {
         err << "fsae-control ctl: no car: " << o.control_shm_name << " holds no state yet\n";
+        return 2;
+      }
+      if (!have_state) {
+        // A writer killed between the two sequence stores leaves the cell odd for good: the
+        // store never finished, so there is no consistent state, and no car writing one.
+        err << "fsae-control ctl: no car: its state is unreadable (a store never finished: "
+               "its writer stopped mid-store; is fsae-control running?)\n";
         return 2;
       }
       const std::int64_t now_ns = rt::monotonic_now_ns();

@@ -44,6 +44,9 @@ class ControlClient {
 
   // False while control has not stored a state yet (or the read kept tearing).
   [[nodiscard]] bool try_read_state(msg::VehicleState& out) const;
+  // True until the first state is stored; a false try_read_state with this false is a store
+  // in progress or a writer that died mid-store.
+  [[nodiscard]] bool state_never_written() const { return shm_->state.never_written(); }
   // The latest lidar scan for displays; false before the first.
   [[nodiscard]] bool try_read_scan(msg::ScanSnapshot& out) const;
 

@@ -3,7 +3,7 @@
 # processes and shared memory).
 if(NOT FSAE_TSAN)
   fsae_test(car_app_tests
-    SOURCES device_endpoints_test.cpp ctl_words_test.cpp
+    SOURCES device_endpoints_test.cpp ctl_words_test.cpp ctl_status_test.cpp
     DEPS fsae::fsae_car_app
     LABELS unit)
 endif()
