@@ -38,9 +38,9 @@ enum class RunStream : std::uint8_t {
 };
 inline constexpr std::size_t kRunStreamCount = 7;
 
-// 352 bytes: at the default 100 Hz, 35.2 kB/s or 2.1 MB per minute of cycles.bin.
+// 360 bytes: at the default 100 Hz, 36 kB/s or 2.2 MB per minute of cycles.bin.
 struct CycleRecord {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;  // 2: WatchdogStatus v5 (link_rtt_ns)
   std::uint32_t version;
   std::uint32_t reserved;
   std::uint64_t cycle;
@@ -62,7 +62,7 @@ struct CycleRecord {
   double east_m, north_m, heading_rad, speed_mps;  // the estimate the step published
 };
 static_assert(std::is_trivially_copyable_v<CycleRecord>);
-static_assert(sizeof(CycleRecord) == 352, "run file layout: bump kVersion on change");
+static_assert(sizeof(CycleRecord) == 360, "run file layout: bump kVersion on change");
 
 enum class RunEventKind : std::uint32_t {
   command = 1,    // an operator command the cycle consumed (in `command`)

@@ -27,7 +27,7 @@ static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on c
 
 // Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
 struct WatchdogStatus {
-  static constexpr std::uint32_t kVersion = 4;     // 4: the hardware read-back
+  static constexpr std::uint32_t kVersion = 5;     // 5: link_rtt_ns; 4: the hardware read-back
   static constexpr std::size_t kLinkResults = 12;  // safety::kRxResultCount (asserted there)
   std::uint32_t version;
   std::int32_t watchdog_pid;
@@ -63,10 +63,12 @@ struct WatchdogStatus {
   // from here; 0 before the first.
   std::int64_t last_heartbeat_ns;
   std::uint64_t link_by_result[kLinkResults];  // datagrams per safety::RxResult, accepted or not
+  // The base station's round trip as it reports it in its heartbeats (0 = not measured).
+  std::int64_t link_rtt_ns;
 };
 static_assert(std::is_trivially_copyable_v<WatchdogStatus>);
 // v4 took the read-back from the reserved word: same size, new layout (kVersion bumped).
-static_assert(sizeof(WatchdogStatus) == 192, "shared layout: bump kVersion on change");
+static_assert(sizeof(WatchdogStatus) == 200, "shared layout: bump kVersion on change");
 static_assert(offsetof(WatchdogStatus, readback_wired) == 60 &&
                   offsetof(WatchdogStatus, link_accepted) == 64,
               "shared layout v4: bump kVersion on change");

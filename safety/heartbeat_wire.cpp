@@ -78,7 +78,9 @@ void encode(const Datagram& d, const LinkKey& key,
                                                       (d.status.brake_sense ? 4U : 0U)));
   put<std::uint8_t>(p + 75, 0U);
   put<std::uint32_t>(p + 76, d.status.control_emergency_code);
-  put<std::uint64_t>(p + 80, d.status.dropped);
+  put<std::uint64_t>(p + 80, d.type == MessageType::status
+                                 ? d.status.dropped
+                                 : static_cast<std::uint64_t>(d.base_rtt_ns));
   crypto_auth(p + kBodyBytes, p, kBodyBytes, key.bytes.data());
 }
 
@@ -116,7 +118,12 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const LinkKey& key,
   d.status.causes = get<std::uint32_t>(p + 68);
   d.status.link_quality_permille = get<std::uint16_t>(p + 72);
   d.status.control_emergency_code = get<std::uint32_t>(p + 76);
-  d.status.dropped = get<std::uint64_t>(p + 80);
+  if (d.type == MessageType::status) {
+    d.status.dropped = get<std::uint64_t>(p + 80);
+  } else {
+    d.base_rtt_ns = get<std::int64_t>(p + 80);
+    if (d.base_rtt_ns < 0) return DecodeResult::malformed;
+  }
   const auto readback = get<std::uint8_t>(p + 74);
   d.status.readback_wired = (readback & 1U) != 0;
   d.status.drive_power_sense = (readback & 2U) != 0;

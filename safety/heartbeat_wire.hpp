@@ -14,6 +14,10 @@
 //   16    8 session_id (per boot, never 0)  76    4 control_emergency_code (status)
 //   24    8 sequence (strictly up)  80    8 dropped datagrams (status)
 //   32    8 send_time_ns (sender's CLOCK_MONOTONIC)
+//
+// Bytes 80..87 are `dropped` in a status and `base_rtt_ns` in a heartbeat or STOP: the base
+// station's newest round-trip time (0 = not measured yet), so the car can show it too. A
+// version-2 base that sent 0 there is read as "not measured"; a negative time is malformed.
 //   88   32 MAC over bytes 0..87
 //
 // The MAC is checked before any field is trusted; every message kind is the same size, so a
@@ -73,6 +77,7 @@ struct Datagram {
   std::uint64_t peer_session = 0;
   std::uint64_t echo_sequence = 0;
   std::int64_t echo_send_time_ns = 0;
+  std::int64_t base_rtt_ns = 0;  // heartbeat and STOP only (bytes 80..87)
   StatusBody status;
 };
 

@@ -14,6 +14,7 @@ void BaseLink::make(MessageType type, std::int64_t now_ns, std::uint16_t flag_bi
   d.peer_session = car_session_;
   d.echo_sequence = car_sequence_;
   d.echo_send_time_ns = car_send_time_ns_;
+  d.base_rtt_ns = car_.rtt_ns > 0 ? car_.rtt_ns : 0;
   encode(d, key_, out);
 }
 

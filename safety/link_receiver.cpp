@@ -107,6 +107,7 @@ void LinkReceiver::adopt(const Datagram& d, std::int64_t now_ns) noexcept {
     quality_lost_ = 0;
   }
   ++quality_ok_;
+  base_rtt_ns_ = d.base_rtt_ns;
   if (quality_ok_ + quality_lost_ > kQualityWindow) {
     quality_ok_ /= 2;
     quality_lost_ /= 2;

@@ -91,6 +91,9 @@ class LinkReceiver {
   [[nodiscard]] const EchoInfo& echo() const noexcept { return echo_; }
   [[nodiscard]] std::uint64_t session() const noexcept { return session_; }
   [[nodiscard]] std::uint64_t car_session() const noexcept { return car_session_; }
+  // The round trip the base station measured on its own clock, from the newest datagram of
+  // the adopted session (0 = not measured yet): for displays only, never a safety input.
+  [[nodiscard]] std::int64_t base_rtt_ns() const noexcept { return base_rtt_ns_; }
   // Share of the heartbeats sent in the current session that arrived valid, in 1/1000.
   [[nodiscard]] std::uint16_t link_quality_permille() const noexcept;
 
@@ -118,6 +121,7 @@ class LinkReceiver {
   std::array<std::uint64_t, kRetiredSessions> retired_{};
   std::size_t retired_next_ = 0;
   std::uint64_t quality_ok_ = 0;
+  std::int64_t base_rtt_ns_ = 0;
   std::uint64_t quality_lost_ = 0;
 };
 

@@ -81,6 +81,8 @@ struct ControlJob::Impl {
   // The live view's scan, built on the loop when the cycle processed a new one (issue 14).
   std::unique_ptr<msg::ScanSnapshot> scan_snapshot = std::make_unique<msg::ScanSnapshot>();
   std::uint64_t scans_published = 0;
+  LidarOffset lidar_offset{settings.cycle.vehicle.lidar_from_antenna_x_m(),
+                           settings.cycle.vehicle.lidar_from_antenna_y_m()};
   HeartbeatBeat beat;
   std::uint64_t operator_commands = 0, replies_dropped = 0;
 
@@ -178,7 +180,8 @@ struct ControlJob::Impl {
     shm.state.store(out.state);
     if (cycle.scans_processed() != scans_published) {
       scans_published = cycle.scans_processed();
-      fill_scan_snapshot(cycle.last_scan_points(), out.state, scans_published, *scan_snapshot);
+      fill_scan_snapshot(cycle.last_scan_points(), out.state, lidar_offset, scans_published,
+                         *scan_snapshot);
       shm.scan.store(*scan_snapshot);
     }
     for (std::size_t k = 0; k < out.reply_count; ++k) {

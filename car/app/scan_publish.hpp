@@ -12,9 +12,16 @@
 
 namespace fsae::car {
 
+// Where the lidar sits from the point the estimate's pose is of (the GPS antenna):
+// config::VehicleGeometry's lidar_from_antenna_x_m / _y_m.
+struct LidarOffset {
+  double forward_m = 0.0;
+  double left_m = 0.0;
+};
+
 // `points` in the lidar frame (x forward, y left); the pose, stamp and edges from `state`.
 void fill_scan_snapshot(std::span<const estimation::LidarScanPoint> points,
-                        const msg::VehicleState& state, std::uint64_t scans,
+                        const msg::VehicleState& state, LidarOffset lidar, std::uint64_t scans,
                         msg::ScanSnapshot& out) noexcept;
 
 }  // namespace fsae::car

@@ -227,6 +227,7 @@ void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexce
   st.last_arm_fault = static_cast<std::uint8_t>(s.last_arm_fault);
   st.control_process = static_cast<std::uint8_t>(process_);
   st.link_quality_permille = receiver_.link_quality_permille();
+  st.link_rtt_ns = receiver_.base_rtt_ns();
   st.trips = s.trips;
   st.arm_aborts = s.arm_aborts;
   st.rejected_go = s.rejected_go;

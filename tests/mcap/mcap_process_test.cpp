@@ -17,6 +17,7 @@
 #include "car/mcap/mcap_reader.hpp"
 #include "car/mcap/run_export.hpp"
 #include "car/replay/replay_streams.hpp"
+#include "msg/cycle_record.hpp"
 #include "car/run/run_files.hpp"
 #include "drivers/capture/capture_format.hpp"
 #include "tests/mcap/cut_checks.hpp"
@@ -146,7 +147,8 @@ TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
   std::ofstream(out) << "previous";
   e = mcap({cut.string(), out.string()});
   EXPECT_EQ(e.code, 2);
-  EXPECT_NE(e.out.find("cycles.bin: ends inside a record (252 bytes of a part record)"),
+  const std::string part = std::to_string(sizeof(msg::CycleRecord) - 100);
+  EXPECT_NE(e.out.find("cycles.bin: ends inside a record (" + part + " bytes of a part record)"),
             std::string::npos)
       << e.out;
   EXPECT_NE(e.out.find("tools.mcap.allow_partial=true"), std::string::npos) << e.out;
@@ -156,7 +158,7 @@ TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
   e = mcap({cut.string(), out.string(), "--set", "tools.mcap.allow_partial=true", "--json"});
   ASSERT_EQ(e.code, 0) << e.out;
   const nlohmann::json j = nlohmann::json::parse(e.out);
-  EXPECT_EQ(j["cycles"].get<std::uint64_t>(), (whole - 100 - 16) / 352);
+  EXPECT_EQ(j["cycles"].get<std::uint64_t>(), (whole - 100 - 16) / sizeof(msg::CycleRecord));
   EXPECT_EQ(j["cut_short"].size(), 1U);
   EXPECT_TRUE(read_mcap(out).complete);
 

@@ -43,8 +43,9 @@ endif()
 # fsae-bench-operator: a benchmark that prints figures (operator CPU, state -> SSE latency).
 if(NOT FSAE_SANITIZED)
   fsae_executable(fsae-bench-operator
-    SOURCES bench_operator.cpp operator_rig.cpp
-    DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link)
+    SOURCES bench_operator.cpp bench_operator_jitter.cpp operator_rig.cpp
+    DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link fsae::fsae_car_run
+         fsae::fsae_rt)
   target_compile_definitions(fsae-bench-operator PRIVATE
     FSAE_OPERATOR_BINARY="$<TARGET_FILE:fsae-operator>" FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>"
     FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")

@@ -101,6 +101,10 @@ TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
   ASSERT_TRUE(w.arm()) << car.why() << "\n" << car.describe();
   const nlohmann::json seen = console.get("/api/state").json();
   EXPECT_EQ(seen["watchdog"]["state"], "driving") << seen.dump();
+  // The base station's round trip, as its heartbeats report it: measured once it has a reply.
+  ASSERT_TRUE(seen["watchdog"]["link_rtt_ms"].is_number()) << seen.dump();
+  EXPECT_GT(seen["watchdog"]["link_rtt_ms"].get<double>(), 0.0);
+  EXPECT_LT(seen["watchdog"]["link_rtt_ms"].get<double>(), 1000.0);
   const Http go = console.post("/api/control/mode", {{"mode", "autonomous"}});
   ASSERT_EQ(go.status, 200) << go.body;
   ASSERT_TRUE(wait_until([&] { return car.sim_status().speed_mps > 1.0; }, 20s))

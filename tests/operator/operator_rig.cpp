@@ -113,7 +113,7 @@ nlohmann::json Rig::car_state() const {
   }
 }
 
-void Rig::start_car() {
+void Rig::start_car(CarPriorities priorities) {
   sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
                 (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
                 "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
@@ -121,39 +121,33 @@ void Rig::start_car() {
   if (!wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s)) {
     throw std::runtime_error("fsae-sim did not come up: " + log("sim.log"));
   }
-  // No RT priorities (the tests run beside others, unprivileged), this test's segment and
-  // runs, no watchdog: as tests/car_app runs the car.
+  // This test's segment and runs, no watchdog: as tests/car_app runs the car. Tests run it
+  // without RT priorities (beside others, unprivileged); a benchmark keeps the config's.
   const std::string slow_s = std::to_string(0.5 * kSlow);
-  control_ = spawn({FSAE_CONTROL_BINARY,
-                    "--devices",
-                    (dir_ / "sim" / "devices.json").string(),
-                    "--set",
-                    "car.app.control_shm_name=" + control_shm_,
-                    "--set",
-                    "car.app.run_dir_root=" + (dir_ / "runs").string(),
-                    "--set",
-                    "loop.fifo_priority=0",
-                    "--set",
-                    "loop.lock_memory=false",
-                    "--set",
-                    "loop.hold_cpu_dma_latency=false",
-                    "--set",
-                    "drivers.readers.gps_priority=0",
-                    "--set",
-                    "drivers.readers.imu_priority=0",
-                    "--set",
-                    "drivers.readers.lidar_priority=0",
-                    "--set",
-                    "drivers.readers.lowlevel_priority=0",
-                    "--set",
+  std::vector<std::string> args = {FSAE_CONTROL_BINARY,
+                                   "--devices",
+                                   (dir_ / "sim" / "devices.json").string(),
+                                   "--set",
+                                   "car.app.control_shm_name=" + control_shm_,
+                                   "--set",
+                                   "car.app.run_dir_root=" + (dir_ / "runs").string()};
+  if (priorities == CarPriorities::none) {
+    for (const char* s : {"loop.fifo_priority=0", "loop.lock_memory=false",
+                          "loop.hold_cpu_dma_latency=false", "drivers.readers.gps_priority=0",
+                          "drivers.readers.imu_priority=0", "drivers.readers.lidar_priority=0",
+                          "drivers.readers.lowlevel_priority=0"}) {
+      args.insert(args.end(), {"--set", s});
+    }
+  }
+  args.insert(args.end(), {"--set",
                     "drivers.links.gps_fix_interval_ms=100",
                     "--set",
                     "drivers.links.gps_reply_timeout_s=" + slow_s,
                     "--set",
                     "drivers.xsens.reply_timeout_s=" + slow_s,
                     "--set",
-                    "drivers.ibeo.reply_timeout_s=" + slow_s},
-                   (dir_ / "control.log").string());
+                    "drivers.ibeo.reply_timeout_s=" + slow_s});
+  control_ = spawn(args, (dir_ / "control.log").string());
   const bool streaming = wait_until(
       [&] {
         const nlohmann::json s = car_state();

@@ -58,6 +58,10 @@ class Console {
   std::string cookie_, csrf_;
 };
 
+// none: no RT priorities, no locked memory (tests, beside others); config: the config's
+// (benchmarks that measure the loop as deployed).
+enum class CarPriorities { none, config };
+
 // One test's processes, in one temporary directory, stopped and removed by the destructor.
 class Rig {
  public:
@@ -68,7 +72,7 @@ class Rig {
 
   // fsae-sim on the paper loop and fsae-control reading it; waits until every device
   // streams. Throws std::runtime_error with the logs when it does not.
-  void start_car();
+  void start_car(CarPriorities priorities = CarPriorities::none);
   // fsae-operator on a free port with this rig's map store, runs and control segment.
   void start_operator(const std::vector<std::string>& extra_sets = {});
   void kill_operator() { operator_.kill_and_reap(); }

@@ -141,6 +141,36 @@ TEST(SafetyCodec, AuthenticButMalformedIsRefused) {
   }
 }
 
+TEST(SafetyCodec, BytesEightyOnAreTheBaseRoundTripInAHeartbeatAndDroppedInAStatus) {
+  const LinkKey key = test_key();
+  Datagram hb = sample();
+  hb.type = MessageType::heartbeat;
+  hb.base_rtt_ns = 12'345'678;
+  Bytes b{};
+  encode(hb, key, b);
+  Datagram out;
+  ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+  EXPECT_EQ(out.base_rtt_ns, 12'345'678);
+  EXPECT_EQ(out.status.dropped, 0U) << "a heartbeat has no dropped count";
+  hb.type = MessageType::stop;
+  encode(hb, key, b);
+  ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+  EXPECT_EQ(out.base_rtt_ns, 12'345'678);
+  encode(sample(), key, b);
+  ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+  EXPECT_EQ(out.base_rtt_ns, 0) << "a status has no base round trip";
+  EXPECT_EQ(out.status.dropped, 0x7172737475767778ULL);
+  // An authentic heartbeat with a negative round trip is a base-station bug: refused.
+  hb.type = MessageType::heartbeat;
+  hb.base_rtt_ns = -1;
+  encode(hb, key, b);
+  EXPECT_EQ(decode(b, key, out), DecodeResult::malformed);
+  hb.base_rtt_ns = 0;  // not measured yet
+  encode(hb, key, b);
+  ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+  EXPECT_EQ(out.base_rtt_ns, 0);
+}
+
 TEST(SafetyCodec, ResultNames) {
   EXPECT_STREQ(to_string(DecodeResult::ok), "ok");
   EXPECT_STREQ(to_string(DecodeResult::truncated), "truncated");

@@ -49,6 +49,24 @@ TEST(SafetyBaseLink, StatusTeachesTheCarSessionAndGivesTheRoundTrip) {
   EXPECT_EQ(d.peer_session, kCarSession);
   EXPECT_EQ(d.echo_sequence, car.last.sequence);
   EXPECT_EQ(d.echo_send_time_ns, car.last.send_time_ns);
+  EXPECT_EQ(d.base_rtt_ns, 3 * kLinkMs) << "the heartbeat tells the car the round trip";
+}
+
+TEST(SafetyBaseLink, BeforeAnyStatusTheRoundTripIsNotMeasuredAndTheCarSaysSo) {
+  LinkRig r;
+  Datagram d;
+  ASSERT_EQ(decode(r.stop(), r.key, d), DecodeResult::ok);
+  EXPECT_EQ(d.base_rtt_ns, 0);
+  EXPECT_EQ(r.car.base_rtt_ns(), 0);
+  r.sync();
+  r.advance(2 * kLinkMs);
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  EXPECT_EQ(r.car.base_rtt_ns(), 0) << "the sync's reply left in the same instant";
+  r.advance(4 * kLinkMs);
+  ASSERT_EQ(r.reply(), StatusResult::accepted);
+  EXPECT_EQ(r.car.base_rtt_ns(), 0) << "learnt only from the next heartbeat";
+  ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::heartbeat);
+  EXPECT_EQ(r.car.base_rtt_ns(), 4 * kLinkMs);
 }
 
 TEST(SafetyBaseLink, ForeignOldAndMisaddressedStatusIsDropped) {

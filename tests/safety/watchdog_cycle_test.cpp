@@ -31,6 +31,23 @@ TEST(SafetyWatchdog, StartsSafeAndSyncsWithTheBase) {
   EXPECT_EQ(r.wd->control_process(), ControlProcess::running);
 }
 
+TEST(SafetyWatchdog, TheStatusCarriesTheRoundTripTheBaseReports) {
+  WatchdogRig r;
+  r.cycle(5 * kMs);
+  r.cycle(5 * kMs);
+  // A reply that reaches the base 3 ms after its heartbeat left.
+  r.now += 5 * kMs;
+  r.heartbeat(0);
+  r.wd->cycle(r.now);
+  r.now += 3 * kMs;
+  (void)r.pump_status();
+  ASSERT_EQ(r.base.car().rtt_ns, 3 * kMs);
+  r.cycle(5 * kMs);
+  msg::WatchdogStatus st{};
+  ASSERT_TRUE(r.shm->watchdog.try_load(st));
+  EXPECT_EQ(st.link_rtt_ns, 3 * kMs);
+}
+
 TEST(SafetyWatchdog, AliveLineTogglesEveryCycle) {
   WatchdogRig r;
   bool last = r.hw.active(Lines::alive);

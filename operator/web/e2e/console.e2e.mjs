@@ -48,18 +48,30 @@ afterEach(async (t) => {
   if (page) console.log(`e2e: screenshot ${await shots.take(page, t.name)}`);
 });
 
+// Time from navigation to the login form, in a fresh context each time (an empty cache: a first
+// visit). A printed figure (issue 14: <= 1 s on loopback), never an assertion: it is timed.
+async function firstLoadMs(times) {
+  const ms = [];
+  for (let i = 0; i < times; ++i) {
+    const fresh = await browser.newContext();
+    const p = await fresh.newPage();
+    const t0 = Date.now();
+    await p.goto(rig.origin + '/');
+    await p.locator('#password').waitFor();
+    ms.push(Date.now() - t0);
+    await fresh.close();
+  }
+  return ms.sort((a, b) => a - b);
+}
+
 test('a wrong password is refused with its 401 shown, the right one logs in', async () => {
   const t0 = Date.now();
   await page.goto(rig.origin + '/');
   await page.locator('#password').waitFor();
   const cold_ms = Date.now() - t0;
-  // Warm: the browser process and its caches up, as an operator's second visit.
-  const t1 = Date.now();
-  await page.reload();
-  await page.locator('#password').waitFor();
-  const warm_ms = Date.now() - t1;
-  const nav = await page.evaluate(() => performance.getEntriesByType('navigation')[0]?.loadEventEnd ?? NaN);
-  console.log(`e2e: first page load to the login form: cold ${cold_ms} ms, reload ${warm_ms} ms (load event at ${nav.toFixed(0)} ms) (target <= 1000 ms on loopback)`);
+  const fresh = await firstLoadMs(5);
+  console.log(`e2e: first page load to the login form: browser's first ${cold_ms} ms; ` +
+    `5 fresh contexts median ${fresh[2]} ms, max ${fresh[4]} ms (target <= 1000 ms on loopback)`);
   await page.fill('#password', password + 'x');
   await page.click('#login-button');
   await page.locator('#login-error', { hasText: '401' }).waitFor({ timeout: 10000 });

@@ -4,12 +4,15 @@ import './style.css';
 import { logout, onApiError, onUnauthorized, resumeSession, hasSession } from './api.js';
 import { startLive, stopLive } from './store.js';
 import { mountLogin } from './pages/login.js';
-import { mountLive } from './pages/live.js';
-import { mountEditor } from './pages/editor.js';
-import { mountDrive } from './pages/drive.js';
-import { mountRuns } from './pages/runs.js';
 
-const pages = { live: mountLive, editor: mountEditor, drive: mountDrive, runs: mountRuns };
+// The pages (and Leaflet and uPlot with them) load after login, each its own chunk: the login
+// form needs none of them, so the first page load is only this shell.
+const pages = {
+  live: () => import('./pages/live.js').then((m) => m.mountLive),
+  editor: () => import('./pages/editor.js').then((m) => m.mountEditor),
+  drive: () => import('./pages/drive.js').then((m) => m.mountDrive),
+  runs: () => import('./pages/runs.js').then((m) => m.mountRuns),
+};
 const app = document.getElementById('app');
 const top = document.getElementById('top');
 const errorsEl = document.getElementById('errors');
@@ -39,7 +42,11 @@ function mount(fn, ...args) {
   unmount = fn(app, ...args);
 }
 
+// The newest route() or showLogin(): a route() whose chunk arrives after another gives way.
+let routing = 0;
+
 function showLogin() {
+  ++routing;
   stopLive();
   top.hidden = true;
   mount(mountLogin, {
@@ -51,17 +58,28 @@ function showLogin() {
   });
 }
 
-function route() {
+async function route() {
   const { page, params } = parseHash();
   if (!hasSession() || page === 'login') return showLogin();
-  const fn = pages[page];
-  if (!fn) {
+  const load = pages[page];
+  if (!load) {
     location.hash = '#/live';
     return;
   }
+  const mine = ++routing;
   top.hidden = false;
   for (const a of top.querySelectorAll('a')) a.classList.toggle('active', a.dataset.page === page);
   startLive();
+  let fn;
+  try {
+    fn = await load();
+  } catch (err) {
+    errorsEl.append(Object.assign(document.createElement('div'), {
+      className: 'error-item', textContent: `the ${page} page did not load: ${err.message}`,
+    }));
+    return;
+  }
+  if (mine !== routing || !hasSession()) return;
   document.body.dataset.page = page;
   mount(fn, params);
 }
