@@ -5,7 +5,8 @@
 // at a client: p50, p99, max. Issue 14's targets: CPU <= 5 % with two clients; state -> drawn
 // p99 <= 100 ms (this measures up to the client's socket, not the browser's paint).
 //   fsae-bench-operator [SECONDS=20] [CLIENTS=2]
-//   fsae-bench-operator --jitter [PHASE_S=10] [CLIENTS=10] [ROUNDS=3]   (bench_operator_jitter)
+//   fsae-bench-operator --jitter [PHASE_S=10] [CLIENTS=10] [ROUNDS=3] [--shared-cpus]
+//   (bench_operator_jitter.cpp: the loop with and without the operator serving CLIENTS)
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,15 +48,17 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--jitter") {
-    const double phase_s = argc > 2 ? std::atof(argv[2]) : 10.0;
-    const int clients = argc > 3 ? std::atoi(argv[3]) : 10;
-    const int rounds = argc > 4 ? std::atoi(argv[4]) : 3;
+    const bool shared = std::string(argv[argc - 1]) == "--shared-cpus";
+    const int n = shared ? argc - 1 : argc;
+    const double phase_s = n > 2 ? std::atof(argv[2]) : 10.0;
+    const int clients = n > 3 ? std::atoi(argv[3]) : 10;
+    const int rounds = n > 4 ? std::atoi(argv[4]) : 3;
     if (!(phase_s > 0) || clients < 1 || clients > 64 || rounds < 1) {
       std::fprintf(stderr,
                    "usage: fsae-bench-operator --jitter [PHASE_S > 0] [CLIENTS 1..64] [ROUNDS >= 1]\n");
       return 2;
     }
-    return fsae::op::test::run_jitter_benchmark(phase_s, clients, rounds);
+    return fsae::op::test::run_jitter_benchmark(phase_s, clients, rounds, shared);
   }
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
   const int clients = argc > 2 ? std::atoi(argv[2]) : 2;

@@ -6,7 +6,15 @@
 // latency per cycle, and a deadline miss where the work ended after the next release, by
 // rt::plan_next_release), split by phase. Issue 14's target: wake-up p99 and misses with the
 // operator within 1.05x of without.
+//
+// CPUs as deployed (design.md; issue 15's fsae-rtcheck): the loop on the last CPU (loop.cpu),
+// everything else (fsae-operator, the simulated car's hardware, and these SSE clients, which
+// stand for browsers on the operator's laptop) on the others. `shared_cpus` leaves every
+// process free to run anywhere, to show what an unreserved CPU costs.
 #include "tests/operator/bench_operator_jitter.hpp"
+
+#include <sched.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -50,11 +58,25 @@ void print(const char* what, const PhaseFigures& f) {
 
 }  // namespace
 
-int run_jitter_benchmark(double phase_s, int clients, int rounds) {
+int run_jitter_benchmark(double phase_s, int clients, int rounds, bool shared_cpus) {
+  const int cpus = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
+  const int rt_cpu = cpus - 1;
+  std::vector<std::string> sets;
+  if (!shared_cpus && cpus > 1) {
+    // Children inherit this mask; fsae-control then moves its loop thread onto rt_cpu.
+    cpu_set_t others;
+    CPU_ZERO(&others);
+    for (int c = 0; c < rt_cpu; ++c) CPU_SET(c, &others);
+    if (::sched_setaffinity(0, sizeof others, &others) != 0) {
+      std::perror("fsae-bench-operator --jitter: sched_setaffinity");
+      return 2;
+    }
+    sets.push_back("loop.cpu=" + std::to_string(rt_cpu));
+  }
   Rig rig;
   std::vector<Phase> phases;
   try {
-    rig.start_car(CarPriorities::config);
+    rig.start_car(CarPriorities::config, sets);
     std::this_thread::sleep_for(std::chrono::seconds(2));  // past start-up's page faults
     for (int r = 0; r < rounds; ++r) {
       for (const bool with : {false, true}) {
@@ -106,8 +128,12 @@ int run_jitter_benchmark(double phase_s, int clients, int rounds) {
     }
   }
   std::printf("fsae-bench-operator --jitter: %d rounds of %.0f s without and %.0f s with "
-              "fsae-operator serving %d SSE clients (control at the config's RT priorities)\n",
-              rounds, phase_s, phase_s, clients);
+              "fsae-operator serving %d SSE clients (control at the config's RT priorities; %s)\n",
+              rounds, phase_s, phase_s, clients,
+              sets.empty() ? "every process on every CPU"
+                           : ("the loop on CPU " + std::to_string(rt_cpu) +
+                              ", everything else on the others")
+                                 .c_str());
   print("without fsae-operator:", without);
   print("with fsae-operator:", with);
   const double p99_without = without.wake.summary().p99_us;

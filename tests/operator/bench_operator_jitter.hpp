@@ -5,6 +5,7 @@
 namespace fsae::op::test {
 
 // Prints the figures; returns 0, or 2 when the processes did not start.
-int run_jitter_benchmark(double phase_s, int clients, int rounds);
+// shared_cpus: no CPU reserved for the loop (else the last CPU is, as deployed).
+int run_jitter_benchmark(double phase_s, int clients, int rounds, bool shared_cpus);
 
 }  // namespace fsae::op::test

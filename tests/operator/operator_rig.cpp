@@ -113,7 +113,7 @@ nlohmann::json Rig::car_state() const {
   }
 }
 
-void Rig::start_car(CarPriorities priorities) {
+void Rig::start_car(CarPriorities priorities, const std::vector<std::string>& extra_sets) {
   sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
                 (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
                 "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
@@ -147,6 +147,7 @@ void Rig::start_car(CarPriorities priorities) {
                     "drivers.xsens.reply_timeout_s=" + slow_s,
                     "--set",
                     "drivers.ibeo.reply_timeout_s=" + slow_s});
+  for (const std::string& s : extra_sets) args.insert(args.end(), {"--set", s});
   control_ = spawn(args, (dir_ / "control.log").string());
   const bool streaming = wait_until(
       [&] {

@@ -72,7 +72,8 @@ class Rig {
 
   // fsae-sim on the paper loop and fsae-control reading it; waits until every device
   // streams. Throws std::runtime_error with the logs when it does not.
-  void start_car(CarPriorities priorities = CarPriorities::none);
+  void start_car(CarPriorities priorities = CarPriorities::none,
+                 const std::vector<std::string>& extra_sets = {});
   // fsae-operator on a free port with this rig's map store, runs and control segment.
   void start_operator(const std::vector<std::string>& extra_sets = {});
   void kill_operator() { operator_.kill_and_reap(); }
