@@ -20,4 +20,5 @@ target_include_directories(fsae_alloc_guard PUBLIC ${PROJECT_SOURCE_DIR})
 fsae_strict_warnings(fsae_alloc_guard)
 add_library(fsae::fsae_alloc_guard ALIAS fsae_alloc_guard)
 
+add_subdirectory(readiness)
 add_subdirectory(app)

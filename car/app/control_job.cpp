@@ -262,6 +262,7 @@ void bind_control_sections(config::Loader& loader, rt::LoopParams& loop, LoopOnl
   if (!whole_job) return;
   // Every section the whole job uses, the cycle's included, so --print-config shows them.
   loader.bind(app_section(), job.app);
+  loader.bind(rt::readiness_section(), job.rtcheck);
   loader.bind(drivers::reader_section(), job.devices.readers);
   loader.bind(drivers::link_section(), job.devices.links);
   loader.bind(drivers::nmea::nmea_section(), job.devices.nmea);
@@ -269,6 +270,20 @@ void bind_control_sections(config::Loader& loader, rt::LoopParams& loop, LoopOnl
   loader.bind(drivers::ibeo::ibeo_section(), job.devices.ibeo);
   loader.bind(drivers::lowlevel::lowlevel_section(), job.devices.lowlevel);
   bind_cycle_config(loader, job.cycle);
+}
+
+rt::ReadinessInputs readiness_inputs(const JobSettings& settings) {
+  rt::ReadinessInputs in;
+  // A JobSettings built in code, not bound to the config, has no root: the machine's own.
+  if (!settings.rtcheck.root.empty()) in.root = settings.rtcheck.root;
+  in.loop_cpu = settings.loop.cpu;
+  in.loop_priority = settings.loop.fifo_priority;
+  in.lock_memory = settings.loop.lock_memory;
+  const DeviceEndpoints& e = settings.devices.endpoints;
+  for (const std::string* path : {&e.gps_path, &e.imu_path, &e.lowlevel_path}) {
+    in.serial_ttys.push_back(rt::tty_name_of(*path));
+  }
+  return in;
 }
 
 CycleConfig job_cycle_config(const JobSettings& settings) {
@@ -306,6 +321,14 @@ ControlJob::~ControlJob() {
 std::string ControlJob::start_blocking() {
   Impl& m = *impl_;
   const JobSettings& s = m.settings;
+  // Before anything is created, so a refused start leaves nothing behind.
+  const rt::ReadinessReport readiness = rt::check_readiness(readiness_inputs(s));
+  (readiness.ready() ? m.info : m.warn)(rt::verdict_line(readiness) + " (fsae-rtcheck for the fixes)");
+  if (s.loop.require_rt && !readiness.ready()) {
+    std::string failed;
+    for (const std::string& name : readiness.failed_names()) failed += (failed.empty() ? "" : ", ") + name;
+    return "loop.require_rt is set and this PC is not ready for real-time work: failed " + failed;
+  }
   try {
     // A segment whose creator still runs is another car on this name: refuse, naming it.
     try {

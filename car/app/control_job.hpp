@@ -25,6 +25,8 @@
 #include "car/run/run_writer.hpp"
 #include "config/params.hpp"
 #include "rt/loop_params.hpp"
+#include "rt/readiness/readiness.hpp"
+#include "rt/readiness/readiness_params.hpp"
 #include "rt/rt_log.hpp"
 
 namespace fsae::car {
@@ -35,6 +37,7 @@ struct JobSettings {
   AppParams app;
   DeviceSettings devices;
   CycleConfig cycle;
+  rt::ReadinessParams rtcheck;
   std::string config_toml;  // the effective config, copied into the run directory
 };
 
@@ -78,6 +81,9 @@ class ControlJob {
 // --print-config, the run directory's config.toml and fsae-replay agree on one list.
 void bind_control_sections(config::Loader& loader, rt::LoopParams& loop, LoopOnlyParams& loop_only,
                            JobSettings& job, bool whole_job);
+// What the RT readiness check reads for this job: loop.cpu, its priority and memory locking,
+// the tty names of the three serial devices, the root of [rtcheck]. Resolves device symlinks.
+rt::ReadinessInputs readiness_inputs(const JobSettings& settings);
 // The cycle's config as the job builds it (its period from the loop, the lidar's layers).
 CycleConfig job_cycle_config(const JobSettings& settings);
 

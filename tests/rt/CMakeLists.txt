@@ -22,3 +22,4 @@ fsae_test(rt_integration_tests
 target_compile_definitions(rt_integration_tests PRIVATE
   FSAE_CONTROL_BIN="$<TARGET_FILE:fsae-control>")
 add_dependencies(rt_integration_tests fsae-control)
+add_subdirectory(readiness)
