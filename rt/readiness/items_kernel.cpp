@@ -9,8 +9,7 @@ namespace fsae::rt::readiness {
 namespace {
 
 std::string boot_fix(const std::string& param) {
-  return "add " + param +
-         " to GRUB_CMDLINE_LINUX in /etc/default/grub, run update-grub and reboot";
+  return "add " + param + " to GRUB_CMDLINE_LINUX in /etc/default/grub, run update-grub and reboot";
 }
 
 std::string cpu_text(int loop_cpu) {
@@ -71,18 +70,16 @@ ReadinessItem preempt_rt_item(const SystemSnapshot& s) {
 }
 
 ReadinessItem isolated_cpus_item(const SystemSnapshot& s, int loop_cpu) {
-  const std::string fix =
-      boot_fix("isolcpus=managed_irq,domain," + cpu_text(loop_cpu)) +
-      (loop_cpu < 0 ? "; set loop.cpu to that CPU" : "");
+  const std::string fix = boot_fix("isolcpus=managed_irq,domain," + cpu_text(loop_cpu)) +
+                          (loop_cpu < 0 ? "; set loop.cpu to that CPU" : "");
   if (!s.isolated.present()) return unreadable("isolated_cpus", s.isolated, fix);
   const auto isolated = parse_cpu_list(*s.isolated.text);
   if (!isolated) return garbage("isolated_cpus", s.isolated, "a CPU list", fix);
   const std::string read = "isolated CPUs " + format_cpu_list(*isolated);
   if (loop_cpu < 0) {
-    return make_item("isolated_cpus", ItemStatus::kFail,
-                     read + "; loop.cpu is -1 (the loop is not pinned)",
-                     isolated->empty() ? fix
-                                       : "set loop.cpu to one of " + format_cpu_list(*isolated));
+    return make_item(
+        "isolated_cpus", ItemStatus::kFail, read + "; loop.cpu is -1 (the loop is not pinned)",
+        isolated->empty() ? fix : "set loop.cpu to one of " + format_cpu_list(*isolated));
   }
   if (isolated->count(loop_cpu) == 0) {
     return make_item("isolated_cpus", ItemStatus::kFail,
@@ -110,9 +107,9 @@ ReadinessItem nohz_full_item(const SystemSnapshot& s, int loop_cpu) {
   if (!cpus) return garbage("nohz_full", s.nohz_full, "a CPU list or (null)", fix);
   const std::string read = "nohz_full CPUs " + format_cpu_list(*cpus);
   if (cpus->count(loop_cpu) == 0) {
-    return make_item("nohz_full", ItemStatus::kFail,
-                     read + "; the loop's CPU " + std::to_string(loop_cpu) + " still takes the tick",
-                     fix);
+    return make_item(
+        "nohz_full", ItemStatus::kFail,
+        read + "; the loop's CPU " + std::to_string(loop_cpu) + " still takes the tick", fix);
   }
   return make_item("nohz_full", ItemStatus::kOk,
                    read + "; the loop's CPU " + std::to_string(loop_cpu) + " runs tickless");
@@ -183,7 +180,8 @@ ReadinessItem irq_affinity_item(const SystemSnapshot& s, int loop_cpu) {
     problems.push_back("new IRQs may land on CPU " + cpu + " (default_smp_affinity " +
                        format_cpu_list(*mask) + ")");
   }
-  if (!on_rt_cpu.empty()) problems.insert(problems.begin(), "IRQs " + on_rt_cpu + " may run on CPU " + cpu);
+  if (!on_rt_cpu.empty())
+    problems.insert(problems.begin(), "IRQs " + on_rt_cpu + " may run on CPU " + cpu);
   if (problems.empty()) {
     return make_item("irq_affinity", ItemStatus::kOk,
                      std::to_string(s.irq_affinity.size()) + " IRQs in " + s.irq_dir +
@@ -197,7 +195,8 @@ ReadinessItem irq_affinity_item(const SystemSnapshot& s, int loop_cpu) {
 ReadinessItem smt_item(const SystemSnapshot& s, int loop_cpu) {
   const std::string fix = boot_fix("nosmt") + " (or turn Hyper-Threading off in the firmware)";
   if (!s.smt_active.present()) return unreadable("smt", s.smt_active, fix);
-  if (*s.smt_active.text == "0") return make_item("smt", ItemStatus::kOk, "SMT off (" + s.smt_active.path + " = 0)");
+  if (*s.smt_active.text == "0")
+    return make_item("smt", ItemStatus::kOk, "SMT off (" + s.smt_active.path + " = 0)");
   if (*s.smt_active.text != "1") return garbage("smt", s.smt_active, "0 or 1", fix);
   if (loop_cpu < 0) return unpinned("smt", "a sibling thread sharing its core");
   // A sibling shares the core's caches and execution units: it is harmless only when it is
@@ -213,16 +212,16 @@ ReadinessItem smt_item(const SystemSnapshot& s, int loop_cpu) {
   const std::string read = "SMT on; the loop's CPU " + std::to_string(loop_cpu) +
                            " shares its core with " + format_cpu_list(*siblings);
   if (busy.empty()) return make_item("smt", ItemStatus::kOk, read + " (all isolated)");
-  return make_item("smt", ItemStatus::kFail,
-                   read + ": " + format_cpu_list(busy) + " not isolated",
+  return make_item("smt", ItemStatus::kFail, read + ": " + format_cpu_list(busy) + " not isolated",
                    fix + ", or isolate the sibling " + format_cpu_list(busy) + " as well");
 }
 
 ReadinessItem clocksource_item(const SystemSnapshot& s) {
-  const std::string fix = boot_fix("clocksource=tsc") +
-                          " (when /proc/cpuinfo lists constant_tsc and nonstop_tsc)";
+  const std::string fix =
+      boot_fix("clocksource=tsc") + " (when /proc/cpuinfo lists constant_tsc and nonstop_tsc)";
   if (!s.clocksource.present()) return unreadable("clocksource", s.clocksource, fix);
-  if (s.clocksource.text->empty()) return garbage("clocksource", s.clocksource, "a clocksource name", fix);
+  if (s.clocksource.text->empty())
+    return garbage("clocksource", s.clocksource, "a clocksource name", fix);
   if (*s.clocksource.text == "tsc") {
     return make_item("clocksource", ItemStatus::kOk, "clocksource tsc");
   }

@@ -4,8 +4,7 @@
 
 namespace fsae::rt::readiness {
 
-ReadinessItem make_item(std::string name, ItemStatus status, std::string detail,
-                        std::string fix) {
+ReadinessItem make_item(std::string name, ItemStatus status, std::string detail, std::string fix) {
   ReadinessItem item;
   item.name = std::move(name);
   item.status = status;
@@ -28,7 +27,8 @@ ReadinessItem governor_item(const SystemSnapshot& s) {
   const std::string fix =
       "cpupower frequency-set -g performance (package linux-cpupower; or "
       "cpufreq.default_governor=performance on the kernel command line)";
-  if (!s.cpu_dir_error.empty()) return make_item("cpu_governor", ItemStatus::kFail, s.cpu_dir_error, fix);
+  if (!s.cpu_dir_error.empty())
+    return make_item("cpu_governor", ItemStatus::kFail, s.cpu_dir_error, fix);
   if (s.cpus.empty()) {
     return make_item("cpu_governor", ItemStatus::kFail, s.cpu_dir + ": no cpu<N> entries", fix);
   }
@@ -47,8 +47,8 @@ ReadinessItem governor_item(const SystemSnapshot& s) {
     }
   }
   if (!slow.empty()) {
-    return make_item("cpu_governor", ItemStatus::kFail,
-                     "scaling_governor not performance: " + slow, fix);
+    return make_item("cpu_governor", ItemStatus::kFail, "scaling_governor not performance: " + slow,
+                     fix);
   }
   return make_item("cpu_governor", ItemStatus::kOk,
                    "performance on all " + std::to_string(s.governors.size()) + " CPUs");
@@ -61,7 +61,8 @@ ReadinessItem thp_item(const SystemSnapshot& s) {
   if (!s.thp.present()) return unreadable("transparent_hugepages", s.thp, fix);
   const auto choice = bracketed_choice(*s.thp.text);
   if (!choice || (*choice != "always" && *choice != "madvise" && *choice != "never")) {
-    return garbage("transparent_hugepages", s.thp, "'always [madvise] never' with one choice in brackets", fix);
+    return garbage("transparent_hugepages", s.thp,
+                   "'always [madvise] never' with one choice in brackets", fix);
   }
   // With "always" a page fault may stall on compaction and khugepaged rewrites mappings
   // under the running loop.
@@ -83,7 +84,8 @@ ReadinessItem swap_item(const SystemSnapshot& s) {
   std::size_t at = text.find('\n');
   while (at != std::string::npos) {
     const std::size_t next = text.find('\n', at + 1);
-    const std::string line(trim(std::string_view(text).substr(at + 1, next == std::string::npos ? next : next - at - 1)));
+    const std::string line(trim(
+        std::string_view(text).substr(at + 1, next == std::string::npos ? next : next - at - 1)));
     if (!line.empty()) append_listed(devices, line.substr(0, line.find_first_of(" \t")));
     at = next;
   }
@@ -99,10 +101,14 @@ ReadinessItem sched_rt_runtime_item(const SystemSnapshot& s) {
   const std::string fix =
       "sysctl -w kernel.sched_rt_runtime_us=-1, and kernel.sched_rt_runtime_us = -1 in "
       "/etc/sysctl.d/90-fsae-rt.conf";
-  if (!s.sched_rt_runtime.present()) return unreadable("sched_rt_runtime_us", s.sched_rt_runtime, fix);
+  if (!s.sched_rt_runtime.present())
+    return unreadable("sched_rt_runtime_us", s.sched_rt_runtime, fix);
   const auto us = parse_integer(*s.sched_rt_runtime.text);
-  if (!us || *us < -1) return garbage("sched_rt_runtime_us", s.sched_rt_runtime, "-1 or a count of us", fix);
-  if (*us == -1) return make_item("sched_rt_runtime_us", ItemStatus::kOk, "sched_rt_runtime_us -1 (no RT throttling)");
+  if (!us || *us < -1)
+    return garbage("sched_rt_runtime_us", s.sched_rt_runtime, "-1 or a count of us", fix);
+  if (*us == -1)
+    return make_item("sched_rt_runtime_us", ItemStatus::kOk,
+                     "sched_rt_runtime_us -1 (no RT throttling)");
   return make_item("sched_rt_runtime_us", ItemStatus::kWarn,
                    "warning: sched_rt_runtime_us " + std::to_string(*us) +
                        ": RT threads are throttled after that much of each sched_rt_period_us "
@@ -114,13 +120,16 @@ ReadinessItem rtprio_item(const SystemSnapshot& s, int loop_priority) {
   const std::string fix = "LimitRTPRIO=" + std::to_string(std::max(loop_priority, 1)) +
                           " or more in the unit (or AmbientCapabilities=CAP_SYS_NICE)";
   if (loop_priority == 0) {
-    return make_item("rlimit_rtprio", ItemStatus::kOk, "loop.fifo_priority is 0: the loop runs SCHED_OTHER");
+    return make_item("rlimit_rtprio", ItemStatus::kOk,
+                     "loop.fifo_priority is 0: the loop runs SCHED_OTHER");
   }
   if (!s.limits.present()) return unreadable("rlimit_rtprio", s.limits, fix);
   const auto rtprio = soft_limit(*s.limits.text, "Max realtime priority");
-  if (!rtprio) return garbage("rlimit_rtprio", s.limits, "a limits table with 'Max realtime priority'", fix);
+  if (!rtprio)
+    return garbage("rlimit_rtprio", s.limits, "a limits table with 'Max realtime priority'", fix);
   const auto caps = s.status.present() ? effective_capabilities(*s.status.text) : std::nullopt;
-  const std::string read = "RLIMIT_RTPRIO " + (*rtprio < 0 ? std::string("unlimited") : std::to_string(*rtprio));
+  const std::string read =
+      "RLIMIT_RTPRIO " + (*rtprio < 0 ? std::string("unlimited") : std::to_string(*rtprio));
   if (caps && ((*caps >> kCapSysNice) & 1U)) {
     return make_item("rlimit_rtprio", ItemStatus::kOk, read + ", CAP_SYS_NICE held: any priority");
   }
@@ -128,25 +137,29 @@ ReadinessItem rtprio_item(const SystemSnapshot& s, int loop_priority) {
     return make_item("rlimit_rtprio", ItemStatus::kOk,
                      read + " allows loop.fifo_priority " + std::to_string(loop_priority));
   }
-  return make_item("rlimit_rtprio", ItemStatus::kFail,
-                   read + " < loop.fifo_priority " + std::to_string(loop_priority) + " (no CAP_SYS_NICE)",
-                   fix);
+  return make_item(
+      "rlimit_rtprio", ItemStatus::kFail,
+      read + " < loop.fifo_priority " + std::to_string(loop_priority) + " (no CAP_SYS_NICE)", fix);
 }
 
 ReadinessItem memlock_item(const SystemSnapshot& s, bool lock_memory) {
   const std::string fix = "LimitMEMLOCK=infinity in the unit (or AmbientCapabilities=CAP_IPC_LOCK)";
   if (!lock_memory) {
-    return make_item("rlimit_memlock", ItemStatus::kFail,
-                     "loop.lock_memory is false: the loop's pages may be paged out and fault back in",
-                     "--set loop.lock_memory=true (the default)");
+    return make_item(
+        "rlimit_memlock", ItemStatus::kFail,
+        "loop.lock_memory is false: the loop's pages may be paged out and fault back in",
+        "--set loop.lock_memory=true (the default)");
   }
   if (!s.limits.present()) return unreadable("rlimit_memlock", s.limits, fix);
   const auto bytes = soft_limit(*s.limits.text, "Max locked memory");
-  if (!bytes) return garbage("rlimit_memlock", s.limits, "a limits table with 'Max locked memory'", fix);
+  if (!bytes)
+    return garbage("rlimit_memlock", s.limits, "a limits table with 'Max locked memory'", fix);
   const auto caps = s.status.present() ? effective_capabilities(*s.status.text) : std::nullopt;
-  const std::string read = "RLIMIT_MEMLOCK " + (*bytes < 0 ? std::string("unlimited") : std::to_string(*bytes) + " B");
+  const std::string read =
+      "RLIMIT_MEMLOCK " + (*bytes < 0 ? std::string("unlimited") : std::to_string(*bytes) + " B");
   if (caps && ((*caps >> kCapIpcLock) & 1U)) {
-    return make_item("rlimit_memlock", ItemStatus::kOk, read + ", CAP_IPC_LOCK held: no limit applies");
+    return make_item("rlimit_memlock", ItemStatus::kOk,
+                     read + ", CAP_IPC_LOCK held: no limit applies");
   }
   if (*bytes < 0) return make_item("rlimit_memlock", ItemStatus::kOk, read);
   // mlockall(MCL_CURRENT | MCL_FUTURE) counts every mapping the process ever makes (thread
@@ -167,7 +180,8 @@ ReadinessItem latency_timer_item(const SerialFiles& f) {
     // shorter than 62 bytes waits up to the timer (16 ms by default).
     if (*ms > 1) {
       return make_item(name, ItemStatus::kFail,
-                       "latency_timer " + std::to_string(*ms) + " ms (1 wanted) in " + file.path, fix);
+                       "latency_timer " + std::to_string(*ms) + " ms (1 wanted) in " + file.path,
+                       fix);
     }
     return make_item(name, ItemStatus::kOk, "latency_timer " + std::to_string(*ms) + " ms");
   }
@@ -176,8 +190,9 @@ ReadinessItem latency_timer_item(const SerialFiles& f) {
   }
   if (f.class_entry) {
     return make_item(name, ItemStatus::kOk,
-                     "not an FTDI adapter (" + f.class_path + " has no device/latency_timer): its "
-                     "driver holds no data back");
+                     "not an FTDI adapter (" + f.class_path +
+                         " has no device/latency_timer): its "
+                         "driver holds no data back");
   }
   return make_item(name, ItemStatus::kFail, f.class_path + ": missing (the device is not present)",
                    "plug the device in, or correct its path in the config");

@@ -62,10 +62,14 @@ std::optional<CpuSet> parse_cpu_mask(std::string_view text) {
     if (*it == ',') continue;
     int nibble = 0;
     const char c = *it;
-    if (c >= '0' && c <= '9') nibble = c - '0';
-    else if (c >= 'a' && c <= 'f') nibble = c - 'a' + 10;
-    else if (c >= 'A' && c <= 'F') nibble = c - 'A' + 10;
-    else return {};
+    if (c >= '0' && c <= '9')
+      nibble = c - '0';
+    else if (c >= 'a' && c <= 'f')
+      nibble = c - 'a' + 10;
+    else if (c >= 'A' && c <= 'F')
+      nibble = c - 'A' + 10;
+    else
+      return {};
     for (int b = 0; b < 4; ++b) {
       if ((nibble >> b) & 1) {
         if (bit + b > kMaxCpu) return {};
@@ -94,8 +98,7 @@ std::string format_cpu_list(const CpuSet& cpus) {
 std::optional<std::string> cmdline_value(std::string_view cmdline, std::string_view key) {
   std::optional<std::string> value;
   for (const std::string_view word : split(trim(cmdline), ' ')) {
-    if (word.size() > key.size() && word.substr(0, key.size()) == key &&
-        word[key.size()] == '=') {
+    if (word.size() > key.size() && word.substr(0, key.size()) == key && word[key.size()] == '=') {
       value = std::string(word.substr(key.size() + 1));
     }
   }

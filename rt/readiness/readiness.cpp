@@ -18,9 +18,12 @@ std::string joined(const std::vector<std::string>& names) {
 
 const char* status_word(ItemStatus status) {
   switch (status) {
-    case ItemStatus::kOk: return "ok  ";
-    case ItemStatus::kWarn: return "warn";
-    case ItemStatus::kFail: return "FAIL";
+    case ItemStatus::kOk:
+      return "ok  ";
+    case ItemStatus::kWarn:
+      return "warn";
+    case ItemStatus::kFail:
+      return "FAIL";
   }
   return "FAIL";
 }
@@ -85,7 +88,8 @@ std::string verdict_line(const ReadinessReport& report) {
   const auto warnings = report.warning_names();
   std::string line = "RT readiness: ";
   line += failed.empty() ? "ready" : "not ready (failed: " + joined(failed);
-  if (!warnings.empty()) line += (failed.empty() ? " (warnings: " : "; warnings: ") + joined(warnings);
+  if (!warnings.empty())
+    line += (failed.empty() ? " (warnings: " : "; warnings: ") + joined(warnings);
   if (!failed.empty() || !warnings.empty()) line += ")";
   return line;
 }
@@ -97,7 +101,8 @@ std::string format_report_text(const ReadinessReport& report) {
     if (!item.fix.empty()) out += "     fix: " + item.fix + "\n";
   }
   const auto failed = report.failed_names();
-  out += failed.empty() ? std::string("verdict: ready") : "verdict: not ready (failed: " + joined(failed) + ")";
+  out += failed.empty() ? std::string("verdict: ready")
+                        : "verdict: not ready (failed: " + joined(failed) + ")";
   const auto warnings = report.warning_names();
   if (!warnings.empty()) out += "; warnings, not failing it: " + joined(warnings);
   return out + "\n";
@@ -106,7 +111,8 @@ std::string format_report_text(const ReadinessReport& report) {
 std::string format_report_json(const ReadinessReport& report) {
   nlohmann::ordered_json items = nlohmann::ordered_json::array();
   for (const auto& item : report.items) {
-    items.push_back({{"name", item.name}, {"ok", item.ok()}, {"detail", item.detail}, {"fix", item.fix}});
+    items.push_back(
+        {{"name", item.name}, {"ok", item.ok()}, {"detail", item.detail}, {"fix", item.fix}});
   }
   const nlohmann::ordered_json j = {{"verdict", report.ready() ? "ready" : "not_ready"},
                                     {"items", items}};

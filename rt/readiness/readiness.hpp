@@ -20,7 +20,7 @@ namespace fsae::rt {
 enum class ItemStatus { kOk, kWarn, kFail };
 
 struct ReadinessItem {
-  std::string name;    // "preempt_rt", "isolated_cpus", ..., "latency_timer:ttyUSB0"
+  std::string name;  // "preempt_rt", "isolated_cpus", ..., "latency_timer:ttyUSB0"
   ItemStatus status = ItemStatus::kFail;
   std::string detail;  // what was read, with the path where it matters
   std::string fix;     // the command or kernel parameter; "" when ok
@@ -36,9 +36,9 @@ struct ReadinessReport {
 
 struct ReadinessInputs {
   std::filesystem::path root = "/";
-  int loop_cpu = -1;           // loop.cpu; -1 = not pinned
-  int loop_priority = 0;       // loop.fifo_priority; 0 = SCHED_OTHER
-  bool lock_memory = true;     // loop.lock_memory: mlockall wants RLIMIT_MEMLOCK unlimited
+  int loop_cpu = -1;        // loop.cpu; -1 = not pinned
+  int loop_priority = 0;    // loop.fifo_priority; 0 = SCHED_OTHER
+  bool lock_memory = true;  // loop.lock_memory: mlockall wants RLIMIT_MEMLOCK unlimited
   std::vector<std::string> serial_ttys;  // tty names under /dev: "ttyUSB0", "pts/3"
 };
 

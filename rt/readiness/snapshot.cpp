@@ -41,9 +41,9 @@ std::vector<int> numbered_entries(const fs::path& dir, const std::string& prefix
   std::error_code ec;
   fs::directory_iterator it(dir, ec);
   if (ec) {
-    error = dir.string() + ": " + (ec == std::errc::no_such_file_or_directory
-                                       ? std::string("missing")
-                                       : "cannot list (" + ec.message() + ")");
+    error = dir.string() + ": " +
+            (ec == std::errc::no_such_file_or_directory ? std::string("missing")
+                                                        : "cannot list (" + ec.message() + ")");
     return numbers;
   }
   for (const auto& entry : it) {
@@ -79,7 +79,8 @@ SystemSnapshot read_snapshot(const ReadinessInputs& in) {
   for (const int cpu : s.cpus) {
     const std::string dir = "sys/devices/system/cpu/cpu" + std::to_string(cpu) + "/cpufreq";
     std::error_code ec;
-    if (fs::exists(r / dir, ec)) s.governors.emplace_back(cpu, read_text(r, dir + "/scaling_governor"));
+    if (fs::exists(r / dir, ec))
+      s.governors.emplace_back(cpu, read_text(r, dir + "/scaling_governor"));
   }
   s.smt_active = read_text(r, "sys/devices/system/cpu/smt/active");
   if (in.loop_cpu >= 0) {

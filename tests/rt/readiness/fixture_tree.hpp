@@ -18,9 +18,9 @@ class FixtureTree {
   explicit FixtureTree(const std::string& name) {
     static std::atomic<int> counter{0};
     const std::filesystem::path fixtures = FSAE_READINESS_FIXTURES;
-    root_ = std::filesystem::temp_directory_path() /
-            ("fsae_readiness_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
-             "_" + name);
+    root_ =
+        std::filesystem::temp_directory_path() / ("fsae_readiness_" + std::to_string(::getpid()) +
+                                                  "_" + std::to_string(counter++) + "_" + name);
     std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_);
     if (!std::filesystem::is_directory(fixtures / name)) {

@@ -31,14 +31,22 @@ ReadinessInputs car_inputs(const FixtureTree& tree) {
 using Expected = std::map<std::string, ItemStatus>;
 
 Expected all_ok() {
-  return {{"preempt_rt", kOk},           {"isolated_cpus", kOk},
-          {"nohz_full", kOk},            {"rcu_nocbs", kOk},
-          {"irq_affinity", kOk},         {"cpu_governor", kOk},
-          {"smt", kOk},                  {"transparent_hugepages", kOk},
-          {"swap", kOk},                 {"sched_rt_runtime_us", kOk},
-          {"rlimit_rtprio", kOk},        {"rlimit_memlock", kOk},
-          {"latency_timer:ttyUSB0", kOk}, {"latency_timer:ttyUSB1", kOk},
-          {"latency_timer:ttyACM0", kOk}, {"clocksource", kOk}};
+  return {{"preempt_rt", kOk},
+          {"isolated_cpus", kOk},
+          {"nohz_full", kOk},
+          {"rcu_nocbs", kOk},
+          {"irq_affinity", kOk},
+          {"cpu_governor", kOk},
+          {"smt", kOk},
+          {"transparent_hugepages", kOk},
+          {"swap", kOk},
+          {"sched_rt_runtime_us", kOk},
+          {"rlimit_rtprio", kOk},
+          {"rlimit_memlock", kOk},
+          {"latency_timer:ttyUSB0", kOk},
+          {"latency_timer:ttyUSB1", kOk},
+          {"latency_timer:ttyACM0", kOk},
+          {"clocksource", kOk}};
 }
 
 Expected with(Expected e, const Expected& changes) {
@@ -55,8 +63,7 @@ void expect_items(const ReadinessReport& report, const Expected& expected) {
   for (const auto& item : report.items) {
     const auto it = expected.find(item.name);
     ASSERT_NE(it, expected.end()) << "unexpected item " << item.name;
-    EXPECT_EQ(word(item.status), std::string(word(it->second)))
-        << item.name << ": " << item.detail;
+    EXPECT_EQ(word(item.status), std::string(word(it->second))) << item.name << ": " << item.detail;
     EXPECT_FALSE(item.detail.empty()) << item.name;
     EXPECT_EQ(item.fix.empty(), item.status == kOk) << item.name << " fix: " << item.fix;
   }
@@ -151,25 +158,34 @@ TEST(Readiness, GarbageInAFileIsAFailedItemQuotingIt) {
   expected.at("latency_timer:ttyUSB1") = kOk;  // only ttyUSB0's timer is garbage
   expected.at("latency_timer:ttyACM0") = kOk;
   expect_items(r, expected);
-  const std::map<std::string, std::string> quoted = {
-      {"preempt_rt", "'yes'"},         {"isolated_cpus", "'banana'"},
-      {"nohz_full", "'3-1'"},          {"rcu_nocbs", "rcu_nocbs=x"},
-      {"irq_affinity", "'zz'"},        {"smt", "'2'"},
-      {"transparent_hugepages", "'sometimes'"}, {"swap", "'garbage'"},
-      {"sched_rt_runtime_us", "'lots'"},        {"rlimit_rtprio", "not a limits table"},
-      {"rlimit_memlock", "not a limits table"}, {"latency_timer:ttyUSB0", "'fast'"},
-      {"clocksource", "''"},           {"cpu_governor", "cpu2"}};
+  const std::map<std::string, std::string> quoted = {{"preempt_rt", "'yes'"},
+                                                     {"isolated_cpus", "'banana'"},
+                                                     {"nohz_full", "'3-1'"},
+                                                     {"rcu_nocbs", "rcu_nocbs=x"},
+                                                     {"irq_affinity", "'zz'"},
+                                                     {"smt", "'2'"},
+                                                     {"transparent_hugepages", "'sometimes'"},
+                                                     {"swap", "'garbage'"},
+                                                     {"sched_rt_runtime_us", "'lots'"},
+                                                     {"rlimit_rtprio", "not a limits table"},
+                                                     {"rlimit_memlock", "not a limits table"},
+                                                     {"latency_timer:ttyUSB0", "'fast'"},
+                                                     {"clocksource", "''"},
+                                                     {"cpu_governor", "cpu2"}};
   for (const auto& [name, text] : quoted) {
-    EXPECT_NE(item(r, name).detail.find(text), std::string::npos) << name << ": " << item(r, name).detail;
+    EXPECT_NE(item(r, name).detail.find(text), std::string::npos)
+        << name << ": " << item(r, name).detail;
   }
   EXPECT_NE(item(r, "irq_affinity").detail.find("proc/irq/9/smp_affinity_list: 'zero'"),
-            std::string::npos) << item(r, "irq_affinity").detail;
+            std::string::npos)
+      << item(r, "irq_affinity").detail;
 }
 
 TEST(Readiness, ALoopCpuThatIsNotIsolatedFailsIsolationTickAndRcu) {
   const FixtureTree tree("broken_loop_cpu_not_isolated");
-  expect_items(fsae::rt::check_readiness(car_inputs(tree)),
-               with(all_ok(), {{"isolated_cpus", kFail}, {"nohz_full", kFail}, {"rcu_nocbs", kFail}}));
+  expect_items(
+      fsae::rt::check_readiness(car_inputs(tree)),
+      with(all_ok(), {{"isolated_cpus", kFail}, {"nohz_full", kFail}, {"rcu_nocbs", kFail}}));
 }
 
 TEST(Readiness, IrqsOnTheRtCpuAreNamed) {
@@ -203,7 +219,8 @@ TEST(Readiness, AnSmtSiblingOutsideTheIsolationAndASlowGovernorFail) {
   const ReadinessReport g = fsae::rt::check_readiness(car_inputs(governor));
   expect_items(g, with(all_ok(), {{"cpu_governor", kFail}}));
   EXPECT_NE(item(g, "cpu_governor").detail.find("cpu0 schedutil, cpu3 powersave"),
-            std::string::npos) << item(g, "cpu_governor").detail;
+            std::string::npos)
+      << item(g, "cpu_governor").detail;
 }
 
 }  // namespace

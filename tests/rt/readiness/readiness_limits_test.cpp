@@ -15,7 +15,8 @@ namespace {
 using fsae::rt::ItemStatus;
 using fsae::rt::test::FixtureTree;
 
-fsae::rt::ReadinessItem item_of(const FixtureTree& tree, const std::string& name, int priority = 80) {
+fsae::rt::ReadinessItem item_of(const FixtureTree& tree, const std::string& name,
+                                int priority = 80) {
   fsae::rt::ReadinessInputs in;
   in.root = tree.root();
   in.loop_cpu = 3;
@@ -29,15 +30,18 @@ fsae::rt::ReadinessItem item_of(const FixtureTree& tree, const std::string& name
 
 std::string limits_table(const std::string& memlock, const std::string& rtprio) {
   return "Limit                     Soft Limit           Hard Limit           Units\n"
-         "Max locked memory         " + memlock + "              unlimited            bytes\n"
-         "Max realtime priority     " + rtprio + "                   99\n";
+         "Max locked memory         " +
+         memlock +
+         "              unlimited            bytes\n"
+         "Max realtime priority     " +
+         rtprio + "                   99\n";
 }
 
 TEST(ReadinessLimits, TheLatencyTimerIsOkUpTo1msOnly) {
   const FixtureTree tree("well_tuned");
   const std::string file = "sys/bus/usb-serial/devices/ttyUSB0/latency_timer";
   const std::pair<const char*, ItemStatus> cases[] = {
-      {"0", ItemStatus::kOk},    {"1", ItemStatus::kOk},   {"2", ItemStatus::kFail},
+      {"0", ItemStatus::kOk},    {"1", ItemStatus::kOk},     {"2", ItemStatus::kFail},
       {"16", ItemStatus::kFail}, {"255", ItemStatus::kFail}, {"256", ItemStatus::kFail},
       {"-1", ItemStatus::kFail}};
   for (const auto& [value, status] : cases) {
@@ -132,8 +136,9 @@ TEST(ReadinessJson, HasExactlyTheVerdictAndTheItemsFields) {
   EXPECT_EQ(j.at("verdict"), "not_ready");
   for (const auto& i : j.at("items")) {
     ASSERT_EQ(i.size(), 4U) << i.dump();
-    EXPECT_TRUE(i.at("name").is_string() && i.at("ok").is_boolean() &&
-                i.at("detail").is_string() && i.at("fix").is_string()) << i.dump();
+    EXPECT_TRUE(i.at("name").is_string() && i.at("ok").is_boolean() && i.at("detail").is_string() &&
+                i.at("fix").is_string())
+        << i.dump();
     EXPECT_EQ(i.at("ok").get<bool>(), i.at("name") != "swap") << i.dump();
   }
 }

@@ -67,9 +67,14 @@ TEST(RtcheckProcess, ThisVmTreeIsNotReadyAndExits1NamingEveryReason) {
   const FixtureTree tree("this_vm");
   const ProcessRun r = rtcheck("--json --root " + tree.root().string());
   ASSERT_EQ(r.exit_code, 1) << r.output;
-  const std::set<std::string> expected = {"preempt_rt", "isolated_cpus", "nohz_full", "rcu_nocbs",
-                                          "irq_affinity", "latency_timer:ttyUSB0",
-                                          "latency_timer:ttyUSB1", "latency_timer:ttyACM0"};
+  const std::set<std::string> expected = {"preempt_rt",
+                                          "isolated_cpus",
+                                          "nohz_full",
+                                          "rcu_nocbs",
+                                          "irq_affinity",
+                                          "latency_timer:ttyUSB0",
+                                          "latency_timer:ttyUSB1",
+                                          "latency_timer:ttyACM0"};
   EXPECT_EQ(failed_items(nlohmann::json::parse(r.output)), expected) << r.output;
 }
 
@@ -86,10 +91,12 @@ TEST(RtcheckProcess, TheTextHasOneLinePerItemTheFixesAndTheVerdict) {
   const ProcessRun r = rtcheck("--root " + tree.root().string() + kOnCpu3);
   ASSERT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL transparent_hugepages: transparent huge pages: always"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("     fix: transparent_hugepage=madvise"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ok   preempt_rt: kernel 6.1.0-28-rt-amd64"), std::string::npos);
-  EXPECT_TRUE(r.output.ends_with("verdict: not ready (failed: transparent_hugepages)\n")) << r.output;
+  EXPECT_TRUE(r.output.ends_with("verdict: not ready (failed: transparent_hugepages)\n"))
+      << r.output;
 }
 
 TEST(RtcheckProcess, BadUsageExits2NamingWhatWasWrong) {
@@ -129,7 +136,8 @@ TEST(RtcheckProcess, FsaeControlWithRequireRtRefusesAFailedItemNamingIt) {
       << r.output;
   EXPECT_NE(r.output.find("loop.require_rt is set and this PC is not ready for real-time work: "
                           "failed irq_affinity"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST(RtcheckProcess, FsaeControlWithoutRequireRtLogsTheVerdictAndGoesOn) {
