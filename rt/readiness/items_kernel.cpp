@@ -23,6 +23,24 @@ ReadinessItem unpinned(std::string name, const std::string& what) {
                    "set loop.cpu to an isolated CPU (e.g. --set loop.cpu=3) in the car's config");
 }
 
+// Whether the loop's CPU is in `cpus` (what `read` describes): the item of isolated_cpus,
+// nohz_full and rcu_nocbs. `yes` and `no` finish the sentence "the loop's CPU N ...".
+ReadinessItem loop_cpu_in(std::string name, const std::string& read, const CpuSet& cpus,
+                          int loop_cpu, const std::string& fix, const std::string& yes,
+                          const std::string& no) {
+  if (loop_cpu < 0) {
+    return make_item(std::move(name), ItemStatus::kFail,
+                     read + "; loop.cpu is -1 (the loop is not pinned)",
+                     cpus.empty() ? fix + "; set loop.cpu to that CPU"
+                                  : "set loop.cpu to one of " + format_cpu_list(cpus));
+  }
+  const std::string cpu = "; the loop's CPU " + std::to_string(loop_cpu) + " ";
+  if (cpus.count(loop_cpu) == 0) {
+    return make_item(std::move(name), ItemStatus::kFail, read + cpu + no, fix);
+  }
+  return make_item(std::move(name), ItemStatus::kOk, read + cpu + yes);
+}
+
 // The words of /proc/version after the compiler: "#1 SMP PREEMPT_RT Debian 6.1.115-1 ...".
 std::string build_words(const std::string& version) {
   const auto hash = version.find('#');
@@ -70,29 +88,16 @@ ReadinessItem preempt_rt_item(const SystemSnapshot& s) {
 }
 
 ReadinessItem isolated_cpus_item(const SystemSnapshot& s, int loop_cpu) {
-  const std::string fix = boot_fix("isolcpus=managed_irq,domain," + cpu_text(loop_cpu)) +
-                          (loop_cpu < 0 ? "; set loop.cpu to that CPU" : "");
+  const std::string fix = boot_fix("isolcpus=managed_irq,domain," + cpu_text(loop_cpu));
   if (!s.isolated.present()) return unreadable("isolated_cpus", s.isolated, fix);
   const auto isolated = parse_cpu_list(*s.isolated.text);
   if (!isolated) return garbage("isolated_cpus", s.isolated, "a CPU list", fix);
-  const std::string read = "isolated CPUs " + format_cpu_list(*isolated);
-  if (loop_cpu < 0) {
-    return make_item(
-        "isolated_cpus", ItemStatus::kFail, read + "; loop.cpu is -1 (the loop is not pinned)",
-        isolated->empty() ? fix : "set loop.cpu to one of " + format_cpu_list(*isolated));
-  }
-  if (isolated->count(loop_cpu) == 0) {
-    return make_item("isolated_cpus", ItemStatus::kFail,
-                     read + "; the loop's CPU " + std::to_string(loop_cpu) + " is not one of them",
-                     fix);
-  }
-  return make_item("isolated_cpus", ItemStatus::kOk,
-                   read + "; the loop's CPU " + std::to_string(loop_cpu) + " is one of them");
+  return loop_cpu_in("isolated_cpus", "isolated CPUs " + format_cpu_list(*isolated), *isolated,
+                     loop_cpu, fix, "is one of them", "is not one of them");
 }
 
 ReadinessItem nohz_full_item(const SystemSnapshot& s, int loop_cpu) {
   const std::string fix = boot_fix("nohz_full=" + cpu_text(loop_cpu));
-  if (loop_cpu < 0) return unpinned("nohz_full", "the scheduler tick");
   std::string from_cmdline = "none";
   if (s.cmdline.present()) {
     from_cmdline = cmdline_value(*s.cmdline.text, "nohz_full").value_or("none");
@@ -105,19 +110,12 @@ ReadinessItem nohz_full_item(const SystemSnapshot& s, int loop_cpu) {
   }
   const auto cpus = parse_cpu_list(*s.nohz_full.text);
   if (!cpus) return garbage("nohz_full", s.nohz_full, "a CPU list or (null)", fix);
-  const std::string read = "nohz_full CPUs " + format_cpu_list(*cpus);
-  if (cpus->count(loop_cpu) == 0) {
-    return make_item(
-        "nohz_full", ItemStatus::kFail,
-        read + "; the loop's CPU " + std::to_string(loop_cpu) + " still takes the tick", fix);
-  }
-  return make_item("nohz_full", ItemStatus::kOk,
-                   read + "; the loop's CPU " + std::to_string(loop_cpu) + " runs tickless");
+  return loop_cpu_in("nohz_full", "nohz_full CPUs " + format_cpu_list(*cpus), *cpus, loop_cpu, fix,
+                     "runs tickless", "still takes the tick");
 }
 
 ReadinessItem rcu_nocbs_item(const SystemSnapshot& s, int loop_cpu) {
   const std::string fix = boot_fix("rcu_nocbs=" + cpu_text(loop_cpu));
-  if (loop_cpu < 0) return unpinned("rcu_nocbs", "RCU callbacks");
   if (!s.cmdline.present()) return unreadable("rcu_nocbs", s.cmdline, fix);
   CpuSet offloaded;
   std::string read = "rcu_nocbs=";
@@ -137,13 +135,8 @@ ReadinessItem rcu_nocbs_item(const SystemSnapshot& s, int loop_cpu) {
     }
   }
   read += " in " + s.cmdline.path;
-  const std::string cpu = std::to_string(loop_cpu);
-  if (offloaded.count(loop_cpu) == 0) {
-    return make_item("rcu_nocbs", ItemStatus::kFail,
-                     read + "; the loop's CPU " + cpu + " runs RCU callbacks", fix);
-  }
-  return make_item("rcu_nocbs", ItemStatus::kOk,
-                   read + "; the loop's CPU " + cpu + "'s RCU callbacks are offloaded");
+  return loop_cpu_in("rcu_nocbs", read, offloaded, loop_cpu, fix, "has its RCU callbacks offloaded",
+                     "runs RCU callbacks");
 }
 
 ReadinessItem irq_affinity_item(const SystemSnapshot& s, int loop_cpu) {
