@@ -1,4 +1,7 @@
 // Memory, scheduling, process limits and the serial adapters.
+#include <algorithm>
+#include <optional>
+
 #include "rt/readiness/items.hpp"
 #include "rt/readiness/parse.hpp"
 
@@ -116,55 +119,76 @@ ReadinessItem sched_rt_runtime_item(const SystemSnapshot& s) {
                    fix);
 }
 
+namespace {
+
+// One row of the limits table and one capability bit, or the failed item saying why not.
+struct LimitRead {
+  std::optional<ReadinessItem> failed;
+  std::int64_t soft = 0;  // -1 = unlimited
+  bool capability = false;
+};
+
+LimitRead read_limit(const std::string& name, const SystemSnapshot& s, const std::string& row,
+                     int capability_bit, const std::string& fix) {
+  LimitRead r;
+  if (!s.limits.present()) {
+    r.failed = unreadable(name, s.limits, fix);
+    return r;
+  }
+  const auto soft = soft_limit(*s.limits.text, row);
+  if (!soft) {
+    r.failed = garbage(name, s.limits, "a limits table with '" + row + "'", fix);
+    return r;
+  }
+  r.soft = *soft;
+  const auto caps = s.status.present() ? effective_capabilities(*s.status.text) : std::nullopt;
+  r.capability = caps && ((*caps >> capability_bit) & 1U);
+  return r;
+}
+
+}  // namespace
+
 ReadinessItem rtprio_item(const SystemSnapshot& s, int loop_priority) {
+  const std::string name = "rlimit_rtprio";
   const std::string fix = "LimitRTPRIO=" + std::to_string(std::max(loop_priority, 1)) +
                           " or more in the unit (or AmbientCapabilities=CAP_SYS_NICE)";
   if (loop_priority == 0) {
-    return make_item("rlimit_rtprio", ItemStatus::kOk,
-                     "loop.fifo_priority is 0: the loop runs SCHED_OTHER");
+    return make_item(name, ItemStatus::kOk, "loop.fifo_priority is 0: the loop runs SCHED_OTHER");
   }
-  if (!s.limits.present()) return unreadable("rlimit_rtprio", s.limits, fix);
-  const auto rtprio = soft_limit(*s.limits.text, "Max realtime priority");
-  if (!rtprio)
-    return garbage("rlimit_rtprio", s.limits, "a limits table with 'Max realtime priority'", fix);
-  const auto caps = s.status.present() ? effective_capabilities(*s.status.text) : std::nullopt;
+  const LimitRead limit = read_limit(name, s, "Max realtime priority", kCapSysNice, fix);
+  if (limit.failed) return *limit.failed;
   const std::string read =
-      "RLIMIT_RTPRIO " + (*rtprio < 0 ? std::string("unlimited") : std::to_string(*rtprio));
-  if (caps && ((*caps >> kCapSysNice) & 1U)) {
-    return make_item("rlimit_rtprio", ItemStatus::kOk, read + ", CAP_SYS_NICE held: any priority");
+      "RLIMIT_RTPRIO " + (limit.soft < 0 ? std::string("unlimited") : std::to_string(limit.soft));
+  if (limit.capability) {
+    return make_item(name, ItemStatus::kOk, read + ", CAP_SYS_NICE held: any priority");
   }
-  if (*rtprio < 0 || *rtprio >= loop_priority) {
-    return make_item("rlimit_rtprio", ItemStatus::kOk,
-                     read + " allows loop.fifo_priority " + std::to_string(loop_priority));
+  const std::string priority = "loop.fifo_priority " + std::to_string(loop_priority);
+  if (limit.soft < 0 || limit.soft >= loop_priority) {
+    return make_item(name, ItemStatus::kOk, read + " allows " + priority);
   }
-  return make_item(
-      "rlimit_rtprio", ItemStatus::kFail,
-      read + " < loop.fifo_priority " + std::to_string(loop_priority) + " (no CAP_SYS_NICE)", fix);
+  return make_item(name, ItemStatus::kFail, read + " < " + priority + " (no CAP_SYS_NICE)", fix);
 }
 
 ReadinessItem memlock_item(const SystemSnapshot& s, bool lock_memory) {
+  const std::string name = "rlimit_memlock";
   const std::string fix = "LimitMEMLOCK=infinity in the unit (or AmbientCapabilities=CAP_IPC_LOCK)";
   if (!lock_memory) {
-    return make_item(
-        "rlimit_memlock", ItemStatus::kFail,
-        "loop.lock_memory is false: the loop's pages may be paged out and fault back in",
-        "--set loop.lock_memory=true (the default)");
+    return make_item(name, ItemStatus::kFail,
+                     "loop.lock_memory is false: the loop's pages may be paged out and fault "
+                     "back in",
+                     "--set loop.lock_memory=true (the default)");
   }
-  if (!s.limits.present()) return unreadable("rlimit_memlock", s.limits, fix);
-  const auto bytes = soft_limit(*s.limits.text, "Max locked memory");
-  if (!bytes)
-    return garbage("rlimit_memlock", s.limits, "a limits table with 'Max locked memory'", fix);
-  const auto caps = s.status.present() ? effective_capabilities(*s.status.text) : std::nullopt;
-  const std::string read =
-      "RLIMIT_MEMLOCK " + (*bytes < 0 ? std::string("unlimited") : std::to_string(*bytes) + " B");
-  if (caps && ((*caps >> kCapIpcLock) & 1U)) {
-    return make_item("rlimit_memlock", ItemStatus::kOk,
-                     read + ", CAP_IPC_LOCK held: no limit applies");
+  const LimitRead limit = read_limit(name, s, "Max locked memory", kCapIpcLock, fix);
+  if (limit.failed) return *limit.failed;
+  const std::string read = "RLIMIT_MEMLOCK " + (limit.soft < 0 ? std::string("unlimited")
+                                                               : std::to_string(limit.soft) + " B");
+  if (limit.capability) {
+    return make_item(name, ItemStatus::kOk, read + ", CAP_IPC_LOCK held: no limit applies");
   }
-  if (*bytes < 0) return make_item("rlimit_memlock", ItemStatus::kOk, read);
+  if (limit.soft < 0) return make_item(name, ItemStatus::kOk, read);
   // mlockall(MCL_CURRENT | MCL_FUTURE) counts every mapping the process ever makes (thread
   // stacks, rings, the segments), so any finite limit fails at start-up or at a later mmap.
-  return make_item("rlimit_memlock", ItemStatus::kFail,
+  return make_item(name, ItemStatus::kFail,
                    read + " (unlimited wanted: mlockall locks every later mapping too)", fix);
 }
 
