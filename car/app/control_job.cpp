@@ -321,12 +321,15 @@ ControlJob::~ControlJob() {
 std::string ControlJob::start_blocking() {
   Impl& m = *impl_;
   const JobSettings& s = m.settings;
-  // Before anything is created, so a refused start leaves nothing behind.
+  // Checked before anything is created, so a refusal leaves nothing behind; otherwise logged
+  // once the devices opened, after any error naming a missing device (the one to fix first).
   const rt::ReadinessReport readiness = rt::check_readiness(readiness_inputs(s));
-  (readiness.ready() ? m.info : m.warn)(rt::verdict_line(readiness) + " (fsae-rtcheck for the fixes)");
+  const std::string verdict = rt::verdict_line(readiness) + " (fsae-rtcheck for the fixes)";
   if (s.loop.require_rt && !readiness.ready()) {
+    m.warn(verdict);
     std::string failed;
-    for (const std::string& name : readiness.failed_names()) failed += (failed.empty() ? "" : ", ") + name;
+    for (const std::string& name : readiness.failed_names())
+      failed += (failed.empty() ? "" : ", ") + name;
     return "loop.require_rt is set and this PC is not ready for real-time work: failed " + failed;
   }
   try {
@@ -357,6 +360,7 @@ std::string ControlJob::start_blocking() {
     m.watch->start();
   }
   if (std::string e = m.devices.open_or_refuse_blocking(); !e.empty()) return e;
+  (readiness.ready() ? m.info : m.warn)(verdict);
   // After the devices opened (a refused start leaves no run behind), before their start-ups
   // (whose "stream starts here" markers wait in the rings for the writer).
   try {

@@ -1,6 +1,10 @@
 // fsae-rtcheck and fsae-control's start-up check, run as processes: the JSON, the text and the
 // exit codes on fixture trees and on this machine; fsae-control refusing with loop.require_rt.
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -119,12 +123,57 @@ TEST(RtcheckProcess, OnThisMachineItExits0Or1WithWellFormedJson) {
   EXPECT_EQ(failed_items(j).empty(), r.exit_code == 0) << r.output;
 }
 
-// fsae-control with its check pointed at a tree; a name of its own for the control segment, so
-// a start that gets past the check touches no other test's car.
+// Devices fsae-control can open: three pseudo-terminals for the serial ports (their tty names,
+// pts/N, are ok in the check) and a listening socket for the lidar. Nothing answers, so the
+// start-ups time out after car.app.startup_timeout_s, past the check.
+class OpenableDevices {
+ public:
+  OpenableDevices() {
+    for (int& fd : masters_) {
+      fd = ::posix_openpt(O_RDWR | O_NOCTTY);
+      if (fd < 0 || ::grantpt(fd) != 0 || ::unlockpt(fd) != 0) throw std::runtime_error("pty");
+    }
+    listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof addr;
+    if (listener_ < 0 || ::bind(listener_, reinterpret_cast<sockaddr*>(&addr), len) != 0 ||
+        ::listen(listener_, 4) != 0 ||
+        ::getsockname(listener_, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
+      throw std::runtime_error("lidar listener");
+    }
+    port_ = ntohs(addr.sin_port);
+  }
+  ~OpenableDevices() {
+    for (const int fd : masters_) ::close(fd);
+    ::close(listener_);
+  }
+  OpenableDevices(const OpenableDevices&) = delete;
+  OpenableDevices& operator=(const OpenableDevices&) = delete;
+
+  [[nodiscard]] std::string args() const {
+    return " --set drivers.links.gps_path=" + std::string(::ptsname(masters_[0])) +
+           " --set drivers.links.imu_path=" + std::string(::ptsname(masters_[1])) +
+           " --set drivers.lowlevel.device=" + std::string(::ptsname(masters_[2])) +
+           " --set drivers.ibeo.host=127.0.0.1 --set drivers.ibeo.port=" + std::to_string(port_);
+  }
+
+ private:
+  std::array<int, 3> masters_{};
+  int listener_ = -1;
+  int port_ = 0;
+};
+
+// fsae-control with its check pointed at a tree; a control segment and a run directory of its
+// own, so a start that gets past the check touches no other test's car.
 ProcessRun control(const FixtureTree& tree, const std::string& extra) {
+  const OpenableDevices devices;
+  const std::string id = std::to_string(::getpid());
   return run(std::string(FSAE_CONTROL_BIN) + " --set rtcheck.root=" + tree.root().string() +
-                 kOnCpu3 + " --priority 0 --set car.app.control_shm_name=/fsae_rtcheck_test_" +
-                 std::to_string(::getpid()) + " --set car.app.startup_timeout_s=0.5 " + extra,
+                 kOnCpu3 + " --priority 0 --set car.app.control_shm_name=/fsae_rtcheck_test_" + id +
+                 " --set car.app.run_dir_root=" + (tree.root() / "runs").string() +
+                 " --set car.app.startup_timeout_s=0.5" + devices.args() + " " + extra,
              true);
 }
 
@@ -146,7 +195,7 @@ TEST(RtcheckProcess, FsaeControlWithoutRequireRtLogsTheVerdictAndGoesOn) {
   EXPECT_NE(warned.output.find("RT readiness: not ready (failed: swap)"), std::string::npos)
       << warned.output;
   EXPECT_EQ(warned.output.find("loop.require_rt is set"), std::string::npos) << warned.output;
-  // Past the check, on to the devices, which this machine does not have.
+  // Past the check, on to the devices' start-ups, which nothing answers.
   const ProcessRun passed = control(ready, "--set loop.require_rt=true");
   EXPECT_NE(passed.output.find("RT readiness: ready"), std::string::npos) << passed.output;
   EXPECT_EQ(passed.output.find("loop.require_rt is set and this PC"), std::string::npos)
