@@ -4,7 +4,8 @@ fsae_library(fsae_car_app
   SOURCES loop_only_job.cpp loop_only_params.cpp safety_link_params.cpp app_params.cpp
     device_endpoints.cpp device_threads.cpp safety_watch.cpp ctl_words.cpp ctl_tool.cpp
     control_job.cpp control_report.cpp scan_publish.cpp
-  DEPS fsae::fsae_rt fsae::fsae_rt_readiness fsae::fsae_ipc fsae::fsae_msg_segments fsae::fsae_config fsae::fsae_drivers
+  DEPS fsae::fsae_rt fsae::fsae_rt_readiness fsae::fsae_ipc fsae::fsae_msg_segments
+    fsae::fsae_config fsae::fsae_drivers
     fsae::fsae_control fsae::fsae_car_cycle fsae::fsae_car_run fsae::fsae_control_client
     nlohmann_json::nlohmann_json)
 
