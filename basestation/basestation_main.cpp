@@ -16,6 +16,9 @@
 
 #include "basestation/base_controller.hpp"
 #include "basestation/base_params.hpp"
+#include "basestation/drive_datagram.hpp"
+#include "basestation/host_port.hpp"
+#include "basestation/joystick_device.hpp"
 #include "basestation/key_input.hpp"
 #include "basestation/status_line.hpp"
 #include "config/cli.hpp"
@@ -71,6 +74,46 @@ std::uint64_t new_session() {
   return s;
 }
 
+// The joystick and its drive datagrams to fsae-operator, on a socket of their own: they never
+// touch the heartbeat link, and a lost joystick only stops them (control's manual staleness
+// then brakes the car).
+struct Joystick {
+  basestation::JoystickDevice device;
+  safety::UdpSocket socket;
+  safety::UdpPeer to;
+  basestation::DriveSender sender;
+  std::int64_t period_ns;
+  std::int64_t next_send_ns = 0;
+  Joystick(const basestation::BaseParams& p, const safety::LinkKey& key)
+      : device(p.joystick_device, basestation::joystick_config(p),
+               static_cast<std::int64_t>(p.joystick_reopen_s * 1e9)),
+        socket(p.bind_address, 0),
+        sender(key, new_session()),
+        period_ns(static_cast<std::int64_t>(1e9 / p.joystick_rate_hz + 0.5)) {
+    const auto at =
+        basestation::parse_host_port("basestation.operator_address", p.operator_address, 1,
+                                     "192.168.2.1:47210");
+    to.addr = safety::make_address(at.host, at.port);
+    to.valid = true;
+  }
+  void poll(std::int64_t now) {
+    device.poll(now);
+    if (!device.is_open()) {
+      next_send_ns = 0;
+      return;
+    }
+    if (now < next_send_ns) return;
+    // On a fixed grid; after a stall, from now rather than a burst.
+    next_send_ns = next_send_ns == 0 || now - next_send_ns > period_ns ? now + period_ns
+                                                                       : next_send_ns + period_ns;
+    const basestation::StickOutput o = device.output();
+    basestation::DriveBytes b{};
+    sender.make(now, static_cast<float>(o.steering), static_cast<float>(o.throttle),
+                static_cast<float>(o.brake), o.deadman_held, b);
+    (void)socket.send_to(to, b);
+  }
+};
+
 std::int64_t period_ns(const basestation::BaseParams& p) {
   return static_cast<std::int64_t>(1e9 / p.rate_hz + 0.5);
 }
@@ -92,6 +135,10 @@ int run_stop(const basestation::BaseParams& p, const safety::LinkKey& key) {
 int run_station(const basestation::BaseParams& p, const gpio::GpioParams& gp,
                 const safety::LinkKey& key, bool ui_wanted) {
   Link link(p, key, new_session());
+  std::unique_ptr<Joystick> joystick;
+  if (!p.joystick_device.empty()) {
+    joystick = std::make_unique<Joystick>(p, safety::load_key_file(p.joystick_key_file));
+  }
   std::unique_ptr<gpio::GpioChip> chip;
   gpio::LineHandle button;
   if (!p.stop_line.empty()) {
@@ -136,10 +183,12 @@ int run_station(const basestation::BaseParams& p, const gpio::GpioParams& gp,
       if (what == basestation::Send::stop && stops_left > 0) --stops_left;
     }
     link.receive();
+    if (joystick) joystick->poll(now);
     if (now >= next_draw) {
       next_draw = now + 100'000'000;
-      const std::string line =
+      std::string line =
           basestation::status_line(link.base.car(), controller, now, 4 * period_ns(p));
+      if (joystick) line += " | " + joystick->device.status();
       if (tty_ui) {
         std::printf("\r\x1b[K%s", line.c_str());
         std::fflush(stdout);
