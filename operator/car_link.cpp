@@ -136,6 +136,15 @@ Answer CarLink::command_blocking(const msg::OperatorCommand& c) {
   }
 }
 
+Answer CarLink::manual_drive_blocking(float steering, float throttle, float brake) {
+  msg::OperatorCommand c{};
+  c.kind = static_cast<std::uint8_t>(msg::OperatorCommandKind::manual_drive);
+  c.steering = steering;
+  c.throttle = throttle;
+  c.brake = brake;
+  return command_blocking(c);
+}
+
 Answer CarLink::load_map_blocking(const msg::Map& m) {
   const auto client = control(rt::monotonic_now_ns());
   if (!client) return {503, {{"error", "fsae-control is not running"}}};

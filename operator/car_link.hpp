@@ -34,6 +34,9 @@ class CarLink {
   [[nodiscard]] nlohmann::ordered_json new_scan_json(std::uint64_t& after, std::int64_t now_ns);
 
   [[nodiscard]] Answer command_blocking(const msg::OperatorCommand& c);
+  // manual_drive, for the console's POST /api/control/drive and the base station's joystick
+  // alike. The caller has checked the ranges (control checks them again).
+  [[nodiscard]] Answer manual_drive_blocking(float steering, float throttle, float brake);
   [[nodiscard]] Answer load_map_blocking(const msg::Map& m);
 
  private:

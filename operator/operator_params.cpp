@@ -1,6 +1,6 @@
 #include "operator/operator_params.hpp"
 
-#include <stdexcept>
+#include "basestation/host_port.hpp"
 
 #ifndef FSAE_OPERATOR_WEB_DIST
 #define FSAE_OPERATOR_WEB_DIST "operator/web/dist"
@@ -47,24 +47,27 @@ const config::Section<OperatorParams>& operator_section() {
                "The watchdog's segment (watchdog.shm_name); \"\" = none"),
           integer("http_threads", &P::http_threads, "", 4, 256, 32,
                   "HTTP worker threads: each SSE client holds one"),
+          text("joystick_listen", &P::joystick_listen, "", {},
+               "HOST:PORT (UDP) for the base station's drive datagrams "
+               "(basestation.operator_address); \"\" = no joystick"),
+          text("joystick_key_file", &P::joystick_key_file, "/etc/fsae/joystick.key", {},
+               "The drive datagrams' 32-byte key (basestation.joystick_key_file), mode 0600"),
+          // Above the base station's 20 Hz, so every datagram goes through; below what a
+          // misbehaving sender could push into control's command ring.
+          real("joystick_max_rate_hz", &P::joystick_max_rate_hz, "Hz", 1, 200, 50,
+               "Most manual_drive commands forwarded per second from the joystick"),
+          // Five datagram periods at 20 Hz: a restarted base station is taken within a second;
+          // while one drives, a second one (or a replayed boot) is refused.
+          real("joystick_session_switch_s", &P::joystick_session_switch_s, "s", 0.05, 60, 1,
+               "Silence of the driving base-station session before another is adopted"),
       }};
   return section;
 }
 
 ListenAddress parse_listen(const std::string& listen) {
-  const std::size_t colon = listen.rfind(':');
-  const auto bad = [&] {
-    return std::runtime_error("operator.listen: '" + listen +
-                              "' is not HOST:PORT with PORT in [0, 65535] (e.g. 127.0.0.1:8080)");
-  };
-  if (colon == std::string::npos || colon == 0 || colon + 1 == listen.size()) throw bad();
-  ListenAddress a;
-  a.host = listen.substr(0, colon);
-  const std::string port = listen.substr(colon + 1);
-  if (port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) throw bad();
-  a.port = std::stoi(port);
-  if (a.port > 65535) throw bad();
-  return a;
+  const basestation::HostPort a =
+      basestation::parse_host_port("operator.listen", listen, 0, "127.0.0.1:8080");
+  return {a.host, a.port};
 }
 
 }  // namespace fsae::op

@@ -24,6 +24,11 @@ struct OperatorParams {
   std::string control_shm_name;
   std::string safety_shm_name;
   int http_threads;
+  // The base station's joystick (operator/README.md "Joystick").
+  std::string joystick_listen;  // "HOST:PORT", "" = off
+  std::string joystick_key_file;
+  double joystick_max_rate_hz;
+  double joystick_session_switch_s;
 };
 
 const config::Section<OperatorParams>& operator_section();

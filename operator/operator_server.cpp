@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "operator/joystick_receiver.hpp"
 #include "rt/clock.hpp"
 
 namespace fsae::op {
@@ -19,7 +20,10 @@ Context::Context(const OperatorParams& p, const control::ControlParams& c, std::
       car(p.control_shm_name, p.safety_shm_name, p.command_timeout_s),
       hub(static_cast<std::size_t>(p.sse_queue_events)),
       sessions(std::llround(p.session_lifetime_s * 1e9)),
-      limiter(p.login_max_failures, std::llround(p.login_window_s * 1e9)) {}
+      limiter(p.login_max_failures, std::llround(p.login_window_s * 1e9)),
+      joystick(p.joystick_listen.empty() ? nullptr : std::make_unique<JoystickReceiver>(p, car)) {}
+
+Context::~Context() = default;
 
 void send_json(httplib::Response& res, int status, const nlohmann::ordered_json& body) {
   res.status = status;
@@ -77,6 +81,7 @@ OperatorServer::OperatorServer(const OperatorParams& p, const control::ControlPa
   install_map_routes(*svr_, *ctx_);
   install_car_routes(*svr_, *ctx_);
   install_run_routes(*svr_, *ctx_);
+  install_joystick_routes(*svr_, *ctx_);
   const ListenAddress at = parse_listen(p.listen);
   if (at.port == 0) {
     port_ = svr_->bind_to_any_port(at.host);

@@ -28,8 +28,11 @@ struct Response;
 
 namespace fsae::op {
 
+class JoystickReceiver;
+
 struct Context {
   Context(const OperatorParams& p, const control::ControlParams& c, std::string password_hash);
+  ~Context();
   OperatorParams params;
   PreviewConfig preview;
   std::string password_hash;
@@ -39,6 +42,8 @@ struct Context {
   std::mutex security_mutex;  // sessions and limiter
   SessionTable sessions;
   LoginLimiter limiter;
+  // operator.joystick_listen's receiver, null when it is "". Last: it forwards through `car`.
+  std::unique_ptr<JoystickReceiver> joystick;
 };
 
 // Helpers the route files share.
@@ -52,6 +57,7 @@ void install_security(httplib::Server& svr, Context& ctx);
 void install_map_routes(httplib::Server& svr, Context& ctx);
 void install_car_routes(httplib::Server& svr, Context& ctx);
 void install_run_routes(httplib::Server& svr, Context& ctx);
+void install_joystick_routes(httplib::Server& svr, Context& ctx);
 
 class OperatorServer {
  public:

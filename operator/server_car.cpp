@@ -74,11 +74,9 @@ void drive_route(Context& ctx, const httplib::Request& req, httplib::Response& r
       return send_error(res, 400, s.error);
     }
   }
-  msg::OperatorCommand c = command(msg::OperatorCommandKind::manual_drive);
-  c.steering = static_cast<float>(steering);
-  c.throttle = static_cast<float>(throttle);
-  c.brake = static_cast<float>(brake);
-  send_answer(res, ctx.car.command_blocking(c));
+  send_answer(res, ctx.car.manual_drive_blocking(static_cast<float>(steering),
+                                                 static_cast<float>(throttle),
+                                                 static_cast<float>(brake)));
 }
 
 // Control saves a recording on its saver thread after it replies: wait for the file, then
