@@ -27,6 +27,8 @@ if(NOT FSAE_SANITIZED)
 endif()
 add_subdirectory(sim)
 add_subdirectory(safety)
+# fsae-basestation's joystick: evdev normalisation and the drive datagram (issue 14, Drive).
+add_subdirectory(basestation)
 if(NOT FSAE_TSAN)
   add_subdirectory(estimation)
   add_subdirectory(control)
