@@ -137,7 +137,13 @@ int run_station(const basestation::BaseParams& p, const gpio::GpioParams& gp,
   Link link(p, key, new_session());
   std::unique_ptr<Joystick> joystick;
   if (!p.joystick_device.empty()) {
-    joystick = std::make_unique<Joystick>(p, safety::load_key_file(p.joystick_key_file));
+    safety::LinkKey joystick_key;
+    try {
+      joystick_key = safety::load_key_file(p.joystick_key_file);
+    } catch (const safety::KeyFileError& e) {
+      throw std::runtime_error(std::string("basestation.joystick_key_file: ") + e.what());
+    }
+    joystick = std::make_unique<Joystick>(p, joystick_key);
   }
   std::unique_ptr<gpio::GpioChip> chip;
   gpio::LineHandle button;

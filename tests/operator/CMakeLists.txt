@@ -21,12 +21,13 @@ target_compile_definitions(operator_process_tests PRIVATE
   FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
 add_dependencies(operator_process_tests fsae-operator fsae-control fsae-sim)
 
-# The operator killed while the whole car drives (tests/mission's CarRig: watchdog, base
+# The operator killed while the whole car drives, and driving it from the base station's
+# joystick (tests/mission's CarRig: watchdog, base
 # station, arming). Not in sanitizer builds, like the mission it borrows its rig from.
 if(NOT FSAE_SANITIZED)
   set(_mission ${PROJECT_SOURCE_DIR}/tests/mission)
   fsae_test(operator_driving_tests
-    SOURCES driving_test.cpp operator_rig.cpp ${_mission}/car_rig.cpp ${_mission}/run_settings.cpp
+    SOURCES driving_test.cpp joystick_test.cpp operator_rig.cpp ${_mission}/car_rig.cpp ${_mission}/run_settings.cpp
       ${_mission}/truth_tail.cpp ${_mission}/brake_watch.cpp ${_mission}/lowlevel_link.cpp
     DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link fsae::fsae_sim_app
       fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt fsae::fsae_safety
@@ -38,6 +39,7 @@ if(NOT FSAE_SANITIZED)
     FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>" FSAE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   add_dependencies(operator_driving_tests fsae-operator fsae-control fsae-sim fsae-watchdog
     fsae-basestation)
+  # joystick_test.cpp: a second fsae-basestation reads a FIFO as its joystick (issue 14, Drive).
 endif()
 
 # fsae-bench-operator: a benchmark that prints figures (operator CPU, state -> SSE latency).

@@ -10,8 +10,7 @@
 #include <atomic>
 #include <thread>
 
-#include "tests/mission/car_rig.hpp"
-#include "tests/operator/operator_rig.hpp"
+#include "tests/operator/whole_car.hpp"
 
 namespace fsae::op::test {
 namespace {
@@ -28,34 +27,6 @@ nlohmann::json straight_map() {
           {"datum", {{"lat_deg", -31.980569}, {"lon_deg", 115.817807}, {"alt_m", 20.0}}},
           {"waypoints", wps}};
 }
-
-// Shared by the cases: the whole car, armed to Driving, and fsae-operator on it, logged in.
-struct WholeCar {
-  WholeCar()
-      : settings(mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml")),
-        car(binaries(), settings) {}
-  static mission::Binaries binaries() {
-    const std::string bin = FSAE_BIN_DIR;
-    return {bin + "/fsae-sim", bin + "/fsae-watchdog", bin + "/fsae-basestation",
-            bin + "/fsae-control", ""};
-  }
-  std::vector<std::string> operator_sets() const {
-    return {"operator.safety_shm_name=" + settings.safety_shm,
-            "operator.run_dir_root=" + mission::control_run_root(settings).string()};
-  }
-  // CarRig's arming sequence; a loaded machine can trip the simulated hardware's read-back
-  // (hardware_mismatch) during it, so it is tried three times, each failure printed.
-  bool arm() {
-    for (int attempt = 1; attempt <= 3; ++attempt) {
-      if (car.to_driving()) return true;
-      std::printf("arming attempt %d failed: %s\n", attempt, car.why().c_str());
-    }
-    return false;
-  }
-  Rig op;
-  mission::RunSettings settings;
-  mission::CarRig car;
-};
 
 TEST(Driving, ALapRecordedThroughTheConsoleIsSavedIntoTheStore) {
   WholeCar w;
