@@ -38,9 +38,10 @@ const config::Section<BaseParams>& base_section() {
                        "[drivers.gpio] input line of a stop button (empty: no button)"),
           config::integer("stop_repeats", &P::stop_repeats, "", 1, 1000, 10,
                           "`fsae-basestation stop`: STOP datagrams sent, one per period"),
-          config::text("joystick_device", &P::joystick_device, "", {},
-                       "evdev device of the driving joystick, e.g. /dev/input/by-id/*-event-joystick"
-                       " (empty: none)"),
+          config::text(
+              "joystick_device", &P::joystick_device, "", {},
+              "evdev device of the driving joystick, e.g. /dev/input/by-id/*-event-joystick"
+              " (empty: none)"),
           // The car PC, where fsae-operator listens (operator.joystick_listen).
           config::text("operator_address", &P::operator_address, "192.168.2.1:47210", {},
                        "HOST:PORT of fsae-operator's joystick port"),
@@ -58,7 +59,8 @@ const config::Section<BaseParams>& base_section() {
           config::integer("joystick_steer_axis", &P::joystick_steer_axis, "", 0, ABS_MAX, ABS_X,
                           "ABS_* code of the steering axis"),
           config::integer("joystick_steer_min", &P::joystick_steer_min, "raw", -2147483647,
-                          2147483647, -32768, "Steering raw minimum when EVIOCGABS is not answered"),
+                          2147483647, -32768,
+                          "Steering raw minimum when EVIOCGABS is not answered"),
           config::integer("joystick_steer_max", &P::joystick_steer_max, "raw", -2147483647,
                           2147483647, 32767, "Steering raw maximum when EVIOCGABS is not answered"),
           config::flag("joystick_steer_invert", &P::joystick_steer_invert, false,
@@ -82,8 +84,8 @@ const config::Section<BaseParams>& base_section() {
           // A worn stick rests a few percent off centre; 5 % keeps that from steering.
           config::real("joystick_deadband", &P::joystick_deadband, "", 0.0, 0.5, 0.05,
                        "Share of each axis' travel read as rest"),
-          config::integer("joystick_deadman_button", &P::joystick_deadman_button, "", 0, KEY_MAX,
-                          0, "EV_KEY code that must be held to drive (0: none); else brake"),
+          config::integer("joystick_deadman_button", &P::joystick_deadman_button, "", 0, KEY_MAX, 0,
+                          "EV_KEY code that must be held to drive (0: none); else brake"),
       }};
   return section;
 }

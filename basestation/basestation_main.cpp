@@ -90,9 +90,8 @@ struct Joystick {
         socket(p.bind_address, 0),
         sender(key, new_session()),
         period_ns(static_cast<std::int64_t>(1e9 / p.joystick_rate_hz + 0.5)) {
-    const auto at =
-        basestation::parse_host_port("basestation.operator_address", p.operator_address, 1,
-                                     "192.168.2.1:47210");
+    const auto at = basestation::parse_host_port("basestation.operator_address", p.operator_address,
+                                                 1, "192.168.2.1:47210");
     to.addr = safety::make_address(at.host, at.port);
     to.valid = true;
   }

@@ -127,7 +127,8 @@ ManualDrive manual_drive_of(const DriveDatagram& d) noexcept {
 }
 
 void DriveSender::make(std::int64_t now_ns, float steering, float throttle, float brake,
-                       bool deadman_held, std::span<std::uint8_t, kDriveDatagramBytes> out) noexcept {
+                       bool deadman_held,
+                       std::span<std::uint8_t, kDriveDatagramBytes> out) noexcept {
   DriveDatagram d;
   d.session_id = session_;
   d.sequence = ++sequence_;

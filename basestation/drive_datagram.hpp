@@ -48,15 +48,15 @@ void encode_drive(const DriveDatagram& d, const safety::LinkKey& key,
                   std::span<std::uint8_t, kDriveDatagramBytes> out) noexcept;
 
 enum class DriveResult : std::uint8_t {
-  fresh = 0,         // accepted: the newest of the adopted session
-  truncated = 1,     // shorter than kDriveDatagramBytes
-  oversized = 2,     // longer
-  bad_mac = 3,       // not made with our key (or corrupted)
-  malformed = 4,     // authentic, but wrong magic, version, flags, reserved bytes or session 0
-  out_of_range = 5,  // authentic, but a value is NaN or outside its range
-  old_sequence = 6,  // not newer than the newest of its session: replayed or reordered
-  wrong_session = 7,   // another session while the adopted one is still talking
-  retired_session = 8, // a session this receiver adopted and replaced: a replay
+  fresh = 0,            // accepted: the newest of the adopted session
+  truncated = 1,        // shorter than kDriveDatagramBytes
+  oversized = 2,        // longer
+  bad_mac = 3,          // not made with our key (or corrupted)
+  malformed = 4,        // authentic, but wrong magic, version, flags, reserved bytes or session 0
+  out_of_range = 5,     // authentic, but a value is NaN or outside its range
+  old_sequence = 6,     // not newer than the newest of its session: replayed or reordered
+  wrong_session = 7,    // another session while the adopted one is still talking
+  retired_session = 8,  // a session this receiver adopted and replaced: a replay
 };
 inline constexpr std::size_t kDriveResultCount = 9;
 [[nodiscard]] const char* to_string(DriveResult r) noexcept;

@@ -23,9 +23,7 @@ class JoystickDevice {
   void poll(std::int64_t now_ns) noexcept;
 
   [[nodiscard]] bool is_open() const noexcept { return fd_ >= 0; }
-  [[nodiscard]] StickOutput output() const noexcept {
-    return basestation::output(state_, config_);
-  }
+  [[nodiscard]] StickOutput output() const noexcept { return basestation::output(state_, config_); }
   // "joystick ok", "joystick lost (read: No such device), retrying": for the status line.
   [[nodiscard]] std::string status() const;
   [[nodiscard]] std::uint64_t opens() const noexcept { return opens_; }

@@ -43,8 +43,8 @@ JoystickState resting_state(const JoystickConfig& c) noexcept {
   JoystickState s;
   const auto rest = [](const AxisConfig& a) { return a.invert ? a.max_raw : a.min_raw; };
   // Integer midpoint without overflow for ranges like -32768..32767.
-  s.steering_raw = static_cast<int>((static_cast<long long>(c.steering.min_raw) +
-                                     c.steering.max_raw) / 2);
+  s.steering_raw =
+      static_cast<int>((static_cast<long long>(c.steering.min_raw) + c.steering.max_raw) / 2);
   s.throttle_raw = rest(c.throttle);
   s.brake_raw = rest(c.brake);
   return s;

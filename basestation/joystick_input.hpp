@@ -11,17 +11,17 @@
 namespace fsae::basestation {
 
 struct AxisConfig {
-  int code = 0;         // ABS_* axis code (linux/input-event-codes.h)
-  int min_raw = 0;      // its range, from EVIOCGABS or the configuration
+  int code = 0;     // ABS_* axis code (linux/input-event-codes.h)
+  int min_raw = 0;  // its range, from EVIOCGABS or the configuration
   int max_raw = 0;
   bool invert = false;  // e.g. a pedal that rests at max_raw
   double deadband = 0;  // fraction of the output range read as 0 (steering: around centre)
 };
 
 struct JoystickConfig {
-  AxisConfig steering;  // centred: -1 .. 1
-  AxisConfig throttle;  // 0 .. 1
-  AxisConfig brake;     // 0 .. 1
+  AxisConfig steering;     // centred: -1 .. 1
+  AxisConfig throttle;     // 0 .. 1
+  AxisConfig brake;        // 0 .. 1
   int deadman_button = 0;  // EV_KEY code that must be held; 0 = none (always held)
 };
 

@@ -25,6 +25,7 @@ std::unique_ptr<safety::UdpSocket> bind_listen(const std::string& listen) {
 }
 
 safety::LinkKey load_key(const std::string& path) {
+  if (!safety::crypto_init()) throw std::runtime_error("libsodium failed to initialise");
   try {
     return safety::load_key_file(path);
   } catch (const safety::KeyFileError& e) {

@@ -74,9 +74,9 @@ void drive_route(Context& ctx, const httplib::Request& req, httplib::Response& r
       return send_error(res, 400, s.error);
     }
   }
-  send_answer(res, ctx.car.manual_drive_blocking(static_cast<float>(steering),
-                                                 static_cast<float>(throttle),
-                                                 static_cast<float>(brake)));
+  send_answer(
+      res, ctx.car.manual_drive_blocking(static_cast<float>(steering), static_cast<float>(throttle),
+                                         static_cast<float>(brake)));
 }
 
 // Control saves a recording on its saver thread after it replies: wait for the file, then

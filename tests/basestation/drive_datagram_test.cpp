@@ -2,6 +2,8 @@
 // name: truncated, oversized, bad MAC (wrong key, a flipped bit), malformed, out-of-range
 // values (NaN, steering 1.5), replayed or reordered sequences, another session while one
 // drives, a replaced session's replay; and the dead-man rule of what is forwarded.
+#include "basestation/drive_datagram.hpp"
+
 #include <gtest/gtest.h>
 #include <sodium.h>
 
@@ -9,14 +11,14 @@
 #include <limits>
 #include <vector>
 
-#include "basestation/drive_datagram.hpp"
-
 namespace fsae::basestation {
 namespace {
 
 constexpr std::int64_t kSwitchNs = 1'000'000'000;
 
+// Each test runs as its own process (gtest_discover_tests): each initialises libsodium.
 safety::LinkKey key(std::uint8_t fill) {
+  EXPECT_GE(sodium_init(), 0);
   safety::LinkKey k;
   k.bytes.fill(fill);
   return k;
@@ -46,7 +48,6 @@ void resign(DriveBytes& b, const safety::LinkKey& k) {
 }
 
 TEST(DriveDatagram, ARoundTripKeepsEveryField) {
-  ASSERT_GE(sodium_init(), 0);
   DriveDatagram out;
   ASSERT_EQ(decode_drive(encoded(sample(), key(1)), key(1), out), DriveResult::fresh);
   const DriveDatagram in = sample();
@@ -68,8 +69,7 @@ TEST(DriveDatagram, WrongLengthsAreRefusedByTheirLengthAlone) {
   DriveDatagram out;
   out.sequence = 7;
   EXPECT_EQ(decode_drive(std::span(b.data(), 0), key(1), out), DriveResult::truncated);
-  EXPECT_EQ(decode_drive(std::span(b.data(), b.size() - 1), key(1), out),
-            DriveResult::truncated);
+  EXPECT_EQ(decode_drive(std::span(b.data(), b.size() - 1), key(1), out), DriveResult::truncated);
   std::vector<std::uint8_t> longer(b.begin(), b.end());
   longer.push_back(0);
   EXPECT_EQ(decode_drive(longer, key(1), out), DriveResult::oversized);
@@ -110,12 +110,12 @@ TEST(DriveDatagram, ValuesOutsideTheirRangesOrNaNAreRefused) {
     bool ok;
   };
   // Each range's ends are accepted, just beyond them refused.
-  for (const Case c : {Case{1.0F, 0, 0, true}, Case{-1.0F, 1.0F, 1.0F, true},
-                       Case{1.5F, 0, 0, false}, Case{std::nextafter(1.0F, 2.0F), 0, 0, false},
-                       Case{std::nextafter(-1.0F, -2.0F), 0, 0, false}, Case{nan, 0, 0, false},
-                       Case{0, -0.001F, 0, false}, Case{0, 1.001F, 0, false},
-                       Case{0, nan, 0, false}, Case{0, 0, inf, false}, Case{0, 0, -0.5F, false},
-                       Case{0, 0, nan, false}}) {
+  for (const Case c :
+       {Case{1.0F, 0, 0, true}, Case{-1.0F, 1.0F, 1.0F, true}, Case{1.5F, 0, 0, false},
+        Case{std::nextafter(1.0F, 2.0F), 0, 0, false},
+        Case{std::nextafter(-1.0F, -2.0F), 0, 0, false}, Case{nan, 0, 0, false},
+        Case{0, -0.001F, 0, false}, Case{0, 1.001F, 0, false}, Case{0, nan, 0, false},
+        Case{0, 0, inf, false}, Case{0, 0, -0.5F, false}, Case{0, 0, nan, false}}) {
     DriveDatagram d = sample();
     d.steering = c.steering;
     d.throttle = c.throttle;

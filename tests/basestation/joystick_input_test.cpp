@@ -1,19 +1,23 @@
 // The joystick's pure half: normalisation (deadband, inversion, clamp) at and around every
 // boundary, events applied to the state, the dead-man rule, and records cut from a byte stream
 // at any split. The limits are written again here, independently of the code.
+#include "basestation/joystick_input.hpp"
+
 #include <gtest/gtest.h>
 #include <linux/input.h>
 
 #include <cstring>
 #include <vector>
 
-#include "basestation/joystick_input.hpp"
-
 namespace fsae::basestation {
 namespace {
 
-AxisConfig stick() { return {ABS_X, -100, 100, false, 0.1}; }
-AxisConfig pedal() { return {ABS_RZ, 0, 1000, false, 0.1}; }
+AxisConfig stick() {
+  return {ABS_X, -100, 100, false, 0.1};
+}
+AxisConfig pedal() {
+  return {ABS_RZ, 0, 1000, false, 0.1};
+}
 
 TEST(JoystickNormalise, ACentredAxisSpansMinusOneToOneWithItsDeadbandRescaled) {
   const AxisConfig a = stick();

@@ -12,14 +12,15 @@ endif()
 
 fsae_test(operator_process_tests
   SOURCES operator_rig.cpp security_test.cpp maps_api_test.cpp car_api_test.cpp
-    control_client_test.cpp
+    control_client_test.cpp joystick_api_test.cpp
   DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link
   LABELS integration
   TIMEOUT 300)
 target_compile_definitions(operator_process_tests PRIVATE
   FSAE_OPERATOR_BINARY="$<TARGET_FILE:fsae-operator>" FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>"
-  FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
-add_dependencies(operator_process_tests fsae-operator fsae-control fsae-sim)
+  FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>" FSAE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+# joystick_api_test.cpp runs fsae-basestation with a FIFO as its joystick.
+add_dependencies(operator_process_tests fsae-operator fsae-control fsae-sim fsae-basestation)
 
 # The operator killed while the whole car drives, and driving it from the base station's
 # joystick (tests/mission's CarRig: watchdog, base

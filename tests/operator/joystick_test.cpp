@@ -10,100 +10,18 @@
 // refused by control; in manual mode without the dead-man it brakes; with it the car follows
 // the stick; the stick's writer gone, datagrams stop, control's manual staleness brakes the
 // car to rest, and the base station keeps heartbeating.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <linux/input.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <thread>
 
+#include "tests/operator/joystick_rig.hpp"
 #include "tests/operator/whole_car.hpp"
 
 namespace fsae::op::test {
 namespace {
 
 using namespace std::chrono_literals;
-using safety::test::wait_until;
-
-// The base station's fallback ranges (a FIFO answers no EVIOCGABS): steering -32768..32767,
-// pedals 0..1023, deadband 0.05, dead-man BTN_TR.
-constexpr int kDeadman = BTN_TR;
-
-class Stick {
- public:
-  // O_RDWR: the FIFO always has a writer while this is open (the base station reads no end of
-  // file), and opening does not wait for the reader.
-  explicit Stick(const fs::path& path) : path_(path) {
-    if (::mkfifo(path.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + path.string());
-    fd_ = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
-  }
-  ~Stick() { unplug(); }
-  void event(std::uint16_t type, std::uint16_t code, std::int32_t value) const {
-    input_event e{};
-    e.type = type;
-    e.code = code;
-    e.value = value;
-    ASSERT_EQ(::write(fd_, &e, sizeof e), static_cast<ssize_t>(sizeof e));
-  }
-  void set(std::int32_t steer_raw, std::int32_t throttle_raw, std::int32_t brake_raw) const {
-    event(EV_ABS, ABS_X, steer_raw);
-    event(EV_ABS, ABS_RZ, throttle_raw);
-    event(EV_ABS, ABS_Z, brake_raw);
-    event(EV_SYN, SYN_REPORT, 0);
-  }
-  void unplug() {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-  }
-  [[nodiscard]] bool open() const { return fd_ >= 0; }
-
- private:
-  fs::path path_;
-  int fd_ = -1;
-};
-
-struct Station {
-  safety::test::Child child;
-  ~Station() { child.kill_and_reap(); }
-};
-
-std::string keygen(const fs::path& path) {
-  const std::string cmd =
-      std::string(FSAE_BIN_DIR) + "/fsae-basestation keygen " + path.string() + " >/dev/null";
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("keygen " + path.string());
-  return path.string();
-}
-
-std::vector<std::string> station_command(const fs::path& fifo, int sink_port, int joystick_port,
-                                         const std::string& heartbeat_key,
-                                         const std::string& joystick_key) {
-  std::vector<std::string> args = {std::string(FSAE_BIN_DIR) + "/fsae-basestation"};
-  for (const std::string& s : std::vector<std::string>{
-           "basestation.car_address=127.0.0.1", "basestation.car_port=" + std::to_string(sink_port),
-        "basestation.bind_address=127.0.0.1", "basestation.key_file=" + heartbeat_key,
-        "basestation.joystick_device=" + fifo.string(),
-        "basestation.operator_address=127.0.0.1:" + std::to_string(joystick_port),
-        "basestation.joystick_key_file=" + joystick_key,
-        "basestation.joystick_reopen_s=0.2",
-        "basestation.joystick_deadman_button=" + std::to_string(kDeadman)}) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  return args;
-}
-
-// Polls at 20 Hz: these predicates ask over HTTP or shared memory.
-template <class Pred>
-bool eventually(Pred pred, std::chrono::milliseconds limit) {
-  return wait_until(
-      [&] {
-        if (pred()) return true;
-        std::this_thread::sleep_for(50ms);
-        return false;
-      },
-      limit * kSlow);
-}
 
 std::uint64_t datagrams_waiting(safety::UdpSocket& s) {
   std::array<std::uint8_t, 256> b{};
@@ -141,14 +59,14 @@ TEST(Joystick, AWrongKeyIsRefusedTheRightOneDrivesInManualModeAndALostStickBrake
   {
     Stick stick(op.dir() / "wrong-stick");
     Station bad;
-    bad.child = safety::test::spawn(station_command(op.dir() / "wrong-stick",
-                                                    heartbeat_sink.port(), joystick_port,
-                                                    heartbeat_key, wrong_key),
+    bad.child = safety::test::spawn(station_command(op.dir() / "wrong-stick", heartbeat_sink.port(),
+                                                    joystick_port, heartbeat_key, wrong_key),
                                     (op.dir() / "wrong-station.log").string());
     stick.event(EV_KEY, kDeadman, 1);
     stick.set(0, 1023, 0);
     EXPECT_TRUE(eventually([&] { return joystick()["refused"]["bad_mac"] >= 10; }, 10s))
-        << joystick().dump() << "\n" << op.log("wrong-station.log");
+        << joystick().dump() << "\n"
+        << op.log("wrong-station.log");
     const nlohmann::json j = joystick();
     EXPECT_EQ(j["fresh"], 0) << j.dump();
     EXPECT_EQ(j["forwarded"], 0) << j.dump();
@@ -158,14 +76,15 @@ TEST(Joystick, AWrongKeyIsRefusedTheRightOneDrivesInManualModeAndALostStickBrake
 
   Stick stick(op.dir() / "stick");
   Station good;
-  good.child = safety::test::spawn(station_command(op.dir() / "stick", heartbeat_sink.port(),
-                                                   joystick_port, heartbeat_key, key),
-                                   (op.dir() / "station.log").string());
+  good.child = safety::test::spawn(
+      station_command(op.dir() / "stick", heartbeat_sink.port(), joystick_port, heartbeat_key, key),
+      (op.dir() / "station.log").string());
   // Not in manual mode yet: control refuses each forwarded command, counted by its reason.
   stick.set(24000, 600, 0);
   EXPECT_TRUE(eventually(
       [&] { return joystick()["control_refused"].value("not_in_this_mode", 0) >= 5; }, 10s))
-      << joystick().dump() << "\n" << op.log("station.log");
+      << joystick().dump() << "\n"
+      << op.log("station.log");
   EXPECT_EQ(joystick()["forwarded"], 0);
   EXPECT_EQ(op.car_state()["throttle"], 0.0) << op.car_state();
 
@@ -186,7 +105,8 @@ TEST(Joystick, AWrongKeyIsRefusedTheRightOneDrivesInManualModeAndALostStickBrake
         return s["steering"].get<double>() > 0.5 && s["throttle"].get<double>() > 0.2;
       },
       10s))
-      << op.car_state() << "\n" << joystick().dump();
+      << op.car_state() << "\n"
+      << joystick().dump();
   EXPECT_TRUE(eventually([&] { return car.sim_status().speed_mps > 0.5; }, 15s))
       << "the car set off: " << car.sim_status().speed_mps;
   // Steering left, throttle released, a little brake: the car's command follows.
