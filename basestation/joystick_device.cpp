@@ -49,10 +49,15 @@ void JoystickDevice::try_open(std::int64_t now_ns) noexcept {
   ++opens_;
   last_error_.clear();
   read_ranges();
-  // Start from rest, then take the device's current axis values where it tells them: a stick
-  // held over when it comes back is read as held, not as a jump on its next move.
   state_ = resting_state(config_);
   parser_.reset();
+  resync();
+}
+
+// The device's current axis values and dead-man, where it tells them (a FIFO does not): at
+// open, so a stick held over when it comes back is read as held; after SYN_DROPPED, so a
+// release the kernel dropped is not missed. Unknown, the dead-man reads released (brake).
+void JoystickDevice::resync() noexcept {
   for (const auto& [axis, raw] : {std::pair{&config_.steering, &state_.steering_raw},
                                   std::pair{&config_.throttle, &state_.throttle_raw},
                                   std::pair{&config_.brake, &state_.brake_raw}}) {
@@ -61,6 +66,11 @@ void JoystickDevice::try_open(std::int64_t now_ns) noexcept {
       *raw = info.value;
     }
   }
+  std::array<std::uint8_t, KEY_MAX / 8 + 1> keys{};
+  const auto button = static_cast<std::size_t>(config_.deadman_button);
+  state_.deadman_down = config_.deadman_button != 0 &&
+                        ::ioctl(fd_, EVIOCGKEY(keys.size()), keys.data()) >= 0 &&
+                        (keys[button / 8] & (1U << (button % 8))) != 0;
 }
 
 void JoystickDevice::lose(const char* what, int err, std::int64_t now_ns) noexcept {
@@ -80,8 +90,10 @@ void JoystickDevice::poll(std::int64_t now_ns) noexcept {
   for (int reads = 0; reads < 16; ++reads) {
     const ssize_t n = ::read(fd_, buf.data(), buf.size());
     if (n > 0) {
+      const std::uint64_t dropped = state_.syn_dropped;
       parser_.feed(std::span(buf.data(), static_cast<std::size_t>(n)),
                    [&](const InputEvent& e) { (void)apply(state_, e, config_); });
+      if (state_.syn_dropped != dropped) resync();
       continue;
     }
     if (n == 0) return lose("end of file", 0, now_ns);

@@ -35,6 +35,7 @@ class JoystickDevice {
   void try_open(std::int64_t now_ns) noexcept;
   void lose(const char* what, int err, std::int64_t now_ns) noexcept;
   void read_ranges() noexcept;
+  void resync() noexcept;
 
   std::string path_;
   JoystickConfig configured_, config_;
