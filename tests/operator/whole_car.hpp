@@ -13,8 +13,20 @@ namespace fsae::op::test {
 
 struct WholeCar {
   WholeCar()
-      : settings(mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml")),
+      : settings(relaxed(
+            mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml"))),
         car(binaries(), settings) {}
+  // The timeouts the mission's functional run relaxes (tests/mission/mission_main.cpp): these
+  // tests judge the operator and what the car does, and a loaded machine (a sanitizer build
+  // beside them) stalls a loop past the 0.1 s simulated hardware watchdog or read-back
+  // debounce: hardware_mismatch, seen mid-test with the load average at 10 (2026-12-20).
+  // The timeouts themselves are judged by tests/safety and scripts/fault-inject.
+  static mission::RunSettings relaxed(mission::RunSettings s) {
+    s.watchdog_sets.push_back("safety.control_timeout_s=0.1");
+    s.sim_sets.push_back("sim.safety.watchdog_timeout_s=0.3");
+    s.watchdog_sets.push_back("safety.readback_debounce_s=0.3");
+    return s;
+  }
   static mission::Binaries binaries() {
     const std::string bin = FSAE_BIN_DIR;
     return {bin + "/fsae-sim", bin + "/fsae-watchdog", bin + "/fsae-basestation",
