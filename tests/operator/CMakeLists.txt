@@ -23,8 +23,8 @@ target_compile_definitions(operator_process_tests PRIVATE
 add_dependencies(operator_process_tests fsae-operator fsae-control fsae-sim fsae-basestation)
 
 # The operator killed while the whole car drives, and driving it from the base station's
-# joystick (tests/mission's CarRig: watchdog, base
-# station, arming). Not in sanitizer builds, like the mission it borrows its rig from.
+# joystick (tests/mission's CarRig: watchdog, base station, arming). Not in sanitizer builds,
+# like the mission it borrows its rig from.
 if(NOT FSAE_SANITIZED)
   set(_mission ${PROJECT_SOURCE_DIR}/tests/mission)
   fsae_test(operator_driving_tests
@@ -40,7 +40,6 @@ if(NOT FSAE_SANITIZED)
     FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>" FSAE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   add_dependencies(operator_driving_tests fsae-operator fsae-control fsae-sim fsae-watchdog
     fsae-basestation)
-  # joystick_test.cpp: a second fsae-basestation reads a FIFO as its joystick (issue 14, Drive).
 endif()
 
 # fsae-bench-operator: a benchmark that prints figures (operator CPU, state -> SSE latency).
