@@ -12,21 +12,23 @@ endif()
 
 fsae_test(operator_process_tests
   SOURCES operator_rig.cpp security_test.cpp maps_api_test.cpp car_api_test.cpp
-    control_client_test.cpp
+    control_client_test.cpp joystick_api_test.cpp
   DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link
   LABELS integration
   TIMEOUT 300)
 target_compile_definitions(operator_process_tests PRIVATE
   FSAE_OPERATOR_BINARY="$<TARGET_FILE:fsae-operator>" FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>"
-  FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
-add_dependencies(operator_process_tests fsae-operator fsae-control fsae-sim)
+  FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>" FSAE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+# joystick_api_test.cpp runs fsae-basestation with a FIFO as its joystick.
+add_dependencies(operator_process_tests fsae-operator fsae-control fsae-sim fsae-basestation)
 
-# The operator killed while the whole car drives (tests/mission's CarRig: watchdog, base
-# station, arming). Not in sanitizer builds, like the mission it borrows its rig from.
+# The operator killed while the whole car drives, and driving it from the base station's
+# joystick (tests/mission's CarRig: watchdog, base station, arming). Not in sanitizer builds,
+# like the mission it borrows its rig from.
 if(NOT FSAE_SANITIZED)
   set(_mission ${PROJECT_SOURCE_DIR}/tests/mission)
   fsae_test(operator_driving_tests
-    SOURCES driving_test.cpp operator_rig.cpp ${_mission}/car_rig.cpp ${_mission}/run_settings.cpp
+    SOURCES driving_test.cpp joystick_test.cpp operator_rig.cpp ${_mission}/car_rig.cpp ${_mission}/run_settings.cpp
       ${_mission}/truth_tail.cpp ${_mission}/brake_watch.cpp ${_mission}/lowlevel_link.cpp
     DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link fsae::fsae_sim_app
       fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt fsae::fsae_safety
