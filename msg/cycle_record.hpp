@@ -38,9 +38,10 @@ enum class RunStream : std::uint8_t {
 };
 inline constexpr std::size_t kRunStreamCount = 7;
 
-// 352 bytes: at the default 100 Hz, 35.2 kB/s or 2.1 MB per minute of cycles.bin.
+// 368 bytes: at the default 100 Hz, 36.8 kB/s or 2.2 MB per minute of cycles.bin.
+// Version 2 added cross_track_m and heading_error_rad (the Runs page plots them; issue 14).
 struct CycleRecord {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
   std::uint32_t version;
   std::uint32_t reserved;
   std::uint64_t cycle;
@@ -60,9 +61,12 @@ struct CycleRecord {
   WatchdogStatus safety_status;
   ActuatorCommand command;  // issued_ns is stamped after the step: not compared
   double east_m, north_m, heading_rad, speed_mps;  // the estimate the step published
+  // car::CycleOutputs' route terms: NaN while the car follows no route (idle, record, holding).
+  double cross_track_m;      // the car from its route's curve, + left
+  double heading_error_rad;  // bearing to follow minus heading, + = the route lies to the right
 };
 static_assert(std::is_trivially_copyable_v<CycleRecord>);
-static_assert(sizeof(CycleRecord) == 352, "run file layout: bump kVersion on change");
+static_assert(sizeof(CycleRecord) == 368, "run file layout: bump kVersion on change");
 
 enum class RunEventKind : std::uint32_t {
   command = 1,    // an operator command the cycle consumed (in `command`)

@@ -232,6 +232,8 @@ struct ControlJob::Impl {
     c.north_m = out.state.north_m;
     c.heading_rad = out.state.heading_rad;
     c.speed_mps = out.state.speed_mps;
+    c.cross_track_m = out.cross_track_m;
+    c.heading_error_rad = out.heading_error_rad;
     (void)rr.cycles.try_push(c);
     msg::RunEvent e{};
     e.cycle = c.cycle;

@@ -11,6 +11,7 @@
 #include "car/adapt/safety_gate.hpp"
 #include "car/adapt/sensor_inputs.hpp"
 #include "car/cycle/cycle_state.hpp"
+#include "estimation/angles.hpp"
 
 namespace fsae::car {
 namespace {
@@ -356,9 +357,13 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
   // The car's own offset from the route's curve (control's cross-track is its controller's
   // term, measured at the front axle or from a spline that starts at the car).
   m.route_offset_m = 0;
+  out.cross_track_m = std::numeric_limits<double>::quiet_NaN();
+  out.heading_error_rad = std::numeric_limits<double>::quiet_NaN();
   if (co.mode == control::ControlMode::following || co.mode == control::ControlMode::stopping) {
     m.route_offset_m =
         route_offset_m(m.active_map().map, m.control_state.progress, ci.estimate.position);
+    out.cross_track_m = m.route_offset_m;
+    out.heading_error_rad = estimation::angle_diff(co.bearing_rad, ci.estimate.heading_rad);
   }
   if (m.mode == msg::CarMode::autonomous && co.mode == control::ControlMode::following &&
       std::fabs(m.route_offset_m) > m.cfg.limits.max_cross_track_m) {

@@ -89,6 +89,11 @@ struct CycleOutputs {
   OfferSeen offer_seen = OfferSeen::none;
   std::uint32_t offer_generation = 0;
   bool recording_held_seen = false;
+  // The route this cycle followed, for the run's log and plots (msg::CycleRecord): the car's
+  // offset from the route's curve (+ left; the one the cross-track limit judges) and the
+  // controller's bearing minus the car's heading (+ = steer right). NaN when it follows none.
+  double cross_track_m = 0;
+  double heading_error_rad = 0;
 };
 
 class ControlCycle {

@@ -96,32 +96,19 @@ void compare(const msg::CycleRecord& want, const CycleOutputs& got, ReplayResult
   if (want.emergency_code != got.emergency_code) {
     return differ("emergency_code", text(want.emergency_code), text(got.emergency_code));
   }
-  const double* w[] = {&want.east_m, &want.north_m, &want.heading_rad, &want.speed_mps};
-  const double* g[] = {&got.state.east_m, &got.state.north_m, &got.state.heading_rad,
-                       &got.state.speed_mps};
-  const char* names[] = {"east_m", "north_m", "heading_rad", "speed_mps"};
-  for (int k = 0; k < 4; ++k) {
+  const double* w[] = {&want.east_m,    &want.north_m,       &want.heading_rad,
+                       &want.speed_mps, &want.cross_track_m, &want.heading_error_rad};
+  const double* g[] = {&got.state.east_m,    &got.state.north_m,  &got.state.heading_rad,
+                       &got.state.speed_mps, &got.cross_track_m, &got.heading_error_rad};
+  const char* names[] = {"east_m",    "north_m",       "heading_rad",
+                         "speed_mps", "cross_track_m", "heading_error_rad"};
+  for (int k = 0; k < 6; ++k) {
     if (!same_bits(*w[k], *g[k])) return differ(names[k], text(*w[k]), text(*g[k]));
   }
   if (want.offer_seen != static_cast<std::uint8_t>(got.offer_seen)) {
     return differ("offer_seen", text(want.offer_seen),
                   text(static_cast<std::uint8_t>(got.offer_seen)));
   }
-}
-
-JobSettings load_settings(const fs::path& dir) {
-  const fs::path file = dir / "config.toml";
-  if (!fs::exists(file)) {
-    throw std::runtime_error(dir.string() + ": no config.toml (not an fsae-control run directory)");
-  }
-  config::Loader loader;
-  rt::LoopParams loop{};
-  LoopOnlyParams loop_only{};
-  JobSettings job{};
-  bind_control_sections(loader, loop, loop_only, job, true);
-  loader.load_file(file);
-  job.loop = loop;
-  return job;
 }
 
 void fill_drops(const EventLog& log, ReplayStreams& s) {
@@ -168,9 +155,24 @@ std::uint64_t summary_capture_drops(const fs::path& dir, bool& present) {
 
 }  // namespace
 
+JobSettings load_run_settings(const fs::path& dir) {
+  const fs::path file = dir / "config.toml";
+  if (!fs::exists(file)) {
+    throw std::runtime_error(dir.string() + ": no config.toml (not an fsae-control run directory)");
+  }
+  config::Loader loader;
+  rt::LoopParams loop{};
+  LoopOnlyParams loop_only{};
+  JobSettings job{};
+  bind_control_sections(loader, loop, loop_only, job, true);
+  loader.load_file(file);
+  job.loop = loop;
+  return job;
+}
+
 ReplayResult replay_run(const fs::path& dir) {
   ReplayResult r;
-  const JobSettings job = load_settings(dir);
+  const JobSettings job = load_run_settings(dir);
   const CycleLog cycles = read_cycle_log(dir / "cycles.bin");
   const EventLog events = read_event_log(dir / "events.bin");
   r.partial_bytes = cycles.partial_bytes + events.partial_bytes;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "car/app/control_job.hpp"
+
 namespace fsae::car {
 
 struct ReplayResult {
@@ -26,6 +28,10 @@ struct ReplayResult {
 // Throws std::runtime_error naming what is missing or foreign (a directory that is not a run,
 // a log of another layout, a capture of another device or version).
 ReplayResult replay_run(const std::filesystem::path& run_dir);
+
+// The run's config.toml as fsae-control wrote it, read with every section the job binds (the
+// console's lidar viewer places scans with it too). Throws naming the file.
+JobSettings load_run_settings(const std::filesystem::path& run_dir);
 
 nlohmann::ordered_json to_json(const ReplayResult& r);
 // One line for people: "replay: 1234/1234 cycles identical in 0.41 s (30.2x real time)", or the

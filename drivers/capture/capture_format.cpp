@@ -1,7 +1,10 @@
 #include "drivers/capture/capture_format.hpp"
 
+#include <sys/types.h>
+
 #include <array>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -160,6 +163,14 @@ bool CaptureReader::next(std::int64_t& rx_time_ns, std::span<const std::uint8_t>
   summary_.bytes += length;
   offset_ += 12 + length;
   return true;
+}
+
+void CaptureReader::seek_blocking(std::uint64_t offset) {
+  if (offset > static_cast<std::uint64_t>(std::numeric_limits<off_t>::max()) ||
+      ::fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0) {
+    throw std::runtime_error(name_ + ": cannot seek to offset " + std::to_string(offset));
+  }
+  offset_ = offset;
 }
 
 CaptureSummary read_capture(const std::filesystem::path& path, const CaptureRecordSink& sink) {

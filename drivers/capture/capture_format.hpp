@@ -94,6 +94,12 @@ class CaptureReader {
   // whose length is impossible, naming the file and offset.
   bool next(std::int64_t& rx_time_ns, std::span<const std::uint8_t>& bytes);
   [[nodiscard]] const CaptureSummary& summary() const noexcept { return summary_; }
+  // The file offset of the next record (the header's end before the first), so a viewer can
+  // index records once and come back to one (the console's lidar scrubber, operator/).
+  [[nodiscard]] std::uint64_t offset() const noexcept { return offset_; }
+  // Continues at `offset`, a record's start as offset() gave it; throws naming the file when
+  // the seek fails. A wrong offset reads as a corrupt record (next() names it).
+  void seek_blocking(std::uint64_t offset);
 
  private:
   std::FILE* file_ = nullptr;

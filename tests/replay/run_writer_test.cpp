@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -149,6 +150,32 @@ TEST_F(RunWriterTest, LogReadersNameAForeignVersionAndLeaveOutAPartRecord) {
     EXPECT_NE(std::string(x.what()).find("reads version 1"), std::string::npos) << x.what();
   }
   EXPECT_THROW((void)read_cycle_log(events), std::runtime_error) << "wrong magic";
+}
+
+// cycles.bin of version 1 (352-byte records, before the route terms) is refused, the file
+// and both layouts named, never misread as version 2 (written here as the old writer did).
+TEST_F(RunWriterTest, AVersionOneCycleLogIsRefusedNamingTheFileAndBothVersions) {
+  fs::create_directories(root_);
+  const fs::path file = root_ / "v1-cycles.bin";
+  {
+    std::ofstream f(file, std::ios::binary);
+    msg::RunFileHeader h{};
+    std::memcpy(h.magic, msg::kCyclesMagic, sizeof h.magic);
+    h.version = 1;
+    h.record_bytes = 352;
+    f.write(reinterpret_cast<const char*>(&h), sizeof h);
+    const std::string records(3 * 352, '\0');
+    f.write(records.data(), static_cast<std::streamsize>(records.size()));
+  }
+  try {
+    (void)read_cycle_log(file);
+    FAIL() << "a version-1 cycle log was read";
+  } catch (const std::runtime_error& x) {
+    const std::string what = x.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("record version 1 of 352 bytes"), std::string::npos) << what;
+    EXPECT_NE(what.find("reads version 2 of 368 bytes"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
