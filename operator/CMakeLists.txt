@@ -5,9 +5,10 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 fsae_library(fsae_operator
   SOURCES operator_params.cpp password.cpp sessions.cpp map_json.cpp map_store.cpp
-    map_preview.cpp runs.cpp sse_hub.cpp car_link.cpp operator_server.cpp server_security.cpp
+    map_preview.cpp runs.cpp run_scans.cpp sse_hub.cpp car_link.cpp operator_server.cpp server_security.cpp
     server_maps.cpp server_car.cpp server_runs.cpp
   DEPS fsae::fsae_config fsae::fsae_control fsae::fsae_control_client fsae::fsae_car_run
+    fsae::fsae_car_replay
     nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::SODIUM Threads::Threads)
 # The console's built assets in the source tree are the default operator.web_root.
 target_compile_definitions(fsae_operator PRIVATE

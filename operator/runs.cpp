@@ -1,6 +1,7 @@
 #include "operator/runs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -54,7 +55,11 @@ nlohmann::ordered_json list_runs_blocking(const fs::path& root) {
 nlohmann::ordered_json run_series_blocking(const fs::path& run_dir, std::size_t every) {
   const car::CycleLog log = car::read_cycle_log(run_dir / "cycles.bin");
   nlohmann::ordered_json t = nlohmann::ordered_json::array(), e = t, n = t, v = t, xt = t, he = t,
-                         st = t, th = t, br = t, cu = t;
+                         st = t, th = t, br = t, cu = t, wl = t;
+  // JSON has no NaN: a cycle that followed no route is a null, which the plots leave as a gap.
+  const auto finite_or_null = [](double x) {
+    return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+  };
   const std::int64_t t0 = log.cycles.empty() ? 0 : log.cycles.front().release_ns;
   for (std::size_t i = 0; i < log.cycles.size(); i += every) {
     const msg::CycleRecord& c = log.cycles[i];
@@ -62,19 +67,20 @@ nlohmann::ordered_json run_series_blocking(const fs::path& run_dir, std::size_t 
     e.push_back(c.east_m);
     n.push_back(c.north_m);
     v.push_back(c.speed_mps);
-    xt.push_back(nullptr);
-    he.push_back(nullptr);
+    xt.push_back(finite_or_null(c.cross_track_m));
+    he.push_back(finite_or_null(c.heading_error_rad));
     // Normalised from the firmware's units (msg/actuator_command.hpp) like the live state.
     const double steer = c.command.steer_cmd;
     st.push_back(steer >= 0 ? steer / 127.0 : steer / 128.0);
     th.push_back(c.command.throttle_cmd / 255.0);
     br.push_back(c.command.brake_cmd / 255.0);
     cu.push_back(static_cast<double>(c.compute_ns) * 1e-3);
+    wl.push_back(static_cast<double>(c.wake_ns - c.release_ns) * 1e-3);
   }
   return {{"t_s", t},        {"east_m", e},         {"north_m", n},
           {"speed_mps", v},  {"cross_track_m", xt}, {"heading_error_rad", he},
           {"steering", st},  {"throttle", th},      {"brake", br},
-          {"compute_us", cu}};
+          {"compute_us", cu}, {"wake_latency_us", wl}};
 }
 
 namespace {

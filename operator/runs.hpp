@@ -17,8 +17,8 @@ namespace fsae::op {
 // (the process did not reach its exit report).
 [[nodiscard]] nlohmann::ordered_json list_runs_blocking(const std::filesystem::path& root);
 
-// {"t_s", "east_m", ...} of operator/API.md, every `every`th cycle. cross_track_m and
-// heading_error_rad are null entries: cycles.bin does not record them (the state does).
+// {"t_s", "east_m", ...} of operator/API.md, every `every`th cycle; cross_track_m and
+// heading_error_rad are null where the car followed no route (NaN in cycles.bin).
 // Throws std::runtime_error naming the file.
 [[nodiscard]] nlohmann::ordered_json run_series_blocking(const std::filesystem::path& run_dir,
                                                          std::size_t every);

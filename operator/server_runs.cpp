@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "operator/operator_server.hpp"
+#include "operator/run_scans.hpp"
 #include "operator/runs.hpp"
 
 namespace fsae::op {
@@ -24,6 +25,24 @@ fs::path run_dir(Context& ctx, const httplib::Request& req, httplib::Response& r
     return {};
   }
   return dir;
+}
+
+// The whole-number query parameter `name` in [lo, hi] into `out` (left as is when absent), or
+// answers 400 naming it and returns false.
+bool whole_param(const httplib::Request& req, httplib::Response& res, const char* name,
+                 unsigned long lo, unsigned long hi, std::size_t& out) {
+  if (!req.has_param(name)) return true;
+  const std::string v = req.get_param_value(name);
+  char* end = nullptr;
+  const unsigned long n = std::strtoul(v.c_str(), &end, 10);
+  if (v.empty() || v[0] == '-' || *end != '\0' || n < lo || n > hi) {
+    send_error(res, 400,
+               std::string(name) + ": expected a whole number in [" + std::to_string(lo) + ", " +
+                   std::to_string(hi) + "], got '" + v + "'");
+    return false;
+  }
+  out = n;
+  return true;
 }
 
 }  // namespace
@@ -47,24 +66,28 @@ void install_run_routes(httplib::Server& svr, Context& ctx) {
             const fs::path dir = run_dir(ctx, req, res);
             if (dir.empty()) return;
             std::size_t every = 1;
-            if (req.has_param("every")) {
-              const std::string v = req.get_param_value("every");
-              char* end = nullptr;
-              const unsigned long n = std::strtoul(v.c_str(), &end, 10);
-              if (v.empty() || *end != '\0' || n < 1 || n > 1'000'000) {
-                return send_error(res, 400, "every: expected a whole number in [1, 1000000]");
-              }
-              every = n;
-            }
+            if (!whole_param(req, res, "every", 1, 1'000'000, every)) return;
             try {
               send_json(res, 200, run_series_blocking(dir, every));
             } catch (const std::exception& e) {
               send_error(res, 409, e.what());
             }
           });
-  svr.Get(std::string(kRun) + "/scans", [](const httplib::Request&, httplib::Response& res) {
-    send_error(res, 501, "scans: not served yet (the lidar captures are not decoded here)");
-  });
+  // One cache of scan indexes for the server's lifetime (its handlers hold it).
+  auto scans = std::make_shared<RunScans>();
+  svr.Get(std::string(kRun) + "/scans",
+          [&ctx, scans](const httplib::Request& req, httplib::Response& res) {
+            const fs::path dir = run_dir(ctx, req, res);
+            if (dir.empty()) return;
+            if (!req.has_param("index")) return send_error(res, 400, "index: required");
+            std::size_t index = 0;
+            if (!whole_param(req, res, "index", 0, 100'000'000, index)) return;
+            try {
+              send_json(res, 200, scans->scan_blocking(dir, index));
+            } catch (const ScanRequestError& e) {
+              send_error(res, e.status, e.what());
+            }
+          });
   svr.Get(std::string(kRun) + "/download",
           [&ctx](const httplib::Request& req, httplib::Response& res) {
             const fs::path dir = run_dir(ctx, req, res);

@@ -156,7 +156,7 @@ TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
   e = mcap({cut.string(), out.string(), "--set", "tools.mcap.allow_partial=true", "--json"});
   ASSERT_EQ(e.code, 0) << e.out;
   const nlohmann::json j = nlohmann::json::parse(e.out);
-  EXPECT_EQ(j["cycles"].get<std::uint64_t>(), (whole - 100 - 16) / 352);
+  EXPECT_EQ(j["cycles"].get<std::uint64_t>(), (whole - 100 - 16) / sizeof(msg::CycleRecord));
   EXPECT_EQ(j["cut_short"].size(), 1U);
   EXPECT_TRUE(read_mcap(out).complete);
 

@@ -12,7 +12,7 @@ endif()
 
 fsae_test(operator_process_tests
   SOURCES operator_rig.cpp security_test.cpp maps_api_test.cpp car_api_test.cpp
-    control_client_test.cpp
+    control_client_test.cpp runs_api_test.cpp
   DEPS fsae::fsae_operator fsae::fsae_control_client fsae::fsae_safety_link
   LABELS integration
   TIMEOUT 300)
@@ -49,4 +49,11 @@ if(NOT FSAE_SANITIZED)
     FSAE_OPERATOR_BINARY="$<TARGET_FILE:fsae-operator>" FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>"
     FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>")
   add_dependencies(fsae-bench-operator fsae-operator fsae-control fsae-sim)
+endif()
+
+# fsae-bench-run-scans RUN_DIR: the lidar scrubber's ms per scan request on a run (prints).
+if(NOT FSAE_SANITIZED)
+  fsae_executable(fsae-bench-run-scans
+    SOURCES bench_run_scans.cpp
+    DEPS fsae::fsae_operator)
 endif()

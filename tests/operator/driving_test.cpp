@@ -7,7 +7,10 @@
 // and control brakes the car to rest. The simulator's truth says what the car did.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "tests/mission/car_rig.hpp"
@@ -56,6 +59,37 @@ struct WholeCar {
   mission::RunSettings settings;
   mission::CarRig car;
 };
+
+// The autonomous run's log as the Runs page reads it: the route terms real while the car
+// followed the straight (null before it set off), within the cycle's own cross-track limit
+// (car.cycle.limits.max_cross_track_m = 2 m, or the run would have tripped), and its scans.
+void expect_route_terms_logged(const Console& console) {
+  const nlohmann::json runs = console.get("/api/runs").json();
+  ASSERT_TRUE(runs.is_array() && !runs.empty()) << runs.dump();
+  const std::string id = runs[0]["id"];
+  const nlohmann::json series = console.get("/api/runs/" + id + "/series").json();
+  ASSERT_TRUE(series["cross_track_m"].is_array()) << series.dump().substr(0, 300);
+  const nlohmann::json& xt = series["cross_track_m"];
+  const nlohmann::json& he = series["heading_error_rad"];
+  ASSERT_EQ(xt.size(), he.size());
+  std::size_t following = 0;
+  double worst_m = 0;
+  for (std::size_t i = 0; i < xt.size(); ++i) {
+    EXPECT_EQ(xt[i].is_null(), he[i].is_null()) << "cycle " << i;
+    if (xt[i].is_null()) continue;
+    ++following;
+    worst_m = std::max(worst_m, std::fabs(xt[i].get<double>()));
+    EXPECT_LT(std::fabs(he[i].get<double>()), 1.6) << "cycle " << i;  // within ~90 degrees
+  }
+  EXPECT_TRUE(xt[0].is_null()) << "the run starts standing, no route followed";
+  // 45 m at the paper loop's speeds takes seconds: hundreds of 100 Hz cycles.
+  EXPECT_GT(following, 200U);
+  EXPECT_LT(worst_m, 2.0);
+  std::printf("route terms: %zu of %zu cycles followed the route, worst cross-track %.3f m\n",
+              following, xt.size(), worst_m);
+  const Http scan = console.get("/api/runs/" + id + "/scans?index=0");
+  EXPECT_EQ(scan.status, 200) << scan.body.substr(0, 300);
+}
 
 TEST(Driving, ALapRecordedThroughTheConsoleIsSavedIntoTheStore) {
   WholeCar w;
@@ -126,6 +160,7 @@ TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
   ASSERT_NO_THROW(op.start_operator(sets));
   console = Console(op.port());
   ASSERT_EQ(console.login(kPassword).status, 200);
+  expect_route_terms_logged(console);
   ASSERT_EQ(console.send("POST", "/api/control/stop", "").status, 200);
   const Http manual = console.post("/api/control/mode", {{"mode", "manual"}});
   ASSERT_EQ(manual.status, 200) << manual.body;
