@@ -171,7 +171,8 @@ nlohmann::ordered_json edge_json(const estimation::EdgeEstimate& e, double side,
 }
 
 nlohmann::ordered_json posts_json(const Index& ix, drivers::CaptureReader& reader,
-                                  drivers::ibeo::IbeoParser& parser, std::size_t k) {
+                                  drivers::ibeo::IbeoParser& parser, std::size_t k,
+                                  std::size_t& lists, std::size_t& object_points) {
   // The tracker as the car ran it over the object lists of the max_age_s before this scan,
   // up to the next scan (the IBEO sends a scan's objects after it).
   const auto max_age_ns = static_cast<std::int64_t>(ix.cycle.objects.max_age_s * 1e9);
@@ -181,13 +182,17 @@ nlohmann::ordered_json posts_json(const Index& ix, drivers::CaptureReader& reade
   auto posts = std::make_unique<estimation::DynamicFencePosts>(ix.cycle.objects);
   std::vector<estimation::ObjectPoint> points(4096);  // as car/cycle's kMaxObjectPoints
   std::int64_t now_ns = ix.scans[k].rx_ns;
+  lists = 0;
+  object_points = 0;
   for (const Index::Record& r : ix.objects) {
     if (r.rx_ns < from_ns || r.rx_ns >= until_ns) continue;
+    ++lists;
     decode_at<drivers::ibeo::IbeoObjectList>(
         reader, parser, r.offset, [&](const drivers::ibeo::IbeoObjectList& l, std::int64_t rx) {
           const std::optional<Index::Pose> p = pose_at(ix, rx);
           if (!p) return;
           const std::size_t n = car::adapt::to_object_points(l, points);
+          object_points += n;
           posts->on_objects(rx, {p->east_m, p->north_m, p->heading_rad}, {points.data(), n});
           now_ns = std::max(now_ns, rx);
         });
@@ -238,8 +243,19 @@ nlohmann::ordered_json answer(const Index& ix, std::size_t k) {
         out["left_edge"] = edge_json(edges.left, 1.0, at);
         out["right_edge"] = edge_json(edges.right, -1.0, at);
       });
-  out["posts"] = posts_json(ix, reader, parser, k);
+  std::size_t lists = 0, object_points = 0;
+  out["posts"] = posts_json(ix, reader, parser, k, lists, object_points);
+  out["object_lists"] = lists;  // what the posts came from: lists and their outline points
+  out["object_points"] = object_points;
   return out;
+}
+
+// Whether a run that has grown since `ix` was built would still answer scan k as `ix` does:
+// the capture is written in read order and the log in cycle order, so once the next scan and a
+// cycle after it are indexed, nothing appended later changes scan k's points, pose or posts.
+bool settled(const RunScanIndex& ix, std::size_t k) {
+  return k + 1 < ix.scans.size() && !ix.poses.empty() &&
+         ix.poses.back().release_ns >= ix.scans[k + 1].rx_ns;
 }
 
 }  // namespace
@@ -252,14 +268,16 @@ std::uint64_t RunScans::builds() const {
   return builds_;
 }
 
-std::shared_ptr<const RunScanIndex> RunScans::index_for(const fs::path& run_dir) {
+std::shared_ptr<const RunScanIndex> RunScans::index_for(const fs::path& run_dir,
+                                                        std::size_t index) {
   const std::uintmax_t cap = size_or_zero(capture_path(run_dir));
   const std::uintmax_t cycles = size_or_zero(run_dir / "cycles.bin");
   {
     std::lock_guard lock(mutex_);
     for (auto it = cache_.begin(); it != cache_.end(); ++it) {
       if ((*it)->dir != run_dir) continue;
-      if ((*it)->capture_bytes == cap && (*it)->cycles_bytes == cycles) {
+      const bool same = (*it)->capture_bytes == cap && (*it)->cycles_bytes == cycles;
+      if (same || settled(**it, index)) {
         cache_.splice(cache_.begin(), cache_, it);
         return cache_.front();
       }
@@ -277,7 +295,7 @@ std::shared_ptr<const RunScanIndex> RunScans::index_for(const fs::path& run_dir)
 }
 
 nlohmann::ordered_json RunScans::scan_blocking(const fs::path& run_dir, std::size_t index) {
-  const std::shared_ptr<const RunScanIndex> ix = index_for(run_dir);
+  const std::shared_ptr<const RunScanIndex> ix = index_for(run_dir, index);
   if (index >= ix->scans.size()) {
     throw ScanRequestError(404, "index: scan " + std::to_string(index) +
                                     " is out of range; the run has " +

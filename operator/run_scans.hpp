@@ -43,7 +43,8 @@ class RunScans {
 
   // {"index", "count", "stamp_ns", "t_s", "pose", "points": [[east_m, north_m], ...],
   //  "total_points", "left_edge_m", "right_edge_m", "left_edge", "right_edge", "posts"}.
-  // A run still being written is indexed again when its capture or cycle log has grown.
+  // A run still being written is indexed again when it has grown and scan `index` is at its
+  // live end (its next scan or the cycle after that not yet indexed).
   // Throws ScanRequestError.
   [[nodiscard]] nlohmann::ordered_json scan_blocking(const std::filesystem::path& run_dir,
                                                      std::size_t index);
@@ -52,7 +53,10 @@ class RunScans {
   [[nodiscard]] std::uint64_t builds() const;
 
  private:
-  std::shared_ptr<const RunScanIndex> index_for(const std::filesystem::path& run_dir);
+  // The cached index, or a new one when the run has grown in a way that could change scan
+  // `index` (a scan near the live end of a run still being written).
+  std::shared_ptr<const RunScanIndex> index_for(const std::filesystem::path& run_dir,
+                                                std::size_t index);
 
   std::size_t max_runs_;
   mutable std::mutex mutex_;

@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   const int requests = argc > 2 ? std::atoi(argv[2]) : 200;
   using Clock = std::chrono::steady_clock;
-  const auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+  const auto ms = [](Clock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
+  };
   fsae::op::RunScans scans;
   try {
     const auto t0 = Clock::now();
@@ -39,7 +41,9 @@ int main(int argc, char** argv) {
       points += s["points"].size();
     }
     std::sort(each.begin(), each.end());
-    const auto at = [&](double q) { return each[static_cast<std::size_t>(q * (each.size() - 1))]; };
+    const auto at = [&](double q) {
+      return each[static_cast<std::size_t>(q * static_cast<double>(each.size() - 1))];
+    };
     std::printf(
         "run-scans: %zu scans; first request (index built) %.1f ms; %d cached requests: median "
         "%.2f ms, p95 %.2f ms, max %.2f ms per scan; %.0f points and %.1f kB of JSON a scan; "
@@ -47,6 +51,10 @@ int main(int argc, char** argv) {
         count, first_ms, requests, at(0.5), at(0.95), each.back(),
         static_cast<double>(points) / requests, static_cast<double>(bytes) / requests / 1e3,
         static_cast<unsigned long long>(scans.builds()));
+    // One answer as the page gets it, its points counted rather than listed.
+    nlohmann::ordered_json mid = scans.scan_blocking(dir, count / 2);
+    mid["points"] = mid["points"].size();
+    std::printf("run-scans: scan %zu: %s\n", count / 2, mid.dump().c_str());
   } catch (const fsae::op::ScanRequestError& e) {
     std::fprintf(stderr, "run-scans: %d %s\n", e.status, e.what());
     return 1;

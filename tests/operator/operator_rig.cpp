@@ -113,8 +113,8 @@ nlohmann::json Rig::car_state() const {
   }
 }
 
-void Rig::start_car() {
-  sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
+void Rig::start_car(const std::string& scenario) {
+  sim_ = spawn({FSAE_SIM_BINARY, "--scenario", scenario, "--run-dir",
                 (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
                 "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
                (dir_ / "sim.log").string());

@@ -66,9 +66,9 @@ class Rig {
   Rig(const Rig&) = delete;
   Rig& operator=(const Rig&) = delete;
 
-  // fsae-sim on the paper loop and fsae-control reading it; waits until every device
-  // streams. Throws std::runtime_error with the logs when it does not.
-  void start_car();
+  // fsae-sim on the paper loop (or `scenario`) and fsae-control reading it; waits until every
+  // device streams. Throws std::runtime_error with the logs when it does not.
+  void start_car(const std::string& scenario = "config/scenarios/paper-loop.toml");
   // fsae-operator on a free port with this rig's map store, runs and control segment.
   void start_operator(const std::vector<std::string>& extra_sets = {});
   void kill_operator() { operator_.kill_and_reap(); }

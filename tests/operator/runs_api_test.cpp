@@ -2,15 +2,18 @@
 // fsae-sim's paper loop, standing): the lidar viewer's scans decoded from captures/lidar.cap
 // (a good index, the last, one past it, bad parameters, a run without a lidar capture, a
 // corrupt capture named by its offset) and the series' route terms, null while the car follows
-// no route (driving_test.cpp checks them real on an autonomous run). Each case works on a copy
-// of the live run, so the counts it compares do not grow under it.
+// no route (driving_test.cpp checks them real on an autonomous run); on a kerbed street, the
+// kerbs found where they are. Each case works on a copy of the live run, so the counts it
+// compares do not grow under it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <thread>
 
 #include "msg/cycle_record.hpp"
+#include "operator/run_scans.hpp"
 #include "tests/operator/operator_rig.hpp"
 
 namespace fsae::op::test {
@@ -21,8 +24,9 @@ using safety::test::wait_until;
 
 class RunsApi : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ASSERT_NO_THROW(rig_.start_car());
+  void SetUp() override { start("config/scenarios/paper-loop.toml"); }
+  void start(const std::string& scenario) {
+    ASSERT_NO_THROW(rig_.start_car(scenario));
     ASSERT_NO_THROW(rig_.start_operator());
     console_ = Console(rig_.port());
     ASSERT_EQ(console_.login(kPassword).status, 200);
@@ -94,6 +98,54 @@ TEST_F(RunsApi, AScanIsServedInTheMapFrameAndAnIndexPastTheEndNamesTheCount) {
     EXPECT_NE(b.body.find("index"), std::string::npos) << b.body;
   }
   EXPECT_EQ(scan("no-such-run", "?index=0").status, 404);
+
+  // In-process, the same code: the index is built once per run and reused while scrubbing,
+  // and its answer is the server's.
+  RunScans direct;
+  const nlohmann::ordered_json again = direct.scan_blocking(runs_dir() / id, 0);
+  (void)direct.scan_blocking(runs_dir() / id, count - 1);
+  (void)direct.scan_blocking(runs_dir() / id, count / 2);
+  EXPECT_EQ(direct.builds(), 1U);
+  EXPECT_EQ(nlohmann::json::parse(again.dump()), s);
+  // The live run grows under it: an early scan is settled and keeps the index; one past the
+  // indexed end builds it again.
+  (void)direct.scan_blocking(runs_dir() / live_, 0);
+  std::this_thread::sleep_for(300ms);
+  (void)direct.scan_blocking(runs_dir() / live_, 0);
+  EXPECT_EQ(direct.builds(), 2U) << "scan 0 of a growing run reuses its index";
+  EXPECT_THROW((void)direct.scan_blocking(runs_dir() / live_, 1'000'000), ScanRequestError);
+  EXPECT_EQ(direct.builds(), 3U) << "past the indexed end: indexed again";
+}
+
+// On the kerbed street (config/scenarios/curb-road.toml: 8 m between 12 cm kerbs, the car
+// standing on its centre line at the start), the car's detector finds both kerbs in a scan:
+// 4 m each side, written again here from the scenario, within the estimate's and the
+// detector's spread; the edge lines lie beside the car, parallel to it.
+class RunsApiOnKerbs : public RunsApi {
+ protected:
+  void SetUp() override { start("config/scenarios/curb-road.toml"); }
+};
+
+TEST_F(RunsApiOnKerbs, TheScanShowsTheKerbsAsTheCarsDetectorFindsThem) {
+  const std::string id = copy("kerbs");
+  const nlohmann::json s = scan(id, "?index=4").json();
+  ASSERT_TRUE(s["left_edge_m"].is_number()) << s.dump().substr(0, 400);
+  ASSERT_TRUE(s["right_edge_m"].is_number()) << s.dump().substr(0, 400);
+  EXPECT_NEAR(s["left_edge_m"].get<double>(), 4.0, 0.5);
+  EXPECT_NEAR(s["right_edge_m"].get<double>(), 4.0, 0.5);
+  const double e0 = s["pose"]["east_m"], n0 = s["pose"]["north_m"];
+  const double h = s["pose"]["heading_rad"];
+  for (const char* k : {"left_edge", "right_edge"}) {
+    ASSERT_EQ(s[k].size(), 2U) << k;
+    // Signed lateral offset of each end from the car (left positive): compass heading h has
+    // left = (-cos h, sin h) in (east, north).
+    const double side = std::string(k) == "left_edge" ? 1.0 : -1.0;
+    for (const auto& p : s[k]) {
+      const double lateral = (p[0].get<double>() - e0) * -std::cos(h) +
+                             (p[1].get<double>() - n0) * std::sin(h);
+      EXPECT_NEAR(side * lateral, 4.0, 0.7) << k << " " << p;
+    }
+  }
 }
 
 TEST_F(RunsApi, ARunWithoutALidarCaptureOrWithACorruptOneIsRefusedSayingWhich) {
