@@ -232,6 +232,16 @@ test("a run's plots and lidar scrubber open on the Runs page", async () => {
   await page.locator('#runs-list tr[data-run] .open-run').last().click();
   await waitFor(async () => (await page.locator('#run-charts .uplot').count()) >= 5, 20, 'five plots');
   await page.locator('#scan-index').waitFor();
+  // The scrubber: the first scan drawn, then the slider dragged to the last and that scan shown.
+  const scanInfo = () => page.locator('#scan-info').textContent();
+  await waitFor(async () => /^#0 of \d+/.test(await scanInfo()), 20, 'scan 0 drawn in the lidar viewer');
+  const count = Number((await scanInfo()).match(/^#0 of (\d+)/)[1]);
+  assert.ok(count > 1, `the run has ${count} scans`);
+  await page.locator('#scan-index').evaluate((el, k) => {
+    el.value = String(k);
+    el.dispatchEvent(new Event('input'));
+  }, count - 1);
+  await waitFor(async () => (await scanInfo()).startsWith(`#${count - 1} of `), 20, `scan ${count - 1} drawn after scrubbing`);
   const href = await page.locator('#runs-list tr[data-run] a[download]').last().getAttribute('href');
   const tar = await page.evaluate((u) => fetch(u).then((r) => r.status), href);
   assert.equal(tar, 200, `the run's download answered ${tar}`);
