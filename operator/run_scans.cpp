@@ -83,8 +83,8 @@ std::shared_ptr<Index> build_index(const fs::path& dir) {
   try {
     drivers::CaptureReader reader(cap);
     if (reader.summary().device_name != "lidar") {
-      throw ScanRequestError(422, cap.string() + ": a capture of '" +
-                                      reader.summary().device_name + "', expected 'lidar'");
+      throw ScanRequestError(422, cap.string() + ": a capture of '" + reader.summary().device_name +
+                                      "', expected 'lidar'");
     }
     drivers::ibeo::IbeoParser parser(ix->max_payload_bytes);
     std::int64_t rx_ns = 0;
@@ -116,7 +116,8 @@ std::optional<Index::Pose> pose_at(const Index& ix, std::int64_t t_ns) {
   auto it = std::lower_bound(ix.poses.begin(), ix.poses.end(), t_ns,
                              [](const Index::Pose& p, std::int64_t t) { return p.release_ns < t; });
   if (it == ix.poses.end()) --it;
-  if (!std::isfinite(it->east_m) || !std::isfinite(it->north_m) || !std::isfinite(it->heading_rad)) {
+  if (!std::isfinite(it->east_m) || !std::isfinite(it->north_m) ||
+      !std::isfinite(it->heading_rad)) {
     return std::nullopt;
   }
   return *it;
@@ -177,8 +178,8 @@ nlohmann::ordered_json posts_json(const Index& ix, drivers::CaptureReader& reade
   // up to the next scan (the IBEO sends a scan's objects after it).
   const auto max_age_ns = static_cast<std::int64_t>(ix.cycle.objects.max_age_s * 1e9);
   const std::int64_t from_ns = ix.scans[k].rx_ns - max_age_ns;
-  const std::int64_t until_ns = k + 1 < ix.scans.size() ? ix.scans[k + 1].rx_ns
-                                                        : std::numeric_limits<std::int64_t>::max();
+  const std::int64_t until_ns =
+      k + 1 < ix.scans.size() ? ix.scans[k + 1].rx_ns : std::numeric_limits<std::int64_t>::max();
   auto posts = std::make_unique<estimation::DynamicFencePosts>(ix.cycle.objects);
   std::vector<estimation::ObjectPoint> points(4096);  // as car/cycle's kMaxObjectPoints
   std::int64_t now_ns = ix.scans[k].rx_ns;
@@ -214,7 +215,8 @@ nlohmann::ordered_json answer(const Index& ix, std::size_t k) {
   drivers::ibeo::IbeoParser parser(ix.max_payload_bytes);
   nlohmann::ordered_json out = {{"index", k}, {"count", ix.scans.size()}};
   decode_at<drivers::ibeo::IbeoScan>(
-      reader, parser, ix.scans[k].offset, [&](const drivers::ibeo::IbeoScan& scan, std::int64_t rx) {
+      reader, parser, ix.scans[k].offset,
+      [&](const drivers::ibeo::IbeoScan& scan, std::int64_t rx) {
         const std::optional<Index::Pose> p = pose_at(ix, rx);
         std::optional<Placement> at;
         if (p) at.emplace(*p, ix.cycle.vehicle);
@@ -225,9 +227,11 @@ nlohmann::ordered_json answer(const Index& ix, std::size_t k) {
         auto detector = std::make_unique<estimation::RoadEdgeDetector>(ix.cycle.road_edges);
         const estimation::RoadEdges edges = detector->on_scan({rx, 0.0, 0.0, {pts.data(), n}});
         nlohmann::ordered_json points = nlohmann::ordered_json::array();
-        for (std::size_t i = 0; at && i < n; ++i) points.push_back(at->to_map(pts[i].x_m, pts[i].y_m));
+        for (std::size_t i = 0; at && i < n; ++i)
+          points.push_back(at->to_map(pts[i].x_m, pts[i].y_m));
         out["stamp_ns"] = rx;
-        out["t_s"] = ix.poses.empty() ? 0.0 : static_cast<double>(rx - ix.poses.front().release_ns) * 1e-9;
+        out["t_s"] =
+            ix.poses.empty() ? 0.0 : static_cast<double>(rx - ix.poses.front().release_ns) * 1e-9;
         out["pose"] = p ? nlohmann::ordered_json{{"east_m", p->east_m},
                                                  {"north_m", p->north_m},
                                                  {"heading_rad", p->heading_rad}}

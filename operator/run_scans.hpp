@@ -42,7 +42,8 @@ class RunScans {
   RunScans& operator=(const RunScans&) = delete;
 
   // {"index", "count", "stamp_ns", "t_s", "pose", "points": [[east_m, north_m], ...],
-  //  "total_points", "left_edge_m", "right_edge_m", "left_edge", "right_edge", "posts"}.
+  //  "total_points", "left_edge_m", "right_edge_m", "left_edge", "right_edge", "posts",
+  //  "object_lists", "object_points"}.
   // A run still being written is indexed again when it has grown and scan `index` is at its
   // live end (its next scan or the cycle after that not yet indexed).
   // Throws ScanRequestError.

@@ -77,9 +77,9 @@ nlohmann::ordered_json run_series_blocking(const fs::path& run_dir, std::size_t 
     cu.push_back(static_cast<double>(c.compute_ns) * 1e-3);
     wl.push_back(static_cast<double>(c.wake_ns - c.release_ns) * 1e-3);
   }
-  return {{"t_s", t},        {"east_m", e},         {"north_m", n},
-          {"speed_mps", v},  {"cross_track_m", xt}, {"heading_error_rad", he},
-          {"steering", st},  {"throttle", th},      {"brake", br},
+  return {{"t_s", t},         {"east_m", e},          {"north_m", n},
+          {"speed_mps", v},   {"cross_track_m", xt},  {"heading_error_rad", he},
+          {"steering", st},   {"throttle", th},       {"brake", br},
           {"compute_us", cu}, {"wake_latency_us", wl}};
 }
 

@@ -146,7 +146,8 @@ TEST_F(McapProcess, BadInputIsNamedAndLeavesNoOutAndAPreviousOutAsItWas) {
   std::ofstream(out) << "previous";
   e = mcap({cut.string(), out.string()});
   EXPECT_EQ(e.code, 2);
-  EXPECT_NE(e.out.find("cycles.bin: ends inside a record (252 bytes of a part record)"),
+  EXPECT_NE(e.out.find("cycles.bin: ends inside a record (" +
+                       std::to_string(sizeof(msg::CycleRecord) - 100) + " bytes of a part record)"),
             std::string::npos)
       << e.out;
   EXPECT_NE(e.out.find("tools.mcap.allow_partial=true"), std::string::npos) << e.out;

@@ -114,9 +114,9 @@ nlohmann::json Rig::car_state() const {
 }
 
 void Rig::start_car(const std::string& scenario) {
-  sim_ = spawn({FSAE_SIM_BINARY, "--scenario", scenario, "--run-dir",
-                (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
-                "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
+  sim_ = spawn({FSAE_SIM_BINARY, "--scenario", scenario, "--run-dir", (dir_ / "sim").string(),
+                "--lidar-port", "0", "--duration", "600", "--rt-priority", "0", "--set",
+                "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
                (dir_ / "sim.log").string());
   if (!wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s)) {
     throw std::runtime_error("fsae-sim did not come up: " + log("sim.log"));

@@ -36,8 +36,8 @@ class RunsApi : public ::testing::Test {
         [&] {
           runs = console_.get("/api/runs").json();
           if (!runs.is_array() || runs.empty() || runs[0]["cycles"].get<int>() < 50) return false;
-          const Http s = console_.get("/api/runs/" + runs[0]["id"].get<std::string>() +
-                                      "/scans?index=4");
+          const Http s =
+              console_.get("/api/runs/" + runs[0]["id"].get<std::string>() + "/scans?index=4");
           return s.status == 200;
         },
         kSlow * 30s))
@@ -141,8 +141,8 @@ TEST_F(RunsApiOnKerbs, TheScanShowsTheKerbsAsTheCarsDetectorFindsThem) {
     // left = (-cos h, sin h) in (east, north).
     const double side = std::string(k) == "left_edge" ? 1.0 : -1.0;
     for (const auto& p : s[k]) {
-      const double lateral = (p[0].get<double>() - e0) * -std::cos(h) +
-                             (p[1].get<double>() - n0) * std::sin(h);
+      const double lateral =
+          (p[0].get<double>() - e0) * -std::cos(h) + (p[1].get<double>() - n0) * std::sin(h);
       EXPECT_NEAR(side * lateral, 4.0, 0.7) << k << " " << p;
     }
   }
