@@ -43,6 +43,43 @@ TEST_F(CaptureFormat, RoundTripKeepsTimesBytesAndOrder) {
   EXPECT_EQ(seen[2].second, "");
 }
 
+// An index of record offsets taken while reading leads back to each record (the console's
+// lidar scrubber, operator/run_scans); a seek between records reads as a corrupt record.
+TEST_F(CaptureFormat, ARecordsOffsetLeadsBackToIt) {
+  {
+    CaptureWriter w(path_, "lidar", "x = 1\n");
+    ASSERT_TRUE(w.append(10, bytes("first")));
+    ASSERT_TRUE(w.append(20, bytes("second!")));
+    ASSERT_TRUE(w.append(30, bytes("third")));
+  }
+  CaptureReader r(path_);
+  std::vector<std::uint64_t> offsets;
+  std::int64_t t = 0;
+  std::span<const std::uint8_t> b;
+  for (std::uint64_t at = r.offset(); r.next(t, b); at = r.offset()) offsets.push_back(at);
+  // 20 + "lidar" + "x = 1\n" of header, then 12 + length a record (written again here).
+  ASSERT_EQ(offsets, (std::vector<std::uint64_t>{31, 31 + 12 + 5, 31 + 12 + 5 + 12 + 7}));
+  r.seek_blocking(offsets[1]);
+  ASSERT_TRUE(r.next(t, b));
+  EXPECT_EQ(t, 20);
+  EXPECT_EQ(std::string(b.begin(), b.end()), "second!");
+  EXPECT_EQ(r.offset(), offsets[2]);
+  r.seek_blocking(offsets[0]);
+  ASSERT_TRUE(r.next(t, b));
+  EXPECT_EQ(std::string(b.begin(), b.end()), "first");
+  // One byte into the second record: the length read there is 0x73000000 (its length's top
+  // three bytes and the 's' of its payload), impossible.
+  r.seek_blocking(offsets[1] + 1);
+  try {
+    (void)r.next(t, b);
+    FAIL() << "a seek between records read as a record";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("offset " + std::to_string(offsets[1] + 1)),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(CaptureFormat, HeaderBytesAreTheDocumentedLayout) {
   { CaptureWriter w(path_, "imu", "a = 1\n"); }
   std::ifstream in(path_, std::ios::binary);
