@@ -76,7 +76,7 @@ int run_jitter_benchmark(double phase_s, int clients, int rounds, bool shared_cp
   Rig rig;
   std::vector<Phase> phases;
   try {
-    rig.start_car(CarPriorities::config, sets);
+    rig.start_car("config/scenarios/paper-loop.toml", CarPriorities::config, sets);
     std::this_thread::sleep_for(std::chrono::seconds(2));  // past start-up's page faults
     for (int r = 0; r < rounds; ++r) {
       for (const bool with : {false, true}) {

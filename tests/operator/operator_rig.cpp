@@ -113,10 +113,11 @@ nlohmann::json Rig::car_state() const {
   }
 }
 
-void Rig::start_car(CarPriorities priorities, const std::vector<std::string>& extra_sets) {
-  sim_ = spawn({FSAE_SIM_BINARY, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
-                (dir_ / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority",
-                "0", "--set", "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
+void Rig::start_car(const std::string& scenario, CarPriorities priorities,
+                    const std::vector<std::string>& extra_sets) {
+  sim_ = spawn({FSAE_SIM_BINARY, "--scenario", scenario, "--run-dir", (dir_ / "sim").string(),
+                "--lidar-port", "0", "--duration", "600", "--rt-priority", "0", "--set",
+                "drivers.gpio.shm_name=/fsae_gpio_optest_" + tag_},
                (dir_ / "sim.log").string());
   if (!wait_until([&] { return fs::exists(dir_ / "sim" / "devices.json"); }, kSlow * 20s)) {
     throw std::runtime_error("fsae-sim did not come up: " + log("sim.log"));

@@ -70,9 +70,10 @@ class Rig {
   Rig(const Rig&) = delete;
   Rig& operator=(const Rig&) = delete;
 
-  // fsae-sim on the paper loop and fsae-control reading it; waits until every device
-  // streams. Throws std::runtime_error with the logs when it does not.
-  void start_car(CarPriorities priorities = CarPriorities::none,
+  // fsae-sim on the paper loop (or `scenario`) and fsae-control reading it; waits until every
+  // device streams. Throws std::runtime_error with the logs when it does not.
+  void start_car(const std::string& scenario = "config/scenarios/paper-loop.toml",
+                 CarPriorities priorities = CarPriorities::none,
                  const std::vector<std::string>& extra_sets = {});
   // fsae-operator on a free port with this rig's map store, runs and control segment.
   void start_operator(const std::vector<std::string>& extra_sets = {});
