@@ -21,7 +21,7 @@ enum class DeviceHealth : std::uint8_t {
 };
 
 struct VehicleState {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;  // 2: heading_error_rad
   std::uint32_t version;
   std::uint32_t reserved;
   std::uint64_t cycle;
@@ -37,6 +37,8 @@ struct VehicleState {
   double pos_sigma_m;
   // Control.
   double cross_track_m;
+  // The controller's bearing minus the heading (+ = steer right); NaN when no route is followed.
+  double heading_error_rad;
   double desired_speed_mps;
   double nearest_fence_m;
   double left_edge_m;  // lidar road edge from the lidar, < 0 when none
@@ -62,6 +64,6 @@ struct VehicleState {
   std::uint64_t deadline_misses;
 };
 static_assert(std::is_trivially_copyable_v<VehicleState>);
-static_assert(sizeof(VehicleState) == 192, "shared layout: bump kVersion on change");
+static_assert(sizeof(VehicleState) == 200, "shared layout: bump kVersion on change");
 
 }  // namespace fsae::msg

@@ -1,5 +1,6 @@
 #include "car/client/state_json.hpp"
 
+#include <cmath>
 #include <iterator>
 
 #include "msg/car_mode.hpp"
@@ -48,6 +49,9 @@ nlohmann::ordered_json vehicle_state_json(const msg::VehicleState& s, std::int64
           {"pos_sigma_m", s.pos_sigma_m},
           {"estimate_stale", s.estimate_stale != 0},
           {"cross_track_m", s.cross_track_m},
+          {"heading_error_rad", std::isnan(s.heading_error_rad)
+                                    ? nlohmann::ordered_json(nullptr)
+                                    : nlohmann::ordered_json(s.heading_error_rad)},
           {"desired_speed_mps", s.desired_speed_mps},
           {"nearest_fence_m", s.nearest_fence_m},
           {"left_edge_m", s.left_edge_m},

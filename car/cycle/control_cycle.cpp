@@ -277,6 +277,7 @@ void ControlCycle::Impl::fill_state(std::int64_t now_ns, const estimation::NavEs
   v.yaw_rate_radps = e.yaw_rate_radps;
   v.pos_sigma_m = e.pos_sigma_m;
   v.cross_track_m = route_offset_m;
+  v.heading_error_rad = out.heading_error_rad;
   v.desired_speed_mps = c.desired_speed_mps;
   v.nearest_fence_m = c.nearest_fence_m;
   v.left_edge_m = road_edges.left.stale ? -1.0 : road_edges.left.distance_m;

@@ -20,6 +20,13 @@ ojson time_of(std::int64_t t_ns) {
 ojson number() {
   return {{"type", "number"}};
 }
+// A number that is null where the car had none (a route term while no route is followed).
+ojson number_or_null() {
+  return {{"type", ojson::array({"number", "null"})}};
+}
+ojson or_null(double v) {
+  return std::isnan(v) ? ojson(nullptr) : ojson(v);
+}
 ojson integer() {
   return {{"type", "integer"}};
 }
@@ -146,7 +153,9 @@ std::string schema_text(Schema s) {
                                 {"east_m", number()},
                                 {"north_m", number()},
                                 {"heading_rad", number()},
-                                {"speed_mps", number()}});
+                                {"speed_mps", number()},
+                                {"cross_track_m", number_or_null()},
+                                {"heading_error_rad", number_or_null()}});
       break;
   }
   return j.dump();
@@ -213,7 +222,9 @@ std::string cycle_json(const msg::CycleRecord& c) {
                {"east_m", c.east_m},
                {"north_m", c.north_m},
                {"heading_rad", c.heading_rad},
-               {"speed_mps", c.speed_mps}}
+               {"speed_mps", c.speed_mps},
+               {"cross_track_m", or_null(c.cross_track_m)},
+               {"heading_error_rad", or_null(c.heading_error_rad)}}
       .dump();
 }
 
