@@ -181,19 +181,27 @@ test('a waypoint moved in the editor is saved and still there after a reload', a
     return page.locator('#editor-selected p', { hasText: 'Waypoint 5 at' }).textContent({ timeout: 5000 });
   };
   const before_drag = await pickFive();
-  // The selected handle is drawn on top, so the press lands on it even among dense waypoints.
-  const box = await page.locator('.handle.waypoint.selected').boundingBox();
-  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-  await page.mouse.down();
-  // Leaflet moves a dragged marker on animation frames: a drag at a hand's pace lets frames
-  // run between the moves (one burst of moves on a loaded machine ended before any frame).
-  for (let k = 1; k <= 8; ++k) {
-    await page.mouse.move(box.x + box.width / 2 + 5 * k, box.y + box.height / 2 + 1.25 * k);
-    await sleep(50);
+  // Move-only: a press that a loaded browser does not turn into a drag (seen once in ~20 runs
+  // with the load average at 8) then adds nothing, and the drag is tried again.
+  await page.selectOption('#editor-tool', 'select');
+  let where = before_drag;
+  for (let attempt = 1; attempt <= 3 && where === before_drag; ++attempt) {
+    if (attempt > 1) await pickFive(); // the stray press may have selected another handle
+    // The selected handle is drawn on top, so the press lands on it even among dense waypoints.
+    const box = await page.locator('.handle.waypoint.selected').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    // Leaflet moves a dragged marker on animation frames: a drag at a hand's pace lets frames
+    // run between the moves (one burst of moves on a loaded machine ended before any frame).
+    for (let k = 1; k <= 8; ++k) {
+      await page.mouse.move(box.x + box.width / 2 + 5 * k, box.y + box.height / 2 + 1.25 * k);
+      await sleep(50);
+    }
+    await sleep(100);
+    await page.mouse.up();
+    if (attempt > 1) console.log(`e2e: the waypoint drag took ${attempt} presses`);
+    where = await page.locator('#editor-selected p', { hasText: 'Waypoint 5 at' }).textContent({ timeout: 5000 }).catch(() => before_drag);
   }
-  await sleep(100);
-  await page.mouse.up();
-  const where = await page.locator('#editor-selected p', { hasText: 'Waypoint 5 at' }).textContent({ timeout: 5000 });
   assert.notEqual(where, before_drag, 'the drag moved waypoint 5');
   await page.click('#editor-save');
   await page.locator('#editor-status', { hasText: `saved ${edited}` }).waitFor({ timeout: 10000 });

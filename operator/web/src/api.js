@@ -128,7 +128,8 @@ export const api = {
   drive: (cmd) => post('/api/control/drive', cmd, { quiet: true }),
   stop: () => post('/api/control/stop'),
   runs: () => get('/api/runs'),
-  summary: (id) => get(`/api/runs/${enc(id)}/summary`),
+  // A live or killed run has no summary.json yet: the Runs page says so in place, no banner.
+  summary: (id) => get(`/api/runs/${enc(id)}/summary`, { quiet: true }),
   series: (id, every) => get(`/api/runs/${enc(id)}/series?every=${every}`),
   scan: (id, index) => get(`/api/runs/${enc(id)}/scans?index=${index}`, { quiet: true }),
   downloadUrl: (id) => `/api/runs/${enc(id)}/download`,
