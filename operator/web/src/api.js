@@ -127,6 +127,7 @@ export const api = {
   saveRecording: () => post('/api/control/save_recording'),
   drive: (cmd) => post('/api/control/drive', cmd, { quiet: true }),
   stop: () => post('/api/control/stop'),
+  joystick: () => get('/api/joystick', { quiet: true }),
   runs: () => get('/api/runs'),
   // A live or killed run has no summary.json yet: the Runs page says so in place, no banner.
   summary: (id) => get(`/api/runs/${enc(id)}/summary`, { quiet: true }),

@@ -19,6 +19,7 @@ export function mountDrive(el) {
   const stick = h('div', { class: 'stick', id: 'stick' }, h('div', { class: 'knob' }));
   const padInfo = h('p', { id: 'gamepad' }, 'No gamepad: use the stick.');
   const manualBox = h('input', { type: 'checkbox', id: 'manual-enable' });
+  const joyInfo = h('p', { id: 'base-joystick' }, 'Base-station joystick: …');
 
   const page = h('div', { class: 'page drive' },
     h('p', { class: 'notice', id: 'no-arm' },
@@ -41,7 +42,7 @@ export function mountDrive(el) {
       h('button', { id: 'manual-start', onclick: () => send(() => api.mode('manual')) }, 'Manual mode'),
       h('button', { id: 'manual-stop', onclick: () => send(() => api.mode('idle')) }, 'Leave manual (idle)'),
       h('label', {}, manualBox, ' send stick / gamepad commands (20 Hz)'),
-      stick, padInfo),
+      stick, padInfo, joyInfo),
     h('section', {}, h('h2', {}, 'Stop'), stopBtn),
     out);
   el.append(page);
@@ -126,9 +127,26 @@ export function mountDrive(el) {
   }
   fillMaps();
 
+  // The base station's joystick (operator/API.md "Joystick"): once a second is enough to see
+  // whether it is driving; the commands themselves never pass through this page.
+  async function refreshJoystick() {
+    try {
+      const j = await api.joystick();
+      joyInfo.textContent = !j.enabled ? 'Base-station joystick: off (operator.joystick_listen is empty)'
+        : j.last_age_s === null ? `Base-station joystick: listening on ${j.listen}, nothing received`
+          : `Base-station joystick: ${j.forwarded} commands forwarded, last ${fmt(j.last_age_s, 1, 's')} ago` +
+            `${j.last && !j.last.deadman_held ? ' (dead-man released: brake)' : ''}`;
+    } catch (e) {
+      joyInfo.textContent = `Base-station joystick: ${e.message}`;
+    }
+  }
+  const joyTimer = setInterval(refreshJoystick, 1000);
+  refreshJoystick();
+
   return () => {
     cancelAnimationFrame(raf);
     clearInterval(ageTimer);
+    clearInterval(joyTimer);
     unwatch();
     page.remove();
   };
