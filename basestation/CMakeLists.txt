@@ -6,5 +6,5 @@ fsae_library(fsae_basestation_core
 
 fsae_executable(fsae-basestation
   SOURCES basestation_main.cpp key_input.cpp
-  DEPS fsae::fsae_basestation_core fsae::fsae_safety_link fsae::fsae_drivers CLI11::CLI11
+  DEPS fsae::fsae_basestation_core fsae::fsae_notify fsae::fsae_safety_link fsae::fsae_drivers CLI11::CLI11
     PkgConfig::SODIUM)

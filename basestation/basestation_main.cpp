@@ -19,6 +19,7 @@
 #include "basestation/key_input.hpp"
 #include "basestation/status_line.hpp"
 #include "config/cli.hpp"
+#include "deploy/notify/notifier.hpp"
 #include "drivers/gpio/gpio_params.hpp"
 #include "rt/clock.hpp"
 #include "safety/link/key_file.hpp"
@@ -116,10 +117,18 @@ int run_station(const basestation::BaseParams& p, const gpio::GpioParams& gp,
   int stops_left = -1;  // counting down the STOP datagrams sent before exiting
   std::int64_t t = rt::monotonic_now_ns();
   const std::int64_t poll_ns = 2'000'000;
+  // systemd: ready with the link open; pinged from this loop, the one that sends heartbeats.
+  const deploy::Notifier notifier = deploy::Notifier::from_environment();
+  (void)notifier.send_blocking(deploy::ready_message("sending heartbeats"));
+  std::int64_t next_ping_ns = 0;
   while (stops_left != 0) {
     t += poll_ns;
     rt::sleep_until_ns_blocking(t);
     const std::int64_t now = rt::monotonic_now_ns();
+    if (notifier.ping_interval_ns() > 0 && now >= next_ping_ns) {
+      (void)notifier.send_blocking(deploy::watchdog_message());
+      next_ping_ns = now + notifier.ping_interval_ns();
+    }
     char c = 0;
     while (keys.try_read(c)) controller.key(c, now);
     if (chip) {

@@ -15,7 +15,7 @@ target_compile_definitions(fsae_operator PRIVATE
 
 fsae_executable(fsae-operator
   SOURCES fsae_operator_main.cpp
-  DEPS fsae::fsae_operator CLI11::CLI11)
+  DEPS fsae::fsae_operator fsae::fsae_notify CLI11::CLI11)
 
 # The web console: its unit tests and its browser tests against the real processes.
 add_subdirectory(web)

@@ -12,6 +12,7 @@
 
 #include "config/cli.hpp"
 #include "control/control_params.hpp"
+#include "deploy/notify/notifier.hpp"
 #include "operator/operator_params.hpp"
 #include "operator/operator_server.hpp"
 #include "operator/password.hpp"
@@ -58,7 +59,12 @@ int main(int argc, char** argv) {
     });
     std::printf("fsae-operator: serving http://%s:%d\n", at.host.c_str(), server.port());
     std::fflush(stdout);
+    // systemd (Type=notify): ready once it listens. No WatchdogSec= for it: it is not in the
+    // liveness chain (the car drives and stops without it).
+    const fsae::deploy::Notifier notifier = fsae::deploy::Notifier::from_environment();
+    (void)notifier.send_blocking(fsae::deploy::ready_message("serving"));
     server.serve_blocking();
+    (void)notifier.send_blocking(fsae::deploy::stopping_message());
     // Stopped otherwise than by a signal (the listener failed): wake the stopper to end.
     ::kill(::getpid(), SIGTERM);
     stopper.join();

@@ -23,6 +23,9 @@ std::string format_rt_log_message(const RtLogRecord& record) {
       case RtLogArg::Kind::kReal:
         store.push_back(a.value.d);
         break;
+      case RtLogArg::Kind::kNamed:
+        store.push_back(a.name != nullptr ? a.name(a.value.u) : std::to_string(a.value.u));
+        break;
       case RtLogArg::Kind::kNone:
         store.push_back("?");
         break;

@@ -17,14 +17,22 @@ namespace fsae::rt {
 
 enum class LogLevel : std::uint8_t { kTrace, kDebug, kInfo, kWarn, kError };
 
+// A value the drain thread names (a state, a set of cause bits): the RT side copies the value and
+// a pointer to a naming function, the drain calls it, so logs say `ready` and not `3`.
+struct RtNamed {
+  std::uint64_t value = 0;
+  std::string (*name)(std::uint64_t) = nullptr;
+};
+
 struct RtLogArg {
-  enum class Kind : std::uint8_t { kNone, kSigned, kUnsigned, kReal };
+  enum class Kind : std::uint8_t { kNone, kSigned, kUnsigned, kReal, kNamed };
   Kind kind = Kind::kNone;
   union {
     std::int64_t i;
     std::uint64_t u;
     double d;
   } value{};
+  std::string (*name)(std::uint64_t) = nullptr;  // kNamed only
 };
 
 inline constexpr std::size_t kRtLogMaxArgs = 6;
@@ -40,7 +48,7 @@ struct RtLogRecord {
 static_assert(std::is_trivially_copyable_v<RtLogRecord>);
 
 template <class T>
-concept RtLoggable = std::is_arithmetic_v<T> || std::is_enum_v<T>;
+concept RtLoggable = std::is_arithmetic_v<T> || std::is_enum_v<T> || std::same_as<T, RtNamed>;
 
 class RtLog {
  public:
@@ -67,7 +75,11 @@ class RtLog {
   template <class T>
   static RtLogArg to_arg(T v) noexcept {
     RtLogArg a;
-    if constexpr (std::is_floating_point_v<T>) {
+    if constexpr (std::same_as<T, RtNamed>) {
+      a.kind = RtLogArg::Kind::kNamed;
+      a.value.u = v.value;
+      a.name = v.name;
+    } else if constexpr (std::is_floating_point_v<T>) {
       a.kind = RtLogArg::Kind::kReal;
       a.value.d = static_cast<double>(v);
     } else if constexpr (std::is_enum_v<T>) {

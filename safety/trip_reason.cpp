@@ -36,6 +36,17 @@ CauseSet cause_bit(TripReason r) noexcept {
   return r == TripReason::none ? 0U : (1U << static_cast<unsigned>(r));
 }
 
+std::string cause_names(CauseSet causes, char separator) {
+  std::string out;
+  for (int i = static_cast<int>(TripReason::base_stop); i < kTripReasonCount; ++i) {
+    const auto r = static_cast<TripReason>(i);
+    if ((causes & cause_bit(r)) == 0U) continue;
+    if (!out.empty()) out += separator;
+    out += to_string(r);
+  }
+  return out.empty() ? "none" : out;
+}
+
 TripReason first_cause(CauseSet causes) noexcept {
   for (int i = static_cast<int>(TripReason::base_stop); i < kTripReasonCount; ++i) {
     const auto r = static_cast<TripReason>(i);

@@ -5,6 +5,7 @@
 // still wrong now); a reset is accepted only when the set is empty.
 
 #include <cstdint>
+#include <string>
 
 namespace fsae::safety {
 
@@ -30,6 +31,9 @@ inline constexpr int kTripReasonCount = 12;
 // A set of TripReasons as bits (bit n = reason n); none is never a member.
 using CauseSet = std::uint32_t;
 [[nodiscard]] CauseSet cause_bit(TripReason r) noexcept;
+// The members' names joined by separator ("link_lost|control_dead"), or "none" when empty: for
+// logs, where a reader should not decode bits.
+[[nodiscard]] std::string cause_names(CauseSet causes, char separator = '|');
 // The lowest-numbered member, or none. Lower numbers are the more direct human requests.
 [[nodiscard]] TripReason first_cause(CauseSet causes) noexcept;
 

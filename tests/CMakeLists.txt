@@ -40,3 +40,5 @@ add_subdirectory(replay)
 add_subdirectory(mcap)
 # fsae-operator: its pure parts, and its API against real processes (issue 14).
 add_subdirectory(operator)
+# deploy/: the sd_notify helper, the units, udev rules and default configs (issue 15).
+add_subdirectory(deploy)

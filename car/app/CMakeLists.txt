@@ -10,4 +10,4 @@ fsae_library(fsae_car_app
 
 fsae_executable(fsae-control
   SOURCES fsae_control_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
-  DEPS fsae::fsae_car_app CLI11::CLI11 spdlog::spdlog)
+  DEPS fsae::fsae_notify fsae::fsae_car_app CLI11::CLI11 spdlog::spdlog)

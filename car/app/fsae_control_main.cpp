@@ -26,6 +26,9 @@
 #include "car/app/loop_only_job.hpp"
 #include "car/app/safety_link_params.hpp"
 #include "config/cli.hpp"
+#include "deploy/notify/notifier.hpp"
+#include "ipc/shm_segment.hpp"
+#include "msg/control_segment.hpp"
 #include "rt/histogram_file.hpp"
 #include "rt/rt_log_drain.hpp"
 
@@ -200,7 +203,26 @@ int main(int argc, char** argv) {
                  loop.rate_hz, job.devices.endpoints.gps_path, job.devices.endpoints.imu_path,
                  job.devices.endpoints.lidar_host, job.devices.endpoints.lidar_port,
                  job.devices.endpoints.lowlevel_path, job.app.control_shm_name);
+    // systemd (Type=notify): ready once every device is up; pinged only while the loop meets
+    // its deadlines: its cycle advanced and no miss in the last second of cycles. The loop's
+    // own published state carries both counters, so the RT thread makes no system call for it.
+    const fsae::deploy::Notifier notifier = fsae::deploy::Notifier::from_environment();
+    (void)notifier.send_blocking(fsae::deploy::ready_message("devices up, loop running"));
+    std::optional<fsae::deploy::LivenessPinger> pinger;
+    std::optional<fsae::ipc::ShmObject<fsae::msg::ControlShm>> own_state;
+    if (notifier.ping_interval_ns() > 0) {
+      own_state.emplace(fsae::ipc::ShmObject<fsae::msg::ControlShm>::attach(
+          job.app.control_shm_name, std::chrono::seconds(1)));
+      pinger.emplace(notifier, static_cast<std::uint64_t>(std::llround(loop.rate_hz)),
+                     [&]() -> std::optional<fsae::deploy::LoopSample> {
+                       fsae::msg::VehicleState s{};
+                       if (!(*own_state)->state.try_load(s)) return std::nullopt;
+                       return fsae::deploy::LoopSample{s.cycle, s.deadline_misses};
+                     });
+    }
     fsae::car::JobResult result = control_job.run_blocking(rt_log, g_stop, job.app.duration_s);
+    pinger.reset();
+    (void)notifier.send_blocking(fsae::deploy::stopping_message());
     result.loop.setup.steps.insert(result.loop.setup.steps.begin(), housekeeping);
     drain.stop();
     warn_failed_steps(logger, result.loop.setup);

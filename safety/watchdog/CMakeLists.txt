@@ -12,4 +12,4 @@ fsae_library(fsae_watchdog_io
 
 fsae_executable(fsae-watchdog
   SOURCES watchdog_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
-  DEPS fsae::fsae_watchdog_io CLI11::CLI11 spdlog::spdlog PkgConfig::SODIUM)
+  DEPS fsae::fsae_watchdog_io fsae::fsae_notify CLI11::CLI11 spdlog::spdlog PkgConfig::SODIUM)

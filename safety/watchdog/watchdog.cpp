@@ -14,6 +14,17 @@ static_assert(msg::WatchdogStatus::kLinkResults == static_cast<std::size_t>(kRxR
 
 namespace {
 
+// Namers for RtLog: called on the drain thread, so the RT cycle copies only the numbers.
+std::string state_name(std::uint64_t v) {
+  return to_string(static_cast<State>(v));
+}
+std::string reason_name(std::uint64_t v) {
+  return to_string(static_cast<TripReason>(v));
+}
+std::string causes_name(std::uint64_t v) {
+  return cause_names(static_cast<CauseSet>(v));
+}
+
 gpio::LineSpec find_line(const std::vector<gpio::LineSpec>& specs, const std::string& name,
                          gpio::Direction direction, const char* key) {
   const auto it = std::find_if(specs.begin(), specs.end(),
@@ -282,9 +293,14 @@ void Watchdog::cycle(std::int64_t now_ns) noexcept {
   receive_budget_ = max_datagrams_;
   const SupervisorState& s = supervisor_.state();
   if (log_ != nullptr && s.state != last_state_) {
-    (void)log_->try_log(rt::LogLevel::kWarn, "state {} -> {} (trip reason {}, causes {:#x})",
-                        static_cast<int>(last_state_), static_cast<int>(s.state),
-                        static_cast<int>(s.trip_reason), s.causes);
+    // Into Emergency is a warning; every other change (arming, ready, driving, off) is news.
+    const rt::LogLevel level =
+        s.state == State::emergency ? rt::LogLevel::kWarn : rt::LogLevel::kInfo;
+    (void)log_->try_log(level, "state {} -> {} (trip reason {}, causes {})",
+                        rt::RtNamed{static_cast<std::uint64_t>(last_state_), state_name},
+                        rt::RtNamed{static_cast<std::uint64_t>(s.state), state_name},
+                        rt::RtNamed{static_cast<std::uint64_t>(s.trip_reason), reason_name},
+                        rt::RtNamed{s.causes, causes_name});
   }
   last_state_ = s.state;
   last_out_ = out;

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "config/cli.hpp"
+#include "deploy/notify/notifier.hpp"
 #include "drivers/gpio/gpio_params.hpp"
 #include "ipc/shm_segment.hpp"
 #include "rt/rt_log_drain.hpp"
@@ -88,6 +89,15 @@ int main(int argc, char** argv) {
     bool refused = false;
     logger->info("running: {} Hz, udp {}:{}, car {}, shm {}, gpio {}", params.rate_hz,
                  params.bind_address, socket.port(), params.car_id, params.shm_name, chip->name());
+    // systemd (Type=notify): ready once the key, socket, GPIO and segment are open; pinged only
+    // while the supervisor's cycle counter advances (read from the status it publishes).
+    const deploy::Notifier notifier = deploy::Notifier::from_environment();
+    (void)notifier.send_blocking(deploy::ready_message("supervising, state off"));
+    deploy::LivenessPinger pinger(notifier, 0, [&]() -> std::optional<deploy::LoopSample> {
+      msg::WatchdogStatus status{};
+      if (!shm->watchdog.try_load(status)) return std::nullopt;
+      return deploy::LoopSample{status.cycles, 0};
+    });
     {
       rt::RtThread thread("fsae-watchdog", tc, 256 * 1024, [&](const rt::RtSetupReport& r) {
         if (tc.require_rt && !(process_setup.all_ok() && r.all_ok())) {
@@ -105,6 +115,7 @@ int main(int argc, char** argv) {
       thread.join();
     }
     watchdog.make_safe();
+    (void)notifier.send_blocking(deploy::stopping_message());
     drain.stop();
     if (refused) {
       logger->error("RT set-up failed and watchdog.require_rt is set: {}",
