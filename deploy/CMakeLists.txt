@@ -18,7 +18,9 @@ set(FSAE_ETC_FILES fsae-control.toml fsae-watchdog.toml fsae-operator.toml fsae-
 list(TRANSFORM FSAE_ETC_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/etc/ OUTPUT_VARIABLE _etc)
 install(FILES ${_etc} DESTINATION /etc/fsae-auto PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ
         WORLD_READ COMPONENT fsae)
-install(FILES udev/70-fsae-auto.rules DESTINATION /etc/udev/rules.d COMPONENT fsae)
+# Debian's place for a package's rules (lintian: udev-rule-in-etc); the car's copy with its
+# serial numbers goes in /etc/udev/rules.d/ under the same name, which overrides this one.
+install(FILES udev/70-fsae-auto.rules DESTINATION /lib/udev/rules.d COMPONENT fsae)
 file(GLOB FSAE_UNITS ${CMAKE_CURRENT_SOURCE_DIR}/systemd/*.service)
 install(FILES ${FSAE_UNITS} DESTINATION /lib/systemd/system COMPONENT fsae)
 if(EXISTS ${PROJECT_SOURCE_DIR}/operator/web/dist/index.html)
@@ -27,12 +29,15 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/operator/web/dist/index.html)
 endif()
 
 # Debian's documentation files: copyright, a compressed changelog, the deploy guide.
-configure_file(debian/changelog ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian @ONLY)
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian.gz
-  COMMAND gzip -9nf -k ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian
-  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian)
-add_custom_target(fsae_package_docs ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian.gz)
-install(FILES debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian.gz
+# A native package (no Debian revision): its changelog is changelog.gz.
+set(FSAE_PACKAGE_MAINTAINER "fsae-auto team <fsae-auto@example.org>" CACHE STRING
+    "Maintainer of the Debian package (name <address>)")
+configure_file(debian/changelog ${CMAKE_CURRENT_BINARY_DIR}/changelog @ONLY)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz
+  COMMAND gzip -9nf -k ${CMAKE_CURRENT_BINARY_DIR}/changelog
+  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog)
+add_custom_target(fsae_package_docs ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
+install(FILES debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz
         ${PROJECT_SOURCE_DIR}/docs/deploy.md DESTINATION share/doc/fsae-auto COMPONENT fsae)
 install(FILES debian/lintian-overrides DESTINATION share/lintian/overrides RENAME fsae-auto
         COMPONENT fsae)
@@ -42,17 +47,16 @@ set(_conffiles "")
 foreach(f IN LISTS FSAE_ETC_FILES)
   string(APPEND _conffiles "/etc/fsae-auto/${f}\n")
 endforeach()
-string(APPEND _conffiles "/etc/udev/rules.d/70-fsae-auto.rules\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/conffiles "${_conffiles}")
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME fsae-auto)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_PACKAGE_CONTACT "fsae-auto team <fsae-auto@localhost>")
+set(CPACK_PACKAGE_CONTACT "${FSAE_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "real-time control of an autonomous FSAE car")
 set(CPACK_PACKAGE_DESCRIPTION
-    "The high-level control system of a drive-by-wire electric Formula SAE car: the\n safety watchdog, the real-time control process, the operator's web console, the\n base station, the simulator and the run tools, with systemd units and udev rules.")
+    "The high-level control system of a drive-by-wire electric Formula SAE car:\nthe safety watchdog, the real-time control process, the operator's web\nconsole, the base station, the simulator and the run tools, with systemd\nunits and udev rules.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)

@@ -54,7 +54,7 @@ apt-get purge -y -q fsae-auto >/dev/null || fail "apt-get purge"
 if dpkg-query -W -f='${Status}' fsae-auto 2>/dev/null | grep -q "installed\|config-files"; then
   fail "still known to dpkg after purge"
 fi
-for p in /etc/fsae-auto /var/lib/fsae-auto /etc/udev/rules.d/70-fsae-auto.rules; do
+for p in /etc/fsae-auto /var/lib/fsae-auto /lib/udev/rules.d/70-fsae-auto.rules; do
   [ ! -e "$p" ] || fail "$p left after purge"
 done
 getent passwd fsae >/dev/null && fail "user fsae left after purge"
