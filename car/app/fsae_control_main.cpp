@@ -26,6 +26,7 @@
 #include "car/app/loop_only_job.hpp"
 #include "car/app/safety_link_params.hpp"
 #include "config/cli.hpp"
+#include "deploy/notify/journal_log.hpp"
 #include "deploy/notify/notifier.hpp"
 #include "ipc/shm_segment.hpp"
 #include "msg/control_segment.hpp"
@@ -127,6 +128,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   auto logger = spdlog::stderr_color_mt("fsae-control");
+  (void)fsae::deploy::use_journal_levels(*logger);  // under systemd: "<4>..." = warning
   fsae::config::Loader loader;
   fsae::rt::LoopParams loop{};
   fsae::car::LoopOnlyParams loop_job{};

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "config/cli.hpp"
+#include "deploy/notify/journal_log.hpp"
 #include "deploy/notify/notifier.hpp"
 #include "drivers/gpio/gpio_params.hpp"
 #include "ipc/shm_segment.hpp"
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
   }
 
   auto logger = spdlog::stderr_color_mt("fsae-watchdog");
+  (void)deploy::use_journal_levels(*logger);  // under systemd: "<4>..." = warning
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

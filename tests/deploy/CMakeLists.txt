@@ -2,20 +2,23 @@
 # (units, udev rules, default configs) checked with the tools that will read them.
 if(NOT FSAE_TSAN)
   fsae_test(deploy_unit_tests
-    SOURCES notify_message_test.cpp log_names_test.cpp
-    DEPS fsae::fsae_notify_logic fsae::fsae_safety fsae::fsae_rt
-    LABELS unit)
+    SOURCES notify_message_test.cpp log_names_test.cpp journal_log_test.cpp
+    DEPS fsae::fsae_notify fsae::fsae_safety fsae::fsae_rt
+    LABELS unit
+    PREFIX deploy.)
 endif()
 
 fsae_test(deploy_notify_tests
   SOURCES notifier_test.cpp
   DEPS fsae::fsae_notify
-  LABELS integration)
+  LABELS integration
+  PREFIX deploy.)
 
 fsae_test(deploy_unit_exec_tests
   SOURCES unit_exec_test.cpp
   DEPS fsae::fsae_watchdog_io fsae::fsae_notify_logic PkgConfig::SODIUM
   LABELS integration
+  PREFIX deploy.
   TIMEOUT 120)
 target_compile_definitions(deploy_unit_exec_tests PRIVATE
   FSAE_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
