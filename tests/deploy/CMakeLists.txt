@@ -68,3 +68,14 @@ if(NOT FSAE_SANITIZED)
     deploy.ConfigLoads.fsae-control deploy.ConfigLoads.fsae-watchdog
     deploy.ConfigLoads.fsae-operator deploy.ConfigLoads.fsae-basestation PROPERTIES LABELS unit)
 endif()
+
+fsae_test(deploy_control_unit_tests
+  SOURCES control_unit_test.cpp
+  DEPS fsae::fsae_watchdog_io fsae::fsae_notify_logic
+  LABELS integration
+  PREFIX deploy.
+  TIMEOUT 180)
+target_compile_definitions(deploy_control_unit_tests PRIVATE
+  FSAE_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
+  FSAE_CONTROL_BIN="$<TARGET_FILE:fsae-control>" FSAE_SIM_BIN="$<TARGET_FILE:fsae-sim>")
+add_dependencies(deploy_control_unit_tests fsae-control fsae-sim)

@@ -1,12 +1,12 @@
 // Journal levels: under systemd every line starts with its syslog priority (sd-daemon(3)).
+#include "deploy/notify/journal_log.hpp"
+
 #include <gtest/gtest.h>
 #include <spdlog/logger.h>
 #include <spdlog/sinks/ostream_sink.h>
 
 #include <memory>
 #include <sstream>
-
-#include "deploy/notify/journal_log.hpp"
 
 namespace fsae::deploy {
 namespace {

@@ -9,11 +9,8 @@
 #include <vector>
 
 #include "deploy/notify/notify_message.hpp"
-#include "tests/deploy/notify_receiver.hpp"
-#include "tests/deploy/unit_file.hpp"
+#include "tests/deploy/service_run.hpp"
 #include "tests/safety/process_rig.hpp"
-
-extern char** environ;
 
 namespace fsae::deploy::test {
 namespace {
@@ -27,55 +24,12 @@ const std::string kUnit = std::string(FSAE_DEPLOY_DIR) + "/systemd/fsae-watchdog
 // hardware stand-ins (simulated GPIO bank, loopback port, a private segment and key), which on
 // the car are the conffile's values.
 std::vector<std::string> unit_command(const ProcessRig& rig) {
-  std::vector<std::string> argv = exec_start_argv(kUnit);
-  EXPECT_EQ(argv.at(0), "/usr/bin/fsae-watchdog");
-  argv[0] = FSAE_WATCHDOG_BIN;
-  for (auto& a : argv) {
-    const std::string etc = "/etc/fsae-auto/";
-    if (a.rfind(etc, 0) == 0) a = std::string(FSAE_DEPLOY_DIR) + "/etc/" + a.substr(etc.size());
-  }
+  EXPECT_EQ(exec_start_argv(kUnit).at(0), "/usr/bin/fsae-watchdog");
+  std::vector<std::string> argv = mapped_exec_start(kUnit, FSAE_WATCHDOG_BIN);
   const std::vector<std::string> rig_args =
       rig.watchdog_args({"--set", "drivers.gpio.backend=sim"});
   argv.insert(argv.end(), rig_args.begin() + 1, rig_args.end());
   return argv;
-}
-
-safety::test::Child spawn_as_service(const std::vector<std::string>& args,
-                                     const std::vector<std::string>& service_env,
-                                     const std::string& log) {
-  std::vector<std::string> env_text = service_env;
-  for (char** e = environ; *e != nullptr; ++e) env_text.emplace_back(*e);
-  std::vector<char*> envp, argv;
-  for (auto& e : env_text) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    ::dup2(null_fd, STDIN_FILENO);
-    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    ::dup2(out, STDOUT_FILENO);
-    ::dup2(out, STDERR_FILENO);
-    ::execve(argv[0], argv.data(), envp.data());
-    _exit(127);
-  }
-  safety::test::Child c;
-  c.pid = pid;
-  return c;
-}
-
-// Reads notifications from `pid` until `count` of them carry `key`; fails after limit_ms.
-bool saw_from(NotifyReceiver& rx, pid_t pid, const std::string& key, int count, int limit_ms) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(limit_ms);
-  while (count > 0 && std::chrono::steady_clock::now() < deadline) {
-    const auto got = rx.receive_blocking(100);
-    if (!got || got->pid != pid) continue;
-    for (const auto& [k, v] : parse_notify(got->text)) {
-      if (k == key && v == "1") --count;
-    }
-  }
-  return count <= 0;
 }
 
 TEST(WatchdogUnit, ReadyPingsAndARestartComesUpInOffNotArmed) {
