@@ -31,7 +31,21 @@ TEST(ControlUnit, ReadyWithDevicesUpPingsOnlyWhileTheLoopRuns) {
   fs::create_directories(dir);
   const std::string log = (dir / "log.txt").string();
   const std::string shm = "/fsae_deploy_control_" + tag;
-  safety::test::Child sim = safety::test::spawn(
+  // Whatever an assertion cuts short, no process, segment or directory outlives the test.
+  struct Processes {
+    safety::test::Child sim, control;
+    std::string shm;
+    fs::path dir;
+    ~Processes() {
+      control.kill_and_reap();
+      sim.signal(SIGTERM);
+      (void)sim.wait_exit();
+      ipc::ShmSegment::remove(shm);
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } p{{}, {}, shm, dir};
+  p.sim = safety::test::spawn(
       {FSAE_SIM_BIN, "--scenario", "config/scenarios/paper-loop.toml", "--run-dir",
        (dir / "sim").string(), "--lidar-port", "0", "--duration", "600", "--rt-priority", "0",
        "--set", "drivers.gpio.shm_name=/fsae_gpio_deploy_" + tag},
@@ -57,9 +71,8 @@ TEST(ControlUnit, ReadyWithDevicesUpPingsOnlyWhileTheLoopRuns) {
   NotifyReceiver rx((dir / "notify").string());
   // 400 ms: a ping earned every 200 ms, a sample every 100 ms (the unit's 3 s works the same,
   // only slower).
-  safety::test::Child control =
-      spawn_as_service(argv, {"NOTIFY_SOCKET=" + rx.path(), "WATCHDOG_USEC=400000"}, log);
-  ASSERT_TRUE(saw_from(rx, control.pid, "READY", 1, 60000)) << log;
+  p.control = spawn_as_service(argv, {"NOTIFY_SOCKET=" + rx.path(), "WATCHDOG_USEC=400000"}, log);
+  ASSERT_TRUE(saw_from(rx, p.control.pid, "READY", 1, 60000)) << log;
   auto segment = ipc::ShmObject<msg::ControlShm>::attach(shm, 5s);
   msg::VehicleState s{};
   // READY follows start-up (every device opened and answering); the loop then judges each
@@ -76,25 +89,21 @@ TEST(ControlUnit, ReadyWithDevicesUpPingsOnlyWhileTheLoopRuns) {
       },
       20s))
       << "not every device streaming after READY";
-  EXPECT_TRUE(saw_from(rx, control.pid, "WATCHDOG", 3, 30000));
+  EXPECT_TRUE(saw_from(rx, p.control.pid, "WATCHDOG", 3, 30000));
 
-  control.signal(SIGSTOP);
+  p.control.signal(SIGSTOP);
   std::this_thread::sleep_for(300ms);
   while (rx.receive_blocking(0)) {
   }
   EXPECT_FALSE(rx.receive_blocking(1000)) << "a stopped loop was pinged";
-  control.signal(SIGCONT);
-  EXPECT_TRUE(saw_from(rx, control.pid, "WATCHDOG", 2, 30000)) << "no pings after the stall";
+  p.control.signal(SIGCONT);
+  EXPECT_TRUE(saw_from(rx, p.control.pid, "WATCHDOG", 2, 30000)) << "no pings after the stall";
   ASSERT_TRUE(segment->state.try_load(s));
   EXPECT_GT(s.deadline_misses, 0U) << "the stall was not counted as a deadline miss";
 
-  control.signal(SIGTERM);
-  EXPECT_TRUE(saw_from(rx, control.pid, "STOPPING", 1, 10000));
-  (void)control.wait_exit();
-  sim.signal(SIGTERM);
-  (void)sim.wait_exit();
-  ipc::ShmSegment::remove(shm);
-  fs::remove_all(dir);
+  p.control.signal(SIGTERM);
+  EXPECT_TRUE(saw_from(rx, p.control.pid, "STOPPING", 1, 10000));
+  EXPECT_EQ(p.control.wait_exit(), 0) << "fsae-control did not stop cleanly on SIGTERM";
 }
 
 }  // namespace
