@@ -56,17 +56,15 @@ TEST(ControlUnit, ReadyWithDevicesUpPingsOnlyWhileTheLoopRuns) {
   // private segment, no RT priorities (the VM is shared), no watchdog.
   std::vector<std::string> argv = mapped_exec_start(unit, FSAE_CONTROL_BIN);
   const std::vector<std::string> stand_ins = {
-      "--devices", (dir / "sim" / "devices.json").string(),
-      "--set",     "car.app.control_shm_name=" + shm,
-      "--set",     "car.app.run_dir_root=" + (dir / "runs").string(),
-      "--set",     "safety_link.shm_name=",
-      "--set",     "loop.fifo_priority=0",
-      "--set",     "loop.lock_memory=false",
-      "--set",     "loop.hold_cpu_dma_latency=false",
-      "--set",     "drivers.readers.gps_priority=0",
-      "--set",     "drivers.readers.imu_priority=0",
-      "--set",     "drivers.readers.lidar_priority=0",
-      "--set",     "drivers.readers.lowlevel_priority=0"};
+      "--devices", (dir / "sim" / "devices.json").string(), "--set",
+      "car.app.control_shm_name=" + shm, "--set", "car.app.run_dir_root=" + (dir / "runs").string(),
+      "--set", "safety_link.shm_name=", "--set", "loop.fifo_priority=0",
+      // 50 Hz: a 20 ms period, which SCHED_OTHER on a shared VM rarely misses (every miss
+      // withholds the pings for a second of cycles, as on the car).
+      "--set", "loop.rate_hz=50", "--set", "loop.lock_memory=false", "--set",
+      "loop.hold_cpu_dma_latency=false", "--set", "drivers.readers.gps_priority=0", "--set",
+      "drivers.readers.imu_priority=0", "--set", "drivers.readers.lidar_priority=0", "--set",
+      "drivers.readers.lowlevel_priority=0"};
   argv.insert(argv.end(), stand_ins.begin(), stand_ins.end());
   NotifyReceiver rx((dir / "notify").string());
   // 400 ms: a ping earned every 200 ms, a sample every 100 ms (the unit's 3 s works the same,
