@@ -2,10 +2,12 @@
 # (units, udev rules, default configs) checked with the tools that will read them.
 if(NOT FSAE_TSAN)
   fsae_test(deploy_unit_tests
-    SOURCES notify_message_test.cpp log_names_test.cpp journal_log_test.cpp
+    SOURCES notify_message_test.cpp log_names_test.cpp journal_log_test.cpp unit_files_test.cpp
     DEPS fsae::fsae_notify fsae::fsae_safety fsae::fsae_rt
     LABELS unit
     PREFIX deploy.)
+  target_compile_definitions(deploy_unit_tests PRIVATE
+    FSAE_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 endif()
 
 fsae_test(deploy_notify_tests

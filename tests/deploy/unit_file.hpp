@@ -10,7 +10,9 @@
 
 namespace fsae::deploy::test {
 
-inline std::map<std::string, std::string> service_keys(const std::string& path) {
+// The keys of one section ("[Service]", "[Unit]"); a repeated key keeps its last value.
+inline std::map<std::string, std::string> section_keys(const std::string& path,
+                                                       const std::string& wanted) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read");
   std::map<std::string, std::string> keys;
@@ -22,11 +24,15 @@ inline std::map<std::string, std::string> service_keys(const std::string& path) 
       continue;
     }
     const std::size_t eq = line.find('=');
-    if (section == "[Service]" && eq != std::string::npos) {
+    if (section == wanted && eq != std::string::npos) {
       keys[line.substr(0, eq)] = line.substr(eq + 1);
     }
   }
   return keys;
+}
+
+inline std::map<std::string, std::string> service_keys(const std::string& path) {
+  return section_keys(path, "[Service]");
 }
 
 inline std::vector<std::string> exec_start_argv(const std::string& path) {
