@@ -3,6 +3,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -55,7 +56,8 @@ LivenessPinger::LivenessPinger(const Notifier& notifier, std::uint64_t clean_cyc
         if (notifier.send_blocking(watchdog_message())) ++pings_;
       }
       ++samples_;
-      next_ns += sample_ns;
+      // After a stop (SIGSTOP, a suspended VM) sample on from now: no catch-up burst.
+      next_ns = std::max(next_ns + sample_ns, rt::monotonic_now_ns());
       // Short sleeps so the destructor never waits a whole interval.
       while (!stop_.load() && rt::monotonic_now_ns() < next_ns) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));

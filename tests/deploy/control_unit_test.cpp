@@ -1,7 +1,8 @@
 // fsae-control's unit command line run as systemd would, against fsae-sim: READY=1 once its
 // devices are up (and then every device streams), WATCHDOG=1 while its
 // loop runs on time, none while the loop is stopped (SIGSTOP: no cycles, then a deadline miss),
-// and pings again once it has run clean for a second of cycles.
+// and pings again once it has run clean for a second of cycles (the exact boundaries of that
+// rule are LoopLiveness's unit tests).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -95,10 +96,12 @@ TEST(ControlUnit, ReadyWithDevicesUpPingsOnlyWhileTheLoopRuns) {
   }
   EXPECT_FALSE(rx.receive_blocking(1000)) << "a stopped loop was pinged";
   p.control.signal(SIGCONT);
+  // The stalled cycle ended long after its next release: a deadline miss (published with the
+  // cycle after it).
+  EXPECT_TRUE(safety::test::wait_until(
+      [&] { return segment->state.try_load(s) && s.deadline_misses > 0; }, 10s))
+      << "the stall was not counted as a deadline miss";
   EXPECT_TRUE(saw_from(rx, p.control.pid, "WATCHDOG", 2, 30000)) << "no pings after the stall";
-  ASSERT_TRUE(segment->state.try_load(s));
-  EXPECT_GT(s.deadline_misses, 0U) << "the stall was not counted as a deadline miss";
-
   p.control.signal(SIGTERM);
   EXPECT_TRUE(saw_from(rx, p.control.pid, "STOPPING", 1, 10000));
   EXPECT_EQ(p.control.wait_exit(), 0) << "fsae-control did not stop cleanly on SIGTERM";
