@@ -9,30 +9,20 @@
 
 #include "control/map/map_file.hpp"
 #include "tests/control/map_test_util.hpp"
+#include "tests/support/shell_run.hpp"
 
 namespace fsae::control::map {
 namespace {
 
-struct ToolRun {
-  int code = -1;
-  std::string output;
-};
+using ToolRun = fsae::test::ShellRun;
 
 ToolRun run(const std::string& args) {
-  ToolRun r;
-  const std::string cmd = std::string(FSAE_MAP_BIN) + " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p) != nullptr) r.output += buf.data();
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return fsae::test::shell_run_blocking(std::string(FSAE_MAP_BIN) + " " + args + " 2>&1");
 }
 
 TEST(ControlMapCli, ChecksTheExampleMaps) {
   const ToolRun r = run("check config/maps/example-loop.wyp config/maps/example-legacy.wyp");
-  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("37 waypoints (closed lap"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("12 waypoints (open"), std::string::npos) << r.output;
 }
@@ -41,9 +31,9 @@ TEST(ControlMapCli, ConvertsALegacyMapToGeoJsonAndBack) {
   test::TempDir dir;
   const auto json = (dir.path / "old.geojson").string();
   const auto wyp = (dir.path / "old.wyp").string();
-  ASSERT_EQ(run("convert config/maps/example-legacy.wyp " + json).code, 0);
+  ASSERT_EQ(run("convert config/maps/example-legacy.wyp " + json).exit_code, 0);
   const ToolRun back = run("convert " + json + " " + wyp + " --version 1");
-  ASSERT_EQ(back.code, 0) << back.output;
+  ASSERT_EQ(back.exit_code, 0) << back.output;
   auto a = std::make_unique<Map>();
   auto b = std::make_unique<Map>();
   ASSERT_TRUE(load_map_file_blocking("config/maps/example-legacy.wyp", *a).ok());
@@ -60,18 +50,18 @@ TEST(ControlMapCli, BadFilesAndRequestsFailWithTheReason) {
   const auto bad = dir.path / "bad.wyp";
   test::write_text(bad, "D,1,2\n0,x,1\n");
   ToolRun r = run("check " + bad.string());
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find(bad.string() + ":2: waypoint coordinate is not a finite number"),
             std::string::npos)
       << r.output;
   // A lap cannot be written in the original's format: refused, nothing written.
   r = run("convert config/maps/example-loop.wyp " + (dir.path / "lap.wyp").string() +
           " --version 1");
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("version 1 cannot store a closed map"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.path / "lap.wyp"));
   r = run("--set control.speed.max_speed_mps=99 check config/maps/example-loop.wyp");
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("control.speed.max_speed_mps"), std::string::npos) << r.output;
 }
 

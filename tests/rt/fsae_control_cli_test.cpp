@@ -12,24 +12,15 @@
 #include <string>
 
 #include "tests/rt/build_flavour.hpp"
+#include "tests/support/shell_run.hpp"
 
 namespace {
 
-struct ProcessRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using ProcessRun = fsae::test::ShellRun;
 
+// stdout and stderr together.
 ProcessRun run_control(const std::string& args) {
-  const std::string cmd = std::string(FSAE_CONTROL_BIN) + " " + args + " 2>&1";
-  ProcessRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return fsae::test::shell_run_blocking(std::string(FSAE_CONTROL_BIN) + " " + args + " 2>&1");
 }
 
 // A printed config without its comments (they say where each value came from).

@@ -15,18 +15,13 @@
 #include "drivers/capture/capture_format.hpp"
 #include "drivers/xsens/xsens_params.hpp"
 #include "tests/drivers/xsens/xsens_test_util.hpp"
+#include "tests/support/shell_run.hpp"
 
 namespace fsae::drivers {
 namespace {
 
 std::string run(const std::string& command) {
-  std::string out;
-  std::FILE* p = ::popen(command.c_str(), "r");
-  if (p == nullptr) return out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p) != nullptr) out += buf.data();
-  ::pclose(p);
-  return out;
+  return fsae::test::shell_run_blocking(command).output;
 }
 
 class DecodeSetup : public ::testing::Test {

@@ -15,26 +15,17 @@
 #include <string>
 
 #include "tests/rt/readiness/fixture_tree.hpp"
+#include "tests/support/shell_run.hpp"
 
 namespace {
 
 using fsae::rt::test::FixtureTree;
 
-struct ProcessRun {
-  int exit_code = -1;
-  std::string output;  // stdout, plus stderr when asked
-};
+using ProcessRun = fsae::test::ShellRun;
 
+// stdout, plus stderr when asked.
 ProcessRun run(const std::string& command, bool with_stderr) {
-  const std::string cmd = command + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  ProcessRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return fsae::test::shell_run_blocking(command + (with_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 ProcessRun rtcheck(const std::string& args, bool with_stderr = false) {
