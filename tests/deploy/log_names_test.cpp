@@ -18,19 +18,6 @@ std::string causes_name(std::uint64_t v) {
   return safety::cause_names(static_cast<safety::CauseSet>(v));
 }
 
-TEST(LogNames, CauseSetsReadAsNames) {
-  using safety::TripReason;
-  EXPECT_EQ(safety::cause_names(0), "none");
-  EXPECT_EQ(safety::cause_names(safety::cause_bit(TripReason::base_stop)), "base_stop");
-  EXPECT_EQ(safety::cause_names(safety::cause_bit(TripReason::base_link_lost) |
-                                safety::cause_bit(TripReason::control_dead)),
-            "base_link_lost|control_dead");
-  EXPECT_EQ(safety::cause_names(safety::cause_bit(TripReason::hardware_mismatch) |
-                                    safety::cause_bit(TripReason::base_stop),
-                                '+'),
-            "base_stop+hardware_mismatch");
-}
-
 TEST(LogNames, RtNamedIsFormattedByTheDrainNotTheRtSide) {
   rt::RtLog log;
   ASSERT_TRUE(log.try_log(rt::LogLevel::kWarn, "state {} -> {} (causes {}, n {})",

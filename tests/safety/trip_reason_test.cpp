@@ -55,6 +55,27 @@ TEST(SafetyNames, CauseSetBitsAndFirstCause) {
   }
 }
 
+TEST(SafetyNames, CauseSetsReadAsNamesInReasonOrder) {
+  EXPECT_EQ(cause_names(0), "none");
+  // Bits that name no reason (bit 0 is none's, bits past the last reason) are left out.
+  EXPECT_EQ(cause_names(1U | (1U << kTripReasonCount)), "none");
+  EXPECT_EQ(cause_names(cause_bit(TripReason::base_stop)), "base_stop");
+  EXPECT_EQ(cause_names(cause_bit(TripReason::hardware_mismatch)), "hardware_mismatch");
+  EXPECT_EQ(cause_names(cause_bit(TripReason::control_dead) | cause_bit(TripReason::base_link_lost)),
+            "base_link_lost|control_dead");
+  EXPECT_EQ(cause_names(cause_bit(TripReason::hardware_mismatch) | cause_bit(TripReason::base_stop),
+                        '+'),
+            "base_stop+hardware_mismatch");
+  std::string all;
+  CauseSet every = 0;
+  for (int i = 1; i < kTripReasonCount; ++i) {
+    const auto r = static_cast<TripReason>(i);
+    every |= cause_bit(r);
+    all += std::string(all.empty() ? "" : "|") + to_string(r);
+  }
+  EXPECT_EQ(cause_names(every), all);
+}
+
 TEST(SafetyParams, DefaultsAreThePicAndRuleFigures) {
   const SafetyParams p = safety_section().defaults();
   const SupervisorConfig c = to_supervisor_config(p);
