@@ -12,3 +12,9 @@ fsae_library(fsae_car_app
 fsae_executable(fsae-control
   SOURCES fsae_control_main.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_notify fsae::fsae_car_app CLI11::CLI11 spdlog::spdlog)
+
+# fsae-rtcheck: the RT readiness check (rt/readiness). Here, not in rt/, because it binds the
+# very sections fsae-control binds, so it reads the car's config file unchanged.
+fsae_executable(fsae-rtcheck
+  SOURCES rtcheck_main.cpp
+  DEPS fsae::fsae_rt_readiness fsae::fsae_car_app fsae::fsae_config CLI11::CLI11)
