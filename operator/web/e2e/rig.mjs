@@ -123,7 +123,15 @@ export class Rig {
     // The simulated hardware watchdog and the control timeout relaxed as in the mission's
     // functional run (tests/mission/mission_main.cpp): a loaded shared VM stalls a SCHED_FIFO
     // loop past 0.1 s and 30 ms, a trip that says nothing about the console under test.
-    this.run('fsae-sim', ['--scenario', this.scenario, '--run-dir', simDir, '--lidar-port', '0',
+    // The simulated Arduino's command timeout too (its [lowlevel] table, which --set does not
+    // reach): a start-up stall of control's writer past 0.5 s latched ER5 at sim time 2.76 s in
+    // one CI run, and the firmware keeps that e-brake until it is power-cycled, so no autonomous
+    // run could start. The timeout itself is tested in tests/sim and tests/mission.
+    const scenario = path.join(this.dir, 'e2e-scenario.toml');
+    const base = fs.readFileSync(this.scenario, 'utf8');
+    if (/^\[lowlevel\]/m.test(base)) throw new Error(`${this.scenario} has its own [lowlevel] table`);
+    fs.writeFileSync(scenario, `${base}\n[lowlevel]\ncommand_timeout_s = 2.0\n`);
+    this.run('fsae-sim', ['--scenario', scenario, '--run-dir', simDir, '--lidar-port', '0',
       '--set', `drivers.gpio.shm_name=${this.shm.gpio}`, '--set', 'sim.safety.watchdog_timeout_s=0.3']);
     const devices = path.join(simDir, 'devices.json');
     await waitFor(() => fs.existsSync(devices), 15, `fsae-sim's devices.json\n${this.tail('fsae-sim')}`);
