@@ -7,6 +7,7 @@
 #include <string>
 
 #include "car/cycle/cycle_state.hpp"
+#include "car/cycle/lap_closing.hpp"
 #include "control/map/map_build.hpp"
 
 namespace fsae::car {
@@ -165,12 +166,7 @@ bool ControlCycle::Impl::end_recording(CycleOutputs& out) noexcept {
       m.detected_posts[m.detected_count++] = {l.sum_e / l.hits, l.sum_n / l.hits};
     }
   }
-  // A lap ends where it began: within two waypoint spacings of the start is a closed map.
-  if (m.waypoint_count >= 3) {
-    const msg::EnuPoint a = m.waypoints[0].pos, b = m.waypoints[m.waypoint_count - 1].pos;
-    m.closed = std::hypot(a.east_m - b.east_m, a.north_m - b.north_m) <=
-               2.0 * cfg.control.recording.spacing_m;
-  }
+  close_recorded_lap(m, cfg.control.recording.spacing_m);
   recording_held.store(true, std::memory_order_release);
   out.recording_ready = true;
   return true;

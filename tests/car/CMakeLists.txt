@@ -21,7 +21,7 @@ fsae_test(car_adapt_tests
   LABELS unit)
 
 fsae_test(car_cycle_tests
-  SOURCES cycle_test.cpp cycle_harness.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
+  SOURCES cycle_test.cpp lap_closing_test.cpp cycle_harness.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_car_cycle fsae::fsae_rt fsae::fsae_safety
   LABELS unit)
 

@@ -4,6 +4,9 @@
 // two cycles fed the same inputs agree bit for bit, and step() never touches the heap.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
