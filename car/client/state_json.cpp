@@ -90,8 +90,9 @@ nlohmann::ordered_json watchdog_status_json(const msg::WatchdogStatus& w, std::i
       {"last_arm_fault", safety::to_string(static_cast<safety::ArmFault>(w.last_arm_fault))},
       {"control_process", name_in(kControlProcess, w.control_process)},
       {"link_quality", w.link_quality_permille * 1e-3},
-      {"link_rtt_ms", w.link_rtt_ns > 0 ? nlohmann::ordered_json(static_cast<double>(w.link_rtt_ns) * 1e-6)
-                                        : nlohmann::ordered_json(nullptr)},
+      {"link_rtt_ms", w.link_rtt_ns > 0
+                          ? nlohmann::ordered_json(static_cast<double>(w.link_rtt_ns) * 1e-6)
+                          : nlohmann::ordered_json(nullptr)},
       {"trips", w.trips},
       {"arm_aborts", w.arm_aborts},
       {"rejected_go", w.rejected_go},

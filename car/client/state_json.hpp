@@ -16,8 +16,8 @@ namespace fsae::car::client {
                                                         std::int64_t now_ns);
 
 // Every field of msg::WatchdogStatus; state, trip_reason, arm_step, mode, last_arm_fault and
-// control_process by name; link_quality in 0..1. link_rtt_ms is the round trip the base station measured
-// and reports in its heartbeats, null before it has measured one.
+// control_process by name; link_quality in 0..1. link_rtt_ms is the round trip the base station
+// measured and reports in its heartbeats, null before it has measured one.
 [[nodiscard]] nlohmann::ordered_json watchdog_status_json(const msg::WatchdogStatus& w,
                                                           std::int64_t now_ns);
 

@@ -98,7 +98,7 @@ void compare(const msg::CycleRecord& want, const CycleOutputs& got, ReplayResult
   }
   const double* w[] = {&want.east_m,    &want.north_m,       &want.heading_rad,
                        &want.speed_mps, &want.cross_track_m, &want.heading_error_rad};
-  const double* g[] = {&got.state.east_m,    &got.state.north_m,  &got.state.heading_rad,
+  const double* g[] = {&got.state.east_m,    &got.state.north_m, &got.state.heading_rad,
                        &got.state.speed_mps, &got.cross_track_m, &got.heading_error_rad};
   const char* names[] = {"east_m",    "north_m",       "heading_rad",
                          "speed_mps", "cross_track_m", "heading_error_rad"};

@@ -4,12 +4,10 @@
 // two cycles fed the same inputs agree bit for bit, and step() never touches the heap.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <string>
 
 #include "car/cycle/control_cycle.hpp"

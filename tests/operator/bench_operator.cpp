@@ -54,8 +54,9 @@ int main(int argc, char** argv) {
     const int clients = n > 3 ? std::atoi(argv[3]) : 10;
     const int rounds = n > 4 ? std::atoi(argv[4]) : 3;
     if (!(phase_s > 0) || clients < 1 || clients > 64 || rounds < 1) {
-      std::fprintf(stderr,
-                   "usage: fsae-bench-operator --jitter [PHASE_S > 0] [CLIENTS 1..64] [ROUNDS >= 1]\n");
+      std::fprintf(
+          stderr,
+          "usage: fsae-bench-operator --jitter [PHASE_S > 0] [CLIENTS 1..64] [ROUNDS >= 1]\n");
       return 2;
     }
     return fsae::op::test::run_jitter_benchmark(phase_s, clients, rounds, shared);

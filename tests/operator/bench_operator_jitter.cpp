@@ -121,19 +121,20 @@ int run_jitter_benchmark(double phase_s, int clients, int rounds, bool shared_cp
       PhaseFigures& f = p.with_operator ? with : without;
       ++f.cycles;
       f.wake.record_ns(c.wake_ns - c.release_ns);
-      const bool missed =
-          rt::plan_next_release(c.release_ns, c.wake_ns + c.compute_ns, nominal_ns).deadline_missed ||
-          period_ns > nominal_ns;
+      const bool missed = rt::plan_next_release(c.release_ns, c.wake_ns + c.compute_ns, nominal_ns)
+                              .deadline_missed ||
+                          period_ns > nominal_ns;
       if (missed) ++f.misses;
     }
   }
-  std::printf("fsae-bench-operator --jitter: %d rounds of %.0f s without and %.0f s with "
-              "fsae-operator serving %d SSE clients (control at the config's RT priorities; %s)\n",
-              rounds, phase_s, phase_s, clients,
-              sets.empty() ? "every process on every CPU"
-                           : ("the loop on CPU " + std::to_string(rt_cpu) +
-                              ", everything else on the others")
-                                 .c_str());
+  std::printf(
+      "fsae-bench-operator --jitter: %d rounds of %.0f s without and %.0f s with "
+      "fsae-operator serving %d SSE clients (control at the config's RT priorities; %s)\n",
+      rounds, phase_s, phase_s, clients,
+      sets.empty()
+          ? "every process on every CPU"
+          : ("the loop on CPU " + std::to_string(rt_cpu) + ", everything else on the others")
+                .c_str());
   print("without fsae-operator:", without);
   print("with fsae-operator:", with);
   const double p99_without = without.wake.summary().p99_us;

@@ -133,21 +133,17 @@ void Rig::start_car(const std::string& scenario, CarPriorities priorities,
                                    "--set",
                                    "car.app.run_dir_root=" + (dir_ / "runs").string()};
   if (priorities == CarPriorities::none) {
-    for (const char* s : {"loop.fifo_priority=0", "loop.lock_memory=false",
-                          "loop.hold_cpu_dma_latency=false", "drivers.readers.gps_priority=0",
-                          "drivers.readers.imu_priority=0", "drivers.readers.lidar_priority=0",
-                          "drivers.readers.lowlevel_priority=0"}) {
+    for (const char* s :
+         {"loop.fifo_priority=0", "loop.lock_memory=false", "loop.hold_cpu_dma_latency=false",
+          "drivers.readers.gps_priority=0", "drivers.readers.imu_priority=0",
+          "drivers.readers.lidar_priority=0", "drivers.readers.lowlevel_priority=0"}) {
       args.insert(args.end(), {"--set", s});
     }
   }
-  args.insert(args.end(), {"--set",
-                    "drivers.links.gps_fix_interval_ms=100",
-                    "--set",
-                    "drivers.links.gps_reply_timeout_s=" + slow_s,
-                    "--set",
-                    "drivers.xsens.reply_timeout_s=" + slow_s,
-                    "--set",
-                    "drivers.ibeo.reply_timeout_s=" + slow_s});
+  args.insert(args.end(), {"--set", "drivers.links.gps_fix_interval_ms=100", "--set",
+                           "drivers.links.gps_reply_timeout_s=" + slow_s, "--set",
+                           "drivers.xsens.reply_timeout_s=" + slow_s, "--set",
+                           "drivers.ibeo.reply_timeout_s=" + slow_s});
   for (const std::string& s : extra_sets) args.insert(args.end(), {"--set", s});
   control_ = spawn(args, (dir_ / "control.log").string());
   const bool streaming = wait_until(
