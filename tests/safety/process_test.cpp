@@ -95,10 +95,17 @@ TEST(SafetyProcess, BasestationDeathTripsAfterTheHeartbeatTimeoutNotBefore) {
   r.base.kill_and_reap();
   ASSERT_TRUE(wait_until([&] { return r.state() == State::emergency; }));
   const double reaction_ms = ms_since(t0);
-  std::printf("base station killed -> trip: %.2f ms (timeout 200 ms)\n", reaction_ms);
-  EXPECT_EQ(static_cast<TripReason>(r.status().trip_reason), TripReason::base_link_lost);
-  // The last heartbeat left at most one 50 ms period before the kill.
-  EXPECT_GE(reaction_ms, 200.0 - 50.0);
+  const msg::WatchdogStatus st = r.status();
+  // "Not before" runs from the newest heartbeat's arrival as the watchdog recorded it: from the
+  // kill it depends on how long before it the base station last sent (a loaded machine delays
+  // the sender, and the trip then comes less than 150 ms after the kill, correctly).
+  const double silence_ms = static_cast<double>(st.state_since_ns - st.last_heartbeat_ns) / 1e6;
+  std::printf("base station killed -> trip: %.2f ms after the kill, %.2f ms after the last "
+              "heartbeat (timeout 200 ms)\n",
+              reaction_ms, silence_ms);
+  EXPECT_EQ(static_cast<TripReason>(st.trip_reason), TripReason::base_link_lost);
+  ASSERT_NE(st.last_heartbeat_ns, 0);
+  EXPECT_GE(silence_ms, 200.0);
 }
 
 TEST(SafetyProcess, WatchdogExitOpensTheRelay) {
