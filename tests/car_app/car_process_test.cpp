@@ -3,12 +3,14 @@
 // missing device is refused by name, a malformed ctl word is refused, and the car's estimate
 // follows the simulated car in record mode. Waits are bounded generously: the VM is shared.
 #include <arpa/inet.h>
+#include <signal.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -109,10 +111,12 @@ class CarProcess : public ::testing::Test {
             "drivers.readers.gps_priority=0", "--set", "drivers.readers.imu_priority=0", "--set",
             "drivers.readers.lidar_priority=0", "--set", "drivers.readers.lowlevel_priority=0",
             "--set", "drivers.links.gps_fix_interval_ms=100",
-            // A sanitized simulator answers the start-up commands slower too.
+            // A sanitized simulator answers the start-up commands slower too, and its lidar
+            // thread (ray casting every scan) falls furthest behind on a loaded machine: one
+            // ASan run under a load of 16 left SetParameter unanswered for 3 x 2.5 s.
             "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow), "--set",
             "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow), "--set",
-            "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)};
+            "drivers.ibeo.reply_timeout_s=" + std::to_string(std::min(10.0, 1.0 * kSlow))};
   }
 
   Finished ctl(const std::vector<std::string>& words) const {
@@ -179,7 +183,10 @@ TEST_F(CarProcess, ASecondCarOnTheSameControlSegmentIsRefusedNamingTheFirst) {
                             std::to_string(control_.pid) + ")"),
             std::string::npos)
       << second.err;
-  EXPECT_TRUE(all_streaming()) << "the first car is untouched";
+  // Untouched: still running and every device of it streaming (waited for: on a loaded machine
+  // one sample can catch a device between two late messages).
+  EXPECT_EQ(::kill(control_.pid, 0), 0) << "the first car is still running";
+  EXPECT_TRUE(wait_until([&] { return all_streaming(); }, kSlow * 10s)) << "the first car is untouched";
   // Killed, its segment stays behind: the state stops and ctl says there is no car.
   control_.kill_and_reap();
   std::this_thread::sleep_for(1200ms);

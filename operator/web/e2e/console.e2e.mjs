@@ -236,6 +236,8 @@ test('an autonomous run starts from the console and the state changes', async ()
 
 test("the console's stop brakes the car in the simulator's truth", async () => {
   await page.locator('#stop:not([disabled])').waitFor({ timeout: 5000 });
+  // A stop of a car already at rest proves nothing: the car must still be driving itself.
+  await waitFor(() => rig.truth().speed_mps > 1, 10, `the car moving before the stop (truth ${JSON.stringify(rig.truth())})`);
   const v0 = rig.truth().speed_mps;
   const t0 = Date.now();
   await page.click('#stop');
