@@ -10,7 +10,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +25,7 @@
 #include "msg/safety_segment.hpp"
 #include "safety/link/key_file.hpp"
 #include "tests/safety/processes.hpp"
+#include "tests/support/control_test_sets.hpp"
 
 namespace fsae::car {
 namespace {
@@ -104,19 +104,12 @@ class CarProcess : public ::testing::Test {
   // fsae-control's arguments for this test's simulator: no RT priorities (the tests run
   // beside others, unprivileged), its own control segment, no watchdog.
   std::vector<std::string> control_args(const fs::path& devices) const {
-    return {FSAE_CONTROL_BINARY, "--devices", devices.string(), "--set",
-            "car.app.control_shm_name=" + control_shm_, "--set",
-            "car.app.run_dir_root=" + (dir_ / "runs").string(), "--set", "loop.fifo_priority=0",
-            "--set", "loop.lock_memory=false", "--set", "loop.hold_cpu_dma_latency=false", "--set",
-            "drivers.readers.gps_priority=0", "--set", "drivers.readers.imu_priority=0", "--set",
-            "drivers.readers.lidar_priority=0", "--set", "drivers.readers.lowlevel_priority=0",
-            "--set", "drivers.links.gps_fix_interval_ms=100",
-            // A sanitized simulator answers the start-up commands slower too, and its lidar
-            // thread (ray casting every scan) falls furthest behind on a loaded machine: one
-            // ASan run under a load of 16 left SetParameter unanswered for 3 x 2.5 s.
-            "--set", "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow), "--set",
-            "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow), "--set",
-            "drivers.ibeo.reply_timeout_s=" + std::to_string(std::min(10.0, 1.0 * kSlow))};
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "--devices", devices.string(), "--set",
+                                   "car.app.control_shm_name=" + control_shm_, "--set",
+                                   "car.app.run_dir_root=" + (dir_ / "runs").string()};
+    const std::vector<std::string> sets = fsae::test::control_test_sets();
+    args.insert(args.end(), sets.begin(), sets.end());
+    return args;
   }
 
   Finished ctl(const std::vector<std::string>& words) const {

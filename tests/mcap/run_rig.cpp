@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tests/safety/processes.hpp"
+#include "tests/support/control_test_sets.hpp"
 
 namespace fsae::mcap::test {
 namespace {
@@ -73,20 +74,11 @@ RealRun make_real_run(const fs::path& work) {
   std::vector<std::string> args = {FSAE_CONTROL_BINARY, "--devices",
                                    (work / "sim" / "devices.json").string()};
   for (const std::string& kv :
-       {"car.app.control_shm_name=" + shm, "car.app.run_dir_root=" + (work / "runs").string(),
-        std::string("loop.fifo_priority=0"), std::string("loop.lock_memory=false"),
-        std::string("loop.hold_cpu_dma_latency=false"),
-        std::string("drivers.readers.gps_priority=0"),
-        std::string("drivers.readers.imu_priority=0"),
-        std::string("drivers.readers.lidar_priority=0"),
-        std::string("drivers.readers.lowlevel_priority=0"),
-        std::string("drivers.links.gps_fix_interval_ms=100"),
-        "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
-        "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
-        "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)}) {
-    args.push_back("--set");
-    args.push_back(kv);
+       {"car.app.control_shm_name=" + shm, "car.app.run_dir_root=" + (work / "runs").string()}) {
+    args.insert(args.end(), {"--set", kv});
   }
+  const std::vector<std::string> sets = fsae::test::control_test_sets();
+  args.insert(args.end(), sets.begin(), sets.end());
   control = spawn(args, (work / "control.log").string());
   const auto streaming = [&] {
     if (ctl({"status"}) != 0) return false;

@@ -3,6 +3,7 @@
 // refused while driving, the live stream at operator.sse_rate_hz with a client that does not
 // read dropped, and control independent of the operator (killed, restarted). No watchdog
 // here: driving itself is driving_test.cpp, on tests/mission's whole car.
+#include <algorithm>
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -180,8 +181,16 @@ TEST_F(CarApi, TheRunningCarsRunIsListedWithItsSeriesAndDownload) {
   for (const char* k : {"east_m", "north_m", "speed_mps", "steering", "brake", "compute_us"}) {
     EXPECT_EQ(series[k].size(), n) << k;
   }
-  // every=5 at 100 Hz: 50 ms apart.
-  EXPECT_NEAR(series["t_s"][1].get<double>() - series["t_s"][0].get<double>(), 0.05, 0.001);
+  // every=5 at 100 Hz: 50 ms apart, or more where the loop overran and skipped a period (a
+  // loaded machine: CI once saw 90 ms between the first two). Never less, and on time at least
+  // once.
+  double least_gap_s = 1e9;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double gap_s = series["t_s"][i].get<double>() - series["t_s"][i - 1].get<double>();
+    EXPECT_GE(gap_s, 0.05 - 0.001) << "records " << i - 1 << " and " << i;
+    least_gap_s = std::min(least_gap_s, gap_s);
+  }
+  EXPECT_NEAR(least_gap_s, 0.05, 0.001);
   EXPECT_EQ(console_.get("/api/runs/" + id + "/series?every=0").status, 400);
   EXPECT_EQ(console_.get("/api/runs/no-such-run/series").status, 404);
   EXPECT_EQ(console_.get("/api/runs/../maps/series").status, 404);

@@ -10,6 +10,7 @@
 #include "control/map/map_file.hpp"
 #include "operator/map_json.hpp"
 #include "rt/clock.hpp"
+#include "tests/support/control_test_sets.hpp"
 
 namespace fsae::op::test {
 
@@ -124,7 +125,6 @@ void Rig::start_car(const std::string& scenario, CarPriorities priorities,
   }
   // This test's segment and runs, no watchdog: as tests/car_app runs the car. Tests run it
   // without RT priorities (beside others, unprivileged); a benchmark keeps the config's.
-  const std::string slow_s = std::to_string(0.5 * kSlow);
   std::vector<std::string> args = {FSAE_CONTROL_BINARY,
                                    "--devices",
                                    (dir_ / "sim" / "devices.json").string(),
@@ -132,18 +132,10 @@ void Rig::start_car(const std::string& scenario, CarPriorities priorities,
                                    "car.app.control_shm_name=" + control_shm_,
                                    "--set",
                                    "car.app.run_dir_root=" + (dir_ / "runs").string()};
-  if (priorities == CarPriorities::none) {
-    for (const char* s :
-         {"loop.fifo_priority=0", "loop.lock_memory=false", "loop.hold_cpu_dma_latency=false",
-          "drivers.readers.gps_priority=0", "drivers.readers.imu_priority=0",
-          "drivers.readers.lidar_priority=0", "drivers.readers.lowlevel_priority=0"}) {
-      args.insert(args.end(), {"--set", s});
-    }
-  }
-  args.insert(args.end(), {"--set", "drivers.links.gps_fix_interval_ms=100", "--set",
-                           "drivers.links.gps_reply_timeout_s=" + slow_s, "--set",
-                           "drivers.xsens.reply_timeout_s=" + slow_s, "--set",
-                           "drivers.ibeo.reply_timeout_s=" + slow_s});
+  const std::vector<std::string> sets = fsae::test::control_test_sets(
+      priorities == CarPriorities::none ? fsae::test::TestPriorities::none
+                                        : fsae::test::TestPriorities::as_configured);
+  args.insert(args.end(), sets.begin(), sets.end());
   for (const std::string& s : extra_sets) args.insert(args.end(), {"--set", s});
   control_ = spawn(args, (dir_ / "control.log").string());
   const bool streaming = wait_until(

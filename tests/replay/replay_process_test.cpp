@@ -19,6 +19,7 @@
 
 #include "msg/cycle_record.hpp"
 #include "tests/safety/processes.hpp"
+#include "tests/support/control_test_sets.hpp"
 
 namespace fsae::car {
 namespace {
@@ -110,28 +111,7 @@ TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed
                     "car.app.control_shm_name=" + shm_,
                     "--set",
                     "car.app.run_dir_root=" + (dir_ / "runs").string(),
-                    "--set",
-                    "loop.fifo_priority=0",
-                    "--set",
-                    "loop.lock_memory=false",
-                    "--set",
-                    "loop.hold_cpu_dma_latency=false",
-                    "--set",
-                    "drivers.readers.gps_priority=0",
-                    "--set",
-                    "drivers.readers.imu_priority=0",
-                    "--set",
-                    "drivers.readers.lidar_priority=0",
-                    "--set",
-                    "drivers.readers.lowlevel_priority=0",
-                    "--set",
-                    "drivers.links.gps_fix_interval_ms=100",
-                    "--set",
-                    "drivers.links.gps_reply_timeout_s=" + std::to_string(0.5 * kSlow),
-                    "--set",
-                    "drivers.xsens.reply_timeout_s=" + std::to_string(0.5 * kSlow),
-                    "--set",
-                    "drivers.ibeo.reply_timeout_s=" + std::to_string(0.5 * kSlow)},
+},
                    (dir_ / "control.log").string());
   const auto streaming = [&] {
     const nlohmann::json s = status();
