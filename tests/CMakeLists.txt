@@ -19,6 +19,8 @@ add_subdirectory(rt)
 add_subdirectory(drivers)
 if(NOT FSAE_TSAN)
   add_subdirectory(fuzz)
+  # Shared property suites: parsers, default-deny machines, shm layouts (issue 16).
+  add_subdirectory(properties)
 endif()
 # Benchmarks print figures from optimised code; sanitizer builds would only build them slowly.
 if(NOT FSAE_SANITIZED)

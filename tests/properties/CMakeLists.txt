@@ -1,0 +1,7 @@
+# Shared property suites (issue 16): one contract each, every parser / machine / shared-memory
+# record an instance of it. Pure and single-threaded, so not in the TSan build
+# (tests/CMakeLists.txt); the alloc guard objects make heap calls countable.
+fsae_test(props_parser_tests
+  SOURCES parser_contract_test.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
+  DEPS fsae::fsae_drivers_parsers fsae::fsae_rt
+  LABELS unit)
