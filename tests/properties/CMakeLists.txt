@@ -5,3 +5,9 @@ fsae_test(props_parser_tests
   SOURCES parser_contract_test.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_drivers_parsers fsae::fsae_rt
   LABELS unit)
+
+# The default-deny contract over the safety supervisor and control's supervision (pure).
+fsae_test(props_machine_tests
+  SOURCES machine_contract_test.cpp
+  DEPS fsae::fsae_safety fsae::fsae_control fsae::fsae_car_adapt
+  LABELS unit)
