@@ -11,3 +11,11 @@ fsae_test(props_machine_tests
   SOURCES machine_contract_test.cpp
   DEPS fsae::fsae_safety fsae::fsae_control fsae::fsae_car_adapt
   LABELS unit)
+
+# The same contract over the watchdog's control probe, through the real Watchdog::cycle on
+# loopback UDP, the simulated GPIO bank and the real segment: integration (sockets, shm).
+fsae_test(props_watchdog_tests
+  SOURCES watchdog_contract_test.cpp
+  DEPS fsae::fsae_watchdog_io PkgConfig::SODIUM
+  LABELS integration
+  TIMEOUT 60)
