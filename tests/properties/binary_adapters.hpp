@@ -117,12 +117,13 @@ struct IbeoAdapter {
   }
 
   static void feed(Parser& p, std::span<const std::uint8_t> bytes, Tally& t) {
-    p.feed(bytes, Sink{&t});
+    p.feed(bytes, Sink{&t, &p});
   }
   static void finish(Parser&, Tally&) {}
 
-  // ibeo_parser.hpp: a byte is in a decoded or skipped (unknown type) frame, was discarded
-  // while hunting or rejecting, or is pending; a decoded frame is 24 .. 24 + max bytes long.
+  // ibeo_parser.hpp: a byte is in a decoded frame (its size is current_frame() during the
+  // sink call) or a skipped one of an unknown type (24 .. 24 + max bytes), was discarded while
+  // hunting or rejecting, or is pending.
   static testing::AssertionResult accounting(const Parser& p, std::span<const std::uint8_t> fed,
                                              const Tally& t) {
     const auto& c = p.counters();
@@ -132,15 +133,18 @@ struct IbeoAdapter {
                                          << drivers::to_string(c);
     }
     const std::uint64_t pending = p.pending_bytes();
-    if (c.discarded_bytes + pending > c.bytes) {
-      return testing::AssertionFailure() << "discarded + pending " << pending
+    if (c.discarded_bytes + pending + t.frame_bytes > c.bytes) {
+      return testing::AssertionFailure() << "discarded + pending " << pending << " + in frames "
+                                         << t.frame_bytes
                                          << " exceed the bytes: " << drivers::to_string(c);
     }
-    const std::uint64_t in_frames = c.bytes - c.discarded_bytes - pending;
-    const std::uint64_t frames = c.frames + c.unknown;
-    if (in_frames < kHeaderBytes * frames || in_frames > (kHeaderBytes + kMaxPayloadBytes) * frames) {
-      return testing::AssertionFailure() << in_frames << " bytes in " << frames
-                                         << " decoded frames: " << drivers::to_string(c);
+    const std::uint64_t skipped = c.bytes - c.discarded_bytes - pending - t.frame_bytes;
+    if (skipped < kHeaderBytes * c.unknown ||
+        skipped > (kHeaderBytes + kMaxPayloadBytes) * c.unknown) {
+      return testing::AssertionFailure() << skipped << " bytes unaccounted for with " << c.unknown
+                                         << " frames of unknown type: pending " << pending
+                                         << ", in frames " << t.frame_bytes << ", "
+                                         << drivers::to_string(c);
     }
     return testing::AssertionSuccess();
   }
@@ -148,16 +152,22 @@ struct IbeoAdapter {
  private:
   struct Sink {
     Tally* t;
+    const Parser* p;
+    void frame() const { t->frame_bytes += p->current_frame().size(); }
     void operator()(const drivers::ibeo::IbeoScan& m) const {
+      frame();
       t->message(1, m.scan_number * 100'000LL + m.point_count, m.header.stream_offset);
     }
     void operator()(const drivers::ibeo::IbeoObjectList& m) const {
+      frame();
       t->message(2, m.object_count, m.header.stream_offset);
     }
     void operator()(const drivers::ibeo::IbeoErrorWarning& m) const {
+      frame();
       t->message(3, m.error_register_1, m.header.stream_offset);
     }
     void operator()(const drivers::ibeo::IbeoCommandReply& m) const {
+      frame();
       t->message(4, m.command_id, m.header.stream_offset);
     }
     void operator()(const drivers::ParseError& e) const {

@@ -43,6 +43,7 @@ struct Tally {
   std::uint64_t messages = 0;  // decoded messages, errors and unknown-type items not included
   std::uint64_t errors = 0;    // ParseError items
   std::uint64_t unknown = 0;   // items the parser emits for frames it does not decode
+  std::uint64_t frame_bytes = 0;  // bytes of the messages' frames, where the parser tells
   std::vector<Fingerprint>* record = nullptr;
 
   void message(int kind, std::int64_t tag, std::uint64_t offset = 0) {
