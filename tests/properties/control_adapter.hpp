@@ -63,6 +63,7 @@ struct ControlAdapter {
     return m.out.mode == control::ControlMode::following && !m.out.emergency_request &&
            m.in.gate.driving_allowed;
   }
+  static bool latched(const Machine& m) { return m.out.mode == control::ControlMode::emergency; }
   static void tick(Machine& m) {
     m.in.now_ns += kPeriodNs;
     step(m);

@@ -2,8 +2,9 @@
 // The default-deny contract (style.md §10, issue 16), one typed suite with every state machine
 // that grants permission to drive an instance. An adapter brings its machine to permission
 // with every input fresh, names its inputs, spoils and restores each, names the machine's
-// re-arm inputs (held levels that must not count as an edge) and its own way back, and lists
-// its timeouts with the limits written again in the adapter, independently of the code:
+// re-arm inputs (held levels that must not count as an edge) and its own way back, says
+// whether a trip is latched now, and lists its timeouts with the limits written again in the
+// adapter, independently of the code:
 //   - any stale or invalid input revokes permission at the next step, and it stays revoked;
 //   - a latching trip holds with the input restored and the re-arm inputs held; only the
 //     machine's sequence of fresh edges brings permission back;
@@ -73,17 +74,21 @@ TYPED_TEST_P(DefaultDeny, ALatchNeedsAFreshEdge) {
     A::make_stale(*m, i);
     A::tick(*m);
     ASSERT_FALSE(A::permitted(*m)) << inputs[i].name;
+    EXPECT_EQ(A::latched(*m), inputs[i].latches) << inputs[i].name;
     A::make_fresh(*m, i);
     if (!inputs[i].latches) {
       A::tick(*m);
       EXPECT_TRUE(A::permitted(*m)) << inputs[i].name << " is declared non-latching";
       continue;
     }
-    // One second and more of fresh input with the re-arm inputs held high: no edge, no way back.
+    // One second and more of fresh input with the re-arm inputs held high: no edge, no way
+    // back, and the trip stays latched (not merely unpermitted).
     for (int k = 0; k < 300; ++k) {
       A::tick(*m);
       ASSERT_FALSE(A::permitted(*m)) << inputs[i].name << ": re-armed by a held level after "
                                      << k + 1 << " steps";
+      ASSERT_TRUE(A::latched(*m)) << inputs[i].name << ": the trip unlatched by a held level after "
+                                  << k + 1 << " steps";
     }
     A::hold_rearm_inputs(*m, false);
     A::tick(*m);

@@ -26,6 +26,7 @@ struct SupervisorAdapter {
     return r;
   }
   static bool permitted(const Rig& r) { return r.out.autonomy_permitted; }
+  static bool latched(const Rig& r) { return r.state() == safety::State::emergency; }
   static void tick(Rig& r) { r.tick(kPeriodNs); }
 
   static std::vector<MachineInput> inputs() {

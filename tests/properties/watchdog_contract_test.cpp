@@ -95,6 +95,7 @@ struct WatchdogProbeAdapter {
     return st.state == static_cast<std::uint8_t>(safety::State::driving) &&
            st.autonomy_permitted != 0;
   }
+  static bool latched(const Machine& m) { return m.rig.state() == safety::State::emergency; }
   static void tick(Machine& m) { cycle(m, kPeriodNs); }
 
   static std::vector<MachineInput> inputs() {
