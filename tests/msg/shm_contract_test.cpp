@@ -22,13 +22,13 @@ namespace {
 // What each layout looked like at its current version: name, version, size and alignment.
 template <class T>
 struct Recorded;
-#define FSAE_RECORDED(T, version, size, align)            \
-  template <>                                             \
-  struct Recorded<T> {                                    \
-    static constexpr const char* kName = #T;              \
-    static constexpr std::uint32_t kVersion = (version);  \
-    static constexpr std::size_t kSize = (size);          \
-    static constexpr std::size_t kAlign = (align);        \
+#define FSAE_RECORDED(T, version, size, align)           \
+  template <>                                            \
+  struct Recorded<T> {                                   \
+    static constexpr const char* kName = #T;             \
+    static constexpr std::uint32_t kVersion = (version); \
+    static constexpr std::size_t kSize = (size);         \
+    static constexpr std::size_t kAlign = (align);       \
   }
 FSAE_RECORDED(ControlHeartbeat, 1, 40, 8);
 FSAE_RECORDED(WatchdogStatus, 5, 200, 8);
@@ -59,6 +59,7 @@ class ShmContract : public testing::Test {};
 
 struct RecordedNames {
   template <class T>
+  // NOLINTNEXTLINE(readability-identifier-naming): GoogleTest's NameGenerator API
   static std::string GetName(int) {
     return Recorded<T>::kName;
   }
@@ -77,12 +78,10 @@ TYPED_TEST(ShmContract, TheVersionIsTheRecordedOne) {
 
 TYPED_TEST(ShmContract, SizeAndAlignmentAreThoseOfItsVersion) {
   using T = TypeParam;
-  EXPECT_EQ(sizeof(T), Recorded<T>::kSize)
-      << Recorded<T>::kName << " version " << version_of<T>()
-      << ": the layout changed without a version bump";
-  EXPECT_EQ(alignof(T), Recorded<T>::kAlign)
-      << Recorded<T>::kName << " version " << version_of<T>()
-      << ": the alignment changed without a version bump";
+  EXPECT_EQ(sizeof(T), Recorded<T>::kSize) << Recorded<T>::kName << " version " << version_of<T>()
+                                           << ": the layout changed without a version bump";
+  EXPECT_EQ(alignof(T), Recorded<T>::kAlign) << Recorded<T>::kName << " version " << version_of<T>()
+                                             << ": the alignment changed without a version bump";
 }
 
 TYPED_TEST(ShmContract, CrossesAProcessByCopy) {

@@ -16,7 +16,7 @@ struct XsensAdapter {
   using Parser = drivers::xsens::XsensParser;
   static constexpr const char* kName = "xsens";
   static constexpr bool kMessagesCarryOffsets = true;  // the stream offset of each message
-  static constexpr bool kEmitsUnknown = false;  // unknown MIDs are counted only
+  static constexpr bool kEmitsUnknown = false;         // unknown MIDs are counted only
   // A rejected frame is searched again from its second byte, so the next preamble is found.
   static constexpr std::size_t kLostAfterCorruption = 0;
   // PRE BID MID LEN CS: the shortest frame.
@@ -91,7 +91,7 @@ struct IbeoAdapter {
   using Parser = drivers::ibeo::IbeoParser;
   static constexpr const char* kName = "ibeo";
   static constexpr bool kMessagesCarryOffsets = true;  // the stream offset of each message
-  static constexpr bool kEmitsUnknown = false;  // unknown data types are counted only
+  static constexpr bool kEmitsUnknown = false;         // unknown data types are counted only
   // A rejected frame is searched again from the byte after its magic word.
   static constexpr std::size_t kLostAfterCorruption = 0;
   // A small limit, as the fuzz target uses: a corrupted size field then waits at most this
@@ -129,22 +129,22 @@ struct IbeoAdapter {
     const auto& c = p.counters();
     if (auto r = common_accounting(c, fed.size(), t, kEmitsUnknown); !r) return r;
     if (c.checksum_errors != 0) {
-      return testing::AssertionFailure() << "IBEO frames carry no checksum, yet "
-                                         << drivers::to_string(c);
+      return testing::AssertionFailure()
+             << "IBEO frames carry no checksum, yet " << drivers::to_string(c);
     }
     const std::uint64_t pending = p.pending_bytes();
     if (c.discarded_bytes + pending + t.frame_bytes > c.bytes) {
-      return testing::AssertionFailure() << "discarded + pending " << pending << " + in frames "
-                                         << t.frame_bytes
-                                         << " exceed the bytes: " << drivers::to_string(c);
+      return testing::AssertionFailure()
+             << "discarded + pending " << pending << " + in frames " << t.frame_bytes
+             << " exceed the bytes: " << drivers::to_string(c);
     }
     const std::uint64_t skipped = c.bytes - c.discarded_bytes - pending - t.frame_bytes;
     if (skipped < kHeaderBytes * c.unknown ||
         skipped > (kHeaderBytes + kMaxPayloadBytes) * c.unknown) {
-      return testing::AssertionFailure() << skipped << " bytes unaccounted for with " << c.unknown
-                                         << " frames of unknown type: pending " << pending
-                                         << ", in frames " << t.frame_bytes << ", "
-                                         << drivers::to_string(c);
+      return testing::AssertionFailure()
+             << skipped << " bytes unaccounted for with " << c.unknown
+             << " frames of unknown type: pending " << pending << ", in frames " << t.frame_bytes
+             << ", " << drivers::to_string(c);
     }
     return testing::AssertionSuccess();
   }

@@ -146,7 +146,8 @@ struct ControlAdapter {
         if (stale) m.status.stamp_ns = m.in.now_ns - kMaxStatusAgeNs;
         break;
       case 7:
-        m.status.version = stale ? msg::WatchdogStatus::kVersion + 1 : msg::WatchdogStatus::kVersion;
+        m.status.version =
+            stale ? msg::WatchdogStatus::kVersion + 1 : msg::WatchdogStatus::kVersion;
         break;
       default:
         m.future_status = stale;

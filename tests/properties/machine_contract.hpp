@@ -70,7 +70,8 @@ TYPED_TEST_P(DefaultDeny, ALatchNeedsAFreshEdge) {
     auto m = A::make_permitted();
     A::hold_rearm_inputs(*m, true);
     A::tick(*m);
-    ASSERT_TRUE(A::permitted(*m)) << inputs[i].name << ": holding the re-arm inputs while permitted";
+    ASSERT_TRUE(A::permitted(*m)) << inputs[i].name
+                                  << ": holding the re-arm inputs while permitted";
     A::make_stale(*m, i);
     A::tick(*m);
     ASSERT_FALSE(A::permitted(*m)) << inputs[i].name;
@@ -85,8 +86,8 @@ TYPED_TEST_P(DefaultDeny, ALatchNeedsAFreshEdge) {
     // back, and the trip stays latched (not merely unpermitted).
     for (int k = 0; k < 300; ++k) {
       A::tick(*m);
-      ASSERT_FALSE(A::permitted(*m)) << inputs[i].name << ": re-armed by a held level after "
-                                     << k + 1 << " steps";
+      ASSERT_FALSE(A::permitted(*m))
+          << inputs[i].name << ": re-armed by a held level after " << k + 1 << " steps";
       ASSERT_TRUE(A::latched(*m)) << inputs[i].name << ": the trip unlatched by a held level after "
                                   << k + 1 << " steps";
     }
@@ -112,8 +113,8 @@ TYPED_TEST_P(DefaultDeny, EveryTimeoutIsSweptAroundItsLimit) {
         auto m = A::make_permitted();
         ASSERT_TRUE(A::permitted(*m));
         EXPECT_EQ(A::permitted_at_age(*m, t, age_ns), want)
-            << to.name << ": age " << age_ns << " ns = limit " << (d < 0 ? "" : "+") << d
-            << " x " << tick_ns << " ns (limit " << to.limit_ns << " ns, "
+            << to.name << ": age " << age_ns << " ns = limit " << (d < 0 ? "" : "+") << d << " x "
+            << tick_ns << " ns (limit " << to.limit_ns << " ns, "
             << (to.trips_at_limit ? "revoked at" : "kept at") << " the limit)";
       }
     }
@@ -126,6 +127,7 @@ REGISTER_TYPED_TEST_SUITE_P(DefaultDeny, PermissionIsNotThereBeforeItIsEarned,
 
 struct MachineNames {
   template <class A>
+  // NOLINTNEXTLINE(readability-identifier-naming): GoogleTest's NameGenerator API
   static std::string GetName(int) {
     return A::kName;
   }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <ostream>
 #include <span>
 #include <string>
 #include <string_view>
@@ -33,16 +34,16 @@ struct Fingerprint {
   bool operator==(const Fingerprint&) const = default;
 };
 
-inline void PrintTo(const Fingerprint& f, std::ostream* os) {
-  *os << (f.error ? "error" : "message") << "{kind=" << f.kind << " tag=" << f.tag
-      << " offset=" << f.offset << "}";
+inline std::ostream& operator<<(std::ostream& os, const Fingerprint& f) {
+  return os << (f.error ? "error" : "message") << "{kind=" << f.kind << " tag=" << f.tag
+            << " offset=" << f.offset << "}";
 }
 
 // What a sink saw. `record` is null where the test counts only (no allocation per message).
 struct Tally {
-  std::uint64_t messages = 0;  // decoded messages, errors and unknown-type items not included
-  std::uint64_t errors = 0;    // ParseError items
-  std::uint64_t unknown = 0;   // items the parser emits for frames it does not decode
+  std::uint64_t messages = 0;     // decoded messages, errors and unknown-type items not included
+  std::uint64_t errors = 0;       // ParseError items
+  std::uint64_t unknown = 0;      // items the parser emits for frames it does not decode
   std::uint64_t frame_bytes = 0;  // bytes of the messages' frames, where the parser tells
   std::vector<Fingerprint>* record = nullptr;
 
@@ -85,25 +86,24 @@ inline testing::AssertionResult common_accounting(const drivers::ParserCounters&
                                                   bool emits_unknown) {
   const std::string seen = drivers::to_string(c);
   if (c.bytes != fed) {
-    return testing::AssertionFailure() << "bytes counted " << c.bytes << " != fed " << fed
-                                       << " (" << seen << ")";
+    return testing::AssertionFailure()
+           << "bytes counted " << c.bytes << " != fed " << fed << " (" << seen << ")";
   }
   if (c.resyncs > c.discarded_bytes || c.discarded_bytes > c.bytes) {
     return testing::AssertionFailure() << "want resyncs <= discarded_bytes <= bytes: " << seen;
   }
   if (t.messages != c.frames) {
-    return testing::AssertionFailure()
-           << "the sink saw " << t.messages << " messages, frames = " << c.frames << " (" << seen
-           << ")";
+    return testing::AssertionFailure() << "the sink saw " << t.messages
+                                       << " messages, frames = " << c.frames << " (" << seen << ")";
   }
   if (t.errors != c.errors()) {
     return testing::AssertionFailure() << "the sink saw " << t.errors << " errors, counters say "
                                        << c.errors() << " (" << seen << ")";
   }
   if (emits_unknown && t.unknown != c.unknown) {
-    return testing::AssertionFailure() << "the sink saw " << t.unknown
-                                       << " unknown items, counters say " << c.unknown << " ("
-                                       << seen << ")";
+    return testing::AssertionFailure()
+           << "the sink saw " << t.unknown << " unknown items, counters say " << c.unknown << " ("
+           << seen << ")";
   }
   return testing::AssertionSuccess();
 }

@@ -25,7 +25,8 @@ struct Decoded {
 
 // Feeds `bytes` cut at the given positions (ascending), then finishes the stream.
 template <class A>
-Decoded<A> decode(std::span<const std::uint8_t> bytes, std::initializer_list<std::size_t> cuts = {}) {
+Decoded<A> decode(std::span<const std::uint8_t> bytes,
+                  std::initializer_list<std::size_t> cuts = {}) {
   Decoded<A> d;
   d.tally.record = &d.items;
   auto parser = A::make();
@@ -65,9 +66,9 @@ Bytes mixed_stream() {
   Bytes b = v.bytes;
   b[(v.starts[1] + v.end_of(1)) / 2] ^= 0xFF;
   // ... '$', an Xbus header announcing 175 bytes, an IBEO header declaring 4 GiB, CR, LF.
-  const Bytes junk = {0x00, 0xFF, '$',  'G',  0xFA, 0xFF, 0x36, 0xAF, 0xFE, 0xC0, 0xC2,
-                      0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0,    0,    0,
-                      0,    0,    0,    0,    0,    0,    0,    0,    '\r', 'x',  '\n'};
+  const Bytes junk = {0x00, 0xFF, '$', 'G', 0xFA, 0xFF, 0x36, 0xAF, 0xFE, 0xC0, 0xC2,
+                      0,    0,    0,   0,   0xFF, 0xFF, 0xFF, 0xFF, 0,    0,    0,
+                      0,    0,    0,   0,   0,    0,    0,    0,    '\r', 'x',  '\n'};
   b.insert(b.begin() + static_cast<std::ptrdiff_t>(v.starts[4]), junk.begin(), junk.end());
   return b;
 }
@@ -77,6 +78,7 @@ class ParserContract : public testing::Test {};
 
 struct AdapterNames {
   template <class A>
+  // NOLINTNEXTLINE(readability-identifier-naming): GoogleTest's NameGenerator API
   static std::string GetName(int) {
     return A::kName;
   }
@@ -176,7 +178,8 @@ TYPED_TEST(ParserContract, AStreamSplitAtEveryPositionDecodesAsOneFeed) {
   auto parser = A::make();
   Decoded<A> bytewise;
   bytewise.tally.record = &bytewise.items;
-  for (std::size_t i = 0; i < b.size(); ++i) A::feed(*parser, std::span(b).subspan(i, 1), bytewise.tally);
+  for (std::size_t i = 0; i < b.size(); ++i)
+    A::feed(*parser, std::span(b).subspan(i, 1), bytewise.tally);
   A::finish(*parser, bytewise.tally);
   EXPECT_EQ(bytewise.items, whole.items);
   EXPECT_EQ(drivers::to_string(parser->counters()), whole.counters);
@@ -198,8 +201,8 @@ TYPED_TEST(ParserContract, OneDamagedByteCostsOnlyItsMessage) {
         const auto got = messages_of(d.items);
         const std::size_t lost_to = k + A::kLostAfterCorruption;  // last message that may go
         const std::size_t tail = kN - 1 - lost_to;
-        ASSERT_GE(got.size(), k + tail) << "message " << k << " byte " << at << " ^ " << int(mask)
-                                        << ": " << d.counters;
+        ASSERT_GE(got.size(), k + tail)
+            << "message " << k << " byte " << at << " ^ " << int(mask) << ": " << d.counters;
         for (std::size_t i = 0; i < k; ++i) {
           ASSERT_EQ(got[i], clean[i]) << "before: message " << i << ", damage at " << at;
         }
@@ -219,7 +222,7 @@ TYPED_TEST(ParserContract, NoHeapCallPerMessage) {
   const Bytes mixed = mixed_stream<A>();
   const Bytes junk = random_bytes(7, 8192);
   auto parser = A::make();
-  Tally t;  // counts only: record stays null
+  Tally t;                       // counts only: record stays null
   A::feed(*parser, v.bytes, t);  // warm-up
   ASSERT_TRUE(rt::alloc_counting_active());
   const rt::HeapCalls before = rt::thread_heap_calls();
@@ -228,7 +231,8 @@ TYPED_TEST(ParserContract, NoHeapCallPerMessage) {
     A::feed(*parser, mixed, t);
     A::feed(*parser, junk, t);
     for (std::size_t at = 0; at < v.bytes.size(); at += 7) {
-      A::feed(*parser, std::span(v.bytes).subspan(at, std::min<std::size_t>(7, v.bytes.size() - at)), t);
+      A::feed(*parser,
+              std::span(v.bytes).subspan(at, std::min<std::size_t>(7, v.bytes.size() - at)), t);
     }
   }
   const rt::HeapCalls used = rt::thread_heap_calls() - before;

@@ -24,7 +24,7 @@ struct NmeaAdapter {
   using Parser = drivers::nmea::Parser;
   static constexpr const char* kName = "nmea";
   static constexpr bool kMessagesCarryOffsets = false;  // the stream offset of each message
-  static constexpr bool kEmitsUnknown = false;  // unknown sentence types are counted only
+  static constexpr bool kEmitsUnknown = false;          // unknown sentence types are counted only
   // A '$' starts a sentence wherever it comes, so nothing after the damaged sentence is lost.
   static constexpr std::size_t kLostAfterCorruption = 0;
 
@@ -76,14 +76,15 @@ struct NmeaAdapter {
     const auto& c = p.counters();
     if (auto r = common_accounting(c, fed.size(), t, kEmitsUnknown); !r) return r;
     const std::uint64_t starts = count_of(fed, '$');
-    const std::uint64_t ended = c.frames + c.checksum_errors + c.malformed + c.oversized + c.unknown;
+    const std::uint64_t ended =
+        c.frames + c.checksum_errors + c.malformed + c.oversized + c.unknown;
     if (ended > starts || starts - ended > 1) {
-      return testing::AssertionFailure() << starts << " '$' fed, " << ended
-                                         << " sentences ended: " << drivers::to_string(c);
+      return testing::AssertionFailure()
+             << starts << " '$' fed, " << ended << " sentences ended: " << drivers::to_string(c);
     }
     if (c.discarded_bytes > c.bytes - starts) {
-      return testing::AssertionFailure() << "more bytes discarded than were not '$': "
-                                         << drivers::to_string(c);
+      return testing::AssertionFailure()
+             << "more bytes discarded than were not '$': " << drivers::to_string(c);
     }
     return testing::AssertionSuccess();
   }
@@ -93,7 +94,7 @@ struct LowLevelAdapter {
   using Parser = drivers::lowlevel::Parser;
   static constexpr const char* kName = "lowlevel";
   static constexpr bool kMessagesCarryOffsets = false;  // the stream offset of each message
-  static constexpr bool kEmitsUnknown = true;  // an UnknownLine per unknown printable line
+  static constexpr bool kEmitsUnknown = true;           // an UnknownLine per unknown printable line
   // A damaged '\n' joins a line to the next one, so the message after it may be lost too.
   static constexpr std::size_t kLostAfterCorruption = 1;
 
@@ -113,7 +114,8 @@ struct LowLevelAdapter {
           s.add("ER" + std::to_string(i % 7) + "\r\n");
           break;
         default:
-          s.add("Steer target: " + v + ".  Steer value: 509.  Steering PWM: 0.\nEmergency brake: 0\n\n");
+          s.add("Steer target: " + v +
+                ".  Steer value: 509.  Steering PWM: 0.\nEmergency brake: 0\n\n");
           break;
       }
     }
@@ -135,8 +137,8 @@ struct LowLevelAdapter {
     const std::uint64_t items = c.frames + c.malformed + c.oversized + c.unknown;
     // +1: finish() may emit a block whose blank line never came.
     if (items > lines + 1) {
-      return testing::AssertionFailure() << lines << " lines fed, " << items
-                                         << " items counted: " << drivers::to_string(c);
+      return testing::AssertionFailure()
+             << lines << " lines fed, " << items << " items counted: " << drivers::to_string(c);
     }
     return testing::AssertionSuccess();
   }
@@ -153,7 +155,9 @@ struct LowLevelAdapter {
       t->message(4, m.steer_target_counts);
     }
     void operator()(const drivers::lowlevel::UnknownLine&) const { ++t->unknown; }
-    void operator()(const drivers::ParseError& e) const { t->error(reason_kind(e.reason), e.offset); }
+    void operator()(const drivers::ParseError& e) const {
+      t->error(reason_kind(e.reason), e.offset);
+    }
   };
 };
 
