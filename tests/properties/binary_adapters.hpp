@@ -96,7 +96,7 @@ struct IbeoAdapter {
   static constexpr std::size_t kLostAfterCorruption = 0;
   // A small limit, as the fuzz target uses: a corrupted size field then waits at most this
   // long for its payload, so the streams here stay short.
-  static constexpr std::size_t kMaxPayloadBytes = 4096;
+  static constexpr std::size_t kMaxPayloadBytes = 1024;  // frames here are under 100 bytes
   static constexpr std::uint64_t kHeaderBytes = 24;
 
   static std::unique_ptr<Parser> make() { return std::make_unique<Parser>(kMaxPayloadBytes); }

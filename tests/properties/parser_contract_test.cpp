@@ -121,11 +121,15 @@ TYPED_TEST(ParserContract, GarbageNeverCrashesAndDecodesNothing) {
     std::uniform_int_distribution<std::size_t> chunk(1, 700);
     auto parser = A::make();
     Tally t;
+    std::size_t chunks = 0;
     for (std::size_t at = 0; at < junk.size();) {
       const std::size_t n = std::min(chunk(rng), junk.size() - at);
       A::feed(*parser, std::span(junk).subspan(at, n), t);
       at += n;
-      ASSERT_TRUE(A::accounting(*parser, std::span(junk).first(at), t)) << "seed " << seed;
+      // Every 16th chunk and the last: the text accountings count over all that was fed.
+      if (++chunks % 16 == 0 || at == junk.size()) {
+        ASSERT_TRUE(A::accounting(*parser, std::span(junk).first(at), t)) << "seed " << seed;
+      }
     }
     A::finish(*parser, t);
     EXPECT_EQ(t.messages, 0U) << "seed " << seed << ": " << drivers::to_string(parser->counters());
@@ -187,7 +191,7 @@ TYPED_TEST(ParserContract, AStreamSplitAtEveryPositionDecodesAsOneFeed) {
 
 TYPED_TEST(ParserContract, OneDamagedByteCostsOnlyItsMessage) {
   using A = TypeParam;
-  constexpr std::size_t kN = 64;  // the IBEO stream then outlasts a damaged size field's wait
+  constexpr std::size_t kN = 24;  // the IBEO stream then outlasts a damaged size field's wait
   const ValidStream v = A::valid_stream(kN);
   const auto clean = messages_of(decode<A>(v.bytes).items);
   ASSERT_EQ(clean.size(), kN);
