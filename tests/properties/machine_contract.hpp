@@ -8,7 +8,8 @@
 //   - any stale or invalid input revokes permission at the next step, and it stays revoked;
 //   - a latching trip holds with the input restored and the re-arm inputs held; only the
 //     machine's sequence of fresh edges brings permission back;
-//   - every timeout is swept at limit - 2 .. limit + 2 ticks, each point asserted, for a tick
+//   - every timeout (and every wait before permission) is swept at limit - 2 .. limit + 2
+//     ticks, each point asserted, for a tick
 //     of 1 ns (the time argument's resolution) and of the machine's period (opendbc's
 //     boundary tests).
 // A binary instantiates it with INSTANTIATE_TYPED_TEST_SUITE_P(Name, DefaultDeny, Types).
@@ -28,6 +29,8 @@ struct MachineTimeout {
   const char* name;
   std::int64_t limit_ns;
   bool trips_at_limit;  // true: an age equal to the limit already revokes
+  // A wait before permission (a delay, not a staleness): granted once age >= limit.
+  bool grants_after = false;
 };
 
 template <class A>
@@ -109,13 +112,18 @@ TYPED_TEST_P(DefaultDeny, EveryTimeoutIsSweptAroundItsLimit) {
     for (const std::int64_t tick_ns : {std::int64_t{1}, A::kPeriodNs}) {
       for (std::int64_t d = -2; d <= 2; ++d) {
         const std::int64_t age_ns = to.limit_ns + d * tick_ns;
-        const bool want = to.trips_at_limit ? age_ns < to.limit_ns : age_ns <= to.limit_ns;
+        const bool want = to.grants_after     ? age_ns >= to.limit_ns
+                          : to.trips_at_limit ? age_ns < to.limit_ns
+                                              : age_ns <= to.limit_ns;
         auto m = A::make_permitted();
         ASSERT_TRUE(A::permitted(*m));
         EXPECT_EQ(A::permitted_at_age(*m, t, age_ns), want)
             << to.name << ": age " << age_ns << " ns = limit " << (d < 0 ? "" : "+") << d << " x "
             << tick_ns << " ns (limit " << to.limit_ns << " ns, "
-            << (to.trips_at_limit ? "revoked at" : "kept at") << " the limit)";
+            << (to.grants_after     ? "granted from"
+                : to.trips_at_limit ? "revoked at"
+                                    : "kept at")
+            << " the limit)";
       }
     }
   }

@@ -83,11 +83,14 @@ struct SupervisorAdapter {
     // once it has lasted the debounce.
     return {{"base heartbeat timeout", safety::test::kBaseTimeout, true},
             {"control counter timeout", safety::test::kControlTimeout, false},
-            {"read-back debounce", safety::test::kReadbackDebounce, true}};
+            {"read-back debounce", safety::test::kReadbackDebounce, true},
+            // design.md §5: GO counts only after the ready delay with the pedal released.
+            {"ready delay before GO", safety::test::kReadyDelay, false, true}};
   }
 
   // The input was last fresh at the last step (t0); steps at t0 + age / 2 and t0 + age.
   static bool permitted_at_age(Rig& r, std::size_t t, std::int64_t age_ns) {
+    if (t == 3) return go_after(r, age_ns);
     std::int64_t t0 = r.in.now_ns;
     switch (t) {
       case 0:
@@ -114,6 +117,19 @@ struct SupervisorAdapter {
   }
 
  private:
+  // A new arming (the permitted rig is left behind): GO's rising edge comes `age_ns` after
+  // Ready was entered with the pedal released.
+  static bool go_after(Rig& r, std::int64_t age_ns) {
+    r = Rig{};
+    r.arm_to_ready();
+    EXPECT_EQ(r.state(), safety::State::ready);
+    const std::int64_t t0 = r.s().ready_clear_since_ns;
+    r.in.now_ns = t0 + age_ns;
+    r.in.base.go = true;
+    r.step();
+    return permitted(r);
+  }
+
   static void set(Rig& r, std::size_t i, bool stale) {
     using safety::ControlProcess;
     auto& in = r.in;
