@@ -44,3 +44,5 @@ add_subdirectory(mcap)
 add_subdirectory(operator)
 # deploy/: the sd_notify helper, the units, udev rules and default configs (issue 15).
 add_subdirectory(deploy)
+# Golden figures: the quick benchmarks and a committed run's replay against committed values.
+add_subdirectory(golden)

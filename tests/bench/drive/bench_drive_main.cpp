@@ -13,7 +13,8 @@
 // maximum against the true path driven while recording (and RMS against the map's chords),
 // lap time, peak lateral acceleration, fence-post clearance and the whole cycle step's p99.
 // --json ends with one line of the figures (the configured controller's, the worse
-// scenario). Nothing is asserted.
+// scenario) and, under "runs", every run's figures (tests/golden compares them). Nothing is
+// asserted.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -227,6 +228,10 @@ const char* name_of(control::LateralController c) {
   return c == control::LateralController::stanley ? "Stanley" : "heading PID";
 }
 
+const char* lateral_key(control::LateralController c) {
+  return c == control::LateralController::stanley ? "stanley" : "heading_pid";
+}
+
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -286,6 +291,19 @@ int run(int argc, char** argv) {
             f.paper_closest_fused, f.paper_mean_true, f.xtrack_rms, f.xtrack_max, f.xtrack_map_rms,
             f.lap_s, f.peak_lat_g, f.fence_clearance_m, percentile(f.step_us, 0.99), f.waypoints,
             f.finished ? "" : "  (lap not finished)");
+        // Every run's figures from simulated time, for the golden check (tests/golden).
+        summary["runs"][name][rtk ? "rtk" : "consumer"][lateral_key(lateral)] = {
+            {"paper_metric_mean_fused_m", f.paper_mean_fused},
+            {"paper_metric_closest_fused_m", f.paper_closest_fused},
+            {"paper_metric_mean_true_m", f.paper_mean_true},
+            {"xtrack_rms_true_m", f.xtrack_rms},
+            {"xtrack_max_true_m", f.xtrack_max},
+            {"xtrack_rms_map_m", f.xtrack_map_rms},
+            {"lap_s", f.lap_s},
+            {"peak_lat_g", f.peak_lat_g},
+            {"fence_clearance_m", f.fence_clearance_m},
+            {"waypoints", f.waypoints},
+            {"finished", f.finished}};
         if (lateral == configured.lateral) {
           if (name == "paper-loop" && !rtk) {
             summary["paper_metric_mean_m"] = f.paper_mean_fused;

@@ -10,7 +10,8 @@
 //     (total RMS and high-frequency RMS: the error minus its 30 s moving mean); road-edge error
 //     mean +- sd on the grassed and the curbed road; compute time per cycle step, and per step
 //     that processed a scan.
-//   --json ends the output with one line of the figures.
+//   --json ends the output with one line of the figures, and under "terms" the terms
+//   behind them (tests/golden compares every one from simulated time).
 // Nothing is asserted: targets are printed beside the figures.
 
 #include <CLI/CLI.hpp>
@@ -356,12 +357,28 @@ int run(int argc, char** argv) {
   });
   if (json) {
     // In the order (nlohmann::json would sort the keys).
-    const nlohmann::ordered_json j = {
+    nlohmann::ordered_json j = {
         {"heading_rms_deg_moving", moving}, {"heading_rms_deg_standstill", standstill},
         {"pos_hf_rms_ratio", hf_ratio},     {"pos_total_rms_over_bias_rms", total_over_bias},
         {"edge_grass_mean_m", g.mean},      {"edge_grass_sd_m", g.sd},
         {"edge_curb_mean_m", c.mean},       {"edge_curb_sd_m", c.sd},
         {"cycle_step_us_p99", step_p99},    {"scan_cycle_step_us_p99", scan_p99}};
+    // The terms behind those figures, all from simulated time (tests/golden compares them).
+    nlohmann::ordered_json by_speed = nlohmann::ordered_json::object();
+    for (std::size_t b = 0; b < kSpeedBins; ++b) {
+      by_speed[format("from_%.0f_cmps", kSpeedBinEdges[b] * 100)] = {
+          {"gps_course", nav.gps_course.rms(b)}, {"imu", nav.imu.rms(b)},
+          {"paper", nav.paper.rms(b)},           {"ours", nav.ours.rms(b)},
+          {"samples", nav.ours.n[b]}};
+    }
+    j["terms"] = {{"heading_rms_deg_by_speed", by_speed},
+                  {"imu_heading_rms_deg", imu_rms},
+                  {"raw_gps_mean_dev_m", raw_mean_dev},
+                  {"gps_bias_rms_m", bias_rms},
+                  {"pos_total_rms_m", {{"raw", raw.total_rms}, {"paper", pap.total_rms}, {"ours", our.total_rms}}},
+                  {"pos_hf_rms_m", {{"raw", raw.hf_rms}, {"paper", pap.hf_rms}, {"ours", our.hf_rms}}},
+                  {"edge_grass", {{"edges", g.n}, {"scans", grass.scans}, {"hidden", grass.hidden}}},
+                  {"edge_curb", {{"edges", c.n}, {"scans", curb.scans}, {"hidden", curb.hidden}}}};
     std::printf("%s\n", j.dump().c_str());
   }
   return 0;
