@@ -19,9 +19,13 @@ const Json& field(const Json& obj, const char* key, const std::string& where) {
   return obj.at(key);
 }
 
-std::string text(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+std::string text(const Json& v) {
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
 
-std::string show(const Json& v) { return v.is_null() ? "null (NaN)" : text(v); }
+std::string show(const Json& v) {
+  return v.is_null() ? "null (NaN)" : text(v);
+}
 
 std::string show_tolerance(double t) {
   if (t == 0) return "exact";
@@ -69,7 +73,8 @@ std::vector<Source> parse_sources(const Json& file) {
     s.name = field(js, "name", "a source").get<std::string>();
     const std::string where = "source " + s.name;
     if (!source_names.insert(s.name).second) bad(where, "named twice");
-    for (const Json& word : field(js, "command", where)) s.command.push_back(word.get<std::string>());
+    for (const Json& word : field(js, "command", where))
+      s.command.push_back(word.get<std::string>());
     if (s.command.empty()) bad(where, "empty \"command\"");
     s.exact_because = field(js, "exact_because", where).get<std::string>();
     if (js.contains("not_compared")) {
@@ -130,7 +135,8 @@ std::vector<Row> compare(const Source& source,
 }
 
 bool all_ok(const std::vector<Row>& rows) {
-  return std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.verdict == Verdict::ok; });
+  return std::all_of(rows.begin(), rows.end(),
+                     [](const Row& r) { return r.verdict == Verdict::ok; });
 }
 
 std::string format_table(const std::vector<Row>& rows, bool only_failures) {

@@ -14,11 +14,11 @@ namespace fsae::golden {
 using Json = nlohmann::ordered_json;
 
 struct Figure {
-  std::string name;       // the measured JSON's key path, nested keys joined with '.'
-  Json value;             // number, bool, string or null (a NaN the tool printed)
-  double tolerance = 0;   // absolute; 0: exact (the code is deterministic)
-  std::string reason;     // why the tolerance (required when it is not 0)
-  std::string pinned;     // non-empty: update never rewrites it, this says what to do instead
+  std::string name;      // the measured JSON's key path, nested keys joined with '.'
+  Json value;            // number, bool, string or null (a NaN the tool printed)
+  double tolerance = 0;  // absolute; 0: exact (the code is deterministic)
+  std::string reason;    // why the tolerance (required when it is not 0)
+  std::string pinned;    // non-empty: update never rewrites it, this says what to do instead
 };
 
 struct Source {

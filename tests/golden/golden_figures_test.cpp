@@ -12,12 +12,11 @@ namespace fsae::golden {
 namespace {
 
 Json file_with(const Json& figures, const Json& not_compared = Json::object()) {
-  return Json{{"sources",
-               Json::array({Json{{"name", "bench"},
-                                 {"command", Json::array({"fsae-bench", "--json"})},
-                                 {"exact_because", "fixed seeds, simulated time"},
-                                 {"not_compared", not_compared},
-                                 {"figures", figures}}})}};
+  return Json{{"sources", Json::array({Json{{"name", "bench"},
+                                            {"command", Json::array({"fsae-bench", "--json"})},
+                                            {"exact_because", "fixed seeds, simulated time"},
+                                            {"not_compared", not_compared},
+                                            {"figures", figures}}})}};
 }
 
 const Json kFigures = {

@@ -96,7 +96,8 @@ int run(int argc, char** argv) {
     const Measured m = measure(s, bin_dir);
     if (update) {
       const UpdateResult u = update_source(doc, s.name, m.figures);
-      std::printf("golden %s: %zu figures changed\n", s.name.c_str(), u.changes.size());
+      std::printf("golden %s: %zu figures %s\n", s.name.c_str(), u.changes.size(),
+                  u.refused.empty() ? "changed" : "would change, but the update is refused:");
       for (const std::string& c : u.changes) std::printf("  %s\n", c.c_str());
       for (const std::string& r : u.refused) std::printf("  REFUSED: %s\n", r.c_str());
       failed = failed || !u.refused.empty();
@@ -120,8 +121,10 @@ int run(int argc, char** argv) {
     std::printf("%s not written: a pinned figure moved\n", file.c_str());
   } else if (update) {
     std::ofstream(file) << doc.dump(2) << "\n";
-    std::printf("wrote %s: commit it with the change that moved the figures, and say why in "
-                "the message\n", file.c_str());
+    std::printf(
+        "wrote %s: commit it with the change that moved the figures, and say why in "
+        "the message\n",
+        file.c_str());
   } else if (failed) {
     std::printf(
         "\nA figure differs from %s. If the change that moved it is meant, run "

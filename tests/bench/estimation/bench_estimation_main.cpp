@@ -367,18 +367,22 @@ int run(int argc, char** argv) {
     nlohmann::ordered_json by_speed = nlohmann::ordered_json::object();
     for (std::size_t b = 0; b < kSpeedBins; ++b) {
       by_speed[format("from_%.0f_cmps", kSpeedBinEdges[b] * 100)] = {
-          {"gps_course", nav.gps_course.rms(b)}, {"imu", nav.imu.rms(b)},
-          {"paper", nav.paper.rms(b)},           {"ours", nav.ours.rms(b)},
+          {"gps_course", nav.gps_course.rms(b)},
+          {"imu", nav.imu.rms(b)},
+          {"paper", nav.paper.rms(b)},
+          {"ours", nav.ours.rms(b)},
           {"samples", nav.ours.n[b]}};
     }
-    j["terms"] = {{"heading_rms_deg_by_speed", by_speed},
-                  {"imu_heading_rms_deg", imu_rms},
-                  {"raw_gps_mean_dev_m", raw_mean_dev},
-                  {"gps_bias_rms_m", bias_rms},
-                  {"pos_total_rms_m", {{"raw", raw.total_rms}, {"paper", pap.total_rms}, {"ours", our.total_rms}}},
-                  {"pos_hf_rms_m", {{"raw", raw.hf_rms}, {"paper", pap.hf_rms}, {"ours", our.hf_rms}}},
-                  {"edge_grass", {{"edges", g.n}, {"scans", grass.scans}, {"hidden", grass.hidden}}},
-                  {"edge_curb", {{"edges", c.n}, {"scans", curb.scans}, {"hidden", curb.hidden}}}};
+    j["terms"] = {
+        {"heading_rms_deg_by_speed", by_speed},
+        {"imu_heading_rms_deg", imu_rms},
+        {"raw_gps_mean_dev_m", raw_mean_dev},
+        {"gps_bias_rms_m", bias_rms},
+        {"pos_total_rms_m",
+         {{"raw", raw.total_rms}, {"paper", pap.total_rms}, {"ours", our.total_rms}}},
+        {"pos_hf_rms_m", {{"raw", raw.hf_rms}, {"paper", pap.hf_rms}, {"ours", our.hf_rms}}},
+        {"edge_grass", {{"edges", g.n}, {"scans", grass.scans}, {"hidden", grass.hidden}}},
+        {"edge_curb", {{"edges", c.n}, {"scans", curb.scans}, {"hidden", curb.hidden}}}};
     std::printf("%s\n", j.dump().c_str());
   }
   return 0;
