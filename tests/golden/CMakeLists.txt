@@ -17,6 +17,17 @@ fsae_test(golden_unit_tests
   DEPS fsae::fsae_golden
   LABELS unit)
 
+# fsae-golden as a process on the replay source (under a second): passes, fails on a moved
+# figure with the table, updates, names bad input.
+fsae_test(golden_tool_tests
+  SOURCES golden_tool_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS integration)
+target_include_directories(golden_tool_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(golden_tool_tests PRIVATE
+  FSAE_GOLDEN_BINARY="$<TARGET_FILE:fsae-golden>" FSAE_BIN_DIR="$<TARGET_FILE_DIR:fsae-replay>")
+add_dependencies(golden_tool_tests fsae-golden)
+
 # One CTest entry per source, so a failure names it and ctest -j can run them side by side.
 # The quick forms: bench-drive about 30 s, bench-estimation about 13 s, the replay under 1 s
 # (2026-12-21, 2 shared cores); the timeout leaves room for a loaded CI machine.
