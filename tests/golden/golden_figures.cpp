@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -59,6 +58,16 @@ const Json* find(const std::vector<std::pair<std::string, Json>>& m, const std::
     if (k == key) return &v;
   }
   return nullptr;
+}
+
+bool committed(const Source& s, const std::string& name) {
+  return std::any_of(s.figures.begin(), s.figures.end(),
+                     [&](const Figure& f) { return f.name == name; });
+}
+
+bool excluded(const Source& s, const std::string& name) {
+  return std::any_of(s.not_compared.begin(), s.not_compared.end(),
+                     [&](const auto& n) { return n.first == name; });
 }
 
 }  // namespace
@@ -125,11 +134,9 @@ std::vector<Row> compare(const Source& source,
     rows.push_back(std::move(r));
   }
   for (const auto& [k, v] : measured) {
-    const bool committed = std::any_of(source.figures.begin(), source.figures.end(),
-                                       [&](const Figure& f) { return f.name == k; });
-    const bool excluded = std::any_of(source.not_compared.begin(), source.not_compared.end(),
-                                      [&](const auto& n) { return n.first == k; });
-    if (!committed && !excluded) rows.push_back({k, "(absent)", show(v), "-", Verdict::unexpected});
+    if (!committed(source, k) && !excluded(source, k)) {
+      rows.push_back({k, "(absent)", show(v), "-", Verdict::unexpected});
+    }
   }
   return rows;
 }
@@ -149,13 +156,15 @@ std::string format_table(const std::vector<Row>& rows, bool only_failures) {
     w[3] = std::max(w[3], r.tolerance.size());
   }
   std::string out;
+  // Figures left-aligned, values right-aligned; padded by hand so no row is ever cut short.
+  auto pad = [](const std::string& t, std::size_t width, bool right) {
+    const std::string fill(width > t.size() ? width - t.size() : 0, ' ');
+    return right ? fill + t : t + fill;
+  };
   auto line = [&](const std::string& a, const std::string& b, const std::string& c,
                   const std::string& d, const char* e) {
-    char buf[1024];
-    std::snprintf(buf, sizeof buf, "  %-*s  %*s  %*s  %-*s  %s\n", static_cast<int>(w[0]),
-                  a.c_str(), static_cast<int>(w[1]), b.c_str(), static_cast<int>(w[2]), c.c_str(),
-                  static_cast<int>(w[3]), d.c_str(), e);
-    out += buf;
+    out += "  " + pad(a, w[0], false) + "  " + pad(b, w[1], true) + "  " + pad(c, w[2], true) +
+           "  " + pad(d, w[3], false) + "  " + e + "\n";
   };
   line("figure", "committed", "measured", "tolerance", "verdict");
   for (const Row& r : rows) {
@@ -197,9 +206,7 @@ UpdateResult update_source(Json& file, const std::string& source_name,
   }
   for (const auto& [k, v] : measured) {
     // A committed figure is in `next` already, or was removed because it is not measured.
-    const bool excluded = std::any_of(s->not_compared.begin(), s->not_compared.end(),
-                                      [&](const auto& n) { return n.first == k; });
-    if (next.contains(k) || excluded) continue;
+    if (next.contains(k) || excluded(*s, k)) continue;
     u.changes.push_back(k + ": added, exact, " + show(v));
     next[k] = Json{{"value", v}, {"tolerance", 0}};
   }
