@@ -240,6 +240,17 @@ void IbeoEmulator::poll(std::int64_t now_ns, const TruthHistory& truth, std::str
   pending_errors_.clear();
   if (!measuring_ || truth.empty()) return;
   const auto period = static_cast<std::int64_t>(256e9 / frequency_);
+  // A sensor does not queue rotations. When this thread falls behind (a loaded machine: ray
+  // casting under a sanitizer can take longer than a period), the rotations it missed are lost
+  // and their scan numbers skipped, as a host that stopped reading a real Lux would see; casting
+  // every missed one would only fall further behind, and the scans reach the host later and
+  // later.
+  if (const std::int64_t behind = (now_ns - next_scan_ns_) / period; behind > kMaxScansBehind) {
+    const std::int64_t skipped = behind - kMaxScansBehind;
+    next_scan_ns_ += skipped * period;
+    scan_number_ = static_cast<std::uint16_t>(scan_number_ + skipped);
+    counters_.scans_skipped += static_cast<std::uint64_t>(skipped);
+  }
   // A scan is sent when its rotation ends.
   while (next_scan_ns_ + period <= now_ns) {
     const std::int64_t start = next_scan_ns_, end = next_scan_ns_ + period;

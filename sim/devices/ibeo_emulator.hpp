@@ -31,6 +31,7 @@ struct IbeoCounters {
   std::uint64_t commands = 0;
   std::uint64_t refused = 0;  // replies with the error bit
   std::uint64_t bad_frames = 0;
+  std::uint64_t scans_skipped = 0;  // rotations lost while the caller fell behind (poll())
 };
 
 class IbeoEmulator {
@@ -69,6 +70,8 @@ class IbeoEmulator {
   std::uint32_t frequency_ = 3200;  // 1/256 Hz
   std::uint32_t output_flags_ = 0;  // active-low enables
   bool measuring_ = true;           // a Lux streams from power-up
+  // poll() casts at most this many overdue rotations; older ones are skipped.
+  static constexpr std::int64_t kMaxScansBehind = 2;
   std::int64_t next_scan_ns_ = 0;
   std::uint16_t scan_number_ = 0;
   std::vector<std::uint16_t> object_age_;

@@ -103,6 +103,23 @@ TEST(IbeoEmulator, TwelvePointFiveHertzScansDecode) {
   EXPECT_LE(scan.point_count, 4u * 441u);
 }
 
+// A caller that fell a second behind (a loaded machine) gets the last two rotations, not
+// twelve cast at once, and the scan numbers say how many were lost.
+TEST(IbeoEmulator, AStalledCallerGetsTheLatestRotationsAndTheLostOnesAreNumbered) {
+  Rig rig(road("grass"));
+  rig.run_to(100 * kMs);
+  ASSERT_EQ(rig.scans.size(), 1u);  // the rotation 0..80 ms
+  rig.now_ns = 1100 * kMs;          // one poll, a second later
+  rig.run_to(1101 * kMs);
+  ASSERT_EQ(rig.scans.size(), 3u);
+  EXPECT_EQ(rig.errors, 0);
+  // Rotations end every 80 ms: 160 .. 1040 ms were due; the two newest (960, 1040) are sent.
+  EXPECT_EQ(static_cast<std::uint16_t>(rig.scans[1].scan_number - rig.scans[0].scan_number), 11);
+  EXPECT_EQ(static_cast<std::uint16_t>(rig.scans[2].scan_number - rig.scans[1].scan_number), 1);
+  EXPECT_EQ(rig.lux.counters().scans_skipped, 10u);
+  EXPECT_EQ(rig.lux.counters().scans, 3u);
+}
+
 TEST(IbeoEmulator, StraightAheadRangesMatchTheMountGeometry) {
   Rig rig(road("grass"));
   rig.run_to(100 * kMs);
