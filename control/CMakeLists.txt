@@ -20,8 +20,11 @@ fsae_library(fsae_control
     supervision/supervisor.cpp
     control_params.cpp
     control_step.cpp
-  DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation
+  DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation fsae::fsae_racing
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
+# The lap-time bound's pure library (issue 17), its own target.
+add_subdirectory(racing)
 
 # Host-side tools on the library (fsae-map).
 add_subdirectory(tools)

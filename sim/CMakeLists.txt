@@ -36,3 +36,8 @@ if(NOT FSAE_FUZZ)
     DEPS fsae::fsae_sim fsae::fsae_rt nlohmann_json::nlohmann_json Threads::Threads)
   fsae_executable(fsae-sim SOURCES app/main.cpp DEPS fsae::fsae_sim_app CLI11::CLI11)
 endif()
+
+# Host tools on the models (fsae-laptime).
+if(NOT FSAE_FUZZ)
+  add_subdirectory(tools)
+endif()

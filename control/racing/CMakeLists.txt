@@ -1,0 +1,13 @@
+# control/racing/: the minimum-lap-time bound (issue 17): minimum-curvature line, the
+# quasi-steady-state speed profile, the lap time. Pure: no I/O, no sim/ (the car comes in as
+# CarLimits; sim/tools/ fills it from [sim.vehicle]).
+fsae_library(fsae_racing
+  SOURCES
+    car_limits.cpp
+    corridor.cpp
+    min_curvature.cpp
+    qss_profile.cpp
+    racing_params.cpp
+    lap_bound.cpp
+  DEPS fsae::fsae_config
+  PRIVATE_DEPS Eigen3::Eigen)

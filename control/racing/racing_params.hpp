@@ -1,0 +1,18 @@
+#pragma once
+// [control.racing]: how the lap-time bound places its line and how much grip it uses,
+// declared once in racing_params.cpp.
+
+#include "config/params.hpp"
+
+namespace fsae::control::racing {
+
+struct RacingConfig {
+  double car_width_m;    // overall, tyre to tyre
+  double edge_margin_m;  // kept clear between the car's side and a road edge
+  double spacing_m;      // between the resampled centre line's points
+  double grip_fraction;  // share of mu * g the speed profile uses
+};
+
+const config::Section<RacingConfig>& racing_section();
+
+}  // namespace fsae::control::racing
