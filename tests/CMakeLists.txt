@@ -33,6 +33,8 @@ if(NOT FSAE_TSAN)
   add_subdirectory(estimation)
   add_subdirectory(control)
 endif()
+# control/racing's lap-time bound, fsae-laptime, and the bound driven in the simulator.
+add_subdirectory(racing)
 add_subdirectory(car)  # only its threaded test under TSan
 # fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
 add_subdirectory(car_app)

@@ -5,6 +5,7 @@ fsae_library(fsae_racing
   SOURCES
     car_limits.cpp
     corridor.cpp
+    box_qp.cpp
     min_curvature.cpp
     qss_profile.cpp
     racing_params.cpp

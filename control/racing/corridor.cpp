@@ -100,6 +100,14 @@ Corridor make_corridor(const TrackInput& t, double spacing_m, double half_car_wi
   return c;
 }
 
+double menger_curvature_1pm(double ax, double ay, double bx, double by, double cx,
+                            double cy) noexcept {
+  const double abx = bx - ax, aby = by - ay, bcx = cx - bx, bcy = cy - by;
+  const double denom = std::hypot(abx, aby) * std::hypot(bcx, bcy) * std::hypot(cx - ax, cy - ay);
+  // 2 * cross / the product of the triangle's sides.
+  return denom > 0 ? 2.0 * (abx * bcy - aby * bcx) / denom : 0.0;
+}
+
 void polyline_curvature(const std::vector<double>& x, const std::vector<double>& y, bool closed,
                         std::vector<double>& kappa, std::vector<double>& ds) {
   const std::size_t n = x.size();
@@ -112,12 +120,7 @@ void polyline_curvature(const std::vector<double>& x, const std::vector<double>&
   for (std::size_t i = 0; i < n; ++i) {
     if (!closed && (i == 0 || i + 1 == n)) continue;
     const std::size_t a = (i + n - 1) % n, c = (i + 1) % n;
-    const double abx = x[i] - x[a], aby = y[i] - y[a];
-    const double bcx = x[c] - x[i], bcy = y[c] - y[i];
-    const double denom = std::hypot(abx, aby) * std::hypot(bcx, bcy) *
-                         std::hypot(x[c] - x[a], y[c] - y[a]);
-    // Menger curvature, + turning left: 2 * cross / product of the triangle's sides.
-    kappa[i] = denom > 0 ? 2.0 * (abx * bcy - aby * bcx) / denom : 0.0;
+    kappa[i] = menger_curvature_1pm(x[a], y[a], x[i], y[i], x[c], y[c]);
   }
   if (!closed && n >= 3) {
     kappa[0] = kappa[1];

@@ -45,6 +45,10 @@ struct Corridor {
 [[nodiscard]] Corridor make_corridor(const TrackInput& track, double spacing_m,
                                      double half_car_width_m, double edge_margin_m);
 
+// Signed curvature (+ turning left) of the circle through a, b, c; 0 when two coincide.
+[[nodiscard]] double menger_curvature_1pm(double ax, double ay, double bx, double by, double cx,
+                                          double cy) noexcept;
+
 // Signed curvature at each point of a polyline from the circle through it and its neighbours
 // (an open line's ends copy their neighbour's) and the length of each segment (one per point on
 // a closed line, one fewer on an open one).

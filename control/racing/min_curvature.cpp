@@ -1,91 +1,95 @@
 #include "control/racing/min_curvature.hpp"
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "control/racing/box_qp.hpp"
 
 namespace fsae::control::racing {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Relative weight of sum a_i^2 against the curvature term (whose diagonal is about 6 per point):
-// small enough not to move a curved line measurably, large enough to fix straight stretches.
-constexpr double kOffsetWeight = 1e-6;
-// The active-set guess usually repeats within a handful of solves; this bounds a cycling one.
-constexpr int kMaxActiveSetIterations = 200;
+// Weight of sum a_i^2 against the curvature term: far below the terms a bend contributes
+// (kappa ~ 0.1 /m, derivatives ~ 2 /m^2 per metre of offset), enough to fix a straight.
+constexpr double kOffsetWeight = 1e-8;
+// Finite-difference step for the Jacobian (m): curvature is smooth at this scale.
+constexpr double kJacobianStepM = 1e-5;
+// Stop when no offset moves more than this (m) in an accepted step.
+constexpr double kStepTolM = 1e-6;
+constexpr int kMaxSteps = 100;
+// Levenberg damping starts and stays tiny unless a step fails: the lap's uniform mode (all
+// offsets out together) has a Hessian of order n / R^4, which any larger damping would swamp.
+constexpr double kInitialDamping = 1e-12;
 
-enum class Bound : signed char { lower = -1, free = 0, upper = 1 };
+std::size_t at(Eigen::Index i) { return static_cast<std::size_t>(i); }
 
-// Hessian H and linear term g of 1/2 a'Ha + g'a for the corridor.
-void build_quadratic(const Corridor& c, SparseMatrix& h, Eigen::VectorXd& g) {
-  const auto& p = c.points;
-  const auto n = static_cast<Eigen::Index>(p.size());
-  std::vector<Eigen::Triplet<double>> a_entries;
-  const Eigen::Index rows = 2 * n;
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(rows);
-  const auto at = [&](Eigen::Index i) { return static_cast<std::size_t>((i + n) % n); };
+// Everything the curvature of the line with offsets x needs, evaluated point by point.
+struct LineModel {
+  const Corridor& c;
+  Eigen::Index n;
+
+  [[nodiscard]] bool counted(Eigen::Index i) const { return c.closed || (i > 0 && i < n - 1); }
+  [[nodiscard]] Eigen::Index wrap(Eigen::Index i) const { return (i + n) % n; }
+  [[nodiscard]] double east(const Eigen::VectorXd& x, Eigen::Index i) const {
+    return c.points[at(i)].east_m + x(i) * c.points[at(i)].normal_east;
+  }
+  [[nodiscard]] double north(const Eigen::VectorXd& x, Eigen::Index i) const {
+    return c.points[at(i)].north_m + x(i) * c.points[at(i)].normal_north;
+  }
+  [[nodiscard]] double kappa(const Eigen::VectorXd& x, Eigen::Index i) const {
+    const Eigen::Index a = wrap(i - 1), b = wrap(i + 1);
+    return menger_curvature_1pm(east(x, a), north(x, a), east(x, i), north(x, i), east(x, b),
+                                north(x, b));
+  }
+  // The line's length around point i: half of each segment touching it.
+  [[nodiscard]] double weight(const Eigen::VectorXd& x, Eigen::Index i) const {
+    const Eigen::Index a = wrap(i - 1), b = wrap(i + 1);
+    return 0.5 * (std::hypot(east(x, i) - east(x, a), north(x, i) - north(x, a)) +
+                  std::hypot(east(x, b) - east(x, i), north(x, b) - north(x, i)));
+  }
+  [[nodiscard]] double objective(const Eigen::VectorXd& x) const {
+    double sum = kOffsetWeight * x.squaredNorm();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (counted(i)) sum += weight(x, i) * kappa(x, i) * kappa(x, i);
+    }
+    return sum;
+  }
+};
+
+// The Gauss-Newton quadratic of a step d from x: 1/2 d'Hd + g'd with the curvature
+// linearised, the weights held at x, and damping on |d|^2.
+void step_quadratic(const LineModel& m, const Eigen::VectorXd& x, double damping,
+                    SparseMatrix& h, Eigen::VectorXd& g) {
+  const Eigen::Index n = m.n;
+  std::vector<Eigen::Triplet<double>> jac;
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(n);  // sqrt(w_i) kappa_i
+  Eigen::VectorXd sw = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (!c.closed && (i == 0 || i == n - 1)) continue;
-    const std::size_t im = at(i - 1), i0 = at(i), ip = at(i + 1);
-    d(2 * i) = p[im].east_m - 2 * p[i0].east_m + p[ip].east_m;
-    d(2 * i + 1) = p[im].north_m - 2 * p[i0].north_m + p[ip].north_m;
-    const std::size_t cols[3] = {im, i0, ip};
-    const double weights[3] = {1.0, -2.0, 1.0};
-    for (int k = 0; k < 3; ++k) {
-      const auto col = static_cast<Eigen::Index>(cols[k]);
-      a_entries.emplace_back(2 * i, col, weights[k] * p[cols[k]].normal_east);
-      a_entries.emplace_back(2 * i + 1, col, weights[k] * p[cols[k]].normal_north);
+    if (!m.counted(i)) continue;
+    sw(i) = std::sqrt(m.weight(x, i));
+    r(i) = sw(i) * m.kappa(x, i);
+  }
+  Eigen::VectorXd probe = x;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (const Eigen::Index i : {m.wrap(j - 1), j, m.wrap(j + 1)}) {
+      if (!m.counted(i)) continue;
+      probe(j) = x(j) + kJacobianStepM;
+      const double up = m.kappa(probe, i);
+      probe(j) = x(j) - kJacobianStepM;
+      const double down = m.kappa(probe, i);
+      probe(j) = x(j);
+      jac.emplace_back(i, j, sw(i) * (up - down) / (2 * kJacobianStepM));
     }
   }
-  SparseMatrix a(rows, n);
-  a.setFromTriplets(a_entries.begin(), a_entries.end());
+  SparseMatrix jm(n, n);
+  jm.setFromTriplets(jac.begin(), jac.end());  // duplicates (n < 3 wraps) would sum: n >= 3
   SparseMatrix eye(n, n);
   eye.setIdentity();
-  h = SparseMatrix(a.transpose() * a) + kOffsetWeight * eye;
-  g = a.transpose() * d;
-}
-
-// Solves H_FF x_F = -(g_F + H_FA x_A) for the free offsets, the rest fixed at their bounds.
-void solve_free(const SparseMatrix& h, const Eigen::VectorXd& g, const std::vector<Bound>& state,
-                Eigen::VectorXd& x) {
-  const auto n = static_cast<Eigen::Index>(state.size());
-  std::vector<Eigen::Index> index(state.size(), -1);
-  Eigen::Index free_count = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (state[static_cast<std::size_t>(i)] == Bound::free) index[static_cast<std::size_t>(i)] = free_count++;
-  }
-  if (free_count == 0) return;
-  Eigen::VectorXd rhs(free_count);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Index fi = index[static_cast<std::size_t>(i)];
-    if (fi >= 0) rhs(fi) = -g(i);
-  }
-  for (Eigen::Index col = 0; col < h.outerSize(); ++col) {
-    for (SparseMatrix::InnerIterator it(h, col); it; ++it) {
-      const Eigen::Index fr = index[static_cast<std::size_t>(it.row())];
-      const Eigen::Index fc = index[static_cast<std::size_t>(it.col())];
-      if (fr < 0) continue;
-      if (fc >= 0) {
-        entries.emplace_back(fr, fc, it.value());
-      } else {
-        rhs(fr) -= it.value() * x(it.col());
-      }
-    }
-  }
-  SparseMatrix hf(free_count, free_count);
-  hf.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt(hf);
-  if (ldlt.info() != Eigen::Success) {
-    throw std::runtime_error("minimum-curvature line: the reduced system is singular");
-  }
-  const Eigen::VectorXd xf = ldlt.solve(rhs);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Index fi = index[static_cast<std::size_t>(i)];
-    if (fi >= 0) x(i) = xf(fi);
-  }
+  h = 2.0 * (SparseMatrix(jm.transpose() * jm) + (kOffsetWeight + damping) * eye);
+  g = 2.0 * (jm.transpose() * r + kOffsetWeight * x);
 }
 
 RacingLine line_from_offsets(const Corridor& c, std::vector<double> offset) {
@@ -110,49 +114,41 @@ RacingLine line_from_offsets(const Corridor& c, std::vector<double> offset) {
 RacingLine minimum_curvature_line(const Corridor& c) {
   const auto n = static_cast<Eigen::Index>(c.points.size());
   if (n < 3) throw std::invalid_argument("minimum-curvature line: fewer than 3 corridor points");
-  SparseMatrix h;
-  Eigen::VectorXd g;
-  build_quadratic(c, h, g);
+  const LineModel model{c, n};
   Eigen::VectorXd lo(n), up(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    lo(i) = c.points[static_cast<std::size_t>(i)].min_offset_m;
-    up(i) = c.points[static_cast<std::size_t>(i)].max_offset_m;
+    lo(i) = c.points[at(i)].min_offset_m;
+    up(i) = c.points[at(i)].max_offset_m;
   }
-  // The multiplier's scale against an offset: 1 / the mean of H's diagonal.
-  const double scale = static_cast<double>(n) / h.diagonal().sum();
-  std::vector<Bound> state(static_cast<std::size_t>(n), Bound::free);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd mu = Eigen::VectorXd::Zero(n);
-  RacingLine line;
+  // From the centre line, or its nearest point inside the corridor.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n).cwiseMax(lo).cwiseMin(up);
+  double cost = model.objective(x);
+  double damping = kInitialDamping;
   bool converged = false;
-  int iteration = 0;
-  for (; iteration < kMaxActiveSetIterations; ++iteration) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto s = state[static_cast<std::size_t>(i)];
-      if (s == Bound::lower) x(i) = lo(i);
-      if (s == Bound::upper) x(i) = up(i);
+  int steps = 0;
+  SparseMatrix h;
+  Eigen::VectorXd g;
+  while (steps < kMaxSteps && !converged) {
+    step_quadratic(model, x, damping, h, g);
+    const detail::BoxQpResult qp = detail::solve_box_qp(h, g, lo - x, up - x);
+    const Eigen::VectorXd next = (x + qp.x).cwiseMax(lo).cwiseMin(up);
+    const double next_cost = model.objective(next);
+    if (next_cost <= cost) {
+      converged = qp.converged && (next - x).lpNorm<Eigen::Infinity>() < kStepTolM;
+      x = next;
+      cost = next_cost;
+      damping = std::max(damping / 4, kInitialDamping);
+      ++steps;
+    } else if (damping > 1e6) {
+      converged = true;  // no step downhill at any damping: a minimum to the solver's accuracy
+    } else {
+      damping *= 10;
     }
-    solve_free(h, g, state, x);
-    // Multipliers: the gradient an offset held on its edge pushes against it (0 when free).
-    const Eigen::VectorXd grad = h * x + g;
-    std::vector<Bound> next(state.size());
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      mu(i) = state[k] == Bound::free ? 0.0 : -grad(i);
-      const double probe = x(i) + scale * mu(i);
-      next[k] = probe > up(i) ? Bound::upper : probe < lo(i) ? Bound::lower : Bound::free;
-    }
-    if (next == state) {
-      converged = true;
-      ++iteration;
-      break;
-    }
-    state = std::move(next);
   }
-  std::vector<double> offset(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) offset[static_cast<std::size_t>(i)] = std::clamp(x(i), lo(i), up(i));
-  line = line_from_offsets(c, std::move(offset));
-  line.solver_iterations = iteration;
+  std::vector<double> offset(at(n));
+  for (Eigen::Index i = 0; i < n; ++i) offset[at(i)] = x(i);
+  RacingLine line = line_from_offsets(c, std::move(offset));
+  line.solver_iterations = steps;
   line.solver_converged = converged;
   return line;
 }

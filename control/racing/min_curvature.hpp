@@ -1,15 +1,18 @@
 #pragma once
-// The minimum-curvature line inside a corridor: offsets a_i along the corridor's normals that
-// minimise sum_i |p_{i-1} - 2 p_i + p_{i+1}|^2 with p_i = c_i + a_i n_i (the second difference
-// of evenly spaced points is curvature * spacing^2, so this is a quadratic in the offsets),
-// subject to min_offset_i <= a_i <= max_offset_i. Closed lines wrap. A small weight on a_i^2
-// keeps the problem strictly convex where the centre line is straight (there any offset turns
-// equally little) and settles those stretches at the centre.
+// The minimum-curvature line inside a corridor: offsets a_i along the corridor's normals
+// (p_i = c_i + a_i n_i) that minimise the integral of curvature^2 along the line,
+// sum_i w_i kappa_i(a)^2 with kappa_i the curvature of the circle through p_{i-1}, p_i, p_{i+1}
+// and w_i the line's length around p_i, subject to min_offset_i <= a_i <= max_offset_i. Closed
+// lines wrap. A small weight on a_i^2 keeps the problem strictly convex where the centre line
+// is straight (any offset turns equally little there) and settles those stretches at the centre.
 //
-// Solved by the primal-dual active-set method for box constraints (Hintermueller, Ito and
-// Kunisch, SIAM J. Optim. 13(3), 2003): guess which offsets sit on which edge, solve the
-// equality-constrained system for the rest with Eigen's sparse LDLT, re-guess from the
-// multipliers, stop when the guess repeats. Pure; allocates (off the loop).
+// Gauss-Newton with Levenberg damping: each step linearises kappa in the offsets (a sparse
+// Jacobian, three points per row), which makes the step a box-constrained quadratic in the
+// offsets, solved by box_qp (primal-dual active set, Eigen's sparse LDLT). The exact curvature
+// matters: the plain second difference p_{i-1} - 2 p_i + p_{i+1} is kappa times the spacing
+// squared, and since spacing shrinks on the inside of a bend, minimising it pulls the line to
+// the inside (on a circular track it picked the inner edge: a 17 m instead of a 23 m radius).
+// Pure; allocates (off the loop).
 
 #include <cstddef>
 #include <vector>
@@ -26,8 +29,8 @@ struct RacingLine {
   std::vector<double> curvature_1pm;  // signed, + left
   std::vector<double> segment_m;      // point i to i + 1 (closed: the last closes the lap)
   double length_m = 0;
-  int solver_iterations = 0;
-  bool solver_converged = false;  // false: the last guess, clamped inside the corridor
+  int solver_iterations = 0;      // Gauss-Newton steps taken
+  bool solver_converged = false;  // false: the best line found, still inside the corridor
 };
 
 [[nodiscard]] RacingLine minimum_curvature_line(const Corridor& corridor);
