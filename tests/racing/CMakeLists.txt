@@ -6,3 +6,11 @@ if(NOT FSAE_TSAN)
     DEPS fsae::fsae_sim_racing
     LABELS unit)
 endif()
+
+# The bound driven open-loop in the simulator's VehicleModel (one lap per committed track).
+if(NOT FSAE_TSAN)
+  fsae_test(racing_sim_tests
+    SOURCES bound_drive_test.cpp line_follower.cpp
+    DEPS fsae::fsae_sim_racing
+    LABELS integration)
+endif()
