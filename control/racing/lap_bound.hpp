@@ -2,7 +2,10 @@
 // The minimum-lap-time bound of a track for a car: the minimum-curvature line inside the
 // corridor (corridor.hpp, min_curvature.hpp), refused where it still turns tighter than the
 // car's turning circle, and the quasi-steady-state speed profile on it (qss_profile.hpp).
-// Pure; allocates (off the loop).
+// With line_search, the lines of the curvature-length family (kLengthWeights) are profiled
+// too and the fastest drivable one is the bound's. Pure; allocates (off the loop).
+
+#include <array>
 
 #include <stdexcept>
 #include <string>
@@ -23,10 +26,17 @@ struct TooTightError : std::invalid_argument {
   double radius_m;   // of the line there
 };
 
+// Length weights (1/m^3) tried by line_search: 0 and roughly 1 / R^2 for R from 100 m to 3 m.
+inline constexpr std::array<double, 8> kLengthWeights{0,    1e-4, 3e-4, 1e-3,
+                                                      3e-3, 1e-2, 3e-2, 1e-1};
+
 struct LapBound {
   Corridor corridor;
   RacingLine line;
   SpeedProfile profile;
+  double length_weight_pm3 = 0;    // of the line chosen (0: minimum curvature)
+  double min_curvature_lap_s = 0;  // the profile on the minimum-curvature line
+  double centre_lap_s = 0;         // the profile on the centre line, for comparison
   double centre_squared_curvature = 0;  // integral of kappa^2 ds, 1/m
   double line_squared_curvature = 0;
   double min_radius_m = 0;  // tightest point of the line

@@ -30,6 +30,8 @@ std::size_t at(Eigen::Index i) { return static_cast<std::size_t>(i); }
 struct LineModel {
   const Corridor& c;
   Eigen::Index n;
+  double length_weight;  // on sum |p_{i+1} - p_i|^2, per m^3
+  [[nodiscard]] Eigen::Index segments() const { return c.closed ? n : n - 1; }
 
   [[nodiscard]] bool counted(Eigen::Index i) const { return c.closed || (i > 0 && i < n - 1); }
   [[nodiscard]] Eigen::Index wrap(Eigen::Index i) const { return (i + n) % n; }
@@ -54,6 +56,11 @@ struct LineModel {
     double sum = kOffsetWeight * x.squaredNorm();
     for (Eigen::Index i = 0; i < n; ++i) {
       if (counted(i)) sum += weight(x, i) * kappa(x, i) * kappa(x, i);
+    }
+    for (Eigen::Index i = 0; i < segments(); ++i) {
+      const Eigen::Index j = wrap(i + 1);
+      const double dx = east(x, j) - east(x, i), dy = north(x, j) - north(x, i);
+      sum += length_weight * (dx * dx + dy * dy);
     }
     return sum;
   }
@@ -84,12 +91,30 @@ void step_quadratic(const LineModel& m, const Eigen::VectorXd& x, double damping
       jac.emplace_back(i, j, sw(i) * (up - down) / (2 * kJacobianStepM));
     }
   }
-  SparseMatrix jm(n, n);
-  jm.setFromTriplets(jac.begin(), jac.end());  // duplicates (n < 3 wraps) would sum: n >= 3
+  // The length term's residuals sqrt(lambda) (p_{i+1} - p_i) are linear in the offsets: exact.
+  const Eigen::Index rows = n + 2 * m.segments();
+  Eigen::VectorXd res = Eigen::VectorXd::Zero(rows);
+  res.head(n) = r;
+  const double sl = std::sqrt(m.length_weight);
+  if (sl > 0) {
+    for (Eigen::Index i = 0; i < m.segments(); ++i) {
+      const Eigen::Index j = m.wrap(i + 1);
+      const auto& pi = m.c.points[at(i)];
+      const auto& pj = m.c.points[at(j)];
+      res(n + 2 * i) = sl * (m.east(x, j) - m.east(x, i));
+      res(n + 2 * i + 1) = sl * (m.north(x, j) - m.north(x, i));
+      jac.emplace_back(n + 2 * i, i, -sl * pi.normal_east);
+      jac.emplace_back(n + 2 * i, j, sl * pj.normal_east);
+      jac.emplace_back(n + 2 * i + 1, i, -sl * pi.normal_north);
+      jac.emplace_back(n + 2 * i + 1, j, sl * pj.normal_north);
+    }
+  }
+  SparseMatrix jm(rows, n);
+  jm.setFromTriplets(jac.begin(), jac.end());
   SparseMatrix eye(n, n);
   eye.setIdentity();
   h = 2.0 * (SparseMatrix(jm.transpose() * jm) + (kOffsetWeight + damping) * eye);
-  g = 2.0 * (jm.transpose() * r + kOffsetWeight * x);
+  g = 2.0 * (jm.transpose() * res + kOffsetWeight * x);
 }
 
 RacingLine line_from_offsets(const Corridor& c, std::vector<double> offset) {
@@ -111,17 +136,28 @@ RacingLine line_from_offsets(const Corridor& c, std::vector<double> offset) {
 
 }  // namespace
 
-RacingLine minimum_curvature_line(const Corridor& c) {
+RacingLine minimum_curvature_line(const Corridor& c, double length_weight_pm3,
+                                  const std::vector<double>* start_offset_m) {
   const auto n = static_cast<Eigen::Index>(c.points.size());
   if (n < 3) throw std::invalid_argument("minimum-curvature line: fewer than 3 corridor points");
-  const LineModel model{c, n};
+  if (!(length_weight_pm3 >= 0) || !std::isfinite(length_weight_pm3)) {
+    throw std::invalid_argument("minimum-curvature line: the length weight must be >= 0");
+  }
+  const LineModel model{c, n, length_weight_pm3};
   Eigen::VectorXd lo(n), up(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     lo(i) = c.points[at(i)].min_offset_m;
     up(i) = c.points[at(i)].max_offset_m;
   }
-  // From the centre line, or its nearest point inside the corridor.
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n).cwiseMax(lo).cwiseMin(up);
+  if (start_offset_m != nullptr && start_offset_m->size() != c.points.size()) {
+    throw std::invalid_argument("minimum-curvature line: start offsets do not match the corridor");
+  }
+  // From the start given or the centre line, moved inside the corridor.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  if (start_offset_m != nullptr) {
+    for (Eigen::Index i = 0; i < n; ++i) x(i) = (*start_offset_m)[at(i)];
+  }
+  x = x.cwiseMax(lo).cwiseMin(up);
   double cost = model.objective(x);
   double damping = kInitialDamping;
   bool converged = false;

@@ -33,7 +33,15 @@ struct RacingLine {
   bool solver_converged = false;  // false: the best line found, still inside the corridor
 };
 
-[[nodiscard]] RacingLine minimum_curvature_line(const Corridor& corridor);
+// length_weight_pm3 > 0 adds lambda * sum |p_{i+1} - p_i|^2 (the shortest path's term) to the
+// curvature: the family of Braghin et al. ("Race driver model", Computers & Structures 86,
+// 2008) between the minimum-curvature line (0) and the shortest path (large). A bend of radius
+// R trades the two at about lambda = 1 / R^2.
+// start_offset_m: where the solver starts (one per corridor point; e.g. the line of a nearby
+// weight); null: the centre line.
+[[nodiscard]] RacingLine minimum_curvature_line(const Corridor& corridor,
+                                                double length_weight_pm3 = 0,
+                                                const std::vector<double>* start_offset_m = nullptr);
 
 // The corridor's own centre line in the same form (offsets 0), for comparison.
 [[nodiscard]] RacingLine centre_line(const Corridor& corridor);

@@ -17,7 +17,12 @@ const config::Section<RacingConfig>& racing_section() {
        real("spacing_m", &P::spacing_m, "m", 0.25, 5, 1.0,
             "Spacing of the resampled centre line and the racing line's points"),
        real("grip_fraction", &P::grip_fraction, "", 0.05, 1, 1.0,
-            "Share of the tyres' friction (mu * g) the speed profile uses")}};
+            "Share of the tyres' friction (mu * g) the speed profile uses"),
+       // The minimum-curvature line is not the fastest: on the paper loop it swings 11 m longer
+       // round both ends, and a line weighted towards the shortest path laps 3-4 % quicker.
+       config::flag("line_search", &P::line_search, true,
+                    "Fastest lap among lines weighting curvature against length (false: minimum "
+                    "curvature only)")}};
   return section;
 }
 

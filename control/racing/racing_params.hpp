@@ -11,6 +11,7 @@ struct RacingConfig {
   double edge_margin_m;  // kept clear between the car's side and a road edge
   double spacing_m;      // between the resampled centre line's points
   double grip_fraction;  // share of mu * g the speed profile uses
+  bool line_search;      // fastest of the curvature-length family, else minimum curvature only
 };
 
 const config::Section<RacingConfig>& racing_section();

@@ -30,6 +30,9 @@ nlohmann::json figures(const std::string& name, const racing::LapBound& b,
   return {{"track", name},
           {"bound_s", p.lap_time_s},
           {"line_length_m", b.line.length_m},
+          {"min_curvature_line_s", b.min_curvature_lap_s},
+          {"centre_line_s", b.centre_lap_s},
+          {"length_weight_pm3", b.length_weight_pm3},
           {"centre_length_m", b.corridor.centre_length_m},
           {"closed", b.corridor.closed},
           {"grip_fraction", rc.grip_fraction},
@@ -41,6 +44,7 @@ nlohmann::json figures(const std::string& name, const racing::LapBound& b,
           {"centre_sq_curvature_1pm", b.centre_squared_curvature},
           {"line_sq_curvature_1pm", b.line_squared_curvature},
           {"line_solver_converged", b.line.solver_converged},
+          {"line_solver_steps", b.line.solver_iterations},
           {"profile_converged", p.converged}};
 }
 
@@ -49,9 +53,12 @@ void print_table(const std::string& name, const racing::LapBound& b,
   const auto& p = b.profile;
   std::printf("fsae-laptime: %s, %s track, centre line %.1f m\n", name.c_str(),
               b.corridor.closed ? "closed" : "open", b.corridor.centre_length_m);
-  std::printf("bound %.2f s on a %.1f m minimum-curvature line (grip fraction %.2f, car %.2f m "
+  std::printf("bound %.2f s on a %.1f m line (grip fraction %.2f, car %.2f m "
               "wide, margin %.2f m)\n",
               p.lap_time_s, b.line.length_m, rc.grip_fraction, rc.car_width_m, rc.edge_margin_m);
+  std::printf("the same profile on the minimum-curvature line %.2f s, on the centre line %.2f s; "
+              "line's length weight %g /m^3\n",
+              b.min_curvature_lap_s, b.centre_lap_s, b.length_weight_pm3);
   std::printf("peak lateral %.2f g, accel %.2f g, decel %.2f g; tightest radius %.1f m "
               "(turning circle %.1f m)\n",
               p.peak_lat_accel_mps2 / kG, p.peak_accel_mps2 / kG, p.peak_decel_mps2 / kG,

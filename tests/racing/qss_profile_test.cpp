@@ -141,11 +141,12 @@ void expect_inside_the_circle(const CarLimits& car, const std::vector<double>& k
 TEST(RacingProfile, FrictionCircleHoldsAtEveryPointOfTheCommittedTracks) {
   CarLimits car = simulated_car();
   car.drag_area_m2 = 0;  // speed-dependent drag would make the tyre force depend on the pass
+  RacingConfig rc = test::default_racing();
+  rc.line_search = false;  // any line will do; the minimum-curvature one is found quickest
   for (const char* name : {"paper-loop", "autocross"}) {
     SCOPED_TRACE(name);
     const auto scenario = test::committed_scenario(name);
-    const LapBound b =
-        compute_lap_bound(sim::tools::track_input_from(scenario.track), car, test::default_racing());
+    const LapBound b = compute_lap_bound(sim::tools::track_input_from(scenario.track), car, rc);
     for (const double fraction : {1.0, 0.7}) {
       expect_inside_the_circle(car, b.line.curvature_1pm, b.line.segment_m, true, fraction);
     }

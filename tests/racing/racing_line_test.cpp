@@ -62,23 +62,36 @@ TEST(RacingLine, StraightCorridorKeepsTheCentre) {
 }
 
 // A circular track: the least-curved line is its outer edge less the inset, and the lap there
-// runs at sqrt(mu g R_line) for 2 pi R_line / v.
-TEST(RacingLine, CircleTrackRunsOnItsOuterEdgeAtTheGripLimit) {
-  const RacingConfig rc = default_racing();
+// runs at sqrt(mu g R_line) for 2 pi R_line / v. The lap time grows as sqrt(R), so the line
+// search picks the inner edge instead.
+TEST(RacingLine, CircleTrackMinimumCurvatureOnTheOuterEdgeFastestOnTheInner) {
+  RacingConfig rc = default_racing();
   const double r = 20, half = 4;
-  const double r_line = r + half - 0.5 * rc.car_width_m - rc.edge_margin_m;
+  const double inset = 0.5 * rc.car_width_m + rc.edge_margin_m;
   const CarLimits car = frictionless_car();
   // 126 points 0.997 m apart: the 1 m resampling lands on the vertices, so every corridor point
   // lies on the circle (between vertices a chord's sagitta would add curvature noise).
-  const LapBound b = compute_lap_bound(circle_track(r, 126, half), car, rc);
-  ASSERT_EQ(b.corridor.points.size(), 126u);
-  for (const double a : b.line.offset_m) EXPECT_NEAR(a, -(r_line - r), 1e-9);  // right: outside
+  const TrackInput circle = circle_track(r, 126, half);
   // The lap is the 126-gon's: chords 2 R sin(pi / n), each vertex's circle of radius R.
-  const double v = std::sqrt(car.friction_coefficient * kG * r_line);
-  const double lap_s = 126 * 2 * r_line * std::sin(std::numbers::pi / 126) / v;
-  EXPECT_NEAR(b.profile.lap_time_s, lap_s, 1e-9 * lap_s);
-  EXPECT_NEAR(b.profile.lap_time_s, 2 * std::numbers::pi * r_line / v, 1e-3 * lap_s);
-  EXPECT_NEAR(b.min_radius_m, r_line, 1e-6);
+  const auto lap_on = [&](double radius) {
+    return 126 * 2 * radius * std::sin(std::numbers::pi / 126) /
+           std::sqrt(car.friction_coefficient * kG * radius);
+  };
+  for (const bool search : {false, true}) {
+    SCOPED_TRACE(search ? "line search" : "minimum curvature");
+    rc.line_search = search;
+    const LapBound b = compute_lap_bound(circle, car, rc);
+    ASSERT_EQ(b.corridor.points.size(), 126u);
+    const double offset = search ? half - inset : -(half - inset);  // + left: inside
+    const double r_line = r - offset;
+    for (const double a : b.line.offset_m) EXPECT_NEAR(a, offset, 1e-6);
+    EXPECT_NEAR(b.profile.lap_time_s, lap_on(r_line), 1e-6 * lap_on(r_line));
+    EXPECT_NEAR(b.profile.lap_time_s, 2 * std::numbers::pi * std::sqrt(r_line / (car.friction_coefficient * kG)),
+                1e-3 * lap_on(r_line));
+    EXPECT_NEAR(b.min_radius_m, r_line, 1e-5);
+    EXPECT_NEAR(b.min_curvature_lap_s, lap_on(r + half - inset), 1e-6 * lap_on(r));
+    EXPECT_EQ(b.length_weight_pm3 > 0, search);
+  }
 }
 
 TEST(RacingLine, TighterThanTheTurningCircleIsRefusedWithThePlace) {
