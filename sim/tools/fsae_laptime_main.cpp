@@ -72,7 +72,7 @@ void print_table(const std::string& name, const racing::LapBound& b,
     if (s + 1e-9 >= next) {
       const double k = b.line.curvature_1pm[i];
       std::printf("%9.1f %9.2f %9.2f %9.2f %10.1f %9.2f %9.2f %7.2f %7.2f\n", s, b.line.east_m[i],
-                  b.line.north_m[i], b.line.offset_m[i], k != 0 ? 1.0 / k : INFINITY,
+                  b.line.north_m[i], b.line.offset_m[i], std::abs(k) > 1e-4 ? 1.0 / k : INFINITY,
                   p.speed_mps[i], p.limit_speed_mps[i], p.lat_accel_mps2[i] / kG,
                   p.long_accel_mps2[i] / kG);
       next += every_m;
