@@ -15,7 +15,9 @@ constexpr int kMaxIterations = 200;
 
 enum class Bound : signed char { lower = -1, free = 0, upper = 1 };
 
-std::size_t at(Eigen::Index i) { return static_cast<std::size_t>(i); }
+std::size_t at(Eigen::Index i) {
+  return static_cast<std::size_t>(i);
+}
 
 // Solves H_FF x_F = -(g_F + H_FA x_A) for the free variables, the rest fixed at their bounds.
 void solve_free(const SparseMatrix& h, const Eigen::VectorXd& g, const std::vector<Bound>& state,
@@ -58,8 +60,8 @@ void solve_free(const SparseMatrix& h, const Eigen::VectorXd& g, const std::vect
 
 }  // namespace
 
-BoxQpResult solve_box_qp(const SparseMatrix& h, const Eigen::VectorXd& g,
-                         const Eigen::VectorXd& lo, const Eigen::VectorXd& up) {
+BoxQpResult solve_box_qp(const SparseMatrix& h, const Eigen::VectorXd& g, const Eigen::VectorXd& lo,
+                         const Eigen::VectorXd& up) {
   const Eigen::Index n = g.size();
   // The multiplier's scale against a variable: 1 / the mean of H's diagonal.
   const double scale = static_cast<double>(n) / h.diagonal().sum();

@@ -45,7 +45,8 @@ void check_car_limits(const CarLimits& c) {
 
 double drive_force_n(const CarLimits& c, double speed_mps) noexcept {
   const double motors = static_cast<double>(c.motor_count);
-  const double torque_force = motors * c.motor_torque_max_nm * c.motor_gear_ratio / c.wheel_radius_m;
+  const double torque_force =
+      motors * c.motor_torque_max_nm * c.motor_gear_ratio / c.wheel_radius_m;
   const double power_force = motors * c.motor_power_max_w / std::max(speed_mps, 0.1);
   return std::min(torque_force, power_force);
 }

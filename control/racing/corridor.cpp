@@ -57,8 +57,8 @@ Corridor make_corridor(const TrackInput& t, double spacing_m, double half_car_wi
   for (std::size_t i = 0; i < n_in; ++i) {
     if (p[i].left_m + p[i].right_m < 2.0 * inset_m && (t.closed || i + 1 < n_in)) {
       std::ostringstream s;
-      s << "track: point " << i << " (E " << p[i].east_m << ", N " << p[i].north_m
-        << "): road " << p[i].left_m << " m left + " << p[i].right_m
+      s << "track: point " << i << " (E " << p[i].east_m << ", N " << p[i].north_m << "): road "
+        << p[i].left_m << " m left + " << p[i].right_m
         << " m right is narrower than the car plus margins (" << 2.0 * inset_m
         << " m: half the car's width " << half_car_width_m << " m and margin " << edge_margin_m
         << " m each side)";
@@ -128,8 +128,7 @@ void polyline_curvature(const std::vector<double>& x, const std::vector<double>&
   }
 }
 
-double squared_curvature_integral(const std::vector<double>& kappa,
-                                  const std::vector<double>& ds) {
+double squared_curvature_integral(const std::vector<double>& kappa, const std::vector<double>& ds) {
   double sum = 0;
   for (std::size_t i = 0; i < ds.size(); ++i) {
     const double k = 0.5 * (kappa[i] + kappa[(i + 1) % kappa.size()]);

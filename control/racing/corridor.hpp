@@ -27,9 +27,9 @@ struct CorridorPoint {
   double north_m = 0;
   double normal_east = 0;  // unit, to the left of the direction of travel
   double normal_north = 0;
-  double station_m = 0;  // along the given centre line from its first point
-  double min_offset_m = 0;  // least offset along the normal (negative: right of centre)
-  double max_offset_m = 0;  // most offset (positive: left)
+  double station_m = 0;          // along the given centre line from its first point
+  double min_offset_m = 0;       // least offset along the normal (negative: right of centre)
+  double max_offset_m = 0;       // most offset (positive: left)
   std::size_t source_point = 0;  // the input point whose segment holds this sample
 };
 

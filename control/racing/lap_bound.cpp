@@ -1,10 +1,10 @@
 #include "control/racing/lap_bound.hpp"
 
 #include <cmath>
-#include <utility>
-#include <vector>
 #include <limits>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace fsae::control::racing {
 
@@ -58,8 +58,8 @@ LapBound compute_lap_bound(const TrackInput& track, const CarLimits& car,
       s << "track too tight for the car at station " << q.station_m << " m (E " << q.east_m
         << ", N " << q.north_m << ", after track point " << q.source_point
         << "): the least-curved line inside the edges turns on a " << radius
-        << " m radius, below the car's turning circle of " << b.turning_radius_m
-        << " m (wheelbase " << car.wheelbase_m << " m, lock " << car.steer_lock_rad << " rad)";
+        << " m radius, below the car's turning circle of " << b.turning_radius_m << " m (wheelbase "
+        << car.wheelbase_m << " m, lock " << car.steer_lock_rad << " rad)";
       throw TooTightError(s.str(), q.station_m, radius);
     }
     compute_qss_profile(line.curvature_1pm, line.segment_m, car, options, profile);

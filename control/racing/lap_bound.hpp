@@ -6,7 +6,6 @@
 // too and the fastest drivable one is the bound's. Pure; allocates (off the loop).
 
 #include <array>
-
 #include <stdexcept>
 #include <string>
 
@@ -27,16 +26,15 @@ struct TooTightError : std::invalid_argument {
 };
 
 // Length weights (1/m^3) tried by line_search: 0 and roughly 1 / R^2 for R from 100 m to 3 m.
-inline constexpr std::array<double, 8> kLengthWeights{0,    1e-4, 3e-4, 1e-3,
-                                                      3e-3, 1e-2, 3e-2, 1e-1};
+inline constexpr std::array<double, 8> kLengthWeights{0, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
 
 struct LapBound {
   Corridor corridor;
   RacingLine line;
   SpeedProfile profile;
-  double length_weight_pm3 = 0;    // of the line chosen (0: minimum curvature)
-  double min_curvature_lap_s = 0;  // the profile on the minimum-curvature line
-  double centre_lap_s = 0;         // the profile on the centre line, for comparison
+  double length_weight_pm3 = 0;         // of the line chosen (0: minimum curvature)
+  double min_curvature_lap_s = 0;       // the profile on the minimum-curvature line
+  double centre_lap_s = 0;              // the profile on the centre line, for comparison
   double centre_squared_curvature = 0;  // integral of kappa^2 ds, 1/m
   double line_squared_curvature = 0;
   double min_radius_m = 0;  // tightest point of the line

@@ -24,7 +24,9 @@ constexpr int kMaxSteps = 100;
 // offsets out together) has a Hessian of order n / R^4, which any larger damping would swamp.
 constexpr double kInitialDamping = 1e-12;
 
-std::size_t at(Eigen::Index i) { return static_cast<std::size_t>(i); }
+std::size_t at(Eigen::Index i) {
+  return static_cast<std::size_t>(i);
+}
 
 // Everything the curvature of the line with offsets x needs, evaluated point by point.
 struct LineModel {
@@ -68,8 +70,8 @@ struct LineModel {
 
 // The Gauss-Newton quadratic of a step d from x: 1/2 d'Hd + g'd with the curvature
 // linearised, the weights held at x, and damping on |d|^2.
-void step_quadratic(const LineModel& m, const Eigen::VectorXd& x, double damping,
-                    SparseMatrix& h, Eigen::VectorXd& g) {
+void step_quadratic(const LineModel& m, const Eigen::VectorXd& x, double damping, SparseMatrix& h,
+                    Eigen::VectorXd& g) {
   const Eigen::Index n = m.n;
   std::vector<Eigen::Triplet<double>> jac;
   Eigen::VectorXd r = Eigen::VectorXd::Zero(n);  // sqrt(w_i) kappa_i

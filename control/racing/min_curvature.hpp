@@ -39,9 +39,9 @@ struct RacingLine {
 // R trades the two at about lambda = 1 / R^2.
 // start_offset_m: where the solver starts (one per corridor point; e.g. the line of a nearby
 // weight); null: the centre line.
-[[nodiscard]] RacingLine minimum_curvature_line(const Corridor& corridor,
-                                                double length_weight_pm3 = 0,
-                                                const std::vector<double>* start_offset_m = nullptr);
+[[nodiscard]] RacingLine minimum_curvature_line(
+    const Corridor& corridor, double length_weight_pm3 = 0,
+    const std::vector<double>* start_offset_m = nullptr);
 
 // The corridor's own centre line in the same form (offsets 0), for comparison.
 [[nodiscard]] RacingLine centre_line(const Corridor& corridor);

@@ -39,16 +39,15 @@ double brake_back(const CarLimits& car, double fraction, double v1, double k1, d
     const double d = (force_n + resistance_force_n(car, v1)) / car.mass_kg;
     return std::min(cap0, std::sqrt(v1 * v1 + 2.0 * d * ds));
   };
-  double force_n =
-      std::min(car.brake_force_max_n, tyre_long_force_left_n(car, fraction, v1, k1));
+  double force_n = std::min(car.brake_force_max_n, tyre_long_force_left_n(car, fraction, v1, k1));
   const double v0 = reach(force_n);
   const double near_n = tyre_long_force_left_n(car, fraction, v0, k0);
   if (near_n < force_n) force_n = near_n;
   return reach(force_n);
 }
 
-void check_inputs(std::span<const double> kappa, std::span<const double> ds,
-                  const CarLimits& car, const ProfileOptions& o) {
+void check_inputs(std::span<const double> kappa, std::span<const double> ds, const CarLimits& car,
+                  const ProfileOptions& o) {
   const std::size_t n = kappa.size();
   if (n < 2) throw std::invalid_argument("speed profile: a line needs at least 2 points");
   const std::size_t segments = o.closed ? n : n - 1;
@@ -71,8 +70,8 @@ void check_inputs(std::span<const double> kappa, std::span<const double> ds,
     }
   }
   if (!(o.grip_fraction > 0 && o.grip_fraction <= 1)) {
-    throw std::invalid_argument("speed profile: grip_fraction " +
-                                std::to_string(o.grip_fraction) + " is outside (0, 1]");
+    throw std::invalid_argument("speed profile: grip_fraction " + std::to_string(o.grip_fraction) +
+                                " is outside (0, 1]");
   }
   if (!(o.start_speed_mps >= 0) || std::isinf(o.start_speed_mps) || !(o.end_speed_mps >= 0)) {
     throw std::invalid_argument("speed profile: start and end speeds must be >= 0 (start finite)");
@@ -135,8 +134,8 @@ void compute_qss_profile(std::span<const double> kappa, std::span<const double> 
   const auto backward_from = [&](double end) {
     v[n - 1] = std::min(reached[n - 1], end);
     for (std::size_t i = n - 1; i-- > 0;) {
-      v[i] = std::min(reached[i],
-                      brake_back(car, f, v[i + 1], kappa[i + 1], kappa[i], cap[i], ds[i]));
+      v[i] =
+          std::min(reached[i], brake_back(car, f, v[i + 1], kappa[i + 1], kappa[i], cap[i], ds[i]));
     }
   };
   out.backward_passes = 1;

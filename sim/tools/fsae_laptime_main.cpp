@@ -45,28 +45,32 @@ nlohmann::json figures(const std::string& name, const racing::LapBound& b,
           {"line_sq_curvature_1pm", b.line_squared_curvature},
           {"line_solver_converged", b.line.solver_converged},
           {"line_solver_steps", b.line.solver_iterations},
-          {"profile_converged", p.converged}};
+          {"profile_converged", p.converged},
+          {"profile_passes", {p.forward_passes, p.backward_passes}}};
 }
 
-void print_table(const std::string& name, const racing::LapBound& b,
-                 const racing::RacingConfig& rc, double every_m) {
+void print_table(const std::string& name, const racing::LapBound& b, const racing::RacingConfig& rc,
+                 double every_m) {
   const auto& p = b.profile;
   std::printf("fsae-laptime: %s, %s track, centre line %.1f m\n", name.c_str(),
               b.corridor.closed ? "closed" : "open", b.corridor.centre_length_m);
-  std::printf("bound %.2f s on a %.1f m line (grip fraction %.2f, car %.2f m "
-              "wide, margin %.2f m)\n",
-              p.lap_time_s, b.line.length_m, rc.grip_fraction, rc.car_width_m, rc.edge_margin_m);
-  std::printf("the same profile on the minimum-curvature line %.2f s, on the centre line %.2f s; "
-              "line's length weight %g /m^3\n",
-              b.min_curvature_lap_s, b.centre_lap_s, b.length_weight_pm3);
-  std::printf("peak lateral %.2f g, accel %.2f g, decel %.2f g; tightest radius %.1f m "
-              "(turning circle %.1f m)\n",
-              p.peak_lat_accel_mps2 / kG, p.peak_accel_mps2 / kG, p.peak_decel_mps2 / kG,
-              b.min_radius_m, b.turning_radius_m);
+  std::printf(
+      "bound %.2f s on a %.1f m line (grip fraction %.2f, car %.2f m "
+      "wide, margin %.2f m)\n",
+      p.lap_time_s, b.line.length_m, rc.grip_fraction, rc.car_width_m, rc.edge_margin_m);
+  std::printf(
+      "the same profile on the minimum-curvature line %.2f s, on the centre line %.2f s; "
+      "line's length weight %g /m^3\n",
+      b.min_curvature_lap_s, b.centre_lap_s, b.length_weight_pm3);
+  std::printf(
+      "peak lateral %.2f g, accel %.2f g, decel %.2f g; tightest radius %.1f m "
+      "(turning circle %.1f m)\n",
+      p.peak_lat_accel_mps2 / kG, p.peak_accel_mps2 / kG, p.peak_decel_mps2 / kG, b.min_radius_m,
+      b.turning_radius_m);
   std::printf("integral of curvature^2: centre line %.4f /m, racing line %.4f /m\n\n",
               b.centre_squared_curvature, b.line_squared_curvature);
-  std::printf("%9s %9s %9s %9s %10s %9s %9s %7s %7s\n", "line_m", "east_m", "north_m",
-              "offset_m", "radius_m", "speed_mps", "limit_mps", "lat_g", "long_g");
+  std::printf("%9s %9s %9s %9s %10s %9s %9s %7s %7s\n", "line_m", "east_m", "north_m", "offset_m",
+              "radius_m", "speed_mps", "limit_mps", "lat_g", "long_g");
   double s = 0, next = 0;
   for (std::size_t i = 0; i < p.speed_mps.size(); ++i) {
     if (s + 1e-9 >= next) {

@@ -28,7 +28,8 @@ control::racing::CarLimits car_limits_from(const VehicleParams& v) {
 control::racing::TrackInput track_input_from(const Track& track) {
   control::racing::TrackInput t;
   t.closed = track.closed();
-  for (const auto& p : track.points()) t.points.push_back({p.east_m, p.north_m, p.left_m, p.right_m});
+  for (const auto& p : track.points())
+    t.points.push_back({p.east_m, p.north_m, p.left_m, p.right_m});
   return t;
 }
 

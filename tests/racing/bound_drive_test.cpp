@@ -32,8 +32,12 @@ void drive(const char* name, double grip_fraction) {
   EXPECT_GE(d.min_edge_clearance_m, 0.0) << "the car's side left the road";
 }
 
-TEST(RacingBoundDrive, PaperLoopAtFullGrip) { drive("paper-loop", 1.0); }
-TEST(RacingBoundDrive, AutocrossAtFullGrip) { drive("autocross", 1.0); }
+TEST(RacingBoundDrive, PaperLoopAtFullGrip) {
+  drive("paper-loop", 1.0);
+}
+TEST(RacingBoundDrive, AutocrossAtFullGrip) {
+  drive("autocross", 1.0);
+}
 
 }  // namespace
 }  // namespace fsae::control::racing

@@ -83,8 +83,8 @@ LineDrive drive_bound(const LapBound& b, const sim::VehicleParams& p, const sim:
   const double a = p.cg_to_front_m, rear = p.wheelbase_m - a;
   // Understeer gradient of the linear tyres (rad per m/s^2 of lateral acceleration).
   const double understeer =
-      p.mass_kg / p.wheelbase_m * (rear / p.cornering_stiffness_front_npr -
-                                   a / p.cornering_stiffness_rear_npr);
+      p.mass_kg / p.wheelbase_m *
+      (rear / p.cornering_stiffness_front_npr - a / p.cornering_stiffness_rear_npr);
   const auto steer_for = [&](double kappa, double v) {
     return std::atan(p.wheelbase_m * kappa) + understeer * v * v * kappa;
   };
@@ -124,8 +124,8 @@ LineDrive drive_bound(const LapBound& b, const sim::VehicleParams& p, const sim:
     prev_time = static_cast<double>(s.time_ns) * 1e-9;
     r.max_off_line_m = std::max(r.max_off_line_m, std::abs(w.offset_m));
     const auto edge = track.locate(s.x_m, s.y_m);
-    r.min_edge_clearance_m = std::min(r.min_edge_clearance_m,
-                                      edge.half_width_m - std::abs(edge.offset_m) - 0.5 * car_width_m);
+    r.min_edge_clearance_m = std::min(
+        r.min_edge_clearance_m, edge.half_width_m - std::abs(edge.offset_m) - 0.5 * car_width_m);
     r.peak_lat_g = std::max(r.peak_lat_g, std::abs(s.ay_body_mps2) / kG);
     r.peak_long_g = std::max(r.peak_long_g, std::abs(s.ax_body_mps2) / kG);
 
@@ -133,13 +133,13 @@ LineDrive drive_bound(const LapBound& b, const sim::VehicleParams& p, const sim:
     // car holds in a steady bend is not a heading error: with linear tyres it is
     // kappa (b - m a v^2 / (L C_r)) (the kinematic b kappa at low speed; at 12 m/s on a 10 m
     // radius the nose points 2 deg into the bend, where the kinematic rule says 4 deg out).
-    const double kappa_ahead = at_station(b, station, b.line.curvature_1pm, w.station_m + v * steer_preview_s);
+    const double kappa_ahead =
+        at_station(b, station, b.line.curvature_1pm, w.station_m + v * steer_preview_s);
     const double kappa_here = at_station(b, station, b.line.curvature_1pm, w.station_m);
     const double dynamic_share = std::clamp(
         (v - p.kinematic_below_mps) / (p.dynamic_above_mps - p.kinematic_below_mps), 0.0, 1.0);
-    const double slip =
-        kappa_here * (rear - dynamic_share * p.mass_kg * a * v * v /
-                                 (p.wheelbase_m * p.cornering_stiffness_rear_npr));
+    const double slip = kappa_here * (rear - dynamic_share * p.mass_kg * a * v * v /
+                                                 (p.wheelbase_m * p.cornering_stiffness_rear_npr));
     const double heading_err = std::remainder(s.yaw_rad + slip - w.heading_rad, 2 * M_PI);
     sim::ActuatorInputs in;
     in.steer_target_rad =
@@ -149,8 +149,8 @@ LineDrive drive_bound(const LapBound& b, const sim::VehicleParams& p, const sim:
     const double ahead = w.station_m + v * speed_preview_s;
     const double v_ref = at_station(b, station, b.profile.speed_mps, w.station_m);
     const double a_ref = at_station(b, station, b.profile.long_accel_mps2, ahead);
-    const double resist = 0.5 * p.air_density_kgpm3 * p.drag_area_m2 * v * v +
-                          p.rolling_resistance * p.mass_kg * kG;
+    const double resist =
+        0.5 * p.air_density_kgpm3 * p.drag_area_m2 * v * v + p.rolling_resistance * p.mass_kg * kG;
     const double force = p.mass_kg * (a_ref + kSpeedGainPs * (v_ref - v)) + resist;
     if (force >= 0) {
       in.throttle_frac = force / car.max_drive_force_n(v);

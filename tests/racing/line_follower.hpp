@@ -16,11 +16,11 @@
 namespace fsae::control::racing::test {
 
 struct LineDrive {
-  double lap_time_s = 0;      // simulated, from the start line back to it
-  double bound_s = 0;         // the profile's lap time
-  double max_off_line_m = 0;  // centre of mass from the line
+  double lap_time_s = 0;              // simulated, from the start line back to it
+  double bound_s = 0;                 // the profile's lap time
+  double max_off_line_m = 0;          // centre of mass from the line
   double min_edge_clearance_m = 1e9;  // car side to the road edge (sim::Track), < 0: off it
-  double peak_lat_g = 0;      // the model's body-frame acceleration
+  double peak_lat_g = 0;              // the model's body-frame acceleration
   double peak_long_g = 0;
   bool completed = false;  // the lap closed before the time limit
 };

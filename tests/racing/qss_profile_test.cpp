@@ -32,8 +32,8 @@ SpeedProfile straight_profile(const CarLimits& car, double length_m, double ds_m
 TEST(RacingProfile, StraightFollowsTorqueThenPowerThenTopSpeed) {
   const CarLimits car = frictionless_car();
   const double m = car.mass_kg, power_w = 2 * car.motor_power_max_w;
-  const double torque_force_n = 2 * car.motor_torque_max_nm * car.motor_gear_ratio /
-                                car.wheel_radius_m;
+  const double torque_force_n =
+      2 * car.motor_torque_max_nm * car.motor_gear_ratio / car.wheel_radius_m;
   ASSERT_LT(torque_force_n / m, car.friction_coefficient * kG);  // the motors limit, not grip
   const double v_corner = power_w / torque_force_n;
   const double s_corner = v_corner * v_corner * m / (2 * torque_force_n);
@@ -117,8 +117,8 @@ void expect_inside_the_circle(const CarLimits& car, const std::vector<double>& k
   int braking = 0, driving = 0;
   for (std::size_t i = 0; i < ds.size(); ++i) {
     const std::size_t j = (i + 1) % n;
-    const double a = (p.speed_mps[j] * p.speed_mps[j] - p.speed_mps[i] * p.speed_mps[i]) /
-                     (2 * ds[i]);
+    const double a =
+        (p.speed_mps[j] * p.speed_mps[j] - p.speed_mps[i] * p.speed_mps[i]) / (2 * ds[i]);
     const double tyre_n = car.mass_kg * a + roll_n;
     for (const std::size_t end : {i, j}) {
       const double ay = p.speed_mps[end] * p.speed_mps[end] * std::abs(kappa[end]);
@@ -164,8 +164,8 @@ TEST(RacingProfile, OpenLineStopsWhereAsked) {
   EXPECT_DOUBLE_EQ(p.speed_mps.front(), 5);
   EXPECT_DOUBLE_EQ(p.speed_mps.back(), 0);
   // The last metre brakes at the brakes' force plus rolling resistance (drag is 0 at the end).
-  const double decel = (car.brake_force_max_n + car.rolling_resistance * car.mass_kg * kG) /
-                       car.mass_kg;
+  const double decel =
+      (car.brake_force_max_n + car.rolling_resistance * car.mass_kg * kG) / car.mass_kg;
   EXPECT_NEAR(p.speed_mps[99], std::sqrt(2 * decel * 1.0), 1e-9);
 }
 

@@ -25,7 +25,9 @@ inline CarLimits frictionless_car() {
   return c;
 }
 
-inline RacingConfig default_racing() { return racing_section().defaults(); }
+inline RacingConfig default_racing() {
+  return racing_section().defaults();
+}
 
 // A circle of radius r, n points, counter-clockwise (left is inside) unless clockwise.
 inline TrackInput circle_track(double r, int n, double half_width_m, bool clockwise = false) {

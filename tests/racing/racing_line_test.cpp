@@ -86,7 +86,8 @@ TEST(RacingLine, CircleTrackMinimumCurvatureOnTheOuterEdgeFastestOnTheInner) {
     const double r_line = r - offset;
     for (const double a : b.line.offset_m) EXPECT_NEAR(a, offset, 1e-6);
     EXPECT_NEAR(b.profile.lap_time_s, lap_on(r_line), 1e-6 * lap_on(r_line));
-    EXPECT_NEAR(b.profile.lap_time_s, 2 * std::numbers::pi * std::sqrt(r_line / (car.friction_coefficient * kG)),
+    EXPECT_NEAR(b.profile.lap_time_s,
+                2 * std::numbers::pi * std::sqrt(r_line / (car.friction_coefficient * kG)),
                 1e-3 * lap_on(r_line));
     EXPECT_NEAR(b.min_radius_m, r_line, 1e-5);
     EXPECT_NEAR(b.min_curvature_lap_s, lap_on(r + half - inset), 1e-6 * lap_on(r));
