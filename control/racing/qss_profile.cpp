@@ -125,6 +125,7 @@ void compute_qss_profile(std::span<const double> kappa, std::span<const double> 
       }
       start = back;
     }
+    out.forward_passes = std::min(out.forward_passes, o.max_lap_passes);
   } else {
     forward_from(std::min(o.start_speed_mps, cap[0]));
   }
@@ -152,6 +153,7 @@ void compute_qss_profile(std::span<const double> kappa, std::span<const double> 
       }
       end = back;
     }
+    out.backward_passes = std::min(out.backward_passes, o.max_lap_passes);
     out.converged = out.converged && converged;
   } else {
     backward_from(o.end_speed_mps);

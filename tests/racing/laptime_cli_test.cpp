@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -97,6 +98,22 @@ TEST(RacingLaptimeCli, BadTracksAreRefusedByName) {
     // Just wide enough: 2.0 m.
     const TempScenario fits("[track]\nwidth_m = 2.0\n" + points(3, 50));
     EXPECT_EQ(laptime(fits.file.string() + " --json").exit_code, 0);
+  }
+  {
+    // A 2.5 m circle 2.2 m wide: even its widest line is inside the 3.58 m turning circle.
+    std::string body = "[track]\nclosed = true\nwidth_m = 2.2\n";
+    for (int i = 0; i < 60; ++i) {
+      const double a = 2 * M_PI * i / 60;
+      body += "[[track.point]]\neast_m = " + std::to_string(2.5 * std::cos(a)) +
+              "\nnorth_m = " + std::to_string(2.5 * std::sin(a)) + "\n";
+    }
+    const TempScenario tight(body);
+    const ShellRun r = laptime(tight.file.string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("track too tight for the car at station"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("below the car's turning circle of 3.58"), std::string::npos)
+        << r.output;
   }
   {
     const ShellRun r = laptime("paper-loop --set control.racing.grip_fraction=0");
