@@ -48,7 +48,10 @@ void solve_free(const SparseMatrix& h, const Eigen::VectorXd& g, const std::vect
   }
   SparseMatrix hf(free_count, free_count);
   hf.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<SparseMatrix> ldlt(hf);
+  // Natural order: H is banded (three-point curvature, two-point length) with a closed lap's
+  // wrap in the corners, so the fill is a thin border; AMD's reordering cost more than the
+  // factorisation (perf, 2026-12-21: 31 % of a bound's time).
+  const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(hf);
   if (ldlt.info() != Eigen::Success) {
     throw std::runtime_error("box QP: the reduced system is not positive definite");
   }
@@ -65,7 +68,15 @@ BoxQpResult solve_box_qp(const SparseMatrix& h, const Eigen::VectorXd& g, const 
   const Eigen::Index n = g.size();
   // The multiplier's scale against a variable: 1 / the mean of H's diagonal.
   const double scale = static_cast<double>(n) / h.diagonal().sum();
+  // The first guess holds on its bound every variable whose bound is 0 (a step from a point
+  // already on an edge): the step problems of a Gauss-Newton solve start next to their answer
+  // then (measured 2026-12-21 on the autocross: 32-59 iterations from all-free, some cycling
+  // to the limit; 1-3 from this guess).
   std::vector<Bound> state(at(n), Bound::free);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (lo(i) == 0.0) state[at(i)] = Bound::lower;
+    if (up(i) == 0.0) state[at(i)] = Bound::upper;
+  }
   BoxQpResult r;
   r.x = Eigen::VectorXd::Zero(n);
   for (; r.iterations < kMaxIterations && !r.converged; ++r.iterations) {

@@ -4,7 +4,9 @@
 // by the primal-dual active-set method for box constraints (Hintermueller, Ito and Kunisch,
 // SIAM J. Optim. 13(3), 2003): guess which variables sit on which bound, solve the equality-
 // constrained system for the rest with a sparse LDLT, re-guess from the multipliers, stop when
-// the guess repeats. H must be positive definite.
+// the guess repeats. H must be positive definite. The first guess holds on its bound each
+// variable whose bound is exactly 0 (a step from a point on an edge stays there unless the
+// multiplier says otherwise).
 
 #include <Eigen/Sparse>
 
