@@ -59,9 +59,9 @@ TEST(RacingLaptimeCli, JsonLineForANamedScenario) {
 }
 
 TEST(RacingLaptimeCli, TableByPathAndTheDeclaredParametersApply) {
-  const ShellRun r = laptime("config/scenarios/autocross.toml --every 50");
+  const ShellRun r = laptime("config/scenarios/paper-loop.toml --every 50");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("fsae-laptime: autocross, closed track"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fsae-laptime: paper-loop, closed track"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("speed_mps"), std::string::npos) << r.output;
   // Less grip, a slower bound: [control.racing] and [sim.vehicle] are the tool's inputs.
   const auto full = nlohmann::json::parse(laptime("paper-loop --json").output);
