@@ -44,3 +44,14 @@ add_subdirectory(mcap)
 add_subdirectory(operator)
 # deploy/: the sd_notify helper, the units, udev rules and default configs (issue 15).
 add_subdirectory(deploy)
+# A sanitizer build builds what its tests run. No test starts these three (the fault injection
+# runs on the Release tree, the benchmark prints figures from optimised code, the jitter report
+# summarises hardware runs), and they were among the slowest compiles of those builds (CI time,
+# issue 16), so `all` leaves them out there; `--target` still builds them.
+if(FSAE_SANITIZED)
+  foreach(unused safety_fault_inject fsae-bench-control-step fsae-jitter-report)
+    if(TARGET ${unused})
+      set_target_properties(${unused} PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
+  endforeach()
+endif()

@@ -1,22 +1,21 @@
 #!/usr/bin/env bash
 # Line coverage of the pure safety/ logic by safety_tests; fails below 100 %.
-# Uses gcovr when installed (Debian package gcovr), else gcov's own summary.
-# usage: tests/safety/coverage.sh [BUILD_DIR]   (default build-safety-coverage)
+# Only safety/*.cpp is compiled again (--coverage -O0, into OUT_DIR) and linked with the test
+# objects of an existing build (tests/safety/safety_relink.py): no tree of its own to configure
+# and build (CI time, issue 16). Uses gcovr when installed (Debian package gcovr), else gcov.
+# usage: tests/safety/coverage.sh [BUILD_DIR] [OUT_DIR]   (defaults build, build-coverage)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=${1:-build-safety-coverage}
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_CXX_FLAGS="--coverage -O0" -DCMAKE_EXE_LINKER_FLAGS=--coverage >/dev/null
-cmake --build "$build" -j2 --target safety_tests >/dev/null
-find "$build" -name '*.gcda' -delete
-"$build/tests/safety_tests" --gtest_brief=1 >/dev/null
-objdir="$build/safety/CMakeFiles/fsae_safety.dir"
+build=${1:-build}
+out=${2:-build-coverage}
+binary=$(python3 tests/safety/safety_relink.py --build-dir "$build" --out "$out" --flags=--coverage)
+"$binary" --gtest_brief=1 >/dev/null
 if command -v gcovr >/dev/null; then
-  gcovr --root . --filter 'safety/[^/]*\.cpp$' --fail-under-line 100 "$objdir"
+  gcovr --root . --filter 'safety/[^/]*\.cpp$' --fail-under-line 100 "$out"
   exit
 fi
 echo "(gcovr not installed: using gcov directly)"
-summary=$(cd "$objdir" && gcov -n ./*.gcno 2>/dev/null)
+summary=$(cd "$out" && gcov -n ./*.gcno 2>/dev/null)
 status=0
 while read -r file; do
   pct=$(grep -A1 "File '$PWD/$file'" <<<"$summary" | sed -n "s/Lines executed:\([0-9.]*\)% of \([0-9]*\)/\1 \2/p")

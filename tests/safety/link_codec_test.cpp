@@ -67,6 +67,28 @@ TEST(SafetyCodec, RoundTripKeepsEveryField) {
   EXPECT_FALSE(out.status.brake_sense);
 }
 
+// Byte 74 carries the three read-back bits on their own: wired 1, drive power 2, brake 4. Every
+// combination, so no bit leaks into another (the mutation check found a false readback_wired
+// never encoded, and drive power and brake never sensed without it).
+TEST(SafetyCodec, EveryCombinationOfTheReadbackBitsRoundTripsAlone) {
+  ASSERT_TRUE(crypto_init());
+  const LinkKey key = test_key();
+  for (unsigned bits = 0; bits < 8; ++bits) {
+    Datagram d = sample();
+    d.status.readback_wired = (bits & 1U) != 0;
+    d.status.drive_power_sense = (bits & 2U) != 0;
+    d.status.brake_sense = (bits & 4U) != 0;
+    Bytes b{};
+    encode(d, key, b);
+    EXPECT_EQ(b[74], bits);
+    Datagram out;
+    ASSERT_EQ(decode(b, key, out), DecodeResult::ok);
+    EXPECT_EQ(out.status.readback_wired, d.status.readback_wired) << "bits " << bits;
+    EXPECT_EQ(out.status.drive_power_sense, d.status.drive_power_sense) << "bits " << bits;
+    EXPECT_EQ(out.status.brake_sense, d.status.brake_sense) << "bits " << bits;
+  }
+}
+
 TEST(SafetyCodec, EncodeWritesEveryByteWhateverTheBufferHeld) {
   const LinkKey key = test_key();
   Bytes dirty;

@@ -69,6 +69,21 @@ TEST(SafetyBaseLink, BeforeAnyStatusTheRoundTripIsNotMeasuredAndTheCarSaysSo) {
   EXPECT_EQ(r.car.base_rtt_ns(), 4 * kLinkMs);
 }
 
+// The smallest measured round trip, 1 ns, is sent as it is: only "not measured" (-1) and 0 are
+// sent as 0 (a boundary the mutation check found untested: `rtt_ns > 1` passed every test).
+TEST(SafetyBaseLink, TheSmallestMeasuredRoundTripIsSentAsItIs) {
+  for (const std::int64_t rtt_ns : {std::int64_t{0}, std::int64_t{1}, std::int64_t{2}}) {
+    LinkRig r;
+    ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::unsynced);
+    r.advance(rtt_ns);
+    ASSERT_EQ(r.reply(), StatusResult::accepted);
+    ASSERT_EQ(r.base.car().rtt_ns, rtt_ns);
+    Datagram d;
+    ASSERT_EQ(decode(r.heartbeat(), r.key, d), DecodeResult::ok);
+    EXPECT_EQ(d.base_rtt_ns, rtt_ns) << "round trip " << rtt_ns << " ns";
+  }
+}
+
 TEST(SafetyBaseLink, ForeignOldAndMisaddressedStatusIsDropped) {
   LinkRig r;
   ASSERT_EQ(r.deliver(r.heartbeat()), RxResult::unsynced);

@@ -3,30 +3,40 @@
 
 Each mutant changes one place of one source file: a comparison flipped (< <=, > >=, == !=),
 an integer constant shifted by one (+1 and -1), && and || swapped, a logical ! removed, or an
-if-condition dropped (forced true and forced false). The mutant is compiled into safety_tests
-and the suite is run; a mutant that still passes every test "survives". The source file is
-always restored, even on Ctrl-C.
+if-condition dropped (forced true and forced false). The mutant is compiled, linked into a
+private copy of safety_tests and the suite is run; a mutant that still passes every test
+"survives" and fails the check, unless tests/safety/mutation_equivalent.txt names it as
+equivalent (same behaviour as the original) with a reason.
 
-usage: tests/safety/mutation_check.py [--workdir DIR] [--files safety/supervisor.cpp ...]
-       [--limit N] [--json FILE]
-The sources are copied to the work dir (default /tmp/fsae-mutation) and mutated there, so the
-checkout that others build from never holds a mutant. Runs one compile at a time.
+usage: tests/safety/mutation_check.py [--build-dir build] [--workdir DIR] [--jobs N]
+       [--files safety/supervisor.cpp ...] [--limit N] [--json FILE]
+
+No mutant is written into the checkout or the build directory: the build directory (any build
+type configured by CMake with Ninja; safety_tests is brought up to date first) supplies
+safety_tests' objects and the exact compile and link commands (tests/safety/safety_relink.py); each mutant is written, compiled and linked in its own folder under the work
+dir, so mutants run in parallel (--jobs, default the core count). Speed (CI runs this): the
+mutated file is compiled at -O0 against a precompiled header of its own #includes (header
+parsing was 1.7 s of supervisor.cpp's 2.0 s), and the suite stops at its first failure.
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 
-SOURCE_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-ROOT = SOURCE_ROOT  # replaced by the work dir in main()
+sys.dont_write_bytecode = True  # no __pycache__ left in the checkout by the import below
+from safety_relink import SOURCE_ROOT, Toolchain, sh  # noqa: E402
+
+EQUIVALENT_FILE = os.path.join(SOURCE_ROOT, "tests", "safety", "mutation_equivalent.txt")
 DEFAULT_FILES = ["safety/supervisor.cpp", "safety/trip_reason.cpp", "safety/link_receiver.cpp",
                  "safety/link_peers.cpp", "safety/heartbeat_wire.cpp", "safety/safety_params.cpp"]
 FLIPS = {" < ": " <= ", " <= ": " < ", " > ": " >= ", " >= ": " > ", " == ": " != ",
          " != ": " == ", " && ": " || ", " || ": " && "}
+# A mutant that loops forever is detected by this limit; the whole suite runs in about 50 ms.
+TEST_TIMEOUT_S = 60
 
 
 def code_spans(line):
@@ -70,6 +80,7 @@ def matching_paren(text, open_index):
 
 
 def mutants(lines):
+    """(line index, start, end, replacement, description) of every mutant of `lines`."""
     out = []
     for n, line in enumerate(lines):
         s = line.strip()
@@ -79,7 +90,8 @@ def mutants(lines):
         for op, rep in FLIPS.items():
             for m in re.finditer(re.escape(op), line):
                 if in_code(spans, m.start(), m.end()):
-                    out.append((n, m.start(), m.end(), rep, f"'{op.strip()}' -> '{rep.strip()}'"))
+                    out.append((n, m.start(), m.end(), rep,
+                                f"col {m.start() + 2}: '{op.strip()}' -> '{rep.strip()}'"))
         for m in re.finditer(r"(?<![\w.'])(\d+(?:'\d+)*)([uU]?[lL]{0,2})(?![\w.'])", line):
             if not in_code(spans, m.start(), m.end()):
                 continue
@@ -88,96 +100,151 @@ def mutants(lines):
                 if value + delta < 0:
                     continue
                 rep = f"{value + delta}{m.group(2)}"
-                out.append((n, m.start(), m.end(), rep, f"{m.group(0)} -> {rep}"))
+                out.append((n, m.start(), m.end(), rep, f"col {m.start() + 1}: {m.group(0)} -> {rep}"))
         for m in re.finditer(r"!(?!=)", line):
-            if in_code(spans, m.start(), m.end() ):
-                out.append((n, m.start(), m.end(), "", "drop '!'"))
+            if in_code(spans, m.start(), m.end()):
+                out.append((n, m.start(), m.end(), "", f"col {m.start() + 1}: drop '!'"))
         for m in re.finditer(r"\bif \(", line):
             o = m.end() - 1
             c = matching_paren(line, o)
             if c < 0 or not in_code(spans, m.start(), c + 1):
                 continue
             for forced in ("true", "false"):
-                out.append((n, o + 1, c, forced, f"if condition -> {forced}"))
+                out.append((n, o + 1, c, forced, f"col {o + 2}: if condition -> {forced}"))
     return out
 
 
-def run(cmd, timeout=None):
-    return subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          timeout=timeout).returncode
+def load_equivalent(path):
+    """{(file, code, mutation): reason} from the allow-list: `file | code | mutation | reason`."""
+    allowed = {}
+    if not os.path.exists(path):
+        return allowed
+    for number, raw in enumerate(open(path), 1):
+        if not raw.strip() or raw.lstrip().startswith("#"):
+            continue
+        fields = [f.strip() for f in raw.rstrip("\n").split(" | ")]
+        if len(fields) != 4 or not fields[3]:
+            sys.exit(f"{path}:{number}: expected 'file | code | mutation | reason', got: {raw.strip()}")
+        allowed[tuple(fields[:3])] = fields[3]
+    return allowed
+
+
+def build_and_run(tools, rel, source_text, folder, pch):
+    """'invalid' (does not compile or link), 'killed' or 'survived', and the output."""
+    os.makedirs(folder, exist_ok=True)
+    src = os.path.join(folder, os.path.basename(rel))
+    with open(src, "w") as f:
+        f.write(source_text)
+    obj, out = tools.compile_object(rel, src, folder, pch)
+    if obj is None:
+        return "invalid", out
+    binary, out = tools.link([obj], folder)
+    if binary is None:
+        return "invalid", out
+    rc, out = sh([binary, "--gtest_brief=1", "--gtest_fail_fast"], SOURCE_ROOT, TEST_TIMEOUT_S)
+    return ("survived" if rc == 0 else "killed"), out
 
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--build-dir", default=os.path.join(SOURCE_ROOT, "build"))
     ap.add_argument("--workdir", default="/tmp/fsae-mutation")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--files", nargs="*", default=DEFAULT_FILES)
     ap.add_argument("--limit", type=int, default=0, help="at most N mutants per file (0: all)")
     ap.add_argument("--json")
     args = ap.parse_args()
-    global ROOT
-    ROOT = os.path.abspath(args.workdir)
-    os.makedirs(ROOT, exist_ok=True)
-    def top_level_builds(directory, names):
-        if os.path.abspath(directory) != SOURCE_ROOT:
-            return []
-        return [n for n in names if n.startswith("build") or n == ".git"]
+    t_start = time.time()
+    build = os.path.abspath(args.build_dir)
+    workdir = os.path.abspath(args.workdir)
+    shutil.rmtree(workdir, ignore_errors=True)
+    os.makedirs(workdir)
+    tools = Toolchain(build)
+    missing = [f for f in args.files if f not in tools.compile]
+    if missing:
+        sys.exit(f"not sources of fsae_safety in {build}: {missing}")
+    allowed = load_equivalent(EQUIVALENT_FILE)
+    used_allowances = set()
 
-    src = os.path.join(ROOT, "src")
-    shutil.copytree(SOURCE_ROOT, src, ignore=top_level_builds, dirs_exist_ok=True)
-    ROOT = src
-    build = os.path.join(os.path.dirname(ROOT), "build")
-    if not os.path.exists(os.path.join(build, "build.ninja")):
-        if run(["cmake", "-S", ".", "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Debug"]) != 0:
-            sys.exit("cmake configure failed")
-    build_cmd = ["cmake", "--build", build, "-j1", "--target", "safety_tests"]
-    test_bin = os.path.join(build, "tests", "safety_tests")
-    if run(build_cmd) != 0 or run([test_bin]) != 0:
-        sys.exit("the unmutated tests must build and pass first")
-    report = {"files": []}
-    total_survivors = 0
+    tasks, sources = [], {}
     for rel in args.files:
-        path = os.path.join(ROOT, rel)
-        original = open(path).read()
+        original = open(os.path.join(SOURCE_ROOT, rel)).read()
         lines = original.split("\n")
         ms = mutants(lines)
         if args.limit:
             ms = ms[: args.limit]
-        killed, invalid, survivors = 0, 0, []
-        t0 = time.time()
-        try:
-            for n, a, b, rep, what in ms:
-                mutated = list(lines)
-                mutated[n] = lines[n][:a] + rep + lines[n][b:]
-                with open(path, "w") as f:
-                    f.write("\n".join(mutated))
-                if run(build_cmd) != 0:
-                    invalid += 1
-                    continue
-                try:
-                    rc = run([test_bin, "--gtest_brief=1"], timeout=60)
-                except subprocess.TimeoutExpired:
-                    rc = -1  # a hang is a detected mutant
-                if rc != 0:
-                    killed += 1
-                else:
-                    survivors.append({"line": n + 1, "mutation": what,
-                                      "code": lines[n].strip()})
-        finally:
-            with open(path, "w") as f:
-                f.write(original)
-        run(build_cmd)
-        valid = len(ms) - invalid
-        print(f"{rel}: {len(ms)} mutants, {invalid} did not compile, {killed}/{valid} killed, "
-              f"{len(survivors)} survived ({time.time() - t0:.0f} s)")
+        if ms:
+            sources[rel] = original
+        for n, a, b, rep, what in ms:
+            mutated = list(lines)
+            mutated[n] = lines[n][:a] + rep + lines[n][b:]
+            tasks.append((rel, n, what, lines[n].strip(), "\n".join(mutated)))
+
+    def prepare(rel):
+        """The file's precompiled header, then the unmutated file through the same compile,
+        archive and link, which must pass: a broken method would report every mutant killed."""
+        pch = tools.precompile(rel, os.path.join(workdir, "pch"))
+        folder = os.path.join(workdir, "unmutated_" + rel.replace("/", "_"))
+        verdict, out = build_and_run(tools, rel, sources[rel], folder, pch)
+        if verdict != "survived":
+            sys.exit(f"{rel} unmutated: the rebuilt safety_tests must build and pass first:\n{out}")
+        return pch
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        pchs = dict(zip(sources, pool.map(prepare, sources)))
+    print(f"mutation check: {len(tasks)} mutants of {len(args.files)} files, {args.jobs} jobs "
+          f"(prepared in {time.time() - t_start:.0f} s)")
+
+    def one(i):
+        rel, _, _, _, text = tasks[i]
+        folder = os.path.join(workdir, f"m{i}")
+        verdict, _ = build_and_run(tools, rel, text, folder, pchs[rel])
+        shutil.rmtree(folder, ignore_errors=True)
+        return verdict
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        verdicts = list(pool.map(one, range(len(tasks))))
+
+    report, total_survivors = {"files": []}, 0
+    for rel in args.files:
+        idx = [i for i, t in enumerate(tasks) if t[0] == rel]
+        counts = {v: sum(1 for i in idx if verdicts[i] == v) for v in ("invalid", "killed")}
+        survivors, equivalent = [], []
+        for i in idx:
+            if verdicts[i] != "survived":
+                continue
+            _, n, what, code, _ = tasks[i]
+            entry = {"line": n + 1, "mutation": what, "code": code}
+            key = (rel, code, what)
+            if key in allowed:
+                used_allowances.add(key)
+                equivalent.append(dict(entry, reason=allowed[key]))
+            else:
+                survivors.append(entry)
+        valid = len(idx) - counts["invalid"]
+        print(f"{rel}: {len(idx)} mutants, {counts['invalid']} did not compile, "
+              f"{counts['killed']}/{valid} killed, {len(equivalent)} equivalent (allow-list), "
+              f"{len(survivors)} survived")
         for s in survivors:
             print(f"  SURVIVED {rel}:{s['line']}: {s['mutation']}   | {s['code']}")
         total_survivors += len(survivors)
-        report["files"].append({"file": rel, "mutants": len(ms), "invalid": invalid,
-                                "killed": killed, "survivors": survivors})
+        report["files"].append({"file": rel, "mutants": len(idx), "invalid": counts["invalid"],
+                                "killed": counts["killed"], "equivalent": equivalent,
+                                "survivors": survivors})
+    # An allowance that matches no surviving mutant is stale (the code or the tests changed):
+    # it must be removed, so the list never excuses a mutant it was not written for.
+    stale = [k for k in allowed if k[0] in args.files and k not in used_allowances and not args.limit]
+    for k in stale:
+        print(f"  STALE allow-list entry (no such surviving mutant): {' | '.join(k)}")
+    elapsed = time.time() - t_start
+    report["seconds"] = round(elapsed, 1)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(report, f, indent=1)
-    sys.exit(1 if total_survivors else 0)
+    shutil.rmtree(workdir, ignore_errors=True)
+    print(f"mutation check: {total_survivors} survivors, {len(stale)} stale allowances, "
+          f"{elapsed:.0f} s")
+    sys.exit(1 if total_survivors or stale else 0)
 
 
 if __name__ == "__main__":
