@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Line coverage of the pure safety/ logic by safety_tests; fails below 100 %.
-# Only safety/*.cpp is compiled again (--coverage -O0, into OUT_DIR) and linked with the test
+# Only safety/*.cpp is compiled again (--coverage -O0, into OUT_DIR, a folder of its own) and linked with the test
 # objects of an existing build (tests/safety/safety_relink.py): no tree of its own to configure
 # and build (CI time, issue 16). Uses gcovr when installed (Debian package gcovr), else gcov.
-# usage: tests/safety/coverage.sh [BUILD_DIR] [OUT_DIR]   (defaults build, build-coverage)
+# usage: tests/safety/coverage.sh [BUILD_DIR] [OUT_DIR]   (defaults build, build-cov)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
-out=${2:-build-coverage}
+out=${2:-build-cov}
 binary=$(python3 tests/safety/safety_relink.py --build-dir "$build" --out "$out" --flags=--coverage)
 "$binary" --gtest_brief=1 >/dev/null
 if command -v gcovr >/dev/null; then

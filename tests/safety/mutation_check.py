@@ -28,7 +28,7 @@ import sys
 import time
 
 sys.dont_write_bytecode = True  # no __pycache__ left in the checkout by the import below
-from safety_relink import SOURCE_ROOT, Toolchain, sh  # noqa: E402
+from safety_relink import SOURCE_ROOT, Toolchain, fresh_folder, sh  # noqa: E402
 
 EQUIVALENT_FILE = os.path.join(SOURCE_ROOT, "tests", "safety", "mutation_equivalent.txt")
 DEFAULT_FILES = ["safety/supervisor.cpp", "safety/trip_reason.cpp", "safety/link_receiver.cpp",
@@ -156,9 +156,7 @@ def main():
     args = ap.parse_args()
     t_start = time.time()
     build = os.path.abspath(args.build_dir)
-    workdir = os.path.abspath(args.workdir)
-    shutil.rmtree(workdir, ignore_errors=True)
-    os.makedirs(workdir)
+    workdir = fresh_folder(args.workdir)
     tools = Toolchain(build)
     missing = [f for f in args.files if f not in tools.compile]
     if missing:

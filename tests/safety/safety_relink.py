@@ -118,6 +118,23 @@ class Toolchain:
         return (binary if rc == 0 else None), out
 
 
+MARKER = ".safety_relink"  # in a folder this tool made, so only such a folder is ever emptied
+
+
+def fresh_folder(path):
+    """`path` created empty; an existing folder is emptied only when this tool made it (a
+    mistyped --out naming a build tree or the checkout is refused, not deleted)."""
+    path = os.path.abspath(path)
+    if os.path.isdir(path) and os.listdir(path):
+        if not os.path.exists(os.path.join(path, MARKER)):
+            sys.exit(f"{path} exists and was not made by {os.path.basename(__file__)}: "
+                     "name a new folder (or remove it by hand)")
+        shutil.rmtree(path)
+    os.makedirs(path, exist_ok=True)
+    open(os.path.join(path, MARKER), "w").close()
+    return path
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--build-dir", default=os.path.join(SOURCE_ROOT, "build"))
@@ -125,9 +142,7 @@ def main():
     ap.add_argument("--flags", default="", help="extra compile and link flags, e.g. --coverage")
     args = ap.parse_args()
     tools = Toolchain(args.build_dir)
-    out = os.path.abspath(args.out)
-    shutil.rmtree(out, ignore_errors=True)
-    os.makedirs(out)
+    out = fresh_folder(args.out)
     extra = shlex.split(args.flags)
     objects = []
     for rel in sorted(tools.compile):
