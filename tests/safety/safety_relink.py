@@ -12,6 +12,7 @@ usage (coverage): tests/safety/safety_relink.py --build-dir build --out DIR --fl
   with FLAGS, and prints its path.
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import re
@@ -144,9 +145,12 @@ def main():
     tools = Toolchain(args.build_dir)
     out = fresh_folder(args.out)
     extra = shlex.split(args.flags)
+    rels = sorted(tools.compile)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        built = list(pool.map(
+            lambda rel: tools.compile_object(rel, os.path.join(SOURCE_ROOT, rel), out, extra), rels))
     objects = []
-    for rel in sorted(tools.compile):
-        obj, log = tools.compile_object(rel, os.path.join(SOURCE_ROOT, rel), out, extra)
+    for rel, (obj, log) in zip(rels, built):
         if obj is None:
             sys.exit(f"{rel} does not compile with {args.flags}:\n{log}")
         objects.append(obj)
