@@ -49,6 +49,7 @@ IO_TARGETS = ("fsae_drivers", "fsae_ipc", "fsae_rt", "fsae_msg_segments", "fsae_
               "fsae_safety_link", "fsae_car_app", "fsae_sim_app")
 PURE_LIBRARIES = {"fsae_estimation": "estimation/CMakeLists.txt",
                   "fsae_control": "control/CMakeLists.txt",
+                  "fsae_racing": "control/racing/CMakeLists.txt",
                   "fsae_safety": "safety/CMakeLists.txt",
                   "fsae_msg": "msg/CMakeLists.txt",
                   "fsae_car_adapt": "car/adapt/CMakeLists.txt",
