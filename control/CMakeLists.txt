@@ -17,10 +17,12 @@ fsae_library(fsae_control
     localisation/landmark_offset.cpp
     controllers/pid.cpp
     controllers/stanley.cpp
+    controllers/lqr_lateral.cpp
+    controllers/lqr_design.cpp
     supervision/supervisor.cpp
     control_params.cpp
     control_step.cpp
-  DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation
+  DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # Host-side tools on the library (fsae-map).

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "control/controllers/lqr_design.hpp"
+
 namespace fsae::control {
 
 using config::integer;
@@ -36,8 +38,8 @@ const Section<SteeringParams>& steering_section() {
       // fsae-bench-drive (2026-12-14), both tuned: Stanley 0.03-0.04 m true cross-track RMS
       // with RTK on both laps, the heading PID 0.07-0.08 m; with the consumer GPS both are
       // within 0.03 m of each other (the GPS's drift dominates).
-      {text("controller", &P::controller, "stanley", {"heading_pid", "stanley"},
-            "Lateral controller: the paper's heading PID or Stanley"),
+      {text("controller", &P::controller, "stanley", {"heading_pid", "stanley", "lqr"},
+            "Lateral controller: the paper's heading PID, Stanley or LQR"),
        // fsae-bench-drive (2026-12-14; RTK, paper loop / autocross, true cross-track RMS against
        // the path driven while recording, look-ahead 0.5 m): kp 1.5 0.12 / 0.16 m, 1.75 0.072 /
        // 0.105, 2 0.073 / 0.077, 2.5 0.107 / 0.078, 3 0.128 / 0.096. (Against the map's chords,
@@ -83,6 +85,50 @@ const Section<StanleyParams>& stanley_section() {
        // Kept for a reference point further back, where it is not redundant.
        real("feedforward_gain", &P::feedforward_gain, "", 0, 2, 0.0,
             "Weight of the curvature feed-forward (0 = none)")}};
+  return s;
+}
+
+const Section<LqrParams>& lqr_section() {
+  using P = LqrParams;
+  static const Section<P> s{
+      "control.lqr",
+      {// The model: the simulator's [sim.vehicle] defaults (sim/vehicle/vehicle_params.cpp,
+       // typical small-FSAE estimates, not measurements of REV); measure the car.
+       real("mass_kg", &P::mass_kg, "kg", 100, 1000, 325, "Car plus driver (LQR model)"),
+       real("yaw_inertia_kgm2", &P::yaw_inertia_kgm2, "kg m^2", 10, 2000, 160,
+            "Yaw moment of inertia (LQR model)"),
+       real("cornering_stiffness_front_npr", &P::cornering_stiffness_front_npr, "N/rad", 1000,
+            200000, 22000, "Front axle cornering stiffness, both tyres (LQR model)"),
+       real("cornering_stiffness_rear_npr", &P::cornering_stiffness_rear_npr, "N/rad", 1000,
+            200000, 26000, "Rear axle cornering stiffness, both tyres (LQR model)"),
+       real("steer_lag_s", &P::steer_lag_s, "s", 0.001, 1, 0.08,
+            "Steering servo's first-order time constant (LQR model)"),
+       // Bryson's rule weights: the deviation of each state worth one unit of cost.
+       real("lateral_error_m", &P::lateral_error_m, "m", 0.001, 10, 0.1,
+            "Lateral error of the centre of mass weighted as one unit"),
+       real("lateral_rate_mps", &P::lateral_rate_mps, "m/s", 0.001, 100, 1.0,
+            "Lateral error rate weighted as one unit"),
+       real("heading_error_rad", &P::heading_error_rad, "rad", 0.001, 3, 0.1,
+            "Heading error weighted as one unit"),
+       real("heading_rate_radps", &P::heading_rate_radps, "rad/s", 0.001, 100, 1.0,
+            "Heading error rate weighted as one unit"),
+       real("steer_rad", &P::steer_rad, "rad", 0.001, 1, 0.1,
+            "Road-wheel angle command weighted as one unit"),
+       // Linear model, 4 locks/s rate limit, 0.5-2 m offsets at 2-20 m/s (2026-12-21): without
+       // it the 20 m/s gains diverge from a 0.5 m offset; 5 and 10 both settle in 1.4 s.
+       real("steer_lateral_accel_mps2", &P::steer_lateral_accel_mps2, "m/s^2", 0.5, 50, 5,
+            "At speed the command weighted as one unit is the steer for this lateral accel"),
+       // As above: unbounded, a 1 m offset at 10 m/s asks 0.94 rad at once and diverges.
+       real("max_approach_rad", &P::max_approach_rad, "rad", 0, 1.5, 0.2,
+            "Heading error at which a large offset is closed (0 = unbounded)"),
+       // The sim's dynamic model holds from 4 m/s, blended from 2 m/s (sim/vehicle): below the
+       // first speed the first gains hold.
+       real("min_speed_mps", &P::min_speed_mps, "m/s", 0.5, 10, 1.0,
+            "Lowest speed of the gain table"),
+       real("speed_step_mps", &P::speed_step_mps, "m/s", 0.5, 5, 1.0,
+            "Speed step of the gain table (up to control.speed.max_speed_mps and one step more)"),
+       real("design_step_s", &P::design_step_s, "s", 0.001, 0.1, 0.01,
+            "Control period the gains are designed for (the 100 Hz loop's)")}};
   return s;
 }
 
@@ -184,6 +230,7 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(supervision_section(), p.supervision);
   loader.bind(recording_section(), p.recording);
   loader.bind(landmarks_section(), p.landmarks);
+  loader.bind(lqr_section(), p.lqr);
 }
 
 ControlParams default_control_params() {
@@ -191,7 +238,7 @@ ControlParams default_control_params() {
           stanley_section().defaults(),     speed_section().defaults(),
           throttle_section().defaults(),    brake_section().defaults(),
           supervision_section().defaults(), recording_section().defaults(),
-          landmarks_section().defaults()};
+          landmarks_section().defaults(),   lqr_section().defaults()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
@@ -214,6 +261,7 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
   out.reference = {p.trajectory.spline_waypoints, p.trajectory.lookahead_m};
   out.speed = p.speed;
   out.lateral = p.steering.controller == "stanley" ? LateralController::stanley
+                : p.steering.controller == "lqr"   ? LateralController::lqr
                                                    : LateralController::heading_pid;
   out.steering = {p.steering.kp, p.steering.ki, p.steering.kd,
                   -1.0,          1.0,           p.steering.rate_limit_per_s};
@@ -222,6 +270,23 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
       p.steering.rate_limit_per_s, p.stanley.heading_gain,    p.stanley.yaw_rate_gain_s,
       p.stanley.wheelbase_m,       p.stanley.feedforward_gain};
   out.front_axle_m = p.stanley.front_axle_m;
+  const LqrParams& q = p.lqr;
+  const controllers::LqrDesign design{
+      {q.mass_kg, q.yaw_inertia_kgm2, q.cornering_stiffness_front_npr,
+       q.cornering_stiffness_rear_npr, q.wheelbase_m, q.cg_to_front_m, q.steer_lag_s},
+      {q.lateral_error_m, q.lateral_rate_mps, q.heading_error_rad, q.heading_rate_radps,
+       q.steer_rad, q.steer_lateral_accel_mps2},
+      q.min_speed_mps,
+      p.speed.max_speed_mps + q.speed_step_mps,
+      q.speed_step_mps,
+      q.design_step_s,
+      p.steering.max_steer_angle_deg * deg,
+      p.steering.rate_limit_per_s};
+  if (const auto r = controllers::design_lqr(design, out.lqr); !r.error.empty()) {
+    return Status::failure(r.error);
+  }
+  out.lqr.max_approach_rad = q.max_approach_rad;
+  out.cg_from_antenna_m = q.cg_from_antenna_m;
   out.throttle = {p.throttle.kp, p.throttle.ki,  p.throttle.kd,
                   0.0,           p.throttle.max, p.throttle.rate_limit_per_s};
   out.brake = {{p.brake.kp, p.brake.ki, p.brake.kd, 0.0, p.brake.max, p.brake.rate_limit_per_s},

@@ -6,6 +6,7 @@
 
 #include "config/params.hpp"
 #include "config/vehicle_geometry.hpp"
+#include "control/controllers/lqr_lateral.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
 #include "control/localisation/landmark_offset.hpp"
@@ -44,6 +45,32 @@ struct StanleyParams {
   double feedforward_gain;
 };
 
+// [control.lqr]: the LQR's model and weights (controllers/lqr_design.hpp). control/ may not
+// include sim/, so the car's mass, inertia, stiffnesses and servo lag are declared here, with
+// defaults equal to the simulator's [sim.vehicle] (tests/control/lqr_params_test.cpp holds them
+// equal); the geometry is [vehicle]'s, set by the composition as for Stanley.
+struct LqrParams {
+  double mass_kg;
+  double yaw_inertia_kgm2;
+  double cornering_stiffness_front_npr;
+  double cornering_stiffness_rear_npr;
+  double steer_lag_s;
+  double lateral_error_m;
+  double lateral_rate_mps;
+  double heading_error_rad;
+  double heading_rate_radps;
+  double steer_rad;
+  double steer_lateral_accel_mps2;
+  double max_approach_rad;
+  double min_speed_mps;
+  double speed_step_mps;
+  double design_step_s;
+  double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;
+  double cg_to_front_m = config::default_vehicle_geometry().cg_to_front_m;
+  // The centre of mass (the model's point) ahead of the estimate's point, the antenna.
+  double cg_from_antenna_m = -config::default_vehicle_geometry().antenna_x_m;
+};
+
 struct ThrottleParams {
   double kp;
   double ki;
@@ -66,6 +93,7 @@ struct BrakeParams {
 const config::Section<TrajectoryParams>& trajectory_section();
 const config::Section<SteeringParams>& steering_section();
 const config::Section<StanleyParams>& stanley_section();
+const config::Section<LqrParams>& lqr_section();
 const config::Section<trajectory::SpeedConfig>& speed_section();
 const config::Section<ThrottleParams>& throttle_section();
 const config::Section<BrakeParams>& brake_section();
@@ -84,13 +112,15 @@ struct ControlParams {
   supervision::SupervisionConfig supervision;
   map::RecorderConfig recording;
   localisation::LandmarkOffsetConfig landmarks;
+  // Last, so the aggregate initialisers of the fields before it keep their places.
+  LqrParams lqr;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).
 void bind_control_params(config::Loader& loader, ControlParams& p);
 [[nodiscard]] ControlParams default_control_params();
 
-enum class LateralController { heading_pid, stanley };
+enum class LateralController { heading_pid, stanley, lqr };
 
 struct ControlConfig {
   trajectory::ProgressConfig progress;
@@ -100,6 +130,8 @@ struct ControlConfig {
   controllers::PidConfig steering;
   controllers::StanleyConfig stanley;
   double front_axle_m;
+  controllers::LqrConfig lqr;  // the gain table, designed by make_control_config
+  double cg_from_antenna_m;
   controllers::PidConfig throttle;
   controllers::BrakePidConfig brake;
   double hold_brake;
@@ -107,7 +139,8 @@ struct ControlConfig {
   supervision::SupervisionConfig supervision;
 };
 
-// Checks the rules that involve several keys; the error names them. Throws nothing.
+// Checks the rules that involve several keys; the error names them. Designs the LQR's gain
+// table (allocates, ~ms: call it when parameters are loaded, never from the loop). Throws nothing.
 [[nodiscard]] map::Status make_control_config(const ControlParams& p, ControlConfig& out);
 
 }  // namespace fsae::control

@@ -26,6 +26,9 @@ void start_run(const ControlConfig& c, const map::Map& m, ControlState& s, const
   s.heading_pid = {};
   s.stanley = {};
   s.stanley.output = s.steering;
+  s.lqr = {};
+  s.lqr.output = s.steering;
+  s.lqr.servo_model_rad = s.steering * c.lqr.max_steer_angle_rad;
   s.heading_pid.pid.output = s.steering;
   s.brake_pid = {};
   controllers::throttle_pid_reset(s.throttle_pid);
@@ -54,6 +57,11 @@ double lateral(const ControlConfig& c, ControlState& s, const trajectory::Refere
     const controllers::StanleyInput in{r.path_heading_rad, r.path_curvature_1pm, e.heading_rad,
                                        e.yaw_rate_radps,   r.cross_track_m,      e.speed_mps};
     return controllers::stanley_step(c.stanley, s.stanley, in, dt_s);
+  }
+  if (c.lateral == LateralController::lqr) {
+    const controllers::LqrInput in{r.path_heading_rad, r.path_curvature_1pm, e.heading_rad,
+                                   e.yaw_rate_radps,   r.cross_track_m,      e.speed_mps};
+    return controllers::lqr_step(c.lqr, s.lqr, in, dt_s);
   }
   return controllers::heading_pid_step(c.steering, s.heading_pid, r.bearing_rad, e.heading_rad,
                                        dt_s);
@@ -115,8 +123,11 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
     if (s.progress.finished) s.mode = ControlMode::stopping;
   }
   if (s.mode == ControlMode::following || s.mode == ControlMode::stopping) {
-    const map::EnuPoint axle{e.position.east_m + c.front_axle_m * std::sin(e.heading_rad),
-                             e.position.north_m + c.front_axle_m * std::cos(e.heading_rad)};
+    // Stanley's error is the front axle's, the LQR model's the centre of mass's.
+    const double ahead_m =
+        c.lateral == LateralController::lqr ? c.cg_from_antenna_m : c.front_axle_m;
+    const map::EnuPoint axle{e.position.east_m + ahead_m * std::sin(e.heading_rad),
+                             e.position.north_m + ahead_m * std::cos(e.heading_rad)};
     ref = trajectory::compute_reference(m, c.reference, s.progress, e.position, axle, s.spline);
   }
 

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "control/control_params.hpp"
+#include "control/controllers/lqr_lateral.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
 #include "control/map/map_types.hpp"
@@ -90,6 +91,7 @@ struct ControlState {
   controllers::BrakePidState brake_pid;
   controllers::ThrottlePidState throttle_pid;
   double steering = 0.0;
+  controllers::LqrState lqr;
 };
 
 [[nodiscard]] ControlOutput control_step(const ControlConfig& c, const PreparedMap& m,

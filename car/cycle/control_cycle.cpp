@@ -27,6 +27,9 @@ CycleConfig with_geometry(CycleConfig c) {
   c.eskf.antenna_from_rear_axle_m = c.vehicle.antenna_from_rear_axle_m();
   c.control.stanley.wheelbase_m = c.vehicle.wheelbase_m;
   c.control.stanley.front_axle_m = c.vehicle.front_axle_from_antenna_m();
+  c.control.lqr.wheelbase_m = c.vehicle.wheelbase_m;
+  c.control.lqr.cg_to_front_m = c.vehicle.cg_to_front_m;
+  c.control.lqr.cg_from_antenna_m = -c.vehicle.antenna_x_m;
   c.objects.lidar_forward_m = c.vehicle.lidar_from_antenna_x_m();
   c.objects.lidar_left_m = c.vehicle.lidar_from_antenna_y_m();
   return c;

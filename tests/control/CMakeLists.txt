@@ -24,14 +24,22 @@ fsae_test(control_tests
     control_params_test.cpp
     control_step_test.cpp
     closed_loop_test.cpp
+    lqr_lateral_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_control fsae::fsae_rt
+  LABELS unit)
+
+# The LQR's model defaults against the simulator's (control/ itself may not include sim/).
+fsae_test(control_lqr_params_tests
+  SOURCES lqr_params_test.cpp
+  DEPS fsae::fsae_control fsae::fsae_sim
   LABELS unit)
 
 # g++ 12 -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329); the
 # tests build strings that way freely.
 target_compile_options(control_map_tests PRIVATE -Wno-restrict)
 target_compile_options(control_tests PRIVATE -Wno-restrict)
+target_compile_options(control_lqr_params_tests PRIVATE -Wno-restrict)
 add_subdirectory(bench)
 
 # fsae-map run as a process.

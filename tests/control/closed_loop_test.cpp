@@ -85,5 +85,16 @@ TEST(ControlClosedLoop, StanleyFollowsTheRecordedMapAndStopsAtItsEnd) {
   EXPECT_FALSE(r.throttle_and_brake);
 }
 
+TEST(ControlClosedLoop, LqrFollowsTheRecordedMapAndStopsAtItsEnd) {
+  const RunResult r = drive(LateralController::lqr);
+  std::printf("lqr: xtrack rms %.3f m max %.3f m, top %.2f m/s, %.1f s\n", r.xtrack_rms_m,
+              r.xtrack_max_m, r.max_speed_mps, r.time_s);
+  EXPECT_TRUE(r.held) << "did not finish and hold";
+  EXPECT_LT(r.xtrack_rms_m, 0.5);
+  EXPECT_LT(r.xtrack_max_m, 1.5);
+  EXPECT_GT(r.max_speed_mps, 5.0);
+  EXPECT_FALSE(r.throttle_and_brake);
+}
+
 }  // namespace
 }  // namespace fsae::control

@@ -226,8 +226,10 @@ TEST_F(ControlStepTest, AStepMakesNoHeapCalls) {
   }
   c.lateral = LateralController::stanley;
   for (int i = 0; i < 200; ++i) (void)step_at({0.5, 1.0}, 5.0);
+  c.lateral = LateralController::lqr;
+  for (int i = 0; i < 200; ++i) (void)step_at({0.5, 1.0 + 0.05 * i}, 5.0);
   const rt::HeapCalls d = rt::thread_heap_calls() - before;
-  EXPECT_EQ(d.total(), 0U) << "over " << steps + 200 << " steps";
+  EXPECT_EQ(d.total(), 0U) << "over " << steps + 400 << " steps";
 }
 
 }  // namespace
