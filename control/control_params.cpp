@@ -121,6 +121,17 @@ const Section<LqrParams>& lqr_section() {
        // As above: unbounded, a 1 m offset at 10 m/s asks 0.94 rad at once and diverges.
        real("max_approach_rad", &P::max_approach_rad, "rad", 0, 1.5, 0.2,
             "Heading error at which a large offset is closed (0 = unbounded)"),
+       // fsae-bench-drive --no-landmarks (2026-12-21; true cross-track RMS, RTK paper loop /
+       // autocross, preview 0.2 s): gain 1 0.068 / 0.075 m, 0.8 0.051 / 0.058, 0.6 0.040 / 0.047
+       // (consumer GPS 0.28-0.29 / 0.50-0.51 throughout). The route's Catmull-Rom curvature
+       // steps at every waypoint and sags between them; less of it steers more smoothly.
+       real("feedforward_gain", &P::feedforward_gain, "", 0, 1.5, 0.6,
+            "Weight of the curvature's steady-state steer and heading (0 = none)"),
+       // As above, gain 1: preview 0 0.079 / 0.105 m and 1.2 g peaks in the autocross slalom
+       // (the feedback alone lags the servo), 0.1 s 0.067 / 0.074, 0.2 s 0.068 / 0.075 with
+       // 0.74 / 0.75 g, 0.3 s 1.06 / 1.16 g.
+       real("preview_s", &P::preview_s, "s", 0, 2, 0.2,
+            "The fed-forward curvature is the route's this long ahead at the speed"),
        // The sim's dynamic model holds from 4 m/s, blended from 2 m/s (sim/vehicle): below the
        // first speed the first gains hold.
        real("min_speed_mps", &P::min_speed_mps, "m/s", 0.5, 10, 1.0,
@@ -286,7 +297,9 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
     return Status::failure(r.error);
   }
   out.lqr.max_approach_rad = q.max_approach_rad;
+  out.lqr.feedforward_gain = q.feedforward_gain;
   out.cg_from_antenna_m = q.cg_from_antenna_m;
+  out.lqr_preview_s = q.preview_s;
   out.throttle = {p.throttle.kp, p.throttle.ki,  p.throttle.kd,
                   0.0,           p.throttle.max, p.throttle.rate_limit_per_s};
   out.brake = {{p.brake.kp, p.brake.ki, p.brake.kd, 0.0, p.brake.max, p.brake.rate_limit_per_s},

@@ -62,6 +62,8 @@ struct LqrParams {
   double steer_rad;
   double steer_lateral_accel_mps2;
   double max_approach_rad;
+  double feedforward_gain;
+  double preview_s;
   double min_speed_mps;
   double speed_step_mps;
   double design_step_s;
@@ -132,6 +134,7 @@ struct ControlConfig {
   double front_axle_m;
   controllers::LqrConfig lqr;  // the gain table, designed by make_control_config
   double cg_from_antenna_m;
+  double lqr_preview_s;
   controllers::PidConfig throttle;
   controllers::BrakePidConfig brake;
   double hold_brake;

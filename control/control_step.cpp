@@ -51,16 +51,62 @@ double stop_brake(const ControlConfig& c, ControlState& s, const Estimate& e, do
   return controllers::brake_pid_step(stop, s.brake_pid, 0.0, e.speed_mps, dt_s);
 }
 
-double lateral(const ControlConfig& c, ControlState& s, const trajectory::Reference& r,
-               const Estimate& e, double dt_s) {
+// The LQR's error is the centre of mass's, from the route's curve, and its feed-forward the
+// curvature a preview ahead. Progress moves on to the next waypoint within its radius (2.5 m)
+// of it, so for a while the centre of mass lies behind the new segment's start, where the
+// segment's end tangent stands in: its heading jumps by the turn ahead and the offset is
+// measured square to it (fsae-bench-drive, 2026-12-21: 0.25 rad heading-error steps at every
+// waypoint of a turn, 1.1 g peaks). There the previous segment's curve, which the point is
+// still on, is used; a preview point past the segment's end is taken on the next segment.
+trajectory::RoutePoint lqr_route_point(const map::Map& m, const trajectory::ProgressState& s,
+                                       const map::EnuPoint& p) {
+  const trajectory::RoutePoint here = trajectory::nearest_on_route(m, s, p);
+  if (!here.valid || (here.u > 0.0 && here.u < 1.0)) return here;
+  const std::size_t n = m.waypoint_count;
+  trajectory::ProgressState other = s;
+  if (here.u <= 0.0) {
+    if (s.next > 0) {
+      other.next = s.next - 1;
+    } else if (m.closed && n > 2 && (s.laps > 0 || s.first != 0)) {
+      other.next = n - 1;
+    } else {
+      return here;
+    }
+  } else if (s.next + 1 < n) {
+    other.next = s.next + 1;
+  } else if (m.closed && n > 2) {
+    other.next = 0;
+    other.laps = s.laps + 1;
+  } else {
+    return here;
+  }
+  const trajectory::RoutePoint there = trajectory::nearest_on_route(m, other, p);
+  return there.valid && there.u > 0.0 && there.u < 1.0 ? there : here;
+}
+
+map::EnuPoint ahead_of(const map::EnuPoint& p, double heading_rad, double distance_m) {
+  return {p.east_m + distance_m * std::sin(heading_rad),
+          p.north_m + distance_m * std::cos(heading_rad)};
+}
+
+double lateral(const ControlConfig& c, ControlState& s, const map::Map& m,
+               const trajectory::Reference& r, const Estimate& e, double dt_s) {
   if (c.lateral == LateralController::stanley) {
     const controllers::StanleyInput in{r.path_heading_rad, r.path_curvature_1pm, e.heading_rad,
                                        e.yaw_rate_radps,   r.cross_track_m,      e.speed_mps};
     return controllers::stanley_step(c.stanley, s.stanley, in, dt_s);
   }
   if (c.lateral == LateralController::lqr) {
-    const controllers::LqrInput in{r.path_heading_rad, r.path_curvature_1pm, e.heading_rad,
-                                   e.yaw_rate_radps,   r.cross_track_m,      e.speed_mps};
+    const map::EnuPoint cg = ahead_of(e.position, e.heading_rad, c.cg_from_antenna_m);
+    const trajectory::RoutePoint p = lqr_route_point(m, s.progress, cg);
+    if (!p.valid) return s.steering;
+    const double preview_m = std::max(0.0, e.speed_mps) * c.lqr_preview_s;
+    const trajectory::RoutePoint f =
+        preview_m > 0.0 ? lqr_route_point(m, s.progress, ahead_of(cg, e.heading_rad, preview_m))
+                        : p;
+    const controllers::LqrInput in{p.heading_rad,     p.curvature_1pm, e.heading_rad,
+                                   e.yaw_rate_radps,  p.cross_track_m, e.speed_mps,
+                                   f.valid ? f.curvature_1pm : p.curvature_1pm};
     return controllers::lqr_step(c.lqr, s.lqr, in, dt_s);
   }
   return controllers::heading_pid_step(c.steering, s.heading_pid, r.bearing_rad, e.heading_rad,
@@ -123,18 +169,15 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
     if (s.progress.finished) s.mode = ControlMode::stopping;
   }
   if (s.mode == ControlMode::following || s.mode == ControlMode::stopping) {
-    // Stanley's error is the front axle's, the LQR model's the centre of mass's.
-    const double ahead_m =
-        c.lateral == LateralController::lqr ? c.cg_from_antenna_m : c.front_axle_m;
-    const map::EnuPoint axle{e.position.east_m + ahead_m * std::sin(e.heading_rad),
-                             e.position.north_m + ahead_m * std::cos(e.heading_rad)};
+    const map::EnuPoint axle{e.position.east_m + c.front_axle_m * std::sin(e.heading_rad),
+                             e.position.north_m + c.front_axle_m * std::cos(e.heading_rad)};
     ref = trajectory::compute_reference(m, c.reference, s.progress, e.position, axle, s.spline);
   }
 
   ActuatorCommand cmd;
   switch (s.mode) {
     case ControlMode::following: {
-      if (ref.valid) s.steering = lateral(c, s, ref, e, dt_s);
+      if (ref.valid) s.steering = lateral(c, s, m, ref, e, dt_s);
       const double desired = trajectory::desired_speed_mps(pm.profile, c.speed, s.progress.next,
                                                            ref.distance_to_next_m);
       out.desired_speed_mps = desired;
@@ -154,7 +197,7 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
       break;
     }
     case ControlMode::stopping: {
-      if (ref.valid) s.steering = lateral(c, s, ref, e, dt_s);
+      if (ref.valid) s.steering = lateral(c, s, m, ref, e, dt_s);
       controllers::throttle_pid_reset(s.throttle_pid);
       cmd.brake = stop_brake(c, s, e, dt_s);
       if (e.speed_mps < c.stop_speed_mps) {

@@ -33,14 +33,15 @@ LqrGainPoint lqr_gains_at(const LqrConfig& c, double speed_mps) noexcept {
 double lqr_step(const LqrConfig& c, LqrState& s, const LqrInput& in, double dt_s) noexcept {
   if (!std::isfinite(in.cross_track_m) || !std::isfinite(in.speed_mps) ||
       !std::isfinite(in.heading_rad) || !std::isfinite(in.path_heading_rad) ||
-      !std::isfinite(in.path_curvature_1pm) || !std::isfinite(in.yaw_rate_radps) || c.count == 0) {
+      !std::isfinite(in.path_curvature_1pm) || !std::isfinite(in.yaw_rate_radps) ||
+      !std::isfinite(in.feedforward_curvature_1pm) || c.count == 0) {
     return s.output;
   }
   const double v = std::max(0.0, in.speed_mps);
   const LqrGainPoint g = lqr_gains_at(c, v);
   // Into the model's left-positive frame: curvature left positive, heading error positive when
   // the car points left of the path (compass headings grow clockwise).
-  const double curvature_1pm = -in.path_curvature_1pm;
+  const double curvature_1pm = -c.feedforward_gain * in.feedforward_curvature_1pm;
   const double e1 = in.cross_track_m;
   const double e2 = wrap_pi(in.path_heading_rad - in.heading_rad);
   const double e2_ss = g.heading_per_curvature_rad_m * curvature_1pm;
@@ -50,7 +51,7 @@ double lqr_step(const LqrConfig& c, LqrState& s, const LqrInput& in, double dt_s
   // reads no rate.
   const double e1_rate = v * std::sin(e2) - v * e2_ss;
   // Yaw rate is compass (clockwise); the path turns left-positive at v k.
-  const double e2_rate = -in.yaw_rate_radps - v * curvature_1pm;
+  const double e2_rate = -in.yaw_rate_radps + v * in.path_curvature_1pm;
   const double servo = -s.servo_model_rad;
   // u = u_ss - K (x - x_ss); each term reported right-positive (the command's sign).
   s.feedforward_term_rad = -(steer_ss + g.k[2] * e2_ss + g.k[4] * steer_ss);
@@ -80,7 +81,8 @@ double lqr_step(const LqrConfig& c, LqrState& s, const LqrInput& in, double dt_s
   // The servo model follows what was commanded, as the design assumed.
   if (dt_s > 0.0 && c.steer_lag_s > 0.0) {
     const double commanded_rad = out * c.max_steer_angle_rad;
-    s.servo_model_rad += (commanded_rad - s.servo_model_rad) * (1.0 - std::exp(-dt_s / c.steer_lag_s));
+    s.servo_model_rad +=
+        (commanded_rad - s.servo_model_rad) * (1.0 - std::exp(-dt_s / c.steer_lag_s));
   }
   return out;
 }

@@ -38,6 +38,7 @@ struct LqrConfig {
   double rate_limit_per_s = 0.0;     // normalised steering change per second; 0 = none
   double steer_lag_s = 0.0;          // the servo model's time constant (as designed)
   double max_approach_rad = 0.0;     // heading error a large offset is closed at; 0 = unbounded
+  double feedforward_gain = 1.0;     // weight of the curvature's steady state; 0 = none
 };
 
 // As StanleyInput, but the cross-track is that of the centre of mass (the model's point).
@@ -48,6 +49,8 @@ struct LqrInput {
   double yaw_rate_radps = 0.0;
   double cross_track_m = 0.0;
   double speed_mps = 0.0;
+  // The curvature the feed-forward uses: the path's a preview ahead (the servo lags), + right.
+  double feedforward_curvature_1pm = 0.0;
 };
 
 struct LqrState {

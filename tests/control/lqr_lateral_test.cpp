@@ -141,6 +141,7 @@ double drive_linear(const LqrConfig& c, double v, double curvature_right_1pm, do
     LqrInput in;
     in.path_heading_rad = path_heading_rad;
     in.path_curvature_1pm = curvature_right_1pm;
+    in.feedforward_curvature_1pm = curvature_right_1pm;
     in.heading_rad = path_heading_rad - p.x(2);
     in.yaw_rate_radps = -(p.x(3) + v * k_left);
     in.cross_track_m = p.x(0);
@@ -225,6 +226,7 @@ TEST(ControlLqr, ConventionsMatchStanley) {
   // add up to the command.
   LqrInput k = straight(0.0, 5.0);
   k.path_curvature_1pm = 0.1;
+  k.feedforward_curvature_1pm = 0.1;
   k.yaw_rate_radps = 0.5;
   LqrState ks;
   LqrConfig unlimited = c;
@@ -235,6 +237,17 @@ TEST(ControlLqr, ConventionsMatchStanley) {
   const double sum = ks.feedforward_term_rad + ks.lateral_term_rad + ks.lateral_rate_term_rad +
                      ks.heading_term_rad + ks.heading_rate_term_rad + ks.servo_term_rad;
   EXPECT_NEAR(out, std::clamp(sum / c.max_steer_angle_rad, -1.0, 1.0), 1e-12);
+  // The feed-forward's weight scales it; 0 leaves the feedback alone.
+  LqrConfig none = unlimited;
+  none.feedforward_gain = 0.0;
+  LqrState ns;
+  (void)lqr_step(none, ns, k, 0.01);
+  EXPECT_EQ(ns.feedforward_term_rad, 0.0);
+  LqrConfig half = unlimited;
+  half.feedforward_gain = 0.5;
+  LqrState hs2;
+  (void)lqr_step(half, hs2, k, 0.01);
+  EXPECT_NEAR(hs2.feedforward_term_rad, 0.5 * ks.feedforward_term_rad, 1e-12);
   // Limits: full lock at most, and the rate limit (4 locks/s) per step; a large offset is closed
   // at the bounded approach heading, so asks less than full lock.
   LqrInput across = straight(0.0, 5.0);
@@ -255,11 +268,12 @@ TEST(ControlLqr, ANonFiniteInputHoldsTheLastOutput) {
   const double held = lqr_step(c, s, straight(0.4, 5.0), 0.01);
   ASSERT_NE(held, 0.0);
   const LqrState before = s;
-  for (int field = 0; field < 6; ++field) {
+  for (int field = 0; field < 7; ++field) {
     for (const double bad : {NAN, INFINITY, -INFINITY}) {
       LqrInput in = straight(0.4, 5.0);
       double* f[] = {&in.path_heading_rad, &in.path_curvature_1pm, &in.heading_rad,
-                     &in.yaw_rate_radps,   &in.cross_track_m,      &in.speed_mps};
+                     &in.yaw_rate_radps,   &in.cross_track_m,      &in.speed_mps,
+                     &in.feedforward_curvature_1pm};
       *f[field] = bad;
       EXPECT_EQ(lqr_step(c, s, in, 0.01), held) << "field " << field << " = " << bad;
       EXPECT_EQ(s.servo_model_rad, before.servo_model_rad) << "field " << field;
@@ -280,6 +294,7 @@ TEST(ControlLqr, AStepMakesNoHeapCalls) {
   for (int i = 0; i < 5000; ++i) {
     LqrInput in = straight(0.3 * std::sin(0.01 * i), 0.004 * i);
     in.path_curvature_1pm = 0.05 * std::cos(0.02 * i);
+    in.feedforward_curvature_1pm = in.path_curvature_1pm;
     (void)lqr_step(c, s, in, 0.01);
   }
   EXPECT_EQ((rt::thread_heap_calls() - before).total(), 0U);

@@ -224,7 +224,12 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) 
 }
 
 const char* name_of(control::LateralController c) {
-  return c == control::LateralController::stanley ? "Stanley" : "heading PID";
+  switch (c) {
+    case control::LateralController::stanley: return "Stanley";
+    case control::LateralController::lqr: return "LQR";
+    case control::LateralController::heading_pid: break;
+  }
+  return "heading PID";
 }
 
 }  // namespace
@@ -240,6 +245,11 @@ int run(int argc, char** argv) {
                "No lidar: the map holds no landmarks and the fused position is used as it is "
                "(about 60 times faster)");
   app.add_option("--scenarios", scenarios, "Folder of the scenario files");
+  std::vector<std::string> controllers{"heading_pid", "stanley", "lqr"};
+  app.add_option("--controllers", controllers,
+                 "Lateral controllers to drive (control.steering.controller's names)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"heading_pid", "stanley", "lqr"}));
   fsae::config::CliOptions config_options;
   fsae::config::add_config_options(app, config_options);
   CLI11_PARSE(app, argc, argv);
@@ -270,12 +280,13 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "fsae-bench-drive: %s, %s GPS: recording a lap\n", name.c_str(),
                    rtk ? "RTK" : "consumer");
       const double limit_s = 10.0 + scenario.track.length_m() / 2.0;
-      for (const auto lateral :
-           {control::LateralController::heading_pid, control::LateralController::stanley}) {
+      for (const std::string& controller : controllers) {
         // Each controller gets the same mission: the world and the recording are deterministic.
         car::CycleConfig cycle = settings.cycle;
-        cycle.control.steering.controller =
-            lateral == control::LateralController::stanley ? "stanley" : "heading_pid";
+        cycle.control.steering.controller = controller;
+        control::ControlConfig chosen;
+        (void)control::make_control_config(cycle.control, chosen);
+        const control::LateralController lateral = chosen.lateral;
         SimCycle sc(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, cycle, landmarks);
         const Recording recorded = record_lap(sc, scenario, settings);
         const DriveFigures f = drive_lap(sc, recorded, limit_s);
