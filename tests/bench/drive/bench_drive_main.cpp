@@ -7,6 +7,7 @@
 // raw command to the simulated Arduino on its own protocol (tests/car/sim_cycle.hpp).
 //
 //   fsae-bench-drive [--quick] [--json] [--no-landmarks] [--scenarios DIR]
+//                    [--controllers heading_pid,stanley,lqr]
 // Prints, per scenario, controller and GPS profile: the paper's metric (mean over waypoints of
 // the driven path's closest approach, and the closest of them; paper: 0.80 m and 0.10 m) on the
 // fused position as the paper measured it and on the true position, true cross-track RMS and
@@ -238,7 +239,7 @@ int run(int argc, char** argv) {
   CLI::App app{"Closed-loop drive on the simulated car"};
   bool quick = false, json = false;
   std::string scenarios = "config/scenarios";
-  app.add_flag("--quick", quick, "The paper loop only, heading PID and Stanley, consumer GPS");
+  app.add_flag("--quick", quick, "The paper loop only, consumer GPS");
   app.add_flag("--json", json, "End with one line of JSON figures");
   bool no_landmarks = false;
   app.add_flag("--no-landmarks", no_landmarks,

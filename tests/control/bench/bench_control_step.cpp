@@ -120,10 +120,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   ControlConfig config;
+  // make_control_config designs the LQR's gain table (off the loop): timed as prepare_map is.
+  const auto d0 = Clock::now();
   if (const auto s = make_control_config(params, config); !s.ok()) {
     std::cerr << s.error << "\n";
     return 2;
   }
+  const double config_us = std::chrono::duration<double, std::micro>(Clock::now() - d0).count();
 
   const std::vector<map::EnuPoint> line = test::rounded_rectangle();
   auto m = test::record_route(line);
@@ -145,6 +148,9 @@ int main(int argc, char** argv) {
   ControlConfig stanley = config;
   stanley.lateral = LateralController::stanley;
   const Figures fs = time_steps(stanley, *pm, steps, false, line, noise_m);
+  ControlConfig lqr = config;
+  lqr.lateral = LateralController::lqr;
+  const Figures fl = time_steps(lqr, *pm, steps, false, line, noise_m);
 
   std::printf("control step, %zu steps each, %zu waypoints, %zu fence posts\n", steps,
               pm->map.waypoint_count, pm->map.fence_count);
@@ -159,16 +165,25 @@ int main(int argc, char** argv) {
   };
   row("heading_pid", fp);
   row("stanley", fs);
-  std::printf("target: p99 <= 20 us; prepare_map (off the loop): %.1f us\n", prepare_us);
-  const Figures& chosen = config.lateral == LateralController::stanley ? fs : fp;
-  char summary[640];
+  row("lqr", fl);
+  std::printf(
+      "target: p99 <= 20 us; off the loop: prepare_map %.1f us, make_control_config (the LQR's "
+      "%zu-speed gain table) %.1f us\n",
+      prepare_us, config.lqr.count, config_us);
+  const Figures& chosen = config.lateral == LateralController::stanley ? fs
+                          : config.lateral == LateralController::lqr   ? fl
+                                                                       : fp;
+  char summary[720];
   std::snprintf(summary, sizeof summary,
                 "{\"control_step_us_p50\":%.3f,\"control_step_us_p99\":%.3f,"
                 "\"heading_pid_us_p99\":%.3f,\"stanley_us_p99\":%.3f,\"baseline_us_p99\":%.3f,"
                 "\"prepare_map_us\":%.1f,\"steps\":%zu,\"position_noise_m\":%.2f,"
-                "\"xtrack_rms_m_heading_pid\":%.3f,\"xtrack_rms_m_stanley\":%.3f}",
+                "\"xtrack_rms_m_heading_pid\":%.3f,\"xtrack_rms_m_stanley\":%.3f,"
+                "\"lqr_us_p99\":%.3f,\"lqr_us_max\":%.3f,\"xtrack_rms_m_lqr\":%.3f,"
+                "\"control_config_us\":%.1f}",
                 chosen.p50_us, chosen.p99_us, fp.p99_us, fs.p99_us, base.p99_us, prepare_us, steps,
-                noise_m, fp.xtrack_rms_m, fs.xtrack_rms_m);
+                noise_m, fp.xtrack_rms_m, fs.xtrack_rms_m, fl.p99_us, fl.max_us, fl.xtrack_rms_m,
+                config_us);
   std::printf("%s\n", summary);
   if (!json_path.empty()) {
     std::ofstream out(json_path);
