@@ -96,5 +96,40 @@ TEST(ControlClosedLoop, LqrFollowsTheRecordedMapAndStopsAtItsEnd) {
   EXPECT_FALSE(r.throttle_and_brake);
 }
 
+// Progress moves on inside a waypoint's radius, before the centre of mass reaches it: the LQR's
+// route point must then stay on the segment the car is still on. Taken on the new segment
+// (behind its start, its end tangent standing in), the heading error stepped by the turn at
+// every waypoint of a corner (0.25 rad measured in fsae-bench-drive). The path's own heading
+// changes by v k dt, about 0.01 rad per step here; the bound leaves room for that, not for a step.
+TEST(ControlClosedLoop, LqrHeadingErrorHasNoStepsAtWaypoints) {
+  ControlConfig c = test::default_config();
+  c.lateral = LateralController::lqr;
+  const std::vector<EnuPoint> line = test::rounded_rectangle();
+  auto m = test::record_route(line);
+  auto pm = std::make_unique<PreparedMap>();
+  prepare_map(*m, c.speed, *pm);
+  test::KinematicCar car;
+  ControlState s;
+  double last_rad = 0.0, largest_rad = 0.0;
+  int compared = 0;
+  for (std::int64_t k = 1; k < 6000; ++k) {
+    ControlInput in = test::healthy(k * 10 * test::kMs, car.position(), car.speed_mps);
+    in.estimate.heading_rad = car.heading_rad;
+    const ControlOutput out = control_step(c, *pm, s, in);
+    car.step(out.command.steering, out.command.throttle, out.command.brake, 0.01);
+    if (out.mode != ControlMode::following) break;
+    const double gain = controllers::lqr_gains_at(c.lqr, car.speed_mps).k[2];
+    const double heading_error_rad = s.lqr.heading_term_rad / gain;
+    if (k > 300) {
+      largest_rad = std::max(largest_rad, std::fabs(heading_error_rad - last_rad));
+      ++compared;
+    }
+    last_rad = heading_error_rad;
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_LT(largest_rad, 0.05);
+  std::printf("lqr: largest heading-error change per step %.4f rad\n", largest_rad);
+}
+
 }  // namespace
 }  // namespace fsae::control
