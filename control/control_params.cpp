@@ -99,8 +99,8 @@ const Section<LqrParams>& lqr_section() {
             "Yaw moment of inertia (LQR model)"),
        real("cornering_stiffness_front_npr", &P::cornering_stiffness_front_npr, "N/rad", 1000,
             200000, 22000, "Front axle cornering stiffness, both tyres (LQR model)"),
-       real("cornering_stiffness_rear_npr", &P::cornering_stiffness_rear_npr, "N/rad", 1000,
-            200000, 26000, "Rear axle cornering stiffness, both tyres (LQR model)"),
+       real("cornering_stiffness_rear_npr", &P::cornering_stiffness_rear_npr, "N/rad", 1000, 200000,
+            26000, "Rear axle cornering stiffness, both tyres (LQR model)"),
        real("steer_lag_s", &P::steer_lag_s, "s", 0.001, 1, 0.08,
             "Steering servo's first-order time constant (LQR model)"),
        // Bryson's rule weights: the deviation of each state worth one unit of cost.

@@ -104,8 +104,12 @@ double lateral(const ControlConfig& c, ControlState& s, const map::Map& m,
     const trajectory::RoutePoint f =
         preview_m > 0.0 ? lqr_route_point(m, s.progress, ahead_of(cg, e.heading_rad, preview_m))
                         : p;
-    const controllers::LqrInput in{p.heading_rad,     p.curvature_1pm, e.heading_rad,
-                                   e.yaw_rate_radps,  p.cross_track_m, e.speed_mps,
+    const controllers::LqrInput in{p.heading_rad,
+                                   p.curvature_1pm,
+                                   e.heading_rad,
+                                   e.yaw_rate_radps,
+                                   p.cross_track_m,
+                                   e.speed_mps,
                                    f.valid ? f.curvature_1pm : p.curvature_1pm};
     return controllers::lqr_step(c.lqr, s.lqr, in, dt_s);
   }

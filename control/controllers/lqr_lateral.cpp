@@ -14,8 +14,8 @@ LqrGainPoint lqr_gains_at(const LqrConfig& c, double speed_mps) noexcept {
   if (speed_mps >= last.speed_mps) return last;
   // Evenly spaced: the interval is found by division, not by a search.
   const double step_mps = (last.speed_mps - first.speed_mps) / static_cast<double>(c.count - 1);
-  const auto i = std::min(static_cast<std::size_t>((speed_mps - first.speed_mps) / step_mps),
-                          c.count - 2);
+  const auto i =
+      std::min(static_cast<std::size_t>((speed_mps - first.speed_mps) / step_mps), c.count - 2);
   const LqrGainPoint& a = c.table[i];
   const LqrGainPoint& b = c.table[i + 1];
   const double t = std::clamp((speed_mps - a.speed_mps) / (b.speed_mps - a.speed_mps), 0.0, 1.0);

@@ -63,37 +63,27 @@ RunResult drive(LateralController lateral) {
 }
 
 // Bounds for a noise-free car and estimate: the figures this gives (printed) are well inside.
-TEST(ControlClosedLoop, HeadingPidFollowsTheRecordedMapAndStopsAtItsEnd) {
-  const RunResult r = drive(LateralController::heading_pid);
-  std::printf("heading_pid: xtrack rms %.3f m max %.3f m, top %.2f m/s, %.1f s\n", r.xtrack_rms_m,
+void expect_follows_and_holds(LateralController lateral, const char* name) {
+  const RunResult r = drive(lateral);
+  std::printf("%s: xtrack rms %.3f m max %.3f m, top %.2f m/s, %.1f s\n", name, r.xtrack_rms_m,
               r.xtrack_max_m, r.max_speed_mps, r.time_s);
   EXPECT_TRUE(r.held) << "did not finish and hold";
   EXPECT_LT(r.xtrack_rms_m, 0.5);
   EXPECT_LT(r.xtrack_max_m, 1.5);
   EXPECT_GT(r.max_speed_mps, 5.0);
   EXPECT_FALSE(r.throttle_and_brake);
+}
+
+TEST(ControlClosedLoop, HeadingPidFollowsTheRecordedMapAndStopsAtItsEnd) {
+  expect_follows_and_holds(LateralController::heading_pid, "heading_pid");
 }
 
 TEST(ControlClosedLoop, StanleyFollowsTheRecordedMapAndStopsAtItsEnd) {
-  const RunResult r = drive(LateralController::stanley);
-  std::printf("stanley: xtrack rms %.3f m max %.3f m, top %.2f m/s, %.1f s\n", r.xtrack_rms_m,
-              r.xtrack_max_m, r.max_speed_mps, r.time_s);
-  EXPECT_TRUE(r.held) << "did not finish and hold";
-  EXPECT_LT(r.xtrack_rms_m, 0.5);
-  EXPECT_LT(r.xtrack_max_m, 1.5);
-  EXPECT_GT(r.max_speed_mps, 5.0);
-  EXPECT_FALSE(r.throttle_and_brake);
+  expect_follows_and_holds(LateralController::stanley, "stanley");
 }
 
 TEST(ControlClosedLoop, LqrFollowsTheRecordedMapAndStopsAtItsEnd) {
-  const RunResult r = drive(LateralController::lqr);
-  std::printf("lqr: xtrack rms %.3f m max %.3f m, top %.2f m/s, %.1f s\n", r.xtrack_rms_m,
-              r.xtrack_max_m, r.max_speed_mps, r.time_s);
-  EXPECT_TRUE(r.held) << "did not finish and hold";
-  EXPECT_LT(r.xtrack_rms_m, 0.5);
-  EXPECT_LT(r.xtrack_max_m, 1.5);
-  EXPECT_GT(r.max_speed_mps, 5.0);
-  EXPECT_FALSE(r.throttle_and_brake);
+  expect_follows_and_holds(LateralController::lqr, "lqr");
 }
 
 // Progress moves on inside a waypoint's radius, before the centre of mass reaches it: the LQR's

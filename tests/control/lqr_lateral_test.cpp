@@ -55,7 +55,8 @@ TEST(ControlLqr, DefaultsDesignATableFromTheFirstSpeedToBeyondTheTopSpeed) {
   ControlConfig cc;
   ASSERT_TRUE(make_control_config(default_control_params(), cc).ok());
   ASSERT_EQ(cc.lqr.count, 11U);
-  for (std::size_t j = 0; j < kLqrStates; ++j) EXPECT_DOUBLE_EQ(cc.lqr.table[4].k[j], c.table[4].k[j]);
+  for (std::size_t j = 0; j < kLqrStates; ++j)
+    EXPECT_DOUBLE_EQ(cc.lqr.table[4].k[j], c.table[4].k[j]);
 }
 
 // Every speed of the table: finite gains, every closed-loop eigenvalue inside the unit circle.
@@ -271,8 +272,8 @@ TEST(ControlLqr, ANonFiniteInputHoldsTheLastOutput) {
   for (int field = 0; field < 7; ++field) {
     for (const double bad : {NAN, INFINITY, -INFINITY}) {
       LqrInput in = straight(0.4, 5.0);
-      double* f[] = {&in.path_heading_rad, &in.path_curvature_1pm, &in.heading_rad,
-                     &in.yaw_rate_radps,   &in.cross_track_m,      &in.speed_mps,
+      double* f[] = {&in.path_heading_rad,         &in.path_curvature_1pm, &in.heading_rad,
+                     &in.yaw_rate_radps,           &in.cross_track_m,      &in.speed_mps,
                      &in.feedforward_curvature_1pm};
       *f[field] = bad;
       EXPECT_EQ(lqr_step(c, s, in, 0.01), held) << "field " << field << " = " << bad;

@@ -226,9 +226,12 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) 
 
 const char* name_of(control::LateralController c) {
   switch (c) {
-    case control::LateralController::stanley: return "Stanley";
-    case control::LateralController::lqr: return "LQR";
-    case control::LateralController::heading_pid: break;
+    case control::LateralController::stanley:
+      return "Stanley";
+    case control::LateralController::lqr:
+      return "LQR";
+    case control::LateralController::heading_pid:
+      break;
   }
   return "heading PID";
 }
