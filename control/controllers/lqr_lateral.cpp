@@ -1,6 +1,7 @@
 #include "control/controllers/lqr_lateral.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "control/controllers/angle.hpp"
@@ -8,6 +9,7 @@
 namespace fsae::control::controllers {
 
 LqrGainPoint lqr_gains_at(const LqrConfig& c, double speed_mps) noexcept {
+  assert(c.count >= 1 && c.count <= kLqrMaxSpeeds && "lqr_gains_at: the table is not designed");
   const LqrGainPoint& first = c.table[0];
   const LqrGainPoint& last = c.table[c.count - 1];
   if (c.count == 1 || speed_mps <= first.speed_mps) return first;
