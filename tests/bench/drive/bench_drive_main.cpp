@@ -237,8 +237,17 @@ const char* name_of(control::LateralController c) {
   return "heading PID";
 }
 
+// control.steering.controller's own names, the JSON's keys.
 const char* lateral_key(control::LateralController c) {
-  return c == control::LateralController::stanley ? "stanley" : "heading_pid";
+  switch (c) {
+    case control::LateralController::stanley:
+      return "stanley";
+    case control::LateralController::lqr:
+      return "lqr";
+    case control::LateralController::heading_pid:
+      break;
+  }
+  return "heading_pid";
 }
 
 }  // namespace
