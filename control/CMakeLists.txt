@@ -17,7 +17,7 @@ fsae_library(fsae_control
     localisation/landmark_offset.cpp
     controllers/pid.cpp
     controllers/stanley.cpp
-    supervision/supervisor.cpp
+    supervision/emergency_causes.cpp
     control_params.cpp
     control_step.cpp
   DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation

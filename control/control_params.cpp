@@ -109,7 +109,7 @@ const Section<ThrottleParams>& throttle_section() {
       {real("kp", &P::kp, "1/(m/s)", 0, 10, 0.15, "Incremental PID: throttle per change of error"),
        real("ki", &P::ki, "1/(m s^-1 s)", 0, 10, 0.12, "Incremental PID: throttle rate per error"),
        real("kd", &P::kd, "s/(m/s)", 0, 5, 0.0, "Incremental PID: gain on acceleration"),
-       real("max", &P::max, "", 0, 1, 0.8, "Largest throttle (fraction of full)"),
+       real("max_fraction", &P::max_fraction, "", 0, 1, 0.8, "Largest throttle (fraction of full)"),
        real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 1.0,
             "Largest throttle change per second (0 = none)")}};
   return s;
@@ -124,10 +124,11 @@ const Section<BrakeParams>& brake_section() {
        real("kd", &P::kd, "s/(m/s)", 0, 5, 0.0, "Gain on deceleration"),
        real("deadband_mps", &P::deadband_mps, "m/s", 0, 3, 0.3,
             "Overspeed tolerated before braking (throttle alone slows that much)"),
-       real("max", &P::max, "", 0.1, 1, 1.0, "Largest brake while following"),
+       real("max_fraction", &P::max_fraction, "", 0.1, 1, 1.0, "Largest brake while following"),
        real("rate_limit_per_s", &P::rate_limit_per_s, "1/s", 0, 100, 4.0,
             "Largest brake change per second (0 = none)"),
-       real("hold", &P::hold, "", 0.1, 1, 0.6, "Brake held once stopped, until the next run"),
+       real("hold_fraction", &P::hold_fraction, "", 0.1, 1, 0.6,
+            "Brake held once stopped, until the next run"),
        real("stop_speed_mps", &P::stop_speed_mps, "m/s", 0.05, 2, 0.2,
             "Below this speed a stopping car is stopped and the hold brake applies")}};
   return s;
@@ -222,11 +223,12 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
       p.steering.rate_limit_per_s, p.stanley.heading_gain,    p.stanley.yaw_rate_gain_s,
       p.stanley.wheelbase_m,       p.stanley.feedforward_gain};
   out.front_axle_m = p.stanley.front_axle_m;
-  out.throttle = {p.throttle.kp, p.throttle.ki,  p.throttle.kd,
-                  0.0,           p.throttle.max, p.throttle.rate_limit_per_s};
-  out.brake = {{p.brake.kp, p.brake.ki, p.brake.kd, 0.0, p.brake.max, p.brake.rate_limit_per_s},
-               p.brake.deadband_mps};
-  out.hold_brake = p.brake.hold;
+  out.throttle = {p.throttle.kp, p.throttle.ki,           p.throttle.kd,
+                  0.0,           p.throttle.max_fraction, p.throttle.rate_limit_per_s};
+  out.brake = {
+      {p.brake.kp, p.brake.ki, p.brake.kd, 0.0, p.brake.max_fraction, p.brake.rate_limit_per_s},
+      p.brake.deadband_mps};
+  out.hold_brake_fraction = p.brake.hold_fraction;
   out.stop_speed_mps = p.brake.stop_speed_mps;
   out.supervision = p.supervision;
   return Status::success();

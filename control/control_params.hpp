@@ -10,7 +10,7 @@
 #include "control/controllers/stanley.hpp"
 #include "control/localisation/landmark_offset.hpp"
 #include "control/map/recorder.hpp"
-#include "control/supervision/supervisor.hpp"
+#include "control/supervision/emergency_causes.hpp"
 #include "control/trajectory/progress.hpp"
 #include "control/trajectory/reference.hpp"
 #include "control/trajectory/speed_profile.hpp"
@@ -48,7 +48,7 @@ struct ThrottleParams {
   double kp;
   double ki;
   double kd;
-  double max;
+  double max_fraction;  // of full throttle
   double rate_limit_per_s;
 };
 
@@ -57,9 +57,9 @@ struct BrakeParams {
   double ki;
   double kd;
   double deadband_mps;
-  double max;
+  double max_fraction;  // of full brake
   double rate_limit_per_s;
-  double hold;
+  double hold_fraction;  // of full brake
   double stop_speed_mps;
 };
 
@@ -102,7 +102,7 @@ struct ControlConfig {
   double front_axle_m;
   controllers::PidConfig throttle;
   controllers::BrakePidConfig brake;
-  double hold_brake;
+  double hold_brake_fraction;
   double stop_speed_mps;
   supervision::SupervisionConfig supervision;
 };

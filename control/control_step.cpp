@@ -5,7 +5,7 @@
 
 namespace fsae::control {
 
-using supervision::kEmergencyInvalidInput;
+using supervision::emergency_invalid_input;
 
 constexpr double kMaxStepDt_s = 0.1;
 
@@ -85,7 +85,7 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
       valid ? supervision::check_fences(m, c.supervision, e.position) : supervision::FenceCheck{};
   std::uint32_t causes =
       supervision::emergency_causes(c.supervision, fence, e.stale, age_s, in.sensors);
-  if (!valid) causes |= kEmergencyInvalidInput;
+  if (!valid) causes |= emergency_invalid_input;
   out.nearest_fence_m = fence.nearest_m;
   out.causes_now = causes;
 
@@ -100,7 +100,7 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
   const bool engaged = s.mode == ControlMode::following || s.mode == ControlMode::stopping;
   // Holding still needs its inputs: a stale link could lose the brake command. A fence post
   // next to where the car stands is no reason to cut power to a stopped car.
-  const std::uint32_t holding_causes = causes & ~std::uint32_t{supervision::kEmergencyFencePost};
+  const std::uint32_t holding_causes = causes & ~std::uint32_t{supervision::emergency_fence_post};
   if ((engaged && causes != 0) || (s.mode == ControlMode::holding && holding_causes != 0)) {
     s.latched_reasons |= engaged ? causes : holding_causes;
     s.mode = ControlMode::emergency;
@@ -130,7 +130,8 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
       if (!in.gate.driving_allowed) {
         // Engaged but not allowed to drive (safety Ready, or tripped): never throttle, and stop.
         controllers::throttle_pid_reset(s.throttle_pid);
-        cmd.brake = e.speed_mps < c.stop_speed_mps ? c.hold_brake : stop_brake(c, s, e, dt_s);
+        cmd.brake =
+            e.speed_mps < c.stop_speed_mps ? c.hold_brake_fraction : stop_brake(c, s, e, dt_s);
         break;
       }
       cmd.brake = controllers::brake_pid_step(c.brake, s.brake_pid, desired, e.speed_mps, dt_s);
@@ -148,14 +149,14 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
       cmd.brake = stop_brake(c, s, e, dt_s);
       if (e.speed_mps < c.stop_speed_mps) {
         s.mode = ControlMode::holding;
-        cmd.brake = std::max(cmd.brake, c.hold_brake);
+        cmd.brake = std::max(cmd.brake, c.hold_brake_fraction);
       }
       break;
     }
     case ControlMode::idle:
     case ControlMode::holding:
       s.steering = centre(c, s.steering, dt_s);
-      cmd.brake = c.hold_brake;
+      cmd.brake = c.hold_brake_fraction;
       break;
     case ControlMode::emergency:
       s.steering = centre(c, s.steering, dt_s);

@@ -15,7 +15,7 @@
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
 #include "control/map/map_types.hpp"
-#include "control/supervision/supervisor.hpp"
+#include "control/supervision/emergency_causes.hpp"
 #include "control/trajectory/progress.hpp"
 #include "control/trajectory/reference.hpp"
 #include "control/trajectory/speed_profile.hpp"

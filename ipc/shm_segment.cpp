@@ -32,7 +32,7 @@ std::string hex(std::uint64_t value) {
 }
 
 [[noreturn]] void fail_errno(const std::string& name, const std::string& call, int err) {
-  fail(err == ENOENT ? Kind::kMissing : Kind::kSystem, name,
+  fail(err == ENOENT ? Kind::missing : Kind::system, name,
        call + " failed: " + std::generic_category().message(err));
 }
 
@@ -40,7 +40,7 @@ void check_name(const std::string& name) {
   // POSIX leaves names without exactly one leading '/' implementation-defined (shm_open(3)).
   if (name.size() < 2 || name.front() != '/' || name.find('/', 1) != std::string::npos ||
       name.size() > NAME_MAX) {
-    fail(Kind::kInvalidName, name,
+    fail(Kind::invalid_name, name,
          "invalid name: expected \"/name\" with no other '/' and at most 255 characters");
   }
 }
@@ -90,16 +90,16 @@ ShmSegment ShmSegment::create(const std::string& name, const ShmLayout& layout, 
                               mode_t mode) {
   check_name(name);
   check_layout(name, layout);
-  if (if_exists == IfExists::kReplace && ::shm_unlink(name.c_str()) != 0 && errno != ENOENT) {
+  if (if_exists == IfExists::replace && ::shm_unlink(name.c_str()) != 0 && errno != ENOENT) {
     fail_errno(name, "shm_unlink (replacing the old segment)", errno);
   }
   const int fd = ::shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, mode);
   if (fd < 0) {
     const int err = errno;
     if (err == EEXIST) {
-      fail(Kind::kAlreadyExists, name,
+      fail(Kind::already_exists, name,
            "already exists (a stale segment from a crashed run?); remove it or create with "
-           "IfExists::kReplace");
+           "IfExists::replace");
     }
     fail_errno(name, "shm_open(O_CREAT | O_EXCL)", err);
   }
@@ -129,7 +129,7 @@ ShmSegment ShmSegment::create(const std::string& name, const ShmLayout& layout, 
 
 namespace {
 
-// One attempt; ShmSegment::attach retries the kMissing and kNotInitialised outcomes.
+// One attempt; ShmSegment::attach retries the missing and not_initialised outcomes.
 struct Mapped {
   void* base;
   std::size_t bytes;
@@ -147,7 +147,7 @@ Mapped try_attach(const std::string& name, const ShmLayout& layout) {
   }
   const auto file_bytes = static_cast<std::size_t>(st.st_size);
   if (file_bytes < sizeof(ShmHeader)) {
-    fail(Kind::kNotInitialised, name,
+    fail(Kind::not_initialised, name,
          "not initialised: " + std::to_string(file_bytes) + " bytes, smaller than the " +
              std::to_string(sizeof(ShmHeader)) +
              "-byte header (creator still starting, or not an fsae segment)");
@@ -159,34 +159,34 @@ Mapped try_attach(const std::string& name, const ShmLayout& layout) {
     // payload complete.
     const std::uint32_t state = h.state.load(std::memory_order_acquire);
     if (state != ShmHeader::kStateReady) {
-      fail(Kind::kNotInitialised, name,
+      fail(Kind::not_initialised, name,
            "not initialised: state " + hex(state) + ", expected " + hex(ShmHeader::kStateReady) +
                " (creator still constructing it, or died while doing so)");
     }
     if (h.magic != ShmHeader::kMagic) {
-      fail(Kind::kBadMagic, name,
+      fail(Kind::bad_magic, name,
            "bad magic: expected " + hex(ShmHeader::kMagic) + ", found " + hex(h.magic) +
                " (not an fsae segment, or another header format)");
     }
     const std::string creator = " (created by pid " + std::to_string(h.creator_pid) + ")";
     if (h.layout_version != layout.version) {
-      fail(Kind::kVersionMismatch, name,
+      fail(Kind::version_mismatch, name,
            "layout version mismatch: expected " + std::to_string(layout.version) + ", found " +
                std::to_string(h.layout_version) + creator);
     }
     if (h.payload_bytes != layout.payload_bytes) {
-      fail(Kind::kSizeMismatch, name,
+      fail(Kind::size_mismatch, name,
            "payload size mismatch: expected " + std::to_string(layout.payload_bytes) +
                " bytes, found " + std::to_string(h.payload_bytes) + " bytes" + creator);
     }
     const std::size_t offset = ShmSegment::payload_offset(layout.payload_align);
     if (h.payload_offset != offset) {
-      fail(Kind::kSizeMismatch, name,
+      fail(Kind::size_mismatch, name,
            "payload offset mismatch: expected " + std::to_string(offset) + ", found " +
                std::to_string(h.payload_offset) + creator);
     }
     if (file_bytes < offset + layout.payload_bytes) {
-      fail(Kind::kSizeMismatch, name,
+      fail(Kind::size_mismatch, name,
            "file size mismatch: expected at least " +
                std::to_string(offset + layout.payload_bytes) + " bytes, found " +
                std::to_string(file_bytes) + creator);
@@ -213,7 +213,7 @@ ShmSegment ShmSegment::attach(const std::string& name, const ShmLayout& layout,
       segment.payload_bytes_ = layout.payload_bytes;
       return segment;
     } catch (const ShmError& e) {
-      const bool retryable = e.kind() == Kind::kMissing || e.kind() == Kind::kNotInitialised;
+      const bool retryable = e.kind() == Kind::missing || e.kind() == Kind::not_initialised;
       if (!retryable || wait_for.count() <= 0) {
         throw;
       }

@@ -31,14 +31,14 @@ namespace fsae::ipc {
 class ShmError : public std::runtime_error {
  public:
   enum class Kind {
-    kInvalidName,      // not "/name" with no other '/'
-    kAlreadyExists,    // create(IfExists::kFail) found a segment of that name
-    kMissing,          // attach found no segment of that name
-    kNotInitialised,   // too small for a header, or the creator has not published (or died)
-    kBadMagic,         // published, but not one of our segments
-    kVersionMismatch,  // payload layout version differs
-    kSizeMismatch,     // payload size, alignment offset or file size differs
-    kSystem,           // any other failing system call (the message carries errno's text)
+    invalid_name,      // not "/name" with no other '/'
+    already_exists,    // create(IfExists::fail) found a segment of that name
+    missing,           // attach found no segment of that name
+    not_initialised,   // too small for a header, or the creator has not published (or died)
+    bad_magic,         // published, but not one of our segments
+    version_mismatch,  // payload layout version differs
+    size_mismatch,     // payload size, alignment offset or file size differs
+    system,            // any other failing system call (the message carries errno's text)
   };
   ShmError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
   [[nodiscard]] Kind kind() const noexcept { return kind_; }
@@ -72,9 +72,9 @@ struct ShmLayout {
 };
 
 enum class IfExists {
-  kFail,     // throw ShmError(kAlreadyExists)
-  kReplace,  // unlink the old name first (a stale segment of a crashed run); processes still
-             // mapping the old segment keep it, but new attachers get the new one
+  fail,     // throw ShmError(already_exists)
+  replace,  // unlink the old name first (a stale segment of a crashed run); processes still
+            // mapping the old segment keep it, but new attachers get the new one
 };
 
 class ShmSegment {
@@ -83,7 +83,7 @@ class ShmSegment {
   // constructs the payload, then calls publish(). If this object is destroyed before
   // publish(), the name is unlinked again, so a failed start-up leaves nothing behind.
   [[nodiscard]] static ShmSegment create(const std::string& name, const ShmLayout& layout,
-                                         IfExists if_exists = IfExists::kFail, mode_t mode = 0600);
+                                         IfExists if_exists = IfExists::fail, mode_t mode = 0600);
 
   // Maps an existing, published segment after checking magic, layout version and sizes.
   // Blocking: when wait_for > 0, keeps retrying a missing or unpublished segment (sleeping
@@ -149,7 +149,7 @@ class ShmObject {
 
   template <typename... Args>
   [[nodiscard]] static ShmObject create(const std::string& name,
-                                        IfExists if_exists = IfExists::kFail, Args&&... args) {
+                                        IfExists if_exists = IfExists::fail, Args&&... args) {
     ShmSegment segment = ShmSegment::create(name, kLayout, if_exists);
     // If T's constructor throws, ~ShmSegment unlinks the unpublished segment.
     T* object = ::new (segment.payload()) T(std::forward<Args>(args)...);

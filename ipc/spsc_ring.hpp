@@ -10,13 +10,9 @@
 //   index. The slot's line has to reach the consumer's core anyway, so an item costs one line
 //   transfer rather than two. A cached copy of the producer's index (rigtorp's consumer side,
 //   this ring's first layout) saves nothing when the consumer keeps up: the ring is then empty
-//   at every pop, so the cache is stale every time. Measured with scripts/bench-ring on a
-//   4096-slot ring against boost::lockfree::spsc_queue, that layout ran 1.02x (8-byte items)
-//   and 1.24x (64-byte) boost's throughput; this one, on the medians of six full runs,
-//   1.54-1.94x and 1.53-1.70x, with round trips 0.6-0.8x boost's (single rounds of the
-//   8-byte ring dip to 1.04x: it runs in a fast or a slow mode, cause unknown). The price is
-//   the stamp: 8 bytes a slot, and in strict push/pop alternation 27 instructions a pair
-//   against boost's 25 (8-byte items).
+//   at every pop, so the cache is stale every time. The stamp bought the throughput
+//   target over boost::lockfree::spsc_queue at the price of 8 bytes a slot and a few
+//   instructions a pair: the figures (scripts/bench-ring) are in docs/figures.md.
 // - Linux kfifo: power-of-two capacity and free-running counters; used = write - read, so no
 //   slack slot is needed and exactly Capacity items fit (§2.6). 64-bit counters never wrap in
 //   practice (2^64 items at 1e9 items/s is 584 years), so a slot's stamp never repeats either.
@@ -164,8 +160,8 @@ class SpscRing {
   // A slot is the item and the stamp that publishes it: index + 1 of the item last written
   // here, 0 before the first. Slots up to a cache line are aligned to the next power of two so
   // that none straddles a line, and still pack several to a line (which is what makes small
-  // items cheap); larger slots are padded to whole lines so that no two share one. Measured:
-  // 64-byte items in 72-byte slots that straddle lines ran about 10 % slower than in 128-byte ones.
+  // items cheap); larger slots are padded to whole lines so that no two share one (straddling
+  // slots ran slower: docs/figures.md).
   static constexpr std::size_t kSlotBytes = sizeof(std::atomic<std::uint64_t>) + sizeof(T);
   static constexpr std::size_t kSlotAlign = std::max(
       alignof(T), kSlotBytes >= kCacheLineBytes ? kCacheLineBytes : std::bit_ceil(kSlotBytes));

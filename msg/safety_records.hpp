@@ -25,7 +25,7 @@ struct ControlHeartbeat {
 static_assert(std::is_trivially_copyable_v<ControlHeartbeat>);
 static_assert(sizeof(ControlHeartbeat) == 40, "shared layout: bump kVersion on change");
 
-// Written by the watchdog every cycle; control gates throttle on autonomy_permitted.
+// Written by the watchdog every cycle; control gates throttle on driving_allowed.
 struct WatchdogStatus {
   static constexpr std::uint32_t kVersion = 5;     // 5: link_rtt_ns; 4: the hardware read-back
   static constexpr std::size_t kLinkResults = 12;  // safety::kRxResultCount (asserted there)
@@ -41,7 +41,7 @@ struct WatchdogStatus {
   std::uint8_t relay_closed;
   std::uint8_t brake_applied;
   std::uint8_t alarm;
-  std::uint8_t autonomy_permitted;
+  std::uint8_t driving_allowed;  // the one "may drive" name (was autonomy_permitted: layout kept)
   std::uint8_t last_arm_fault;   // safety::ArmFault
   std::uint8_t control_process;  // safety::ControlProcess
   std::uint16_t link_quality_permille;

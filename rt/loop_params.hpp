@@ -1,6 +1,7 @@
 #pragma once
 // The [loop] parameters: rate and real-time set-up of the fixed-rate loop thread.
 
+#include <cmath>
 #include <cstdint>
 
 #include "config/params.hpp"
@@ -29,7 +30,7 @@ const config::Section<LoopParams>& loop_section();
 RtThreadConfig to_thread_config(const LoopParams& params);
 
 [[nodiscard]] inline std::int64_t period_ns(const LoopParams& params) {
-  return static_cast<std::int64_t>(1e9 / params.rate_hz + 0.5);
+  return static_cast<std::int64_t>(std::llround(1e9 / params.rate_hz));
 }
 
 }  // namespace fsae::rt

@@ -14,19 +14,19 @@ std::string format_rt_log_message(const RtLogRecord& record) {
   for (std::size_t i = 0; i < n; ++i) {
     const RtLogArg& a = record.args[i];
     switch (a.kind) {
-      case RtLogArg::Kind::kSigned:
+      case RtLogArg::Kind::signed_int:
         store.push_back(a.value.i);
         break;
-      case RtLogArg::Kind::kUnsigned:
+      case RtLogArg::Kind::unsigned_int:
         store.push_back(a.value.u);
         break;
-      case RtLogArg::Kind::kReal:
+      case RtLogArg::Kind::real:
         store.push_back(a.value.d);
         break;
-      case RtLogArg::Kind::kNamed:
+      case RtLogArg::Kind::named:
         store.push_back(a.name != nullptr ? a.name(a.value.u) : std::to_string(a.value.u));
         break;
-      case RtLogArg::Kind::kNone:
+      case RtLogArg::Kind::none:
         store.push_back("?");
         break;
     }
@@ -41,15 +41,15 @@ std::string format_rt_log_message(const RtLogRecord& record) {
 namespace {
 spdlog::level::level_enum to_spdlog(LogLevel level) {
   switch (level) {
-    case LogLevel::kTrace:
+    case LogLevel::trace:
       return spdlog::level::trace;
-    case LogLevel::kDebug:
+    case LogLevel::debug:
       return spdlog::level::debug;
-    case LogLevel::kInfo:
+    case LogLevel::info:
       return spdlog::level::info;
-    case LogLevel::kWarn:
+    case LogLevel::warn:
       return spdlog::level::warn;
-    case LogLevel::kError:
+    case LogLevel::error:
       return spdlog::level::err;
   }
   return spdlog::level::info;

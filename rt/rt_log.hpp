@@ -15,7 +15,7 @@
 
 namespace fsae::rt {
 
-enum class LogLevel : std::uint8_t { kTrace, kDebug, kInfo, kWarn, kError };
+enum class LogLevel : std::uint8_t { trace, debug, info, warn, error };
 
 // A value the drain thread names (a state, a set of cause bits): the RT side copies the value and
 // a pointer to a naming function, the drain calls it, so logs say `ready` and not `3`.
@@ -25,14 +25,14 @@ struct RtNamed {
 };
 
 struct RtLogArg {
-  enum class Kind : std::uint8_t { kNone, kSigned, kUnsigned, kReal, kNamed };
-  Kind kind = Kind::kNone;
+  enum class Kind : std::uint8_t { none, signed_int, unsigned_int, real, named };
+  Kind kind = Kind::none;
   union {
     std::int64_t i;
     std::uint64_t u;
     double d;
   } value{};
-  std::string (*name)(std::uint64_t) = nullptr;  // kNamed only
+  std::string (*name)(std::uint64_t) = nullptr;  // named only
 };
 
 inline constexpr std::size_t kRtLogMaxArgs = 6;
@@ -41,7 +41,7 @@ struct RtLogRecord {
   std::int64_t time_ns = 0;
   // Must point at storage that outlives the drain thread: a string literal. fmt syntax ("{}").
   const char* format = nullptr;
-  LogLevel level = LogLevel::kInfo;
+  LogLevel level = LogLevel::info;
   std::uint8_t arg_count = 0;
   std::array<RtLogArg, kRtLogMaxArgs> args{};
 };
@@ -76,20 +76,20 @@ class RtLog {
   static RtLogArg to_arg(T v) noexcept {
     RtLogArg a;
     if constexpr (std::same_as<T, RtNamed>) {
-      a.kind = RtLogArg::Kind::kNamed;
+      a.kind = RtLogArg::Kind::named;
       a.value.u = v.value;
       a.name = v.name;
     } else if constexpr (std::is_floating_point_v<T>) {
-      a.kind = RtLogArg::Kind::kReal;
+      a.kind = RtLogArg::Kind::real;
       a.value.d = static_cast<double>(v);
     } else if constexpr (std::is_enum_v<T>) {
-      a.kind = RtLogArg::Kind::kSigned;
+      a.kind = RtLogArg::Kind::signed_int;
       a.value.i = static_cast<std::int64_t>(v);
     } else if constexpr (std::is_signed_v<T>) {
-      a.kind = RtLogArg::Kind::kSigned;
+      a.kind = RtLogArg::Kind::signed_int;
       a.value.i = static_cast<std::int64_t>(v);
     } else {
-      a.kind = RtLogArg::Kind::kUnsigned;
+      a.kind = RtLogArg::Kind::unsigned_int;
       a.value.u = static_cast<std::uint64_t>(v);
     }
     return a;

@@ -18,13 +18,13 @@ namespace fsae::rt {
 namespace {
 
 StepStatus ok(std::string step, std::string detail) {
-  return {std::move(step), StepResult::kOk, std::move(detail)};
+  return {std::move(step), StepResult::ok, std::move(detail)};
 }
 StepStatus failed(std::string step, std::string what, int err) {
-  return {std::move(step), StepResult::kFailed, what + ": " + std::strerror(err)};
+  return {std::move(step), StepResult::failed, what + ": " + std::strerror(err)};
 }
 StepStatus skipped(std::string step, std::string why) {
-  return {std::move(step), StepResult::kSkipped, std::move(why)};
+  return {std::move(step), StepResult::skipped, std::move(why)};
 }
 
 StepStatus lock_memory() {
@@ -47,7 +47,7 @@ StepStatus tune_malloc() {
   // One arena: per-thread arenas reserve 64 MiB each, which MCL_FUTURE would lock.
   const bool arenas = mallopt(M_ARENA_MAX, 1) == 1;
   if (!(trim && mmap_off && arenas)) {
-    return {"malloc_tuning", StepResult::kFailed, "mallopt refused a setting"};
+    return {"malloc_tuning", StepResult::failed, "mallopt refused a setting"};
   }
   return ok("malloc_tuning", "no trim, no mmap chunks, one arena");
 }
@@ -56,7 +56,7 @@ StepStatus prefault_heap(std::size_t bytes) {
   if (bytes == 0) return skipped("prefault_heap", "0 bytes configured");
   // Touch and free a block: with trimming off the pages stay mapped (and locked) for reuse.
   std::unique_ptr<unsigned char[]> block(new (std::nothrow) unsigned char[bytes]);
-  if (!block) return {"prefault_heap", StepResult::kFailed, "allocation failed"};
+  if (!block) return {"prefault_heap", StepResult::failed, "allocation failed"};
   const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   volatile unsigned char* p = block.get();
   for (std::size_t i = 0; i < bytes; i += page) p[i] = 1;
@@ -88,7 +88,7 @@ StepStatus set_fifo(int priority) {
 
 bool RtSetupReport::all_ok() const {
   for (const auto& s : steps) {
-    if (s.result == StepResult::kFailed) return false;
+    if (s.result == StepResult::failed) return false;
   }
   return true;
 }
@@ -96,7 +96,7 @@ bool RtSetupReport::all_ok() const {
 std::string RtSetupReport::failures() const {
   std::string out;
   for (const auto& s : steps) {
-    if (s.result != StepResult::kFailed) continue;
+    if (s.result != StepResult::failed) continue;
     if (!out.empty()) out += "; ";
     out += s.step + ": " + s.detail;
   }

@@ -22,11 +22,11 @@ struct RtThreadConfig {
   bool require_rt = false;           // a failed step is an error instead of a warning
 };
 
-enum class StepResult { kOk, kSkipped, kFailed };
+enum class StepResult { ok, skipped, failed };
 
 struct StepStatus {
   std::string step;  // e.g. "sched_fifo"
-  StepResult result = StepResult::kSkipped;
+  StepResult result = StepResult::skipped;
   std::string detail;  // what was done, or the errno text of the failure
 };
 

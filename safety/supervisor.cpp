@@ -262,7 +262,7 @@ SupervisorOutputs Supervisor::outputs(std::int64_t now_ns) const noexcept {
     case State::driving:
       out.relay_closed = true;
       out.brake_applied = false;
-      out.autonomy_permitted = true;
+      out.driving_allowed = true;
       break;
     case State::emergency:
       out.alarm = now_ns - s_.state_since_ns < config_.emergency_alarm_ns;

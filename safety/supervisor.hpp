@@ -90,7 +90,7 @@ struct SupervisorOutputs {
   bool relay_closed = false;  // drive power (trip relay closed)
   bool brake_applied = true;  // brake interlock asserted
   bool alarm = false;
-  bool autonomy_permitted = false;  // control may command throttle
+  bool driving_allowed = false;  // control may command throttle
 };
 
 struct SupervisorState {

@@ -13,7 +13,7 @@ control::supervision::SafetyGate to_safety_gate(bool have_status, const msg::Wat
   // A status stamped in the future is as untrustworthy as an old one.
   if (age_ns < 0 || age_ns > max_age_ns) return g;
   g.driving_allowed = status.state == static_cast<std::uint8_t>(safety::State::driving) &&
-                      status.autonomy_permitted != 0;
+                      status.driving_allowed != 0;
   return g;
 }
 

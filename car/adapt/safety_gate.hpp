@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "control/supervision/supervisor.hpp"
+#include "control/supervision/emergency_causes.hpp"
 #include "msg/safety_records.hpp"
 
 namespace fsae::car::adapt {

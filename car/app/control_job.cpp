@@ -348,7 +348,7 @@ std::string ControlJob::start_blocking() {
     }
     // Replace: a segment left by a crashed run must not keep the operator talking to nobody.
     m.control.emplace(
-        ipc::ShmObject<msg::ControlShm>::create(s.app.control_shm_name, ipc::IfExists::kReplace));
+        ipc::ShmObject<msg::ControlShm>::create(s.app.control_shm_name, ipc::IfExists::replace));
   } catch (const ipc::ShmError& e) {
     return std::string("car.app.control_shm_name: ") + e.what();
   }

@@ -306,7 +306,7 @@ msg::DeviceHealth DeviceThreads::link_health_rt(msg::Device device) const noexce
   ReaderStatus s;
   if (d.status->never_written()) return msg::DeviceHealth::streaming;  // just started
   if (!d.status->try_load(s)) return msg::DeviceHealth::streaming;     // a store in progress
-  return s.state == LinkState::kOpen ? msg::DeviceHealth::streaming : msg::DeviceHealth::lost;
+  return s.state == LinkState::open ? msg::DeviceHealth::streaming : msg::DeviceHealth::lost;
 }
 
 std::array<DeviceReport, msg::kDeviceCount> DeviceThreads::reports() const {

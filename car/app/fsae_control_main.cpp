@@ -96,7 +96,7 @@ void finish(const nlohmann::ordered_json& report, const Reports& out,
 void warn_failed_steps(const std::shared_ptr<spdlog::logger>& logger,
                        const fsae::rt::RtSetupReport& setup) {
   for (const auto& step : setup.steps) {
-    if (step.result == fsae::rt::StepResult::kFailed) {
+    if (step.result == fsae::rt::StepResult::failed) {
       logger->warn("RT set-up step {} failed ({}); running without it", step.step, step.detail);
     }
   }

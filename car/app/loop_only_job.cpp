@@ -8,11 +8,11 @@ namespace {
 
 const char* result_name(rt::StepResult r) {
   switch (r) {
-    case rt::StepResult::kOk:
+    case rt::StepResult::ok:
       return "ok";
-    case rt::StepResult::kSkipped:
+    case rt::StepResult::skipped:
       return "skipped";
-    case rt::StepResult::kFailed:
+    case rt::StepResult::failed:
       return "failed";
   }
   return "unknown";

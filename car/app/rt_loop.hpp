@@ -72,7 +72,7 @@ LoopResult run_rt_loop_blocking(const rt::LoopParams& loop, rt::LoopAccounting& 
       work(cycle);
       const std::int64_t misses = accounting.counters().deadline_misses;
       if (misses != logged_misses) {
-        (void)log.try_log(rt::LogLevel::kWarn, "deadline miss #{}: cycle {} overran its period",
+        (void)log.try_log(rt::LogLevel::warn, "deadline miss #{}: cycle {} overran its period",
                           misses, cycle.cycle - 1);
         logged_misses = misses;
       }

@@ -86,7 +86,7 @@ nlohmann::ordered_json watchdog_status_json(const msg::WatchdogStatus& w, std::i
       {"relay_closed", w.relay_closed != 0},
       {"brake_applied", w.brake_applied != 0},
       {"alarm", w.alarm != 0},
-      {"autonomy_permitted", w.autonomy_permitted != 0},
+      {"driving_allowed", w.driving_allowed != 0},
       {"last_arm_fault", safety::to_string(static_cast<safety::ArmFault>(w.last_arm_fault))},
       {"control_process", name_in(kControlProcess, w.control_process)},
       {"link_quality", w.link_quality_permille * 1e-3},

@@ -354,7 +354,7 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
 
   // The cycle's own supervision: a degraded device while driving, or the car off its route.
   const bool driving = m.mode == msg::CarMode::autonomous || m.mode == msg::CarMode::manual;
-  if (driving && m.degraded()) m.cycle_reasons |= kEmergencyDeviceDegraded;
+  if (driving && m.degraded()) m.cycle_reasons |= emergency_device_degraded;
   // The car's own offset from the route's curve (control's cross-track is its controller's
   // term, measured at the front axle or from a spline that starts at the car).
   m.route_offset_m = 0;
@@ -368,7 +368,7 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
   }
   if (m.mode == msg::CarMode::autonomous && co.mode == control::ControlMode::following &&
       std::fabs(m.route_offset_m) > m.cfg.limits.max_cross_track_m) {
-    m.cycle_reasons |= kEmergencyCrossTrack;
+    m.cycle_reasons |= emergency_cross_track;
   }
 
   control::ActuatorCommand cmd = co.command;
@@ -381,7 +381,7 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
     } else {
       cmd.throttle = 0;
       cmd.steering = m.gated_steering;
-      cmd.brake = std::max(cmd.brake, m.control_config.hold_brake);
+      cmd.brake = std::max(cmd.brake, m.control_config.hold_brake_fraction);
     }
     if (m.cycle_reasons != 0) cmd.brake = 1.0;
   }

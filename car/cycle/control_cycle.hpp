@@ -63,8 +63,8 @@ inline constexpr std::size_t kMaxRepliesPerCycle = 64;
 // emergency_reasons carry them beside control's supervision::EmergencyReason bits, 1..8).
 // Latched until the operator sets idle or stopped.
 enum CycleEmergency : std::uint32_t {
-  kEmergencyCrossTrack = 1u << 8,      // autonomous: further than max_cross_track_m off the route
-  kEmergencyDeviceDegraded = 1u << 9,  // a configured device stale or lost while driving
+  emergency_cross_track = 1u << 8,      // autonomous: further than max_cross_track_m off the route
+  emergency_device_degraded = 1u << 9,  // a configured device stale or lost while driving
 };
 
 // What the step saw of the map thread's offer when it read it (once per step); logged in each

@@ -69,7 +69,7 @@ void ControlCycle::Impl::handle(std::int64_t now_ns, const msg::OperatorCommand&
                       msg::to_string(mode));
         return reply(now_ns, c.seq, Refusal::not_in_this_mode, text, out);
       }
-      if (load_pending || offer.load(std::memory_order_acquire) != kOfferNone) {
+      if (load_pending || offer.load(std::memory_order_acquire) != offer_none) {
         return reply(now_ns, c.seq, Refusal::busy, "a map is being prepared; try again", out);
       }
       load_pending = true;
@@ -183,7 +183,7 @@ void ControlCycle::Impl::manual_command(std::int64_t now_ns, double dt_s,
   const bool fresh = have_manual && age_ns <= manual_max_age_ns && -age_ns <= manual_max_age_ns;
   if (!fresh) {  // stale (or none yet): brake, hold the wheel
     manual_throttle = 0;
-    cmd = {manual_steering, 0.0, control_config.hold_brake};
+    cmd = {manual_steering, 0.0, control_config.hold_brake_fraction};
     return;
   }
   const double steer_step = cfg.limits.manual_steering_rate_per_s * dt_s;

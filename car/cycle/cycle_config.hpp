@@ -39,7 +39,7 @@ struct CycleLimits {
   // Autonomous: further than this from the route is an emergency (the car stops).
   double max_cross_track_m;
   // Brake held while idle or stopped, normalised.
-  double hold_brake;
+  double hold_brake_fraction;
   // Landmarks recorded with a map: sightings within this range, merged within merge_m, kept
   // when seen in min_hits scans.
   double landmark_range_m;

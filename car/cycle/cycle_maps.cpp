@@ -49,8 +49,8 @@ std::string check_map(const msg::Map& m) {
 
 std::string ControlCycle::offer_map_blocking(const msg::Map& map, std::uint32_t generation) {
   Impl& m = *impl_;
-  int expected = Impl::kOfferNone;
-  if (!m.offer.compare_exchange_strong(expected, Impl::kOfferPreparing,
+  int expected = Impl::offer_none;
+  if (!m.offer.compare_exchange_strong(expected, Impl::offer_preparing,
                                        std::memory_order_acq_rel)) {
     return "busy: another map is offered and not yet taken by the loop";
   }
@@ -61,12 +61,12 @@ std::string ControlCycle::offer_map_blocking(const msg::Map& map, std::uint32_t 
   m.offer_generation = generation;
   if (!error.empty()) {
     std::snprintf(m.offer_error.data(), m.offer_error.size(), "%s", error.c_str());
-    m.offer.store(Impl::kOfferRejected, std::memory_order_release);
+    m.offer.store(Impl::offer_rejected, std::memory_order_release);
     return error;
   }
   control::prepare_map(map, m.control_config.speed, *m.slots[slot]);
   m.slot_generation[slot] = generation;
-  m.offer.store(Impl::kOfferReady, std::memory_order_release);
+  m.offer.store(Impl::offer_ready, std::memory_order_release);
   return "";
 }
 
@@ -74,21 +74,21 @@ void ControlCycle::Impl::take_offered_map(std::int64_t now_ns, CycleOutputs& out
   // Read once, and reported: fsae-replay offers the same map before the same cycle.
   const int state = offer.load(std::memory_order_acquire);
   out.offer_seen = static_cast<OfferSeen>(state);
-  out.offer_generation = state == kOfferReady || state == kOfferRejected ? offer_generation : 0;
-  if (state == kOfferRejected) {
+  out.offer_generation = state == offer_ready || state == offer_rejected ? offer_generation : 0;
+  if (state == offer_rejected) {
     if (load_pending) reply(now_ns, load_seq, msg::Refusal::map_invalid, offer_error.data(), out);
     load_pending = false;
-    offer.store(kOfferNone, std::memory_order_release);
+    offer.store(offer_none, std::memory_order_release);
     return;
   }
-  if (state != kOfferReady) return;
+  if (state != offer_ready) return;
   if (mode != msg::CarMode::idle && mode != msg::CarMode::stopped) {
     // Offered while driving (no load_map asked for it): never swapped under a run.
     if (load_pending) {
       reply(now_ns, load_seq, msg::Refusal::not_in_this_mode, "map arrived while driving", out);
     }
     load_pending = false;
-    offer.store(kOfferNone, std::memory_order_release);
+    offer.store(offer_none, std::memory_order_release);
     return;
   }
   const int a = active.load(std::memory_order_relaxed);
@@ -110,7 +110,7 @@ void ControlCycle::Impl::take_offered_map(std::int64_t now_ns, CycleOutputs& out
     reply(now_ns, load_seq, msg::Refusal::accepted, text, out);
   }
   load_pending = false;
-  offer.store(kOfferNone, std::memory_order_release);
+  offer.store(offer_none, std::memory_order_release);
 }
 
 const control::PreparedMap& ControlCycle::Impl::active_map() const noexcept {

@@ -80,12 +80,12 @@ struct ControlCycle::Impl {
   bool recording_started = false;
 
   // The map double buffer: the loop reads `active`; offer_map_blocking writes the other slot.
-  enum Offer : int { kOfferNone = 0, kOfferPreparing = 1, kOfferReady = 2, kOfferRejected = 3 };
+  enum Offer : int { offer_none = 0, offer_preparing = 1, offer_ready = 2, offer_rejected = 3 };
   std::array<std::unique_ptr<control::PreparedMap>, 2> slots;
   std::unique_ptr<control::PreparedMap> empty_map;
   std::array<std::uint32_t, 2> slot_generation{};
   std::atomic<int> active{-1};
-  std::atomic<int> offer{kOfferNone};
+  std::atomic<int> offer{offer_none};
   std::array<char, msg::OperatorReply::kTextBytes> offer_error{};
   // The offer's generation, written before `offer` is released (ready or rejected).
   std::uint32_t offer_generation = 0;

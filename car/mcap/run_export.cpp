@@ -36,7 +36,7 @@ enum Topic : std::size_t {
   events_topic,
   tf_topic,
   raw0,  // then one per msg::Device, in its order
-  kTopicCount = raw0 + msg::kDeviceCount,
+  topic_count = raw0 + msg::kDeviceCount,
 };
 constexpr const char* kTopics[raw0] = {"/gps/fix", "/estimate/fix", "/estimate/pose", "/cycle",
                                        "/map",     "/lidar/points", "/events",        "/tf"};
@@ -318,7 +318,7 @@ class Exporter {
   drivers::ibeo::LayerTable layers_{};
   config::VehicleGeometry vehicle_{};
   std::array<std::unique_ptr<RawSource>, msg::kDeviceCount> raw_;
-  std::array<std::uint16_t, kTopicCount> channel_{};
+  std::array<std::uint16_t, topic_count> channel_{};
   std::size_t next_cycle_ = 0, next_event_ = 0;
   std::uint64_t gps_taken_ = 0;
   std::int64_t event_ns_ = 0;
@@ -355,7 +355,7 @@ ExportResult export_run(const fs::path& run_dir, const fs::path& out, const Expo
   Exporter(run_dir, w, params, r).run();
   r.totals = w.finish();
   r.run_dir_bytes = dir_bytes(run_dir);
-  for (std::size_t t = 0; t < kTopicCount; ++t) {
+  for (std::size_t t = 0; t < topic_count; ++t) {
     const std::string topic =
         t < raw0 ? kTopics[t] : std::string("/raw/") + car::kDeviceFileNames[t - raw0];
     r.topic_messages[topic] = r.totals.channel_messages.at(static_cast<std::uint16_t>(t + 1));

@@ -83,7 +83,7 @@ SimHardware SimHardware::create(const std::string& shm_name,
   }
   try {
     return SimHardware(
-        ipc::ShmObject<SimBank>::create(shm_name, ipc::IfExists::kReplace, line_names));
+        ipc::ShmObject<SimBank>::create(shm_name, ipc::IfExists::replace, line_names));
   } catch (const ipc::ShmError& e) {
     throw GpioError(where + e.what());
   }

@@ -58,15 +58,15 @@ struct Booted {
 //   "Emergency brake: 0"
 // (later firmware adds wheel speeds, printed as 0). All values are raw device units.
 enum StatusField : std::uint32_t {
-  kBrakeServo = 1U << 0,
-  kThrottlePwm = 1U << 1,
-  kBrakeServoOn = 1U << 2,
-  kSteerTarget = 1U << 3,
-  kSteerPosition = 1U << 4,
-  kSteerPwm = 1U << 5,
-  kEmergencyBrake = 1U << 6,
-  kWheelSpeedFront = 1U << 7,
-  kWheelSpeedRear = 1U << 8,
+  field_brake_servo = 1U << 0,
+  field_throttle_pwm = 1U << 1,
+  field_brake_servo_on = 1U << 2,
+  field_steer_target = 1U << 3,
+  field_steer_position = 1U << 4,
+  field_steer_pwm = 1U << 5,
+  field_emergency_brake = 1U << 6,
+  field_wheel_speed_front = 1U << 7,
+  field_wheel_speed_rear = 1U << 8,
 };
 
 struct Status {

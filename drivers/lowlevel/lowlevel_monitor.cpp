@@ -58,7 +58,7 @@ void LinkMonitor::on_boot(std::int64_t /*rx_time_ns*/) noexcept {
 }
 
 void LinkMonitor::on_status(const Status& status, std::int64_t /*rx_time_ns*/) noexcept {
-  if ((status.present & kEmergencyBrake) != 0 && status.emergency_brake) {
+  if ((status.present & field_emergency_brake) != 0 && status.emergency_brake) {
     request(EmergencyCause::status_emergency_brake);
   }
 }

@@ -30,17 +30,17 @@ struct Label {
   StatusField field;
 };
 constexpr Label kLabels[] = {
-    {"Servo value", kBrakeServo},
-    {"Accelerate value", kThrottlePwm},
-    {"Servo on", kBrakeServoOn},
-    {"Steer target", kSteerTarget},
-    {"Steer value", kSteerPosition},
-    {"Steering PWM", kSteerPwm},
-    {"Emergency brake", kEmergencyBrake},
-    {"Front wheel speed", kWheelSpeedFront},
-    {"Rear wheel speed", kWheelSpeedRear},
-    {"WSS1", kWheelSpeedFront},
-    {"WSS2", kWheelSpeedRear},
+    {"Servo value", field_brake_servo},
+    {"Accelerate value", field_throttle_pwm},
+    {"Servo on", field_brake_servo_on},
+    {"Steer target", field_steer_target},
+    {"Steer value", field_steer_position},
+    {"Steering PWM", field_steer_pwm},
+    {"Emergency brake", field_emergency_brake},
+    {"Front wheel speed", field_wheel_speed_front},
+    {"Rear wheel speed", field_wheel_speed_rear},
+    {"WSS1", field_wheel_speed_front},
+    {"WSS2", field_wheel_speed_rear},
 };
 
 std::uint32_t field_of(std::string_view label) {
@@ -117,37 +117,37 @@ StatusParse parse_status_line(std::string_view s, Status& out) {
     const double real = (n.negative ? -1.0 : 1.0) *
                         (static_cast<double>(n.whole) +
                          static_cast<double>(n.fraction) / static_cast<double>(n.fraction_scale));
-    const bool is_flag = field == kBrakeServoOn || field == kEmergencyBrake;
-    const bool is_real = field == kWheelSpeedFront || field == kWheelSpeedRear;
+    const bool is_flag = field == field_brake_servo_on || field == field_emergency_brake;
+    const bool is_real = field == field_wheel_speed_front || field == field_wheel_speed_rear;
     if (!is_real && n.has_fraction) return StatusParse::malformed;
     if (is_flag && (n.negative || n.whole > 1)) return StatusParse::malformed;
     const auto integer = static_cast<std::int32_t>(n.negative ? -n.whole : n.whole);
     switch (field) {
-      case kBrakeServo:
+      case field_brake_servo:
         out.brake_servo_us = integer;
         break;
-      case kThrottlePwm:
+      case field_throttle_pwm:
         out.throttle_pwm = integer;
         break;
-      case kBrakeServoOn:
+      case field_brake_servo_on:
         out.brake_servo_on = integer != 0;
         break;
-      case kSteerTarget:
+      case field_steer_target:
         out.steer_target_counts = integer;
         break;
-      case kSteerPosition:
+      case field_steer_position:
         out.steer_position_counts = integer;
         break;
-      case kSteerPwm:
+      case field_steer_pwm:
         out.steer_pwm = integer;
         break;
-      case kEmergencyBrake:
+      case field_emergency_brake:
         out.emergency_brake = integer != 0;
         break;
-      case kWheelSpeedFront:
+      case field_wheel_speed_front:
         out.wheel_speed_front_raw = real;
         break;
-      case kWheelSpeedRear:
+      case field_wheel_speed_rear:
         out.wheel_speed_rear_raw = real;
         break;
       default:
@@ -184,15 +184,15 @@ bool printable(std::string_view s) {
 // Fields copied from one status line into the block being assembled.
 void merge(Status& into, const Status& line) {
   const std::uint32_t p = line.present;
-  if (p & kBrakeServo) into.brake_servo_us = line.brake_servo_us;
-  if (p & kThrottlePwm) into.throttle_pwm = line.throttle_pwm;
-  if (p & kBrakeServoOn) into.brake_servo_on = line.brake_servo_on;
-  if (p & kSteerTarget) into.steer_target_counts = line.steer_target_counts;
-  if (p & kSteerPosition) into.steer_position_counts = line.steer_position_counts;
-  if (p & kSteerPwm) into.steer_pwm = line.steer_pwm;
-  if (p & kEmergencyBrake) into.emergency_brake = line.emergency_brake;
-  if (p & kWheelSpeedFront) into.wheel_speed_front_raw = line.wheel_speed_front_raw;
-  if (p & kWheelSpeedRear) into.wheel_speed_rear_raw = line.wheel_speed_rear_raw;
+  if (p & field_brake_servo) into.brake_servo_us = line.brake_servo_us;
+  if (p & field_throttle_pwm) into.throttle_pwm = line.throttle_pwm;
+  if (p & field_brake_servo_on) into.brake_servo_on = line.brake_servo_on;
+  if (p & field_steer_target) into.steer_target_counts = line.steer_target_counts;
+  if (p & field_steer_position) into.steer_position_counts = line.steer_position_counts;
+  if (p & field_steer_pwm) into.steer_pwm = line.steer_pwm;
+  if (p & field_emergency_brake) into.emergency_brake = line.emergency_brake;
+  if (p & field_wheel_speed_front) into.wheel_speed_front_raw = line.wheel_speed_front_raw;
+  if (p & field_wheel_speed_rear) into.wheel_speed_rear_raw = line.wheel_speed_rear_raw;
   into.present |= p;
   into.unknown_fields = static_cast<std::uint16_t>(into.unknown_fields + line.unknown_fields);
   ++into.lines;

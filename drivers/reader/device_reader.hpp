@@ -22,7 +22,7 @@ namespace fsae::drivers {
 
 struct ReaderStatus {
   static constexpr std::uint32_t kLayoutVersion = 1;
-  LinkState state = LinkState::kClosed;
+  LinkState state = LinkState::closed;
   LinkCounters link;
   ParserCounters parser;
   std::int64_t last_rx_ns = 0;  // when the last message arrived; 0 = none yet
@@ -46,7 +46,7 @@ class DeviceReader {
   // One read (waiting up to the timeout) and everything it completed.
   void step_blocking() {
     const ReadResult r = link_.read_blocking(buffer_, timeout_ms_);
-    if (r.status == ReadStatus::kData) {
+    if (r.status == ReadStatus::data) {
       const std::span<const std::uint8_t> bytes(buffer_.data(), r.bytes);
       if constexpr (!kTeesFrames) tee(r.rx_time_ns, bytes);
       parser_.feed(bytes, [&](const auto& message) {

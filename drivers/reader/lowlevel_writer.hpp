@@ -96,7 +96,7 @@ class LowLevelWriter {
     std::int64_t next_reopen_ns = 0;
     while (!stop_requested.load(std::memory_order_relaxed)) {
       const std::uint32_t seen = wake_.sequence();
-      if (link_.state() != LinkState::kOpen && rt::monotonic_now_ns() >= next_reopen_ns) {
+      if (link_.state() != LinkState::open && rt::monotonic_now_ns() >= next_reopen_ns) {
         (void)link_.open_blocking();
         next_reopen_ns = rt::monotonic_now_ns() + kReopenGapNs;
       }

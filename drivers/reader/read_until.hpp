@@ -23,7 +23,7 @@ bool read_until_blocking(StreamLink& link, Parser& parser, std::span<std::uint8_
     // Rounded up, so a wait never ends a little before the deadline with nothing read.
     const int left_ms = static_cast<int>((deadline_ns - now + 999'999) / 1'000'000);
     const ReadResult r = link.read_blocking(buf, left_ms);
-    if (r.status != ReadStatus::kData) continue;
+    if (r.status != ReadStatus::data) continue;
     parser.feed(buf.first(r.bytes), [&](const auto& message) {
       if (!seen && wanted(message)) seen = true;
     });

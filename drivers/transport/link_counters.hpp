@@ -6,7 +6,7 @@
 
 namespace fsae::drivers {
 
-enum class LinkState : std::uint8_t { kClosed, kOpen, kBackoff };
+enum class LinkState : std::uint8_t { closed, open, backoff };
 
 struct LinkCounters {
   std::uint64_t bytes_rx = 0;
@@ -21,13 +21,13 @@ struct LinkCounters {
 };
 
 // Result of one blocking read.
-enum class ReadStatus : std::uint8_t { kData, kTimeout, kClosed };
+enum class ReadStatus : std::uint8_t { data, timeout, closed };
 
 struct ReadResult {
-  ReadStatus status = ReadStatus::kTimeout;
+  ReadStatus status = ReadStatus::timeout;
   std::size_t bytes = 0;
   std::int64_t rx_time_ns = 0;  // CLOCK_MONOTONIC right after the read returned
-  int error = 0;                // errno when status is kClosed because of an error, else 0
+  int error = 0;                // errno when status is closed because of an error, else 0
 };
 
 }  // namespace fsae::drivers

@@ -22,7 +22,7 @@ StreamLink::~StreamLink() {
 void StreamLink::close() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  if (state_ == LinkState::kOpen) state_ = LinkState::kClosed;
+  if (state_ == LinkState::open) state_ = LinkState::closed;
 }
 
 bool StreamLink::try_open(std::int64_t now_ns) {
@@ -32,19 +32,19 @@ bool StreamLink::try_open(std::int64_t now_ns) {
     ++counters_.open_failures;
     last_error_ = error;
     policy_.on_failure(now_ns);
-    state_ = LinkState::kBackoff;
+    state_ = LinkState::backoff;
     return false;
   }
   fd_ = fd;
   if (counters_.opens > 0) ++counters_.reconnects;
   ++counters_.opens;
   policy_.on_success();
-  state_ = LinkState::kOpen;
+  state_ = LinkState::open;
   return true;
 }
 
 bool StreamLink::open_blocking() {
-  if (state_ == LinkState::kOpen) return true;
+  if (state_ == LinkState::open) return true;
   return try_open(rt::monotonic_now_ns());
 }
 
@@ -54,20 +54,20 @@ void StreamLink::lose(std::int64_t now_ns, const std::string& why) {
   ++counters_.disconnects;
   last_error_ = name_ + ": " + why;
   policy_.on_failure(now_ns);
-  state_ = LinkState::kBackoff;
+  state_ = LinkState::backoff;
 }
 
 ReadResult StreamLink::read_blocking(std::span<std::uint8_t> buf, int timeout_ms) {
   ReadResult r;
   std::int64_t now = rt::monotonic_now_ns();
-  if (state_ != LinkState::kOpen) {
+  if (state_ != LinkState::open) {
     if (!policy_.may_attempt(now) || !try_open(now)) {
       // Sleep until the next attempt is due or the caller's timeout, so a reader loop on a
       // vanished device never spins.
       const std::int64_t wake = std::min(policy_.next_attempt_ns(),
                                          now + static_cast<std::int64_t>(timeout_ms) * 1'000'000);
       if (wake > now) rt::sleep_until_ns_blocking(wake);
-      r.status = ReadStatus::kClosed;
+      r.status = ReadStatus::closed;
       return r;
     }
   }
@@ -76,25 +76,25 @@ ReadResult StreamLink::read_blocking(std::span<std::uint8_t> buf, int timeout_ms
   now = rt::monotonic_now_ns();
   if (n == 0 || (n < 0 && errno == EINTR)) {
     ++counters_.timeouts;
-    r.status = ReadStatus::kTimeout;
+    r.status = ReadStatus::timeout;
     return r;
   }
   if (n < 0) {
     r.error = errno;
     lose(now, std::string("poll: ") + std::strerror(r.error));
-    r.status = ReadStatus::kClosed;
+    r.status = ReadStatus::closed;
     return r;
   }
   const ssize_t got = ::read(fd_, buf.data(), buf.size());
   r.rx_time_ns = rt::monotonic_now_ns();
   if (got > 0) {
     counters_.bytes_rx += static_cast<std::uint64_t>(got);
-    r.status = ReadStatus::kData;
+    r.status = ReadStatus::data;
     r.bytes = static_cast<std::size_t>(got);
     return r;
   }
   if (got < 0 && (errno == EAGAIN || errno == EINTR)) {
-    r.status = ReadStatus::kTimeout;  // readiness without data (a spurious wake-up)
+    r.status = ReadStatus::timeout;  // readiness without data (a spurious wake-up)
     return r;
   }
   // 0 bytes after POLLIN: the peer closed (TCP) or the device went away (a pty's master closed
@@ -102,12 +102,12 @@ ReadResult StreamLink::read_blocking(std::span<std::uint8_t> buf, int timeout_ms
   r.error = got < 0 ? errno : 0;
   lose(now,
        got < 0 ? std::string("read: ") + std::strerror(r.error) : std::string("end of stream"));
-  r.status = ReadStatus::kClosed;
+  r.status = ReadStatus::closed;
   return r;
 }
 
 bool StreamLink::write_all_blocking(std::span<const std::uint8_t> bytes, int timeout_ms) {
-  if (state_ != LinkState::kOpen) {
+  if (state_ != LinkState::open) {
     ++counters_.write_failures;
     return false;
   }

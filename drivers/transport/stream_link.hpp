@@ -25,7 +25,7 @@ class StreamLink {
   ~StreamLink();
 
   // Opens the link if it is closed and its back-off has passed, then waits up to timeout_ms for
-  // bytes. kData: `bytes` were read into buf. kTimeout: open, nothing arrived. kClosed: not
+  // bytes. data: `bytes` were read into buf. timeout: open, nothing arrived. closed: not
   // open (it slept until the next attempt or the timeout, whichever came first) or just lost.
   ReadResult read_blocking(std::span<std::uint8_t> buf, int timeout_ms);
 
@@ -49,7 +49,7 @@ class StreamLink {
   Opener opener_;
   ReconnectPolicy policy_;
   int fd_ = -1;
-  LinkState state_ = LinkState::kClosed;
+  LinkState state_ = LinkState::closed;
   LinkCounters counters_;
   std::string last_error_;
 };

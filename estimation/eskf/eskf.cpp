@@ -43,17 +43,17 @@ Eskf::Eskf(const EskfParams& params)
 void Eskf::propagate(Nominal& x, const ImuInput& s, double dt) noexcept {
   double a_fwd = 0, a_right = 0;
   level_accel(s, a_fwd, a_right);
-  a_fwd -= x.accel_bias_x;
-  a_right -= x.accel_bias_y;
-  const double rate = heading_rate(s) - x.gyro_bias;
-  const double mid = x.heading + 0.5 * rate * dt;  // midpoint heading: exact for a steady turn
+  a_fwd -= x.accel_bias_x_mps2;
+  a_right -= x.accel_bias_y_mps2;
+  const double rate = heading_rate(s) - x.gyro_bias_radps;
+  const double mid = x.heading_rad + 0.5 * rate * dt;  // midpoint heading: exact for a steady turn
   const double a_e = std::sin(mid) * a_fwd + std::cos(mid) * a_right;
   const double a_n = std::cos(mid) * a_fwd - std::sin(mid) * a_right;
-  x.east_m += x.v_east * dt + 0.5 * a_e * dt * dt;
-  x.north_m += x.v_north * dt + 0.5 * a_n * dt * dt;
-  x.v_east += a_e * dt;
-  x.v_north += a_n * dt;
-  x.heading = wrap_two_pi(x.heading + rate * dt);
+  x.east_m += x.v_east_mps * dt + 0.5 * a_e * dt * dt;
+  x.north_m += x.v_north_mps * dt + 0.5 * a_n * dt * dt;
+  x.v_east_mps += a_e * dt;
+  x.v_north_mps += a_n * dt;
+  x.heading_rad = wrap_two_pi(x.heading_rad + rate * dt);
 }
 
 void Eskf::on_imu(const ImuInput& sample) noexcept {
@@ -126,9 +126,9 @@ void Eskf::process_imu(const ImuInput& s) noexcept {
   } else if (initialised_) {
     double a_fwd = 0, a_right = 0;
     level_accel(s, a_fwd, a_right);
-    a_fwd -= x_.accel_bias_x;
-    a_right -= x_.accel_bias_y;
-    const double sh = std::sin(x_.heading), ch = std::cos(x_.heading);
+    a_fwd -= x_.accel_bias_x_mps2;
+    a_right -= x_.accel_bias_y_mps2;
+    const double sh = std::sin(x_.heading_rad), ch = std::cos(x_.heading_rad);
     const double a_e = sh * a_fwd + ch * a_right;
     const double a_n = ch * a_fwd - sh * a_right;
     Matrix f = Matrix::Identity();
@@ -164,7 +164,8 @@ void Eskf::process_imu(const ImuInput& s) noexcept {
     h(0, kPsi) = 1;
     h(0, kBpsi) = 1;
     const double sigma = params_.imu_heading_sigma_deg * kDegToRad;
-    Eigen::Matrix<double, 1, 1> nu(angle_diff(*s.heading_rad, x_.heading + x_.heading_bias));
+    Eigen::Matrix<double, 1, 1> nu(
+        angle_diff(*s.heading_rad, x_.heading_rad + x_.heading_bias_rad));
     Eigen::Matrix<double, 1, 1> r(sigma * sigma);
     if (!update<1>(h, nu, r, params_.gate_heading_chi2)) ++counters_.heading_rejected;
   }
@@ -196,26 +197,27 @@ void Eskf::initialise(const GpsInput& fix, std::int64_t meas_ns) noexcept {
   double heading_var = kPi * kPi;  // nothing known about the heading yet
   if (last_processed_.heading_rad) {
     // The IMU's heading is the heading plus its (unknown) magnetic error: ψ = z − b_ψ.
-    x_.heading = wrap_two_pi(*last_processed_.heading_rad);
+    x_.heading_rad = wrap_two_pi(*last_processed_.heading_rad);
     const double s_imu = params_.imu_heading_sigma_deg * kDegToRad;
-    const double s_bias = params_.estimate_heading_bias ? 5.0 * kDegToRad : 0.0;
+    const double s_bias =
+        params_.estimate_heading_bias ? params_.init_heading_bias_sigma_deg * kDegToRad : 0.0;
     heading_var = s_imu * s_imu + s_bias * s_bias;
     p_(kBpsi, kBpsi) = s_bias * s_bias;
     p_(kPsi, kBpsi) = p_(kBpsi, kPsi) = -s_bias * s_bias;
   } else if (moving) {
-    x_.heading = wrap_two_pi(*fix.course_rad);
-    heading_var = std::pow(10.0 * kDegToRad, 2);
+    x_.heading_rad = wrap_two_pi(*fix.course_rad);
+    heading_var = std::pow(params_.init_course_heading_sigma_deg * kDegToRad, 2);
   }
   p_(kPsi, kPsi) = heading_var;
   if (moving) {
-    x_.v_east = fix.speed_mps * std::sin(*fix.course_rad);
-    x_.v_north = fix.speed_mps * std::cos(*fix.course_rad);
+    x_.v_east_mps = fix.speed_mps * std::sin(*fix.course_rad);
+    x_.v_north_mps = fix.speed_mps * std::cos(*fix.course_rad);
     p_(kVe, kVe) = p_(kVn, kVn) = params_.gps_vel_sigma_mps * params_.gps_vel_sigma_mps;
   } else {
-    p_(kVe, kVe) = p_(kVn, kVn) = 1.0;
+    p_(kVe, kVe) = p_(kVn, kVn) = std::pow(params_.init_vel_sigma_mps, 2);
   }
-  p_(kBg, kBg) = std::pow(0.01, 2);
-  p_(kBax, kBax) = p_(kBay, kBay) = std::pow(0.2, 2);
+  p_(kBg, kBg) = std::pow(params_.init_gyro_bias_sigma_radps, 2);
+  p_(kBax, kBax) = p_(kBay, kBay) = std::pow(params_.init_accel_bias_sigma_mps2, 2);
   initialised_ = true;
   last_fused_fix_ns_ = meas_ns;
   last_heading_fuse_ns_ = filter_ns_;
@@ -249,13 +251,13 @@ bool Eskf::update(const Eigen::Matrix<double, M, kStates>& h, const Eigen::Matri
 void Eskf::inject(const Vector& dx) noexcept {
   x_.east_m += dx(kPe);
   x_.north_m += dx(kPn);
-  x_.v_east += dx(kVe);
-  x_.v_north += dx(kVn);
-  x_.heading = wrap_two_pi(x_.heading + dx(kPsi));
-  x_.gyro_bias += dx(kBg);
-  x_.accel_bias_x += dx(kBax);
-  x_.accel_bias_y += dx(kBay);
-  if (params_.estimate_heading_bias) x_.heading_bias = wrap_pi(x_.heading_bias + dx(kBpsi));
+  x_.v_east_mps += dx(kVe);
+  x_.v_north_mps += dx(kVn);
+  x_.heading_rad = wrap_two_pi(x_.heading_rad + dx(kPsi));
+  x_.gyro_bias_radps += dx(kBg);
+  x_.accel_bias_x_mps2 += dx(kBax);
+  x_.accel_bias_y_mps2 += dx(kBay);
+  if (params_.estimate_heading_bias) x_.heading_bias_rad = wrap_pi(x_.heading_bias_rad + dx(kBpsi));
 }
 
 void Eskf::fuse_fix(const GpsInput& fix, std::int64_t meas_ns) noexcept {
@@ -309,7 +311,7 @@ void Eskf::fuse_fix(const GpsInput& fix, std::int64_t meas_ns) noexcept {
       Eigen::Matrix<double, 2, kStates> h = Eigen::Matrix<double, 2, kStates>::Zero();
       h(0, kVe) = 1;
       h(1, kVn) = 1;
-      const Eigen::Vector2d nu(z(0) - x_.v_east, z(1) - x_.v_north);
+      const Eigen::Vector2d nu(z(0) - x_.v_east_mps, z(1) - x_.v_north_mps);
       const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * sv * sv;
       if (!update<2>(h, nu, r, params_.gate_vel_chi2)) ++counters_.vel_rejected;
     }
@@ -322,13 +324,13 @@ void Eskf::fuse_fix(const GpsInput& fix, std::int64_t meas_ns) noexcept {
     // yaw rate is the gyro's at the fix's time; the steering feedback, reported at arrival,
     // is 0.1 s late, and the kinematic slip alone leaves the tyres' part (0.2 m/s at 7 m/s and
     // 0.7 rad/s on the simulated car) to bias the heading in every turn.
-    const double sh = std::sin(x_.heading), ch = std::cos(x_.heading);
-    const double v_fwd = sh * x_.v_east + ch * x_.v_north;
+    const double sh = std::sin(x_.heading_rad), ch = std::cos(x_.heading_rad);
+    const double v_fwd = sh * x_.v_east_mps + ch * x_.v_north_mps;
     if (v_fwd >= params_.min_course_speed_mps) {
-      const double rate = heading_rate(last_processed_) - x_.gyro_bias;
+      const double rate = heading_rate(last_processed_) - x_.gyro_bias_radps;
       const double lever_m =
           params_.antenna_from_rear_axle_m - params_.nhc_tyre_compliance_s2pm * v_fwd * v_fwd;
-      const double v_lat = ch * x_.v_east - sh * x_.v_north;
+      const double v_lat = ch * x_.v_east_mps - sh * x_.v_north_mps;
       Eigen::Matrix<double, 1, kStates> h = Eigen::Matrix<double, 1, kStates>::Zero();
       h(0, kVe) = ch;
       h(0, kVn) = -sh;
@@ -365,16 +367,16 @@ NavEstimate Eskf::estimate(std::int64_t now_ns) const noexcept {
   if (tail > 0 && tail <= params_.max_imu_dt_s) propagate(y, *newest, tail);
   e.east_m = y.east_m;
   e.north_m = y.north_m;
-  e.v_east_mps = y.v_east;
-  e.v_north_mps = y.v_north;
-  e.speed_mps = std::hypot(y.v_east, y.v_north);
-  e.heading_rad = y.heading;
-  e.yaw_rate_radps = heading_rate(*newest) - y.gyro_bias;
+  e.v_east_mps = y.v_east_mps;
+  e.v_north_mps = y.v_north_mps;
+  e.speed_mps = std::hypot(y.v_east_mps, y.v_north_mps);
+  e.heading_rad = y.heading_rad;
+  e.yaw_rate_radps = heading_rate(*newest) - y.gyro_bias_radps;
   e.pos_sigma_m = std::sqrt(std::max(p_(kPe, kPe), p_(kPn, kPn)));
   e.vel_sigma_mps = std::sqrt(std::max(p_(kVe, kVe), p_(kVn, kVn)));
   e.heading_sigma_rad = std::sqrt(p_(kPsi, kPsi));
-  e.gyro_bias_radps = y.gyro_bias;
-  e.heading_bias_rad = y.heading_bias;
+  e.gyro_bias_radps = y.gyro_bias_radps;
+  e.heading_bias_rad = y.heading_bias_rad;
   return e;
 }
 

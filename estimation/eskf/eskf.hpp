@@ -41,8 +41,10 @@ class Eskf {
 
  private:
   struct Nominal {
-    double east_m = 0, north_m = 0, v_east = 0, v_north = 0, heading = 0;
-    double gyro_bias = 0, accel_bias_x = 0, accel_bias_y = 0, heading_bias = 0;
+    double east_m = 0, north_m = 0, v_east_mps = 0, v_north_mps = 0;
+    double heading_rad = 0;  // compass: clockwise from north, [0, 2 pi)
+    double gyro_bias_radps = 0, accel_bias_x_mps2 = 0, accel_bias_y_mps2 = 0;
+    double heading_bias_rad = 0;  // the IMU's magnetic heading error
   };
   struct QueuedFix {
     std::int64_t meas_ns = 0;

@@ -89,6 +89,30 @@ const config::Section<EskfParams>& eskf_section() {
                        "A longer gap between IMU samples is not integrated across"),
           config::real("min_course_speed_mps", &P::min_course_speed_mps, "m/s", 0.0, 10.0, 0.5,
                        "Below this speed the lateral-velocity constraint is not applied"),
+          // The initial uncertainties (1 sigma) of what the first fix does not measure; the
+          // position's is the fix's own sigma, an unknown heading's a full turn (pi).
+          // Standing or slower than min_course_speed_mps the velocity is taken as zero: 1 m/s
+          // covers a car creeping at twice that speed when the filter starts.
+          config::real("init_vel_sigma_mps", &P::init_vel_sigma_mps, "m/s", 0.01, 20.0, 1.0,
+                       "Initial velocity sigma when the first fix gives no usable course"),
+          // The course of a fix just over min_course_speed_mps: the GPS velocity noise
+          // (gps_vel_sigma_mps, 0.1 m/s) across 0.5 m/s is atan(0.1 / 0.5) = 11 deg.
+          config::real("init_course_heading_sigma_deg", &P::init_course_heading_sigma_deg, "deg",
+                       0.1, 180.0, 10.0,
+                       "Initial heading sigma when the heading comes from the GPS course"),
+          // The IMU's magnetic heading error near the car's motors and steel: the paper measured
+          // 2.6 deg of mean deviation (see imu_heading_sigma_deg), 5 deg covers it at ~2 sigma.
+          config::real("init_heading_bias_sigma_deg", &P::init_heading_bias_sigma_deg, "deg", 0.1,
+                       90.0, 5.0,
+                       "Initial sigma of the IMU's magnetic heading error (estimate_heading_bias)"),
+          // 0.01 rad/s = 0.57 deg/s: a MEMS gyro's turn-on bias is a fraction of a deg/s; at
+          // standstill the heading holds while the filter learns it.
+          config::real("init_gyro_bias_sigma_radps", &P::init_gyro_bias_sigma_radps, "rad/s", 1e-5,
+                       1.0, 0.01, "Initial gyro (yaw axis) bias sigma"),
+          // A 1 deg levelling error alone puts g sin(1 deg) = 0.17 m/s^2 into a horizontal
+          // axis; 0.2 covers it with a MEMS accelerometer's own offset.
+          config::real("init_accel_bias_sigma_mps2", &P::init_accel_bias_sigma_mps2, "m/s^2", 1e-4,
+                       5.0, 0.2, "Initial accelerometer bias sigma per body axis (x, y)"),
       }};
   return section;
 }

@@ -39,6 +39,12 @@ struct EskfParams {
   double imu_stale_after_s;
   double max_imu_dt_s;
   double min_course_speed_mps;
+  // The initial uncertainty (1 sigma) of the states the first fix does not measure.
+  double init_vel_sigma_mps;
+  double init_course_heading_sigma_deg;
+  double init_heading_bias_sigma_deg;
+  double init_gyro_bias_sigma_radps;
+  double init_accel_bias_sigma_mps2;
 };
 
 const config::Section<EskfParams>& eskf_section();

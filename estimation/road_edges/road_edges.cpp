@@ -20,7 +20,7 @@ RoadEdgeDetector::RoadEdgeDetector(const RoadEdgeParams& params)
       sin_mount_roll_(std::sin(params.mount_roll_deg * kDegToRad)) {
   trackers_[0].pos = params_.kf_init_left_m;
   trackers_[1].pos = params_.kf_init_right_m;
-  for (Tracker& t : trackers_) t.p00 = t.p11 = 1.0;
+  for (Tracker& t : trackers_) t.p00_m2 = t.p11_m2ps2 = 1.0;
 }
 
 std::size_t RoadEdgeDetector::project_layer(const RoadScanInput& scan,
@@ -207,26 +207,26 @@ void RoadEdgeDetector::predict(Tracker& t, std::int64_t now_ns) const noexcept {
     return;
   }
   // x = [pos, vel], F = [[1, dt], [0, 1]] (paper eq. 6); Q grows with dt.
-  t.pos += t.vel * dt;
-  const double p00 = t.p00 + 2 * dt * t.p01 + dt * dt * t.p11 + params_.kf_q_pos * dt;
-  const double p01 = t.p01 + dt * t.p11;
-  const double p11 = t.p11 + params_.kf_q_vel * dt;
-  t.p00 = p00, t.p01 = p01, t.p11 = p11;
+  t.pos_m += t.vel_mps * dt;
+  const double p00 = t.p00_m2 + 2 * dt * t.p01_m2ps + dt * dt * t.p11_m2ps2 + params_.kf_q_pos * dt;
+  const double p01 = t.p01_m2ps + dt * t.p11_m2ps2;
+  const double p11 = t.p11_m2ps2 + params_.kf_q_vel * dt;
+  t.p00_m2 = p00, t.p01_m2ps = p01, t.p11_m2ps2 = p11;
   t.last_update_ns = now_ns;
 }
 
 void RoadEdgeDetector::update(Tracker& t, double measured_m) const noexcept {
   // H = [1, 0]: the lateral position is measured, its velocity is not.
   const double r = params_.kf_r_pos_m * params_.kf_r_pos_m;
-  const double s = t.p00 + r;
-  const double k0 = t.p00 / s, k1 = t.p01 / s;
-  const double y = measured_m - t.pos;
-  t.pos += k0 * y;
-  t.vel += k1 * y;
-  const double p00 = (1 - k0) * t.p00;
-  const double p01 = (1 - k0) * t.p01;
-  const double p11 = t.p11 - k1 * t.p01;
-  t.p00 = p00, t.p01 = p01, t.p11 = p11;
+  const double s = t.p00_m2 + r;
+  const double k0 = t.p00_m2 / s, k1 = t.p01_m2ps / s;
+  const double y = measured_m - t.pos_m;
+  t.pos_m += k0 * y;
+  t.vel_mps += k1 * y;
+  const double p00 = (1 - k0) * t.p00_m2;
+  const double p01 = (1 - k0) * t.p01_m2ps;
+  const double p11 = t.p11_m2ps2 - k1 * t.p01_m2ps;
+  t.p00_m2 = p00, t.p01_m2ps = p01, t.p11_m2ps2 = p11;
 }
 
 RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
@@ -252,9 +252,9 @@ RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
       std::size_t pick = 0;
       while (pick + 1 < count && breaks[pick].resumed) ++pick;
       if (t.last_detect_ns >= 0 &&
-          std::fabs(breaks[pick].distance_m - t.pos) > params_.allowed_variation_m) {
+          std::fabs(breaks[pick].distance_m - t.pos_m) > params_.allowed_variation_m) {
         for (std::size_t k = 0; k < count; ++k) {
-          if (std::fabs(breaks[k].distance_m - t.pos) <= params_.allowed_variation_m) {
+          if (std::fabs(breaks[k].distance_m - t.pos_m) <= params_.allowed_variation_m) {
             pick = k;
             break;
           }
@@ -268,23 +268,23 @@ RoadEdges RoadEdgeDetector::on_scan(const RoadScanInput& scan) noexcept {
       // now and then, and one such scan must not drag the edge out. Persistent disagreement is
       // a real change (the road widens): the track restarts at the measurement.
       const double gate = std::max(
-          params_.gate_m, 3.0 * std::sqrt(t.p00 + params_.kf_r_pos_m * params_.kf_r_pos_m));
+          params_.gate_m, 3.0 * std::sqrt(t.p00_m2 + params_.kf_r_pos_m * params_.kf_r_pos_m));
       // Only disagreement that agrees with itself is a new edge: gated-out measurements that
       // scatter (grass at road level read late, a break on a bin) must not restart the track.
       const bool agrees = t.rejected > 0 && std::fabs(chosen - t.rejected_m) <= params_.gate_m;
       const bool restart =
           t.last_detect_ns < 0 || (agrees && t.rejected >= params_.reacquire_scans);
-      if (!restart && std::fabs(chosen - t.pos) > gate) {
+      if (!restart && std::fabs(chosen - t.pos_m) > gate) {
         t.rejected = agrees ? t.rejected + 1 : 1;
         t.rejected_m = chosen;
         continue;
       }
       t.rejected = 0;
       if (restart) {  // first sight, or a track lost to persistent disagreement
-        t.pos = chosen;
-        t.vel = 0;
-        t.p00 = params_.kf_r_pos_m * params_.kf_r_pos_m;
-        t.p01 = 0;
+        t.pos_m = chosen;
+        t.vel_mps = 0;
+        t.p00_m2 = params_.kf_r_pos_m * params_.kf_r_pos_m;
+        t.p01_m2ps = 0;
       } else {
         update(t, chosen);
       }
@@ -305,9 +305,9 @@ EdgeEstimate RoadEdgeDetector::to_estimate(const Tracker& t, std::int64_t now_ns
   EdgeEstimate e;
   Tracker copy = t;
   predict(copy, now_ns);
-  e.distance_m = std::max(0.0, copy.pos);
-  e.sigma_m = std::sqrt(std::max(0.0, copy.p00));
-  e.lateral_velocity_mps = copy.vel;
+  e.distance_m = std::max(0.0, copy.pos_m);
+  e.sigma_m = std::sqrt(std::max(0.0, copy.p00_m2));
+  e.lateral_velocity_mps = copy.vel_mps;
   e.detected_this_scan = t.detected && now_ns == last_scan_ns_;
   e.stale = t.last_detect_ns < 0 ||
             now_ns - t.last_detect_ns > static_cast<std::int64_t>(params_.stale_after_s * 1e9);

@@ -85,8 +85,8 @@ class RoadEdgeDetector {
     double height_m;  // up, relative to the lidar: the road's cross profile
   };
   struct Tracker {
-    double pos = 0, vel = 0;  // lateral distance, outward positive
-    double p00 = 0, p01 = 0, p11 = 0;
+    double pos_m = 0, vel_mps = 0;  // lateral distance and its rate, outward positive
+    double p00_m2 = 0, p01_m2ps = 0, p11_m2ps2 = 0;  // their covariance
     std::int64_t last_update_ns = 0;
     bool started = false;
     std::int64_t last_detect_ns = -1;

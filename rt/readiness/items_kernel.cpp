@@ -18,7 +18,7 @@ std::string cpu_text(int loop_cpu) {
 
 // The item every per-CPU check gives when the loop has no CPU of its own to check.
 ReadinessItem unpinned(std::string name, const std::string& what) {
-  return make_item(std::move(name), ItemStatus::kFail,
+  return make_item(std::move(name), ItemStatus::fail,
                    "loop.cpu is -1 (the loop is not pinned), so no CPU is kept free of " + what,
                    "set loop.cpu to an isolated CPU (e.g. --set loop.cpu=3) in the car's config");
 }
@@ -29,16 +29,16 @@ ReadinessItem loop_cpu_in(std::string name, const std::string& read, const CpuSe
                           int loop_cpu, const std::string& fix, const std::string& yes,
                           const std::string& no) {
   if (loop_cpu < 0) {
-    return make_item(std::move(name), ItemStatus::kFail,
+    return make_item(std::move(name), ItemStatus::fail,
                      read + "; loop.cpu is -1 (the loop is not pinned)",
                      cpus.empty() ? fix + "; set loop.cpu to that CPU"
                                   : "set loop.cpu to one of " + format_cpu_list(cpus));
   }
   const std::string cpu = "; the loop's CPU " + std::to_string(loop_cpu) + " ";
   if (cpus.count(loop_cpu) == 0) {
-    return make_item(std::move(name), ItemStatus::kFail, read + cpu + no, fix);
+    return make_item(std::move(name), ItemStatus::fail, read + cpu + no, fix);
   }
-  return make_item(std::move(name), ItemStatus::kOk, read + cpu + yes);
+  return make_item(std::move(name), ItemStatus::ok, read + cpu + yes);
 }
 
 // The words of /proc/version after the compiler: "#1 SMP PREEMPT_RT Debian 6.1.115-1 ...".
@@ -77,13 +77,13 @@ ReadinessItem preempt_rt_item(const SystemSnapshot& s) {
   // has no such file, and only the build words of uname -v say PREEMPT_RT.
   if (s.realtime.present()) {
     if (*s.realtime.text != "1") return garbage("preempt_rt", s.realtime, "1", fix);
-    return make_item("preempt_rt", ItemStatus::kOk, kernel + " (" + s.realtime.path + " = 1)");
+    return make_item("preempt_rt", ItemStatus::ok, kernel + " (" + s.realtime.path + " = 1)");
   }
   if (rt_in_version) {
-    return make_item("preempt_rt", ItemStatus::kOk, kernel + " (" + s.version.path + ")");
+    return make_item("preempt_rt", ItemStatus::ok, kernel + " (" + s.version.path + ")");
   }
   if (!s.version.present()) return unreadable("preempt_rt", s.version, fix);
-  return make_item("preempt_rt", ItemStatus::kFail,
+  return make_item("preempt_rt", ItemStatus::fail,
                    kernel + ": not PREEMPT_RT (no " + s.realtime.path + ")", fix);
 }
 
@@ -149,7 +149,7 @@ ReadinessItem irq_affinity_item(const SystemSnapshot& s, int loop_cpu) {
       cpu_text(loop_cpu) + " in /etc/default/irqbalance";
   if (loop_cpu < 0) return unpinned("irq_affinity", "interrupts");
   if (!s.irq_dir_error.empty()) {
-    return make_item("irq_affinity", ItemStatus::kFail, s.irq_dir_error, fix);
+    return make_item("irq_affinity", ItemStatus::fail, s.irq_dir_error, fix);
   }
   std::vector<std::string> problems;
   std::string on_rt_cpu;
@@ -176,20 +176,20 @@ ReadinessItem irq_affinity_item(const SystemSnapshot& s, int loop_cpu) {
   if (!on_rt_cpu.empty())
     problems.insert(problems.begin(), "IRQs " + on_rt_cpu + " may run on CPU " + cpu);
   if (problems.empty()) {
-    return make_item("irq_affinity", ItemStatus::kOk,
+    return make_item("irq_affinity", ItemStatus::ok,
                      std::to_string(s.irq_affinity.size()) + " IRQs in " + s.irq_dir +
                          " and the default affinity keep off CPU " + cpu);
   }
   std::string detail;
   for (const std::string& p : problems) append_listed(detail, p, "; ");
-  return make_item("irq_affinity", ItemStatus::kFail, detail, fix);
+  return make_item("irq_affinity", ItemStatus::fail, detail, fix);
 }
 
 ReadinessItem smt_item(const SystemSnapshot& s, int loop_cpu) {
   const std::string fix = boot_fix("nosmt") + " (or turn Hyper-Threading off in the firmware)";
   if (!s.smt_active.present()) return unreadable("smt", s.smt_active, fix);
   if (*s.smt_active.text == "0")
-    return make_item("smt", ItemStatus::kOk, "SMT off (" + s.smt_active.path + " = 0)");
+    return make_item("smt", ItemStatus::ok, "SMT off (" + s.smt_active.path + " = 0)");
   if (*s.smt_active.text != "1") return garbage("smt", s.smt_active, "0 or 1", fix);
   if (loop_cpu < 0) return unpinned("smt", "a sibling thread sharing its core");
   // A sibling shares the core's caches and execution units: it is harmless only when it is
@@ -204,8 +204,8 @@ ReadinessItem smt_item(const SystemSnapshot& s, int loop_cpu) {
   }
   const std::string read = "SMT on; the loop's CPU " + std::to_string(loop_cpu) +
                            " shares its core with " + format_cpu_list(*siblings);
-  if (busy.empty()) return make_item("smt", ItemStatus::kOk, read + " (all isolated)");
-  return make_item("smt", ItemStatus::kFail, read + ": " + format_cpu_list(busy) + " not isolated",
+  if (busy.empty()) return make_item("smt", ItemStatus::ok, read + " (all isolated)");
+  return make_item("smt", ItemStatus::fail, read + ": " + format_cpu_list(busy) + " not isolated",
                    fix + ", or isolate the sibling " + format_cpu_list(busy) + " as well");
 }
 
@@ -216,10 +216,10 @@ ReadinessItem clocksource_item(const SystemSnapshot& s) {
   if (s.clocksource.text->empty())
     return garbage("clocksource", s.clocksource, "a clocksource name", fix);
   if (*s.clocksource.text == "tsc") {
-    return make_item("clocksource", ItemStatus::kOk, "clocksource tsc");
+    return make_item("clocksource", ItemStatus::ok, "clocksource tsc");
   }
   // hpet and acpi_pm are read through the bus: each clock_gettime costs a microsecond or more.
-  return make_item("clocksource", ItemStatus::kFail,
+  return make_item("clocksource", ItemStatus::fail,
                    "clocksource " + *s.clocksource.text + " (tsc wanted: others are slow to read)",
                    fix);
 }

@@ -12,17 +12,17 @@ ReadinessItem make_item(std::string name, ItemStatus status, std::string detail,
   item.name = std::move(name);
   item.status = status;
   item.detail = std::move(detail);
-  if (status != ItemStatus::kOk) item.fix = std::move(fix);
+  if (status != ItemStatus::ok) item.fix = std::move(fix);
   return item;
 }
 
 ReadinessItem unreadable(std::string name, const FileText& f, std::string fix) {
-  return make_item(std::move(name), ItemStatus::kFail, f.error, std::move(fix));
+  return make_item(std::move(name), ItemStatus::fail, f.error, std::move(fix));
 }
 
 ReadinessItem garbage(std::string name, const FileText& f, const std::string& expected,
                       std::string fix) {
-  return make_item(std::move(name), ItemStatus::kFail,
+  return make_item(std::move(name), ItemStatus::fail,
                    f.path + ": '" + f.text.value_or("") + "' is not " + expected, std::move(fix));
 }
 
@@ -31,12 +31,12 @@ ReadinessItem governor_item(const SystemSnapshot& s) {
       "cpupower frequency-set -g performance (package linux-cpupower; or "
       "cpufreq.default_governor=performance on the kernel command line)";
   if (!s.cpu_dir_error.empty())
-    return make_item("cpu_governor", ItemStatus::kFail, s.cpu_dir_error, fix);
+    return make_item("cpu_governor", ItemStatus::fail, s.cpu_dir_error, fix);
   if (s.cpus.empty()) {
-    return make_item("cpu_governor", ItemStatus::kFail, s.cpu_dir + ": no cpu<N> entries", fix);
+    return make_item("cpu_governor", ItemStatus::fail, s.cpu_dir + ": no cpu<N> entries", fix);
   }
   if (s.governors.empty()) {
-    return make_item("cpu_governor", ItemStatus::kWarn,
+    return make_item("cpu_governor", ItemStatus::warn,
                      "warning: no cpufreq under " + s.cpu_dir +
                          "/cpu*/ (a VM, or firmware owns the clocks): nothing to set from Linux",
                      "set the firmware's power profile to maximum performance (no C-states "
@@ -50,10 +50,10 @@ ReadinessItem governor_item(const SystemSnapshot& s) {
     }
   }
   if (!slow.empty()) {
-    return make_item("cpu_governor", ItemStatus::kFail, "scaling_governor not performance: " + slow,
+    return make_item("cpu_governor", ItemStatus::fail, "scaling_governor not performance: " + slow,
                      fix);
   }
-  return make_item("cpu_governor", ItemStatus::kOk,
+  return make_item("cpu_governor", ItemStatus::ok,
                    "performance on all " + std::to_string(s.governors.size()) + " CPUs");
 }
 
@@ -70,10 +70,10 @@ ReadinessItem thp_item(const SystemSnapshot& s) {
   // With "always" a page fault may stall on compaction and khugepaged rewrites mappings
   // under the running loop.
   if (*choice == "always") {
-    return make_item("transparent_hugepages", ItemStatus::kFail,
+    return make_item("transparent_hugepages", ItemStatus::fail,
                      "transparent huge pages: always (never or madvise wanted)", fix);
   }
-  return make_item("transparent_hugepages", ItemStatus::kOk, "transparent huge pages: " + *choice);
+  return make_item("transparent_hugepages", ItemStatus::ok, "transparent huge pages: " + *choice);
 }
 
 ReadinessItem swap_item(const SystemSnapshot& s) {
@@ -95,9 +95,9 @@ ReadinessItem swap_item(const SystemSnapshot& s) {
   // mlockall keeps our pages in, but any other process swapping competes for the disk and
   // the memory reclaim work runs on whatever CPU faults.
   if (!devices.empty()) {
-    return make_item("swap", ItemStatus::kFail, "swap on: " + devices, fix);
+    return make_item("swap", ItemStatus::fail, "swap on: " + devices, fix);
   }
-  return make_item("swap", ItemStatus::kOk, "no swap (" + s.swaps.path + " lists none)");
+  return make_item("swap", ItemStatus::ok, "no swap (" + s.swaps.path + " lists none)");
 }
 
 ReadinessItem sched_rt_runtime_item(const SystemSnapshot& s) {
@@ -110,9 +110,9 @@ ReadinessItem sched_rt_runtime_item(const SystemSnapshot& s) {
   if (!us || *us < -1)
     return garbage("sched_rt_runtime_us", s.sched_rt_runtime, "-1 or a count of us", fix);
   if (*us == -1)
-    return make_item("sched_rt_runtime_us", ItemStatus::kOk,
+    return make_item("sched_rt_runtime_us", ItemStatus::ok,
                      "sched_rt_runtime_us -1 (no RT throttling)");
-  return make_item("sched_rt_runtime_us", ItemStatus::kWarn,
+  return make_item("sched_rt_runtime_us", ItemStatus::warn,
                    "warning: sched_rt_runtime_us " + std::to_string(*us) +
                        ": RT threads are throttled after that much of each sched_rt_period_us "
                        "(only a runaway RT thread reaches it)",
@@ -153,27 +153,27 @@ ReadinessItem rtprio_item(const SystemSnapshot& s, int loop_priority) {
   const std::string fix = "LimitRTPRIO=" + std::to_string(std::max(loop_priority, 1)) +
                           " or more in the unit (or AmbientCapabilities=CAP_SYS_NICE)";
   if (loop_priority == 0) {
-    return make_item(name, ItemStatus::kOk, "loop.fifo_priority is 0: the loop runs SCHED_OTHER");
+    return make_item(name, ItemStatus::ok, "loop.fifo_priority is 0: the loop runs SCHED_OTHER");
   }
   const LimitRead limit = read_limit(name, s, "Max realtime priority", kCapSysNice, fix);
   if (limit.failed) return *limit.failed;
   const std::string read =
       "RLIMIT_RTPRIO " + (limit.soft < 0 ? std::string("unlimited") : std::to_string(limit.soft));
   if (limit.capability) {
-    return make_item(name, ItemStatus::kOk, read + ", CAP_SYS_NICE held: any priority");
+    return make_item(name, ItemStatus::ok, read + ", CAP_SYS_NICE held: any priority");
   }
   const std::string priority = "loop.fifo_priority " + std::to_string(loop_priority);
   if (limit.soft < 0 || limit.soft >= loop_priority) {
-    return make_item(name, ItemStatus::kOk, read + " allows " + priority);
+    return make_item(name, ItemStatus::ok, read + " allows " + priority);
   }
-  return make_item(name, ItemStatus::kFail, read + " < " + priority + " (no CAP_SYS_NICE)", fix);
+  return make_item(name, ItemStatus::fail, read + " < " + priority + " (no CAP_SYS_NICE)", fix);
 }
 
 ReadinessItem memlock_item(const SystemSnapshot& s, bool lock_memory) {
   const std::string name = "rlimit_memlock";
   const std::string fix = "LimitMEMLOCK=infinity in the unit (or AmbientCapabilities=CAP_IPC_LOCK)";
   if (!lock_memory) {
-    return make_item(name, ItemStatus::kFail,
+    return make_item(name, ItemStatus::fail,
                      "loop.lock_memory is false: the loop's pages may be paged out and fault "
                      "back in",
                      "--set loop.lock_memory=true (the default)");
@@ -183,12 +183,12 @@ ReadinessItem memlock_item(const SystemSnapshot& s, bool lock_memory) {
   const std::string read = "RLIMIT_MEMLOCK " + (limit.soft < 0 ? std::string("unlimited")
                                                                : std::to_string(limit.soft) + " B");
   if (limit.capability) {
-    return make_item(name, ItemStatus::kOk, read + ", CAP_IPC_LOCK held: no limit applies");
+    return make_item(name, ItemStatus::ok, read + ", CAP_IPC_LOCK held: no limit applies");
   }
-  if (limit.soft < 0) return make_item(name, ItemStatus::kOk, read);
+  if (limit.soft < 0) return make_item(name, ItemStatus::ok, read);
   // mlockall(MCL_CURRENT | MCL_FUTURE) counts every mapping the process ever makes (thread
   // stacks, rings, the segments), so any finite limit fails at start-up or at a later mmap.
-  return make_item(name, ItemStatus::kFail,
+  return make_item(name, ItemStatus::fail,
                    read + " (unlimited wanted: mlockall locks every later mapping too)", fix);
 }
 
@@ -203,22 +203,22 @@ ReadinessItem latency_timer_item(const SerialFiles& f) {
     // An FTDI chip holds a partly filled buffer this long before sending it: every message
     // shorter than 62 bytes waits up to the timer (16 ms by default).
     if (*ms > 1) {
-      return make_item(name, ItemStatus::kFail,
+      return make_item(name, ItemStatus::fail,
                        "latency_timer " + std::to_string(*ms) + " ms (1 wanted) in " + file.path,
                        fix);
     }
-    return make_item(name, ItemStatus::kOk, "latency_timer " + std::to_string(*ms) + " ms");
+    return make_item(name, ItemStatus::ok, "latency_timer " + std::to_string(*ms) + " ms");
   }
   if (f.tty.rfind("pts/", 0) == 0) {
-    return make_item(name, ItemStatus::kOk, "pseudo-terminal (the simulator): no latency timer");
+    return make_item(name, ItemStatus::ok, "pseudo-terminal (the simulator): no latency timer");
   }
   if (f.class_entry) {
-    return make_item(name, ItemStatus::kOk,
+    return make_item(name, ItemStatus::ok,
                      "not an FTDI adapter (" + f.class_path +
                          " has no device/latency_timer): its "
                          "driver holds no data back");
   }
-  return make_item(name, ItemStatus::kFail, f.class_path + ": missing (the device is not present)",
+  return make_item(name, ItemStatus::fail, f.class_path + ": missing (the device is not present)",
                    "plug the device in, or correct its path in the config");
 }
 

@@ -18,11 +18,11 @@ std::string joined(const std::vector<std::string>& names) {
 
 const char* status_word(ItemStatus status) {
   switch (status) {
-    case ItemStatus::kOk:
+    case ItemStatus::ok:
       return "ok  ";
-    case ItemStatus::kWarn:
+    case ItemStatus::warn:
       return "warn";
-    case ItemStatus::kFail:
+    case ItemStatus::fail:
       return "FAIL";
   }
   return "FAIL";
@@ -46,11 +46,11 @@ bool ReadinessReport::ready() const noexcept {
 }
 
 std::vector<std::string> ReadinessReport::failed_names() const {
-  return names_with(*this, ItemStatus::kFail);
+  return names_with(*this, ItemStatus::fail);
 }
 
 std::vector<std::string> ReadinessReport::warning_names() const {
-  return names_with(*this, ItemStatus::kWarn);
+  return names_with(*this, ItemStatus::warn);
 }
 
 ReadinessReport check_readiness(const ReadinessInputs& in) {

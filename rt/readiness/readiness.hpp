@@ -4,7 +4,7 @@
 // fixture tree in tests), each with what was read and the exact fix; then one verdict.
 // Host-side only: reads files and allocates, so call it at start-up, never from the loop.
 //
-// Warnings (status kWarn, ok in the JSON, they do not fail the verdict): no cpufreq at all (a
+// Warnings (status warn, ok in the JSON, they do not fail the verdict): no cpufreq at all (a
 // VM, or firmware that owns the clocks: nothing to set from Linux) and sched_rt_runtime_us
 // other than -1 (RT throttling only acts on an RT thread that spins for 95 % of a second,
 // which the deadline supervision catches first). Every other item fails the verdict.
@@ -17,14 +17,14 @@
 
 namespace fsae::rt {
 
-enum class ItemStatus { kOk, kWarn, kFail };
+enum class ItemStatus { ok, warn, fail };
 
 struct ReadinessItem {
   std::string name;  // "preempt_rt", "isolated_cpus", ..., "latency_timer:ttyUSB0"
-  ItemStatus status = ItemStatus::kFail;
+  ItemStatus status = ItemStatus::fail;
   std::string detail;  // what was read, with the path where it matters
   std::string fix;     // the command or kernel parameter; "" when ok
-  [[nodiscard]] bool ok() const noexcept { return status != ItemStatus::kFail; }
+  [[nodiscard]] bool ok() const noexcept { return status != ItemStatus::fail; }
 };
 
 struct ReadinessReport {

@@ -234,7 +234,7 @@ void Watchdog::publish(std::int64_t now_ns, const SupervisorOutputs& out) noexce
   st.relay_closed = out.relay_closed;
   st.brake_applied = out.brake_applied;
   st.alarm = out.alarm;
-  st.autonomy_permitted = out.autonomy_permitted;
+  st.driving_allowed = out.driving_allowed;
   st.last_arm_fault = static_cast<std::uint8_t>(s.last_arm_fault);
   st.control_process = static_cast<std::uint8_t>(process_);
   st.link_quality_permille = receiver_.link_quality_permille();
@@ -295,7 +295,7 @@ void Watchdog::cycle(std::int64_t now_ns) noexcept {
   if (log_ != nullptr && s.state != last_state_) {
     // Into Emergency is a warning; every other change (arming, ready, driving, off) is news.
     const rt::LogLevel level =
-        s.state == State::emergency ? rt::LogLevel::kWarn : rt::LogLevel::kInfo;
+        s.state == State::emergency ? rt::LogLevel::warn : rt::LogLevel::info;
     (void)log_->try_log(level, "state {} -> {} (trip reason {}, causes {})",
                         rt::RtNamed{static_cast<std::uint64_t>(last_state_), state_name},
                         rt::RtNamed{static_cast<std::uint64_t>(s.state), state_name},

@@ -2,8 +2,8 @@
 // fsae-watchdog's loop: a Watchdog::cycle() at every release of the fixed period, and, while
 // it waits for the next release, each base datagram taken as it arrives, so the heartbeat
 // timeout runs from the arrival on CLOCK_MONOTONIC. Reading datagrams only at the cycle put
-// up to a period between the arrival and the time the watchdog believed (measured: trips up
-// to 259.8 ms after the last heartbeat against a 260 ms bound, RESULTS.md 2026-12-14).
+// up to a period between the arrival and the time the watchdog believed (the trip times
+// measured before and after: docs/figures.md).
 
 #include <atomic>
 #include <cstdint>

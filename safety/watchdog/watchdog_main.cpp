@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     const safety::LinkKey key = safety::load_key_file(params.key_file);
     safety::UdpSocket socket(params.bind_address, params.port);
     auto chip = drivers::gpio::open_chip(gpio_params);
-    auto shm = ipc::ShmObject<msg::SafetyShm>::create(params.shm_name, ipc::IfExists::kReplace);
+    auto shm = ipc::ShmObject<msg::SafetyShm>::create(params.shm_name, ipc::IfExists::replace);
     std::uint64_t car_session = 0;
     while (car_session == 0) randombytes_buf(&car_session, sizeof car_session);
 
@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
           return;
         }
         for (const auto& step : r.steps) {
-          if (step.result == rt::StepResult::kFailed) {
-            (void)rt_log.try_log(rt::LogLevel::kWarn, "an RT set-up step failed; running without");
+          if (step.result == rt::StepResult::failed) {
+            (void)rt_log.try_log(rt::LogLevel::warn, "an RT set-up step failed; running without");
           }
         }
         safety::run_watchdog_loop_blocking(watchdog, socket.fd(), accounting,

@@ -54,8 +54,8 @@ void Track::build_index() {
     e_min = std::min(e_min, p.east_m), e_max = std::max(e_max, p.east_m);
     n_min = std::min(n_min, p.north_m), n_max = std::max(n_max, p.north_m);
   }
-  grid_e0_ = e_min - kIndexMarginM;
-  grid_n0_ = n_min - kIndexMarginM;
+  grid_e0_m_ = e_min - kIndexMarginM;
+  grid_n0_m_ = n_min - kIndexMarginM;
   grid_w_ = static_cast<std::size_t>(std::ceil((e_max - e_min + 2 * kIndexMarginM) / kIndexCellM));
   grid_h_ = static_cast<std::size_t>(std::ceil((n_max - n_min + 2 * kIndexMarginM) / kIndexCellM));
   grid_.assign(grid_w_ * grid_h_, {});
@@ -63,8 +63,8 @@ void Track::build_index() {
   std::vector<double> d(segments());
   for (std::size_t gy = 0; gy < grid_h_; ++gy) {
     for (std::size_t gx = 0; gx < grid_w_; ++gx) {
-      const double ce = grid_e0_ + (static_cast<double>(gx) + 0.5) * kIndexCellM;
-      const double cn = grid_n0_ + (static_cast<double>(gy) + 0.5) * kIndexCellM;
+      const double ce = grid_e0_m_ + (static_cast<double>(gx) + 0.5) * kIndexCellM;
+      const double cn = grid_n0_m_ + (static_cast<double>(gy) + 0.5) * kIndexCellM;
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < segments(); ++i)
         best = std::min(best, d[i] = segment_distance(i, ce, cn));
@@ -107,7 +107,7 @@ void Track::locate_segment(std::size_t i, double e, double n, TrackWhere& w,
 TrackWhere Track::locate(double east_m, double north_m) const {
   TrackWhere w;
   double best = std::numeric_limits<double>::infinity();
-  const double fx = (east_m - grid_e0_) / kIndexCellM, fy = (north_m - grid_n0_) / kIndexCellM;
+  const double fx = (east_m - grid_e0_m_) / kIndexCellM, fy = (north_m - grid_n0_m_) / kIndexCellM;
   if (fx >= 0 && fy >= 0 && fx < static_cast<double>(grid_w_) &&
       fy < static_cast<double>(grid_h_)) {
     const auto& cell = grid_[static_cast<std::size_t>(fy) * grid_w_ + static_cast<std::size_t>(fx)];

@@ -85,7 +85,7 @@ class Track {
   TrackSurface surface_;
   double length_m_ = 0;
   double max_half_width_m_ = 0;
-  double grid_e0_ = 0, grid_n0_ = 0;
+  double grid_e0_m_ = 0, grid_n0_m_ = 0;
   std::size_t grid_w_ = 0, grid_h_ = 0;
   std::vector<std::vector<std::uint32_t>> grid_;
 };

@@ -143,7 +143,7 @@ void VehicleModel::step(const ActuatorInputs& in) noexcept {
   s.y_m += (s.vx_mps * sy + s.vy_mps * cy) * dt;
   s.ax_body_mps2 = dvx - s.vy_mps * s.yaw_rate_radps;
   s.ay_body_mps2 = dvy + s.vx_mps * s.yaw_rate_radps;
-  s.blend = w;
+  s.blend_fraction = w;
   s.time_ns += step_ns_;
 }
 

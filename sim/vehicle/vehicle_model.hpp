@@ -36,7 +36,7 @@ struct VehicleState {
   double ay_body_mps2 = 0;
   double drive_force_n = 0;  // intermediate terms, for the truth log
   double brake_force_n = 0;
-  double blend = 0;  // 0 kinematic .. 1 dynamic
+  double blend_fraction = 0;  // 0 kinematic .. 1 dynamic
   std::int64_t time_ns = 0;
 };
 

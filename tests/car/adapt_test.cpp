@@ -65,7 +65,7 @@ msg::WatchdogStatus driving_at(std::int64_t stamp_ns) {
   s.version = msg::WatchdogStatus::kVersion;
   s.stamp_ns = stamp_ns;
   s.state = static_cast<std::uint8_t>(safety::State::driving);
-  s.autonomy_permitted = 1;
+  s.driving_allowed = 1;
   return s;
 }
 
@@ -90,7 +90,7 @@ TEST(SafetyGateAdapter, AnyStateButDrivingOrAnotherLayoutIsNotAllowed) {
     EXPECT_FALSE(to_safety_gate(true, s, now, limit_ns).driving_allowed) << int(st);
   }
   msg::WatchdogStatus not_permitted = driving_at(now);
-  not_permitted.autonomy_permitted = 0;
+  not_permitted.driving_allowed = 0;
   EXPECT_FALSE(to_safety_gate(true, not_permitted, now, limit_ns).driving_allowed);
   msg::WatchdogStatus other = driving_at(now);
   other.version = msg::WatchdogStatus::kVersion + 1;

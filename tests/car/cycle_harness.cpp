@@ -99,7 +99,7 @@ const CycleOutputs& ScriptedCar::step(std::vector<msg::OperatorCommand> commands
   in.safety.status.version = msg::WatchdogStatus::kVersion;
   in.safety.status.stamp_ns = now_ns - status_age_ns;
   in.safety.status.state = watchdog_state;
-  in.safety.status.autonomy_permitted = watchdog_state == 3 ? 1 : 0;
+  in.safety.status.driving_allowed = watchdog_state == 3 ? 1 : 0;
   const rt::HeapCalls before = rt::thread_heap_calls();
   cycle.step(now_ns, in, out);
   const rt::HeapCalls used = rt::thread_heap_calls() - before;

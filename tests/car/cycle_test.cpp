@@ -205,7 +205,7 @@ TEST(ControlCycle, ADeviceThatFallsSilentOrIsLostIsNamedAndBrakes) {
   EXPECT_EQ(car.out.state.device_health[imu], static_cast<std::uint8_t>(msg::DeviceHealth::stale));
   EXPECT_EQ(car.out.command.brake_cmd, 255);
   EXPECT_EQ(car.out.command.throttle_cmd, 0);
-  EXPECT_TRUE(car.out.emergency_code & kEmergencyDeviceDegraded);
+  EXPECT_TRUE(car.out.emergency_code & emergency_device_degraded);
   // Latched until the operator stops the run; then a lost link is named too.
   car.imu_sends = true;
   car.step({car.manual(0, 0.5f, 0)});
@@ -232,7 +232,7 @@ TEST(ControlCycle, SupervisionStopsACarBeyondTheCrossTrackLimit) {
   for (int i = 0; i < 2000 && !stopped; ++i) {
     car.speed_mps = std::min(2.0, car.speed_mps + 0.02);  // 2 m/s^2, as the IMU reports it
     const CycleOutputs& out = car.step();
-    stopped = (out.emergency_code & kEmergencyCrossTrack) != 0;
+    stopped = (out.emergency_code & emergency_cross_track) != 0;
     if (!stopped) {
       ASSERT_LE(std::fabs(out.state.cross_track_m), limit_m) << "still within: no stop";
       EXPECT_EQ(out.state.control_mode, static_cast<std::uint8_t>(control::ControlMode::following));
@@ -247,7 +247,7 @@ TEST(ControlCycle, SupervisionStopsACarBeyondTheCrossTrackLimit) {
   car.speed_mps = 0;
   for (int i = 0; i < 10; ++i) EXPECT_EQ(car.step().command.brake_cmd, 255);
   only_reply(car.step({car.set_mode(CarMode::stopped)}), Refusal::accepted);
-  EXPECT_EQ(car.out.emergency_code & kEmergencyCrossTrack, 0U);
+  EXPECT_EQ(car.out.emergency_code & emergency_cross_track, 0U);
 }
 
 // As the mission's recorded lap was: waypoints 5.5 m apart round a loop and the last one 0.2 m
@@ -278,7 +278,7 @@ TEST(ControlCycle, ACarOnALapMapsClosingChordsIsOnItsRoute) {
     a += car.speed_mps * 0.01 / radius_m;
     car.heading_deg = a * 180 / pi;
     const CycleOutputs& out = car.step();
-    ASSERT_EQ(out.emergency_code & kEmergencyCrossTrack, 0U)
+    ASSERT_EQ(out.emergency_code & emergency_cross_track, 0U)
         << "stopped as off its route at " << a * 180 / pi << " deg round the lap, offset "
         << out.state.cross_track_m << " m";
     if (i > 200) worst_m = std::max(worst_m, std::fabs(out.state.cross_track_m));

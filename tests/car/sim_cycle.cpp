@@ -102,7 +102,7 @@ void SimCycle::step(std::int64_t now_ns) {
   in.safety.status.version = msg::WatchdogStatus::kVersion;
   in.safety.status.stamp_ns = now_ns;
   in.safety.status.state = static_cast<std::uint8_t>(safety::State::driving);
-  in.safety.status.autonomy_permitted = 1;
+  in.safety.status.driving_allowed = 1;
   in.links = {msg::DeviceHealth::streaming, msg::DeviceHealth::streaming,
               with_lidar_ ? msg::DeviceHealth::streaming : msg::DeviceHealth::absent,
               msg::DeviceHealth::streaming};

@@ -393,7 +393,7 @@ TEST(CarProcessStartUp, AWatchdogSegmentOfAnotherLayoutIsRefusedNamingBothVersio
   const std::string name = "/fsae_safety_other_layout_" + tag;
   constexpr std::uint32_t kOther = msg::SafetyShm::kLayoutVersion + 1;
   ipc::ShmSegment other = ipc::ShmSegment::create(
-      name, {kOther, sizeof(msg::SafetyShm), alignof(msg::SafetyShm)}, ipc::IfExists::kReplace);
+      name, {kOther, sizeof(msg::SafetyShm), alignof(msg::SafetyShm)}, ipc::IfExists::replace);
   other.publish();
   const fs::path dir = fs::temp_directory_path() / ("fsae-car-layout-" + tag);
   fs::create_directories(dir);

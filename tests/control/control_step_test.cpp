@@ -10,10 +10,10 @@
 namespace fsae::control {
 namespace {
 
-using supervision::kEmergencyEstimateStale;
-using supervision::kEmergencyFencePost;
-using supervision::kEmergencyInvalidInput;
-using supervision::kEmergencySensorStale;
+using supervision::emergency_estimate_stale;
+using supervision::emergency_fence_post;
+using supervision::emergency_invalid_input;
+using supervision::emergency_sensor_stale;
 using test::healthy;
 using test::kMs;
 
@@ -41,7 +41,7 @@ TEST_F(ControlStepTest, StartsOnARisingEngageAndDrives) {
   ControlInput in = healthy(0, {0, 0});
   in.engage = false;
   EXPECT_EQ(step(in).mode, ControlMode::idle);
-  EXPECT_EQ(step(in).command.brake, c.hold_brake) << "idle holds the brake";
+  EXPECT_EQ(step(in).command.brake, c.hold_brake_fraction) << "idle holds the brake";
   const ControlOutput out = step_at({0, 0}, 0.0);
   EXPECT_EQ(out.mode, ControlMode::following);
   EXPECT_GT(out.desired_speed_mps, 0.0);
@@ -55,7 +55,7 @@ TEST_F(ControlStepTest, NoThrottleUnlessTheSafetyStateIsDriving) {
     const ControlOutput out = step(in);
     EXPECT_EQ(out.mode, ControlMode::following);
     EXPECT_EQ(out.command.throttle, 0.0);
-    EXPECT_EQ(out.command.brake, c.hold_brake) << "standing: the hold brake";
+    EXPECT_EQ(out.command.brake, c.hold_brake_fraction) << "standing: the hold brake";
   }
   in.gate.driving_allowed = true;
   double throttle = 0.0;
@@ -75,7 +75,7 @@ TEST_F(ControlStepTest, FencePostTooCloseIsALatchedEmergency) {
   EXPECT_FALSE(out.emergency_request);
   out = step_at({2.0 - 2.74, 3.0});
   EXPECT_TRUE(out.emergency_request);
-  EXPECT_EQ(out.emergency_reasons, kEmergencyFencePost);
+  EXPECT_EQ(out.emergency_reasons, emergency_fence_post);
   EXPECT_EQ(out.command.brake, 1.0);
   EXPECT_EQ(out.command.throttle, 0.0);
   // Driving away does not clear it, and no timer does either (the original released after 2 s).
@@ -88,7 +88,7 @@ TEST_F(ControlStepTest, FencePostTooCloseIsALatchedEmergency) {
   out = step(off);
   EXPECT_EQ(out.mode, ControlMode::holding);
   EXPECT_FALSE(out.emergency_request);
-  EXPECT_EQ(out.command.brake, c.hold_brake);
+  EXPECT_EQ(out.command.brake, c.hold_brake_fraction);
 }
 
 TEST_F(ControlStepTest, StaleEstimateBoundaryAndStaleSensors) {
@@ -100,7 +100,7 @@ TEST_F(ControlStepTest, StaleEstimateBoundaryAndStaleSensors) {
   in.estimate.stamp_ns = now + 10 * kMs - 260 * kMs;
   ControlOutput out = step(in);
   EXPECT_TRUE(out.emergency_request);
-  EXPECT_EQ(out.emergency_reasons, kEmergencyEstimateStale);
+  EXPECT_EQ(out.emergency_reasons, emergency_estimate_stale);
 
   ControlState fresh;
   s = fresh;
@@ -108,18 +108,18 @@ TEST_F(ControlStepTest, StaleEstimateBoundaryAndStaleSensors) {
   in = healthy(0, {0, 0}, 3.0);
   in.sensors.imu_stale = true;
   out = step(in);
-  EXPECT_EQ(out.emergency_reasons, kEmergencySensorStale);
+  EXPECT_EQ(out.emergency_reasons, emergency_sensor_stale);
 
   s = fresh;
   (void)step_at({0, 0});
   in = healthy(0, {0, 0}, 3.0);
   in.estimate.stale = true;
-  EXPECT_EQ(step(in).emergency_reasons, kEmergencyEstimateStale);
+  EXPECT_EQ(step(in).emergency_reasons, emergency_estimate_stale);
 
   s = fresh;
   (void)step_at({0, 0});
   in = healthy(0, {NAN, 0}, 3.0);
-  EXPECT_EQ(step(in).emergency_reasons & kEmergencyInvalidInput, kEmergencyInvalidInput);
+  EXPECT_EQ(step(in).emergency_reasons & emergency_invalid_input, emergency_invalid_input);
 }
 
 TEST_F(ControlStepTest, RefusesToStartOnStaleInputWithoutAnEmergency) {
@@ -128,7 +128,7 @@ TEST_F(ControlStepTest, RefusesToStartOnStaleInputWithoutAnEmergency) {
   const ControlOutput out = step(in);
   EXPECT_EQ(out.mode, ControlMode::idle);
   EXPECT_FALSE(out.emergency_request);
-  EXPECT_EQ(out.causes_now, kEmergencySensorStale);
+  EXPECT_EQ(out.causes_now, emergency_sensor_stale);
   EXPECT_EQ(out.command.throttle, 0.0);
 }
 
@@ -150,7 +150,7 @@ TEST_F(ControlStepTest, EndOfMapStopsAndHoldsTheBrakeForever) {
   ASSERT_EQ(out.mode, ControlMode::holding);
   for (int i = 0; i < 60'000; ++i) {
     out = step_at(pm->map.waypoints[9].pos, 0.0);
-    ASSERT_GE(out.command.brake, c.hold_brake) << "released after " << i * 10 << " ms";
+    ASSERT_GE(out.command.brake, c.hold_brake_fraction) << "released after " << i * 10 << " ms";
     ASSERT_EQ(out.command.throttle, 0.0);
   }
   // Holding still watches its inputs: a stale low-level link is an emergency; a fence post
@@ -163,7 +163,7 @@ TEST_F(ControlStepTest, EndOfMapStopsAndHoldsTheBrakeForever) {
   stale.sensors.lowlevel_stale = true;
   out = step(stale);
   EXPECT_TRUE(out.emergency_request);
-  EXPECT_EQ(out.emergency_reasons, kEmergencySensorStale);
+  EXPECT_EQ(out.emergency_reasons, emergency_sensor_stale);
   pm->map.fence_count = 0;
   // A new run starts only on a new rising edge.
   ControlInput off = healthy(0, {0, 0});
@@ -194,7 +194,7 @@ TEST_F(ControlStepTest, StoppingBrakesBelowTheDeadBandUntilStopped) {
   in.estimate.speed_mps = 0.19;
   out = step(in);
   EXPECT_EQ(out.mode, ControlMode::holding);
-  EXPECT_GE(out.command.brake, c.hold_brake);
+  EXPECT_GE(out.command.brake, c.hold_brake_fraction);
 }
 
 TEST_F(ControlStepTest, AMapShortenedUnderARunningCarEndsTheRun) {

@@ -20,7 +20,7 @@ std::string causes_name(std::uint64_t v) {
 
 TEST(LogNames, RtNamedIsFormattedByTheDrainNotTheRtSide) {
   rt::RtLog log;
-  ASSERT_TRUE(log.try_log(rt::LogLevel::kWarn, "state {} -> {} (causes {}, n {})",
+  ASSERT_TRUE(log.try_log(rt::LogLevel::warn, "state {} -> {} (causes {}, n {})",
                           rt::RtNamed{2, state_name}, rt::RtNamed{4, state_name},
                           rt::RtNamed{0x6, causes_name}, 7));
   rt::RtLogRecord record;
@@ -31,7 +31,7 @@ TEST(LogNames, RtNamedIsFormattedByTheDrainNotTheRtSide) {
 
 TEST(LogNames, AnUnnamedValueStillPrintsItsNumber) {
   rt::RtLog log;
-  ASSERT_TRUE(log.try_log(rt::LogLevel::kInfo, "x {}", rt::RtNamed{9, nullptr}));
+  ASSERT_TRUE(log.try_log(rt::LogLevel::info, "x {}", rt::RtNamed{9, nullptr}));
   rt::RtLogRecord record;
   ASSERT_TRUE(log.try_pop(record));
   EXPECT_EQ(rt::format_rt_log_message(record), "x 9");

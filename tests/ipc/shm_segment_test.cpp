@@ -111,11 +111,11 @@ TEST(ipc_ShmObject, CreateFailsWhenTheNameExistsUnlessAskedToReplace) {
   const ShmNameGuard name("exists");
   auto old_object = ShmObject<CellV1>::create(name.name());
   old_object->value = 1;
-  const std::string message = error_of(ShmError::Kind::kAlreadyExists,
+  const std::string message = error_of(ShmError::Kind::already_exists,
                                        [&] { (void)ShmObject<CellV1>::create(name.name()); });
   EXPECT_THAT(message, AllOf(HasSubstr(name.name()), HasSubstr("already exists")));
 
-  auto replacement = ShmObject<CellV1>::create(name.name(), IfExists::kReplace);
+  auto replacement = ShmObject<CellV1>::create(name.name(), IfExists::replace);
   EXPECT_EQ(replacement->value, 7u);
   EXPECT_EQ(old_object->value, 1u) << "the old mapping stays valid, but is now detached";
   EXPECT_EQ(ShmObject<CellV1>::attach(name.name())->value, 7u) << "attachers get the new one";
@@ -124,14 +124,14 @@ TEST(ipc_ShmObject, CreateFailsWhenTheNameExistsUnlessAskedToReplace) {
 TEST(ipc_ShmObject, AttachToAMissingSegmentNamesItAndTheErrno) {
   const ShmNameGuard name("missing");
   const std::string message =
-      error_of(ShmError::Kind::kMissing, [&] { (void)ShmObject<CellV1>::attach(name.name()); });
+      error_of(ShmError::Kind::missing, [&] { (void)ShmObject<CellV1>::attach(name.name()); });
   EXPECT_THAT(message, AllOf(HasSubstr(name.name()), HasSubstr("No such file or directory")));
 }
 
 TEST(ipc_ShmObject, AttachWithAnotherLayoutVersionFailsNamingExpectedAndFound) {
   const ShmNameGuard name("version");
   auto created = ShmObject<CellV1>::create(name.name());
-  const std::string message = error_of(ShmError::Kind::kVersionMismatch,
+  const std::string message = error_of(ShmError::Kind::version_mismatch,
                                        [&] { (void)ShmObject<CellV2>::attach(name.name()); });
   EXPECT_THAT(message, AllOf(HasSubstr(name.name()), HasSubstr("layout version"),
                              HasSubstr("expected 2, found 1")));
@@ -140,7 +140,7 @@ TEST(ipc_ShmObject, AttachWithAnotherLayoutVersionFailsNamingExpectedAndFound) {
 TEST(ipc_ShmObject, AttachWithAnotherPayloadSizeFailsNamingExpectedAndFound) {
   const ShmNameGuard name("size");
   auto created = ShmObject<CellV1>::create(name.name());
-  const std::string message = error_of(ShmError::Kind::kSizeMismatch,
+  const std::string message = error_of(ShmError::Kind::size_mismatch,
                                        [&] { (void)ShmObject<BigCellV1>::attach(name.name()); });
   EXPECT_THAT(message,
               AllOf(HasSubstr(name.name()), HasSubstr("expected 32 bytes, found 8 bytes")));
@@ -149,7 +149,7 @@ TEST(ipc_ShmObject, AttachWithAnotherPayloadSizeFailsNamingExpectedAndFound) {
 TEST(ipc_ShmSegment, UnpublishedSegmentIsNotInitialisedUntilTheCreatorPublishes) {
   const ShmNameGuard name("unpublished");
   ShmSegment creator = ShmSegment::create(name.name(), ShmObject<CellV1>::kLayout);
-  const std::string message = error_of(ShmError::Kind::kNotInitialised, [&] {
+  const std::string message = error_of(ShmError::Kind::not_initialised, [&] {
     (void)ShmSegment::attach(name.name(), ShmObject<CellV1>::kLayout);
   });
   EXPECT_THAT(message, AllOf(HasSubstr(name.name()), HasSubstr("not initialised")));
@@ -170,7 +170,7 @@ TEST(ipc_ShmSegment, EmptyFileIsNotInitialisedEvenAfterWaiting) {
   const int fd = ::shm_open(name.name().c_str(), O_RDWR | O_CREAT | O_EXCL, 0600);
   ASSERT_GE(fd, 0);
   ::close(fd);
-  const std::string message = error_of(ShmError::Kind::kNotInitialised, [&] {
+  const std::string message = error_of(ShmError::Kind::not_initialised, [&] {
     (void)ShmObject<CellV1>::attach(name.name(), std::chrono::milliseconds(30));
   });
   EXPECT_THAT(message, AllOf(HasSubstr(name.name()), HasSubstr("0 bytes"),
@@ -189,7 +189,7 @@ TEST(ipc_ShmSegment, ForeignSegmentWithTheReadyPatternFailsOnTheMagic) {
   static_cast<ShmHeader*>(raw)->magic = 0x1234;
   ::munmap(raw, sizeof(ShmHeader));
   const std::string message =
-      error_of(ShmError::Kind::kBadMagic, [&] { (void)ShmObject<CellV1>::attach(name.name()); });
+      error_of(ShmError::Kind::bad_magic, [&] { (void)ShmObject<CellV1>::attach(name.name()); });
   EXPECT_THAT(message, AllOf(HasSubstr(name.name()), HasSubstr("found 0x1234")));
 }
 
@@ -201,10 +201,10 @@ TEST(ipc_ShmSegment, CreatorThatNeverPublishesLeavesNoNameBehind) {
   }
   EXPECT_FALSE(name_exists(name.name()));
 
-  EXPECT_THROW((void)ShmObject<ThrowingCell>::create(name.name(), IfExists::kFail, true),
+  EXPECT_THROW((void)ShmObject<ThrowingCell>::create(name.name(), IfExists::fail, true),
                std::runtime_error);
   EXPECT_FALSE(name_exists(name.name())) << "T's constructor threw: no half-built segment";
-  auto ok = ShmObject<ThrowingCell>::create(name.name(), IfExists::kFail, false);
+  auto ok = ShmObject<ThrowingCell>::create(name.name(), IfExists::fail, false);
   EXPECT_TRUE(name_exists(name.name()));
 }
 
@@ -232,7 +232,7 @@ TEST(ipc_ShmSegment, RejectsNamesPosixLeavesUndefined) {
   const std::vector<std::string> bad_names = {"no_slash", "/", "/a/b", "/" + std::string(300, 'x')};
   for (const std::string& bad : bad_names) {
     const std::string message =
-        error_of(ShmError::Kind::kInvalidName, [&] { (void)ShmObject<CellV1>::create(bad); });
+        error_of(ShmError::Kind::invalid_name, [&] { (void)ShmObject<CellV1>::create(bad); });
     EXPECT_THAT(message, HasSubstr("invalid name")) << bad;
   }
 }

@@ -220,8 +220,7 @@ inline bool item_valid(const Item& item) {
 }
 
 // Sanitizers slow atomics down by 5-20x; stress sizes shrink 4x so that a TSan run of the
-// whole integration binary stays at a few seconds (measured 2026-12-14 on the 2-vCPU dev VM:
-// about 15 s unscaled).
+// whole integration binary stays at a few seconds (the unscaled time: docs/figures.md).
 #if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
 inline constexpr std::uint64_t kStressScale = 4;
 #else

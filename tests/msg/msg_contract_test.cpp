@@ -47,7 +47,7 @@ struct OtherLayout {
 
 TEST(msg_Contract, ControlSegmentRoundTripAndVersionRefusal) {
   const std::string name = "/fsae_msg_test_" + std::to_string(::getpid());
-  auto owner = ipc::ShmObject<ControlShm>::create(name, ipc::IfExists::kReplace);
+  auto owner = ipc::ShmObject<ControlShm>::create(name, ipc::IfExists::replace);
   auto peer = ipc::ShmObject<ControlShm>::attach(name, std::chrono::milliseconds(100));
   OperatorCommand c{};
   c.version = OperatorCommand::kVersion;

@@ -174,8 +174,9 @@ TEST_F(RunWriterTest, AVersionOneCycleLogIsRefusedNamingTheFileAndBothVersions) 
     const std::string what = x.what();
     EXPECT_NE(what.find(file.string()), std::string::npos) << what;
     EXPECT_NE(what.find("record version 1 of 352 bytes"), std::string::npos) << what;
-    EXPECT_NE(what.find("reads version 2 of " + std::to_string(sizeof(msg::CycleRecord)) + " bytes"),
-              std::string::npos)
+    EXPECT_NE(
+        what.find("reads version 2 of " + std::to_string(sizeof(msg::CycleRecord)) + " bytes"),
+        std::string::npos)
         << what;
   }
 }

@@ -14,17 +14,17 @@ namespace {
 
 TEST(RtLog, FormatsNumericArgumentsOfEveryKind) {
   RtLog log;
-  ASSERT_TRUE(log.try_log(LogLevel::kInfo, "a={} b={} c={:.2f} d={}", -3, 7U, 2.5, true));
+  ASSERT_TRUE(log.try_log(LogLevel::info, "a={} b={} c={:.2f} d={}", -3, 7U, 2.5, true));
   RtLogRecord r;
   ASSERT_TRUE(log.try_pop(r));
-  EXPECT_EQ(r.level, LogLevel::kInfo);
+  EXPECT_EQ(r.level, LogLevel::info);
   EXPECT_EQ(format_rt_log_message(r), "a=-3 b=7 c=2.50 d=1");
   EXPECT_FALSE(log.try_pop(r));
 }
 
 TEST(RtLog, BadFormatIsReportedNotThrown) {
   RtLog log;
-  ASSERT_TRUE(log.try_log(LogLevel::kWarn, "{} {} {}", 1));
+  ASSERT_TRUE(log.try_log(LogLevel::warn, "{} {} {}", 1));
   RtLogRecord r;
   ASSERT_TRUE(log.try_pop(r));
   EXPECT_NE(format_rt_log_message(r).find("bad RT log format"), std::string::npos);
@@ -33,9 +33,9 @@ TEST(RtLog, BadFormatIsReportedNotThrown) {
 TEST(RtLog, FullRingDropsAndCounts) {
   auto log = std::make_unique<RtLog>();
   for (std::size_t i = 0; i < RtLog::kCapacity; ++i) {
-    ASSERT_TRUE(log->try_log(LogLevel::kDebug, "{}", i)) << i;
+    ASSERT_TRUE(log->try_log(LogLevel::debug, "{}", i)) << i;
   }
-  EXPECT_FALSE(log->try_log(LogLevel::kDebug, "one too many"));
+  EXPECT_FALSE(log->try_log(LogLevel::debug, "one too many"));
   EXPECT_EQ(log->drops(), 1U);
 }
 
@@ -43,7 +43,7 @@ TEST(RtLog, LoggingDoesNotAllocate) {
   auto log = std::make_unique<RtLog>();
   ASSERT_TRUE(alloc_counting_active());
   const HeapCalls before = thread_heap_calls();
-  for (int i = 0; i < 100; ++i) (void)log->try_log(LogLevel::kInfo, "cycle {} late {}", i, 1.5);
+  for (int i = 0; i < 100; ++i) (void)log->try_log(LogLevel::info, "cycle {} late {}", i, 1.5);
   EXPECT_EQ((thread_heap_calls() - before).total(), 0U);
 }
 
@@ -55,7 +55,7 @@ TEST(RtLogDrain, WritesEveryRecordThroughSpdlog) {
   logger->set_pattern("%l %v");
   {
     RtLogDrain drain(*log, logger, std::chrono::milliseconds(1));
-    for (int i = 0; i < 50; ++i) ASSERT_TRUE(log->try_log(LogLevel::kWarn, "miss {}", i));
+    for (int i = 0; i < 50; ++i) ASSERT_TRUE(log->try_log(LogLevel::warn, "miss {}", i));
     drain.stop();
   }
   const std::string out = text.str();
@@ -66,7 +66,7 @@ TEST(RtLogDrain, WritesEveryRecordThroughSpdlog) {
 
 TEST(RtLogDrain, ReportsDrops) {
   auto log = std::make_unique<RtLog>();
-  for (std::size_t i = 0; i <= RtLog::kCapacity; ++i) (void)log->try_log(LogLevel::kInfo, "x");
+  for (std::size_t i = 0; i <= RtLog::kCapacity; ++i) (void)log->try_log(LogLevel::info, "x");
   std::ostringstream text;
   auto logger = std::make_shared<spdlog::logger>(
       "rt_log_drops", std::make_shared<spdlog::sinks::ostream_sink_mt>(text));

@@ -28,8 +28,8 @@ TEST(ThreadSetup, PriorityZeroAndNoCpuAreSkipped) {
   RtThread t("setup-skip", c, 256 * 1024, [&](const RtSetupReport& r) { report = r; });
   t.join();
   ASSERT_NE(find_step(report, "sched_fifo"), nullptr);
-  EXPECT_EQ(find_step(report, "sched_fifo")->result, StepResult::kSkipped);
-  EXPECT_EQ(find_step(report, "cpu_affinity")->result, StepResult::kSkipped);
+  EXPECT_EQ(find_step(report, "sched_fifo")->result, StepResult::skipped);
+  EXPECT_EQ(find_step(report, "cpu_affinity")->result, StepResult::skipped);
   EXPECT_TRUE(report.all_ok());
 }
 
@@ -52,17 +52,17 @@ TEST(ThreadSetup, FifoStepReportsWhatTheKernelDid) {
   t.join();
   const StepStatus* fifo = find_step(report, "sched_fifo");
   ASSERT_NE(fifo, nullptr);
-  if (fifo->result == StepResult::kOk) {
+  if (fifo->result == StepResult::ok) {
     EXPECT_EQ(policy, SCHED_FIFO);
     EXPECT_EQ(priority, 10);
   } else {
-    EXPECT_EQ(fifo->result, StepResult::kFailed);
+    EXPECT_EQ(fifo->result, StepResult::failed);
     EXPECT_NE(policy, SCHED_FIFO);
     EXPECT_FALSE(fifo->detail.empty());
     EXPECT_FALSE(report.all_ok());
     EXPECT_NE(report.failures().find("sched_fifo"), std::string::npos);
   }
-  EXPECT_EQ(find_step(report, "cpu_affinity")->result, StepResult::kOk);
+  EXPECT_EQ(find_step(report, "cpu_affinity")->result, StepResult::ok);
   EXPECT_TRUE(CPU_ISSET(0, &affinity));
   EXPECT_EQ(CPU_COUNT(&affinity), 1);
 }
@@ -76,14 +76,14 @@ TEST(ThreadSetup, AffinityToAMissingCpuFailsWithReason) {
   t.join();
   const StepStatus* s = find_step(report, "cpu_affinity");
   ASSERT_NE(s, nullptr);
-  EXPECT_EQ(s->result, StepResult::kFailed);
+  EXPECT_EQ(s->result, StepResult::failed);
   EXPECT_NE(s->detail.find("CPU 1000"), std::string::npos) << s->detail;
 }
 
 TEST(ThreadSetup, CpuDmaLatencyHoldReportsOutcome) {
   CpuDmaLatencyHold hold;
   const StepStatus s = hold.acquire(0);
-  EXPECT_EQ(s.result == StepResult::kOk, hold.held());
+  EXPECT_EQ(s.result == StepResult::ok, hold.held());
   if (!hold.held()) {
     EXPECT_NE(s.detail.find("/dev/cpu_dma_latency"), std::string::npos);
   }
@@ -109,10 +109,10 @@ TEST(ThreadSetup, KeepOffCpuClearsOnlyThatCpu) {
     pthread_getaffinity_np(pthread_self(), sizeof(after), &after);
   });
   t.join();
-  EXPECT_EQ(s.result, StepResult::kOk) << s.detail;
+  EXPECT_EQ(s.result, StepResult::ok) << s.detail;
   EXPECT_FALSE(CPU_ISSET(0, &after));
   EXPECT_TRUE(CPU_ISSET(1, &after));
-  EXPECT_EQ(keep_off_cpu(-1).result, StepResult::kSkipped);
+  EXPECT_EQ(keep_off_cpu(-1).result, StepResult::skipped);
 }
 
 TEST(ThreadSetup, KernelModelIsNamed) {

@@ -100,9 +100,10 @@ TEST(SafetyProcess, BasestationDeathTripsAfterTheHeartbeatTimeoutNotBefore) {
   // kill it depends on how long before it the base station last sent (a loaded machine delays
   // the sender, and the trip then comes less than 150 ms after the kill, correctly).
   const double silence_ms = static_cast<double>(st.state_since_ns - st.last_heartbeat_ns) / 1e6;
-  std::printf("base station killed -> trip: %.2f ms after the kill, %.2f ms after the last "
-              "heartbeat (timeout 200 ms)\n",
-              reaction_ms, silence_ms);
+  std::printf(
+      "base station killed -> trip: %.2f ms after the kill, %.2f ms after the last "
+      "heartbeat (timeout 200 ms)\n",
+      reaction_ms, silence_ms);
   EXPECT_EQ(static_cast<TripReason>(st.trip_reason), TripReason::base_link_lost);
   ASSERT_NE(st.last_heartbeat_ns, 0);
   EXPECT_GE(silence_ms, 200.0);

@@ -21,7 +21,7 @@ TEST(SafetyArming, PowerUpIsOffRelayOpenBrakeApplied) {
   EXPECT_FALSE(r.out.relay_closed);
   EXPECT_TRUE(r.out.brake_applied);
   EXPECT_FALSE(r.out.alarm);
-  EXPECT_FALSE(r.out.autonomy_permitted);
+  EXPECT_FALSE(r.out.driving_allowed);
   EXPECT_EQ(r.s().arm_step, ArmStep::idle);
 }
 
@@ -100,7 +100,7 @@ TEST(SafetyArming, RelayClosesFromTheRelaySettleStepOnwardOnly) {
   EXPECT_EQ(r.s().arm_step, ArmStep::relay_settle);
   EXPECT_TRUE(r.out.relay_closed);
   EXPECT_TRUE(r.out.brake_applied);
-  EXPECT_FALSE(r.out.autonomy_permitted);
+  EXPECT_FALSE(r.out.driving_allowed);
   r.tick(kRelaySettle);
   EXPECT_TRUE(r.out.relay_closed);
   r.tick(kConfirm);
@@ -287,7 +287,7 @@ TEST(SafetyArming, ReachesReadyWithTheRigSequence) {
   EXPECT_EQ(r.state(), State::ready);
   EXPECT_TRUE(r.out.relay_closed);
   EXPECT_TRUE(r.out.brake_applied);
-  EXPECT_FALSE(r.out.autonomy_permitted);
+  EXPECT_FALSE(r.out.driving_allowed);
 }
 
 }  // namespace

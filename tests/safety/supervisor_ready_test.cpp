@@ -16,7 +16,7 @@ TEST(SafetyReady, GoExactlyAtTheReadyDelayIsAccepted) {
   EXPECT_EQ(r.state(), State::driving);
   EXPECT_TRUE(r.out.relay_closed);
   EXPECT_FALSE(r.out.brake_applied);
-  EXPECT_TRUE(r.out.autonomy_permitted);
+  EXPECT_TRUE(r.out.driving_allowed);
   EXPECT_EQ(r.s().rejected_go, 0U);
 }
 
@@ -109,7 +109,7 @@ TEST(SafetyReady, HumanOnBoardReleasesTheBrakeButNeverDrives) {
   ASSERT_EQ(r.state(), State::ready);
   EXPECT_TRUE(r.out.relay_closed);
   EXPECT_FALSE(r.out.brake_applied);
-  EXPECT_FALSE(r.out.autonomy_permitted);
+  EXPECT_FALSE(r.out.driving_allowed);
   r.run(2 * kReadyDelay);
   r.in.base.go = true;
   r.tick(kMs);

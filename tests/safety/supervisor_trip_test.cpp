@@ -109,7 +109,7 @@ TEST(SafetyTrip, EachCauseTripsWithItsReason) {
       EXPECT_FALSE(r.out.relay_closed);
       EXPECT_TRUE(r.out.brake_applied);
       EXPECT_TRUE(r.out.alarm);
-      EXPECT_FALSE(r.out.autonomy_permitted);
+      EXPECT_FALSE(r.out.driving_allowed);
     }
   }
 }

@@ -61,11 +61,12 @@ TEST(SafetyNames, CauseSetsReadAsNamesInReasonOrder) {
   EXPECT_EQ(cause_names(1U | (1U << kTripReasonCount)), "none");
   EXPECT_EQ(cause_names(cause_bit(TripReason::base_stop)), "base_stop");
   EXPECT_EQ(cause_names(cause_bit(TripReason::hardware_mismatch)), "hardware_mismatch");
-  EXPECT_EQ(cause_names(cause_bit(TripReason::control_dead) | cause_bit(TripReason::base_link_lost)),
-            "base_link_lost|control_dead");
-  EXPECT_EQ(cause_names(cause_bit(TripReason::hardware_mismatch) | cause_bit(TripReason::base_stop),
-                        '+'),
-            "base_stop+hardware_mismatch");
+  EXPECT_EQ(
+      cause_names(cause_bit(TripReason::control_dead) | cause_bit(TripReason::base_link_lost)),
+      "base_link_lost|control_dead");
+  EXPECT_EQ(
+      cause_names(cause_bit(TripReason::hardware_mismatch) | cause_bit(TripReason::base_stop), '+'),
+      "base_stop+hardware_mismatch");
   std::string all;
   CauseSet every = 0;
   for (int i = 1; i < kTripReasonCount; ++i) {

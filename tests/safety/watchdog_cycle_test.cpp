@@ -68,7 +68,7 @@ TEST(SafetyWatchdog, ArmsOnThePanelDrivesAndStopsOnBaseStop) {
   msg::WatchdogStatus st{};
   ASSERT_TRUE(r.shm->watchdog.try_load(st));
   EXPECT_EQ(st.state, static_cast<std::uint8_t>(State::driving));
-  EXPECT_EQ(st.autonomy_permitted, 1);
+  EXPECT_EQ(st.driving_allowed, 1);
   EXPECT_EQ(st.version, msg::WatchdogStatus::kVersion);
   r.now += kMs;
   r.write_control();

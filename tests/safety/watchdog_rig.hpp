@@ -45,7 +45,7 @@ struct WatchdogRig {
   drivers::gpio::SimHardware hw = drivers::gpio::create_sim_hardware(gpio);
   drivers::gpio::SimChip chip{gpio_name};
   ipc::ShmObject<msg::SafetyShm> shm =
-      ipc::ShmObject<msg::SafetyShm>::create(shm_name, ipc::IfExists::kReplace);
+      ipc::ShmObject<msg::SafetyShm>::create(shm_name, ipc::IfExists::replace);
   LinkKey key = test_key();
   UdpSocket car_socket{"127.0.0.1", 0};
   UdpSocket base_socket{"127.0.0.1", 0};

@@ -145,7 +145,7 @@ TEST_F(FsaeSim, GpsOnItsPtyTakesPmtk220AndDecodesNearTruth) {
   std::uint8_t buf[512];
   while (rt::monotonic_now_ns() < end) {
     const auto rr = link->read_blocking(buf, 100);
-    if (rr.status != drivers::ReadStatus::kData) continue;
+    if (rr.status != drivers::ReadStatus::data) continue;
     parser.feed(std::span(buf, rr.bytes), [&](const auto& m) {
       using T = std::decay_t<decltype(m)>;
       if constexpr (std::is_same_v<T, drivers::nmea::Rmc>) ++rmc;
@@ -167,7 +167,7 @@ TEST_F(FsaeSim, GpsOnItsPtyTakesPmtk220AndDecodesNearTruth) {
   const std::int64_t end2 = rt::monotonic_now_ns() + 1'000'000'000;
   while (rt::monotonic_now_ns() < end2) {
     const auto rr = link->read_blocking(buf, 100);
-    if (rr.status != drivers::ReadStatus::kData) continue;
+    if (rr.status != drivers::ReadStatus::data) continue;
     parser.feed(std::span(buf, rr.bytes), [&](const auto& m) {
       if constexpr (std::is_same_v<std::decay_t<decltype(m)>, drivers::nmea::Rmc>) {
         if (!m.valid && !m.has_position) ++invalid;
@@ -185,7 +185,7 @@ TEST_F(FsaeSim, LowLevelResetsOnOpenAcksAndLatchesOnSilence) {
   const auto pump = [&](int ms) {
     std::uint8_t buf[512];
     const auto rr = link->read_blocking(buf, ms);
-    if (rr.status != drivers::ReadStatus::kData) return;
+    if (rr.status != drivers::ReadStatus::data) return;
     parser.feed(std::span(buf, rr.bytes), [&](const auto& m) {
       using T = std::decay_t<decltype(m)>;
       if constexpr (std::is_same_v<T, drivers::lowlevel::Booted>) ++boots;
@@ -228,7 +228,7 @@ TEST_F(FsaeSim, ImuIsConfiguredByOurConfiguratorAndStreams) {
     while (auto f = cfg.poll(rt::monotonic_now_ns()))
       ASSERT_TRUE(link->write_all_blocking(f->span(), 100));
     const auto rr = link->read_blocking(buf, 20);
-    if (rr.status == drivers::ReadStatus::kData) {
+    if (rr.status == drivers::ReadStatus::data) {
       parser.feed(std::span(buf, rr.bytes), [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
         if constexpr (std::is_same_v<T, drivers::xsens::XsensReply>)
@@ -261,7 +261,7 @@ TEST_F(FsaeSim, LidarServesScansOverTcpAndTakesTheFrequencyCommand) {
     std::vector<std::uint8_t> buf(65536);
     while (rt::monotonic_now_ns() < end) {
       const auto rr = link.read_blocking(buf, 50);
-      if (rr.status != drivers::ReadStatus::kData) continue;
+      if (rr.status != drivers::ReadStatus::data) continue;
       parser.feed(std::span(buf.data(), rr.bytes), [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
         if constexpr (std::is_same_v<T, drivers::ibeo::IbeoScan>) ++scans, points = m.point_count;
@@ -289,7 +289,7 @@ TEST_F(FsaeSim, LidarServesScansOverTcpAndTakesTheFrequencyCommand) {
   const std::int64_t end = rt::monotonic_now_ns() + 500'000'000;
   while (rt::monotonic_now_ns() < end && warnings == 0) {
     const auto rr = link.read_blocking(buf, 50);
-    if (rr.status != drivers::ReadStatus::kData) continue;
+    if (rr.status != drivers::ReadStatus::data) continue;
     parser.feed(std::span(buf.data(), rr.bytes), [&](const auto& m) {
       if constexpr (std::is_same_v<std::decay_t<decltype(m)>, drivers::ibeo::IbeoErrorWarning>) {
         EXPECT_EQ(m.error_register_2, 1);  // "no scan data"

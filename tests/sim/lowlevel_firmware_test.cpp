@@ -291,7 +291,7 @@ TEST(LowLevelFirmware, StatusBlockEverySecondDecodes) {
   rig.drive_to(3600 * kMs, 64, 30, 0);
   ASSERT_EQ(rig.statuses.size(), 3u);
   const auto& s = rig.statuses.back();
-  EXPECT_EQ(s.present & ll::kBrakeServo, ll::kBrakeServo);
+  EXPECT_EQ(s.present & ll::field_brake_servo, ll::field_brake_servo);
   EXPECT_EQ(s.brake_servo_us, 2020);
   EXPECT_EQ(s.throttle_pwm, 72 + 30 * 148 / 255);
   EXPECT_EQ(s.steer_target_counts, 509 + 64 * 372 / 127);

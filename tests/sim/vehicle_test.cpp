@@ -114,7 +114,7 @@ TEST(Vehicle, KinematicCircleAtWalkingPace) {
   const double delta = 0.3;
   hold_speed_and_steer(car, 1.5, delta, 10.0);
   ASSERT_NEAR(car.state().steer_rad, delta, 1e-6);
-  ASSERT_EQ(car.state().blend, 0.0);
+  ASSERT_EQ(car.state().blend_fraction, 0.0);
   const double b = p.wheelbase_m - p.cg_to_front_m;
   // Centre of mass on a circle about the rear-axle line's instant centre.
   const double expected = std::hypot(b, p.wheelbase_m / std::tan(delta));
@@ -131,7 +131,7 @@ TEST(Vehicle, DynamicCircleMatchesLinearUndersteerFormula) {
   const double delta = 0.05;
   const double v = 10.0;
   hold_speed_and_steer(car, v, delta, 15.0);
-  ASSERT_EQ(car.state().blend, 1.0);
+  ASSERT_EQ(car.state().blend_fraction, 1.0);
   const double a = p.cg_to_front_m;
   const double b = p.wheelbase_m - a;
   // Steady-state linear bicycle: delta = L / R + K ay with K = m / L (b / Cf - a / Cr).

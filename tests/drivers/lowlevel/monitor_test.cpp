@@ -95,11 +95,11 @@ TEST(LowLevelMonitor, BootIsAnEmergencyOnlyOnceTheLinkWasUp) {
 TEST(LowLevelMonitor, StatusWithTheEmergencyBrakeLatched) {
   LinkMonitor m = make();
   Status s;
-  s.present = kBrakeServo;  // no emergency-brake field: nothing to conclude
+  s.present = field_brake_servo;  // no emergency-brake field: nothing to conclude
   s.emergency_brake = true;
   m.on_status(s, 0);
   EXPECT_FALSE(m.step(0).emergency_requested);
-  s.present = kEmergencyBrake;
+  s.present = field_emergency_brake;
   s.emergency_brake = false;
   m.on_status(s, 0);
   EXPECT_FALSE(m.step(0).emergency_requested);

@@ -91,8 +91,9 @@ TEST(LowLevelParser, StatusBlockBecomesOneStruct) {
   EXPECT_EQ(s[0].steer_pwm, -10);
   EXPECT_TRUE(s[0].emergency_brake);
   EXPECT_EQ(s[0].lines, 3U);
-  EXPECT_EQ(s[0].present, kBrakeServo | kThrottlePwm | kBrakeServoOn | kSteerTarget |
-                              kSteerPosition | kSteerPwm | kEmergencyBrake);
+  EXPECT_EQ(s[0].present, field_brake_servo | field_throttle_pwm | field_brake_servo_on |
+                              field_steer_target | field_steer_position | field_steer_pwm |
+                              field_emergency_brake);
   EXPECT_EQ(p.counters().frames, 1U);
   EXPECT_EQ(p.counters().unknown, 0U);
 }
@@ -108,7 +109,7 @@ TEST(LowLevelParser, StatusWithWheelSpeedsAndExtraFields) {
   EXPECT_DOUBLE_EQ(s[0].wheel_speed_front_raw, 1.25);
   EXPECT_DOUBLE_EQ(s[0].wheel_speed_rear_raw, 0.0);
   EXPECT_EQ(s[0].unknown_fields, 1U);
-  EXPECT_EQ(s[0].present, kWheelSpeedFront | kWheelSpeedRear | kEmergencyBrake);
+  EXPECT_EQ(s[0].present, field_wheel_speed_front | field_wheel_speed_rear | field_emergency_brake);
 }
 
 TEST(LowLevelParser, StatusMissingLinesAndLostBlankLine) {
@@ -125,9 +126,9 @@ TEST(LowLevelParser, StatusMissingLinesAndLostBlankLine) {
   ASSERT_EQ(s.size(), 2U);
   EXPECT_EQ(s[0].brake_servo_us, 1965);
   EXPECT_TRUE(s[0].emergency_brake);
-  EXPECT_EQ(s[0].present & kSteerTarget, 0U);
+  EXPECT_EQ(s[0].present & field_steer_target, 0U);
   EXPECT_EQ(s[1].throttle_pwm, 120);
-  EXPECT_EQ(s[1].present & kEmergencyBrake, 0U);
+  EXPECT_EQ(s[1].present & field_emergency_brake, 0U);
   EXPECT_TRUE(std::holds_alternative<Ack>(c.events[2]));  // the block was emitted before it
 }
 

@@ -152,7 +152,7 @@ TEST(ReaderImu, ConfiguresTheOriginalCarsSequenceThenStreamsIntoTheRing) {
     if (geteuid() == 0) {
       bool fifo = false;
       for (const auto& step : thread.setup_report().steps) {
-        fifo = fifo || (step.step == "sched_fifo" && step.result == rt::StepResult::kOk);
+        fifo = fifo || (step.step == "sched_fifo" && step.result == rt::StepResult::ok);
       }
       EXPECT_TRUE(fifo) << "root may use SCHED_FIFO: the reader thread should have";
     }

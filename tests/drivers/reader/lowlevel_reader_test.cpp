@@ -73,7 +73,7 @@ TEST(ReaderLowLevel, StampsAndRoutesMessagesAndCountsRingDrops) {
   ASSERT_TRUE(reader.status_cell().try_load(status));
   EXPECT_EQ(status.link.ring_drops, 1U);
   EXPECT_EQ(status.parser.frames, 3U);
-  EXPECT_EQ(status.state, LinkState::kOpen);
+  EXPECT_EQ(status.state, LinkState::open);
   EXPECT_GE(status.last_rx_ns, before);
 }
 

@@ -44,7 +44,7 @@ class SerialLink : public ::testing::Test {
 std::string read_text(StreamLink& link, int timeout_ms) {
   std::array<std::uint8_t, 256> buf{};
   const ReadResult r = link.read_blocking(buf, timeout_ms);
-  if (r.status != ReadStatus::kData) return {};
+  if (r.status != ReadStatus::data) return {};
   return std::string(reinterpret_cast<const char*>(buf.data()), r.bytes);
 }
 
@@ -56,7 +56,7 @@ TEST_F(SerialLink, ReadsWritesAndTimesOut) {
   pty.say("$GPRMC\r\n");
   EXPECT_EQ(read_text(link, 500), "$GPRMC\r\n");
   std::array<std::uint8_t, 16> buf{};
-  EXPECT_EQ(link.read_blocking(buf, 20).status, ReadStatus::kTimeout);
+  EXPECT_EQ(link.read_blocking(buf, 20).status, ReadStatus::timeout);
   EXPECT_EQ(link.counters().timeouts, 1U);
   const std::string cmd = "$PMTK220,200*2C\r\n";
   ASSERT_TRUE(link.write_all_blocking(
@@ -108,9 +108,9 @@ TEST_F(SerialLink, DeviceThatVanishesAndReturnsIsReopenedWithBackoff) {
   pty.reset();  // unplugged: the slave reads EIO and its /dev/pts node goes away
   std::array<std::uint8_t, 16> buf{};
   ReadResult r = link.read_blocking(buf, 200);
-  EXPECT_EQ(r.status, ReadStatus::kClosed);
+  EXPECT_EQ(r.status, ReadStatus::closed);
   EXPECT_EQ(link.counters().disconnects, 1U);
-  EXPECT_EQ(link.state(), LinkState::kBackoff);
+  EXPECT_EQ(link.state(), LinkState::backoff);
   // While it is away, reads keep failing to reopen, sleeping through the back-off (no spin).
   for (int i = 0; i < 3; ++i) (void)link.read_blocking(buf, 100);
   EXPECT_GE(link.counters().open_failures, 1U);
@@ -118,14 +118,13 @@ TEST_F(SerialLink, DeviceThatVanishesAndReturnsIsReopenedWithBackoff) {
   auto back = std::make_unique<Pty>();  // plugged in again, under a new name
   point_link_at(back->tty);
   // Bytes sent before the reopen are flushed as stale, so send once the link is open again.
-  for (int i = 0; i < 20 && link.state() != LinkState::kOpen; ++i)
-    (void)link.read_blocking(buf, 50);
-  ASSERT_EQ(link.state(), LinkState::kOpen) << link.last_error();
+  for (int i = 0; i < 20 && link.state() != LinkState::open; ++i) (void)link.read_blocking(buf, 50);
+  ASSERT_EQ(link.state(), LinkState::open) << link.last_error();
   back->say("b");
   const std::string got = read_text(link, 500);
   EXPECT_EQ(got, "b");
   EXPECT_EQ(link.counters().reconnects, 1U);
-  EXPECT_EQ(link.state(), LinkState::kOpen);
+  EXPECT_EQ(link.state(), LinkState::open);
 }
 
 }  // namespace

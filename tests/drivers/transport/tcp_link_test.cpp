@@ -29,7 +29,7 @@ StreamLink make_link(std::uint16_t port) {
 std::string read_text(StreamLink& link, int timeout_ms) {
   std::array<std::uint8_t, 256> buf{};
   const ReadResult r = link.read_blocking(buf, timeout_ms);
-  if (r.status != ReadStatus::kData) return {};
+  if (r.status != ReadStatus::data) return {};
   return std::string(reinterpret_cast<const char*>(buf.data()), r.bytes);
 }
 
@@ -44,13 +44,12 @@ TEST(TransportTcpLink, StreamsAndReconnectsAfterThePeerCloses) {
 
   ::close(peer);  // the sensor drops the connection
   std::array<std::uint8_t, 16> buf{};
-  EXPECT_EQ(link.read_blocking(buf, 500).status, ReadStatus::kClosed);
+  EXPECT_EQ(link.read_blocking(buf, 500).status, ReadStatus::closed);
   EXPECT_EQ(link.counters().disconnects, 1U);
 
   // The listener still accepts: the link reconnects once its back-off has passed.
-  for (int i = 0; i < 10 && link.state() != LinkState::kOpen; ++i)
-    (void)link.read_blocking(buf, 50);
-  ASSERT_EQ(link.state(), LinkState::kOpen) << link.last_error();
+  for (int i = 0; i < 10 && link.state() != LinkState::open; ++i) (void)link.read_blocking(buf, 50);
+  ASSERT_EQ(link.state(), LinkState::open) << link.last_error();
   EXPECT_EQ(link.counters().reconnects, 1U);
   peer = server.accept_one();
   ASSERT_EQ(::write(peer, "ok", 2), 2);

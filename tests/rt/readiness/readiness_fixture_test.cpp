@@ -14,7 +14,7 @@ using fsae::rt::ItemStatus;
 using fsae::rt::ReadinessInputs;
 using fsae::rt::ReadinessReport;
 using fsae::rt::test::FixtureTree;
-constexpr ItemStatus kOk = ItemStatus::kOk, kWarn = ItemStatus::kWarn, kFail = ItemStatus::kFail;
+constexpr ItemStatus kOk = ItemStatus::ok, kWarn = ItemStatus::warn, kFail = ItemStatus::fail;
 
 // The car's config as deployed on well_tuned: loop on CPU 3 at priority 80, the two FTDI
 // adapters and the low-level board's CDC-ACM port.

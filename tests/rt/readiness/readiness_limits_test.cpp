@@ -41,9 +41,9 @@ TEST(ReadinessLimits, TheLatencyTimerIsOkUpTo1msOnly) {
   const FixtureTree tree("well_tuned");
   const std::string file = "sys/bus/usb-serial/devices/ttyUSB0/latency_timer";
   const std::pair<const char*, ItemStatus> cases[] = {
-      {"0", ItemStatus::kOk},    {"1", ItemStatus::kOk},     {"2", ItemStatus::kFail},
-      {"16", ItemStatus::kFail}, {"255", ItemStatus::kFail}, {"256", ItemStatus::kFail},
-      {"-1", ItemStatus::kFail}};
+      {"0", ItemStatus::ok},    {"1", ItemStatus::ok},     {"2", ItemStatus::fail},
+      {"16", ItemStatus::fail}, {"255", ItemStatus::fail}, {"256", ItemStatus::fail},
+      {"-1", ItemStatus::fail}};
   for (const auto& [value, status] : cases) {
     tree.write(file, value);
     EXPECT_EQ(item_of(tree, "latency_timer:ttyUSB0").status, status) << value;
@@ -51,47 +51,47 @@ TEST(ReadinessLimits, TheLatencyTimerIsOkUpTo1msOnly) {
   // Not under usb-serial: the tty's own device link is the other place the FTDI driver shows it.
   tree.remove("sys/bus/usb-serial/devices/ttyUSB0");
   tree.write("sys/class/tty/ttyUSB0/device/latency_timer", "16");
-  EXPECT_EQ(item_of(tree, "latency_timer:ttyUSB0").status, ItemStatus::kFail);
+  EXPECT_EQ(item_of(tree, "latency_timer:ttyUSB0").status, ItemStatus::fail);
   tree.remove("sys/class/tty/ttyUSB0/device");  // a tty without the file: not FTDI, ok
   const auto plain = item_of(tree, "latency_timer:ttyUSB0");
-  EXPECT_EQ(plain.status, ItemStatus::kOk);
+  EXPECT_EQ(plain.status, ItemStatus::ok);
   EXPECT_NE(plain.detail.find("not an FTDI adapter"), std::string::npos) << plain.detail;
 }
 
 TEST(ReadinessLimits, RtprioMustReachTheLoopPriorityUnlessCapSysNiceIsHeld) {
   const FixtureTree tree("well_tuned");
   tree.write("proc/self/limits", limits_table("unlimited", "79"));
-  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::kFail);
-  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 79).status, ItemStatus::kOk);
-  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 0).status, ItemStatus::kOk);  // SCHED_OTHER
+  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::fail);
+  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 79).status, ItemStatus::ok);
+  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 0).status, ItemStatus::ok);  // SCHED_OTHER
   tree.write("proc/self/limits", limits_table("unlimited", "80"));
-  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::kOk);
+  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::ok);
   tree.write("proc/self/limits", limits_table("unlimited", "0"));
   tree.write("proc/self/status", "CapEff:\t0000000000800000");  // bit 23 only
-  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::kOk);
+  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::ok);
   tree.write("proc/self/status", "CapEff:\t0000000000400000");  // bit 22: not it
-  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::kFail);
+  EXPECT_EQ(item_of(tree, "rlimit_rtprio", 80).status, ItemStatus::fail);
 }
 
 TEST(ReadinessLimits, MemlockMustBeUnlimitedUnlessCapIpcLockIsHeld) {
   const FixtureTree tree("well_tuned");
   tree.write("proc/self/limits", limits_table("8388608", "90"));
-  EXPECT_EQ(item_of(tree, "rlimit_memlock").status, ItemStatus::kFail);
+  EXPECT_EQ(item_of(tree, "rlimit_memlock").status, ItemStatus::fail);
   tree.write("proc/self/status", "CapEff:\t0000000000004000");  // bit 14
-  EXPECT_EQ(item_of(tree, "rlimit_memlock").status, ItemStatus::kOk);
+  EXPECT_EQ(item_of(tree, "rlimit_memlock").status, ItemStatus::ok);
   tree.write("proc/self/status", "CapEff:\t0000000000000000");
   tree.write("proc/self/limits", limits_table("unlimited", "90"));
-  EXPECT_EQ(item_of(tree, "rlimit_memlock").status, ItemStatus::kOk);
+  EXPECT_EQ(item_of(tree, "rlimit_memlock").status, ItemStatus::ok);
 }
 
 TEST(ReadinessLimits, RtThrottlingIsAWarningAndGarbageAFailure) {
   const FixtureTree tree("well_tuned");
   const std::string file = "proc/sys/kernel/sched_rt_runtime_us";
-  const std::pair<const char*, ItemStatus> cases[] = {{"-1", ItemStatus::kOk},
-                                                      {"950000", ItemStatus::kWarn},
-                                                      {"0", ItemStatus::kWarn},
-                                                      {"-2", ItemStatus::kFail},
-                                                      {"1e6", ItemStatus::kFail}};
+  const std::pair<const char*, ItemStatus> cases[] = {{"-1", ItemStatus::ok},
+                                                      {"950000", ItemStatus::warn},
+                                                      {"0", ItemStatus::warn},
+                                                      {"-2", ItemStatus::fail},
+                                                      {"1e6", ItemStatus::fail}};
   for (const auto& [value, status] : cases) {
     tree.write(file, value);
     EXPECT_EQ(item_of(tree, "sched_rt_runtime_us").status, status) << value;

@@ -19,11 +19,11 @@ struct SafetyGate {
 
 // Why control asks for an emergency: bits, so several causes show at once.
 enum EmergencyReason : std::uint32_t {
-  kEmergencyNone = 0,
-  kEmergencyFencePost = 1u << 0,
-  kEmergencyEstimateStale = 1u << 1,
-  kEmergencySensorStale = 1u << 2,
-  kEmergencyInvalidInput = 1u << 3,
+  emergency_none = 0,
+  emergency_fence_post = 1u << 0,
+  emergency_estimate_stale = 1u << 1,
+  emergency_sensor_stale = 1u << 2,
+  emergency_invalid_input = 1u << 3,
 };
 
 struct SupervisionConfig {

@@ -1,4 +1,4 @@
-#include "control/supervision/supervisor.hpp"
+#include "control/supervision/emergency_causes.hpp"
 
 #include <cmath>
 #include <limits>
@@ -26,14 +26,14 @@ FenceCheck check_fences(const map::Map& m, const SupervisionConfig& c, const map
 std::uint32_t emergency_causes(const SupervisionConfig& c, const FenceCheck& fence,
                                bool estimate_stale, double estimate_age_s,
                                const SensorHealth& sensors) {
-  std::uint32_t causes = kEmergencyNone;
-  if (fence.too_close) causes |= kEmergencyFencePost;
+  std::uint32_t causes = emergency_none;
+  if (fence.too_close) causes |= emergency_fence_post;
   // Written so that a NaN age counts as stale.
   if (estimate_stale || !(estimate_age_s <= c.max_estimate_age_s)) {
-    causes |= kEmergencyEstimateStale;
+    causes |= emergency_estimate_stale;
   }
   if (sensors.gps_stale || sensors.imu_stale || sensors.lowlevel_stale) {
-    causes |= kEmergencySensorStale;
+    causes |= emergency_sensor_stale;
   }
   return causes;
 }
