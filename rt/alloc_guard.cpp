@@ -58,13 +58,16 @@ void on_free(const volatile void* p) {
 #include <unistd.h>
 
 // glibc exports its allocator under these names for exactly this use (forwarding wrappers),
-// which avoids dlsym(RTLD_NEXT), itself an allocating call, during start-up.
+// which avoids dlsym(RTLD_NEXT), itself an allocating call, during start-up. glibc names them,
+// not our naming scheme.
 extern "C" {
+// NOLINTBEGIN(readability-identifier-naming)
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* ptr, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 void __libc_free(void* ptr);
+// NOLINTEND(readability-identifier-naming)
 
 void* malloc(std::size_t size) {
   count_allocation();

@@ -7,7 +7,7 @@ SHA-256 of clang-tidy's version, .clang-tidy, the compile command and the prepro
 CPU, so a cold run over ~200 files takes minutes on 2 cores; after a one-file change only that
 file and its includers run again. A unit that fails is never cached.
 
-usage: lint_tidy.py BUILD_DIR JOBS CACHE_DIR
+usage: lint_tidy.py BUILD_DIR JOBS CACHE_DIR [SOURCE...]   (SOURCE: only these units)
 exit 0: every unit passed; 1: clang-tidy reported errors (printed); 2: bad usage or set-up.
 """
 
@@ -75,10 +75,11 @@ def run_one(entry, root, build_dir, header_filter, salt, cache_dir):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) < 4 or not sys.argv[2].isdigit() or int(sys.argv[2]) < 1:
         print(__doc__, file=sys.stderr)
         return 2
     build_dir, jobs, cache_dir = os.path.abspath(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
+    only = {os.path.abspath(p) for p in sys.argv[4:]}
     root = subprocess.run(["git", "rev-parse", "--show-toplevel"], check=True, capture_output=True,
                           text=True).stdout.strip()
     db_path = os.path.join(build_dir, "compile_commands.json")
@@ -93,10 +94,17 @@ def main():
     for e in db:
         path = os.path.normpath(os.path.join(e["directory"], e["file"]))
         rel = os.path.relpath(path, root)
+        if only and path not in only:
+            continue
         if path in tracked and rel.split(os.sep)[0] in LINTED and path not in seen:
             seen.add(path)
             e["file"] = path
             entries.append(e)
+    missing = only - seen
+    if missing:
+        print(f"lint: clang-tidy: not a non-test source of ours in {db_path}: "
+              + ", ".join(sorted(os.path.relpath(p, root) for p in missing)), file=sys.stderr)
+        return 2
     if not entries:
         print(f"lint: clang-tidy: no sources of ours in {db_path}", file=sys.stderr)
         return 2

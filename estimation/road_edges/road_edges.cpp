@@ -18,8 +18,8 @@ RoadEdgeDetector::RoadEdgeDetector(const RoadEdgeParams& params)
     : params_(params),
       cos_mount_roll_(std::cos(params.mount_roll_deg * kDegToRad)),
       sin_mount_roll_(std::sin(params.mount_roll_deg * kDegToRad)) {
-  trackers_[0].pos = params_.kf_init_left_m;
-  trackers_[1].pos = params_.kf_init_right_m;
+  trackers_[0].pos_m = params_.kf_init_left_m;
+  trackers_[1].pos_m = params_.kf_init_right_m;
   for (Tracker& t : trackers_) t.p00_m2 = t.p11_m2ps2 = 1.0;
 }
 

@@ -174,6 +174,35 @@ TEST(Eskf, RejectsAHorizonShorterThanTheLatency) {
   EXPECT_THROW(Eskf{p}, std::invalid_argument);
 }
 
+// The first fix measures only the position; the other states start at the [estimation.eskf]
+// init_* sigmas. Read at the first estimate, a horizon later, they have grown by little.
+double first_vel_sigma_mps(const EskfParams& p) {
+  test::SensorModel sensors({}, {}, 9);
+  Eskf f(p);
+  for (std::int64_t t = 0; t <= 5'000 * kMs; t += 10 * kMs) {
+    if (t % (200 * kMs) == 0) {
+      GpsInput fix = sensors.gps(t);
+      fix.rx_time_ns = t;
+      fix.course_rad.reset();  // no usable course: the velocity is not measured either
+      f.on_gps(fix);
+    }
+    f.on_imu(sensors.imu(t));
+    const NavEstimate e = f.estimate(t);
+    if (!e.not_initialised) return e.vel_sigma_mps;
+  }
+  return NAN;
+}
+
+TEST(Eskf, InitialVelocitySigmaIsTheParameter) {
+  for (const double sigma_mps : {0.5, 1.0, 4.0}) {
+    EskfParams p = params();
+    p.init_vel_sigma_mps = sigma_mps;
+    const double got = first_vel_sigma_mps(p);
+    EXPECT_GT(got, sigma_mps * 0.9) << "init_vel_sigma_mps = " << sigma_mps;
+    EXPECT_LT(got, sigma_mps * 1.1) << "init_vel_sigma_mps = " << sigma_mps;
+  }
+}
+
 TEST(Eskf, NoHeapCallsOnceRunning) {
   test::SensorModel sensors({}, {}, 8);
   Eskf f(params());
