@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -90,7 +91,7 @@ struct Joystick {
                static_cast<std::int64_t>(p.joystick_reopen_s * 1e9)),
         socket(p.bind_address, 0),
         sender(key, new_session()),
-        period_ns(static_cast<std::int64_t>(1e9 / p.joystick_rate_hz + 0.5)) {
+        period_ns(static_cast<std::int64_t>(std::llround(1e9 / p.joystick_rate_hz))) {
     const auto at = basestation::parse_host_port("basestation.operator_address", p.operator_address,
                                                  1, "192.168.2.1:47210");
     to.addr = safety::make_address(at.host, at.port);
@@ -115,7 +116,7 @@ struct Joystick {
 };
 
 std::int64_t period_ns(const basestation::BaseParams& p) {
-  return static_cast<std::int64_t>(1e9 / p.rate_hz + 0.5);
+  return static_cast<std::int64_t>(std::llround(1e9 / p.rate_hz));
 }
 
 int run_stop(const basestation::BaseParams& p, const safety::LinkKey& key) {

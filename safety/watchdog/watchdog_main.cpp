@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
                               car_session, socket, *chip, *shm, &rt_log);
     const rt::RtThreadConfig tc = thread_config(params);
     const rt::RtSetupReport process_setup = rt::setup_process_memory(tc);
-    const auto period_ns = static_cast<std::int64_t>(1e9 / params.rate_hz + 0.5);
+    const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / params.rate_hz));
     rt::LoopAccounting accounting(period_ns, 20000);
     bool refused = false;
     logger->info("running: {} Hz, udp {}:{}, car {}, shm {}, gpio {}", params.rate_hz,
