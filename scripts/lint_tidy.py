@@ -63,8 +63,11 @@ def run_one(entry, root, build_dir, header_filter, salt, cache_dir):
     stamp = os.path.join(cache_dir, key) if key else None
     if stamp and os.path.exists(stamp):
         return src, True, "", True
-    r = subprocess.run(["clang-tidy", "-p", build_dir, "--quiet", "--header-filter=" + header_filter,
-                        src], capture_output=True, text=True)
+    # -Wno-everything: compiler warnings are g++'s job (-Werror in every build); clang's differ
+    # (its -Wconversion includes -Wsign-conversion) and would fail units g++ accepts. It can only
+    # remove findings, so units cached before it stay valid; it is not part of the cache key.
+    r = subprocess.run(["clang-tidy", "-p", build_dir, "--quiet", "--extra-arg=-Wno-everything",
+                        "--header-filter=" + header_filter, src], capture_output=True, text=True)
     # clang-tidy prints "N warnings generated." for suppressed (third-party) diagnostics on stderr;
     # what matters is its exit code (WarningsAsErrors) and the diagnostics on stdout.
     ok = r.returncode == 0 and " error: " not in r.stdout
