@@ -19,7 +19,7 @@ fsae_library(fsae_control
     controllers/stanley.cpp
     controllers/lqr_lateral.cpp
     controllers/lqr_design.cpp
-    supervision/supervisor.cpp
+    supervision/emergency_causes.cpp
     control_params.cpp
     control_step.cpp
   DEPS fsae::fsae_config fsae::fsae_msg fsae::fsae_estimation fsae::fsae_racing Eigen3::Eigen

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     const safety::LinkKey key = safety::load_key_file(params.key_file);
     safety::UdpSocket socket(params.bind_address, params.port);
     auto chip = drivers::gpio::open_chip(gpio_params);
-    auto shm = ipc::ShmObject<msg::SafetyShm>::create(params.shm_name, ipc::IfExists::kReplace);
+    auto shm = ipc::ShmObject<msg::SafetyShm>::create(params.shm_name, ipc::IfExists::replace);
     std::uint64_t car_session = 0;
     while (car_session == 0) randombytes_buf(&car_session, sizeof car_session);
 
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
                               car_session, socket, *chip, *shm, &rt_log);
     const rt::RtThreadConfig tc = thread_config(params);
     const rt::RtSetupReport process_setup = rt::setup_process_memory(tc);
-    const auto period_ns = static_cast<std::int64_t>(1e9 / params.rate_hz + 0.5);
+    const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / params.rate_hz));
     rt::LoopAccounting accounting(period_ns, 20000);
     bool refused = false;
     logger->info("running: {} Hz, udp {}:{}, car {}, shm {}, gpio {}", params.rate_hz,
@@ -107,8 +108,8 @@ int main(int argc, char** argv) {
           return;
         }
         for (const auto& step : r.steps) {
-          if (step.result == rt::StepResult::kFailed) {
-            (void)rt_log.try_log(rt::LogLevel::kWarn, "an RT set-up step failed; running without");
+          if (step.result == rt::StepResult::failed) {
+            (void)rt_log.try_log(rt::LogLevel::warn, "an RT set-up step failed; running without");
           }
         }
         safety::run_watchdog_loop_blocking(watchdog, socket.fd(), accounting,

@@ -48,7 +48,7 @@ struct ControlAdapter {
     m->map = control::test::north_route(40, m->config);
     m->status.version = msg::WatchdogStatus::kVersion;
     m->status.state = static_cast<std::uint8_t>(safety::State::driving);
-    m->status.autonomy_permitted = 1;
+    m->status.driving_allowed = 1;
     m->in.engage = false;
     step(*m);
     return m;

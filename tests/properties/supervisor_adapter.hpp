@@ -1,7 +1,7 @@
 #pragma once
 // safety::Supervisor as a DefaultDeny instance, on the supervisor tests' scripted rig
 // (tests/safety/supervisor_rig.hpp: healthy inputs every tick, timings written again there).
-// Permission is the outputs' autonomy_permitted bit; the re-arm inputs are the base's reset
+// Permission is the outputs' driving_allowed bit; the re-arm inputs are the base's reset
 // and GO levels.
 
 #include <memory>
@@ -25,7 +25,7 @@ struct SupervisorAdapter {
     r->ready_to_driving();
     return r;
   }
-  static bool permitted(const Rig& r) { return r.out.autonomy_permitted; }
+  static bool permitted(const Rig& r) { return r.out.driving_allowed; }
   static bool latched(const Rig& r) { return r.state() == safety::State::emergency; }
   static void tick(Rig& r) { r.tick(kPeriodNs); }
 

@@ -4,7 +4,7 @@
 // pid (safety/watchdog/process_probe.hpp), through the real Watchdog::cycle
 // (tests/safety/watchdog_rig.hpp: loopback UDP, the simulated GPIO bank, the real segment,
 // scripted time). Permission is what control reads back: the published WatchdogStatus in
-// Driving with autonomy_permitted. A stopped or vanished control process is a real child
+// Driving with driving_allowed. A stopped or vanished control process is a real child
 // process here, stopped with SIGSTOP or reaped.
 #include <signal.h>
 #include <sys/wait.h>
@@ -93,7 +93,7 @@ struct WatchdogProbeAdapter {
     msg::WatchdogStatus st{};
     if (!m.rig.shm->watchdog.try_load(st)) return false;
     return st.state == static_cast<std::uint8_t>(safety::State::driving) &&
-           st.autonomy_permitted != 0;
+           st.driving_allowed != 0;
   }
   static bool latched(const Machine& m) { return m.rig.state() == safety::State::emergency; }
   static void tick(Machine& m) { cycle(m, kPeriodNs); }
