@@ -3,9 +3,9 @@
 // missing device is refused by name, a malformed ctl word is refused, and the car's estimate
 // follows the simulated car in record mode. Waits are bounded generously: the VM is shared.
 #include <arpa/inet.h>
-#include <signal.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -104,9 +104,13 @@ class CarProcess : public ::testing::Test {
   // fsae-control's arguments for this test's simulator: no RT priorities (the tests run
   // beside others, unprivileged), its own control segment, no watchdog.
   std::vector<std::string> control_args(const fs::path& devices) const {
-    std::vector<std::string> args = {FSAE_CONTROL_BINARY, "--devices", devices.string(), "--set",
-                                   "car.app.control_shm_name=" + control_shm_, "--set",
-                                   "car.app.run_dir_root=" + (dir_ / "runs").string()};
+    std::vector<std::string> args = {FSAE_CONTROL_BINARY,
+                                     "--devices",
+                                     devices.string(),
+                                     "--set",
+                                     "car.app.control_shm_name=" + control_shm_,
+                                     "--set",
+                                     "car.app.run_dir_root=" + (dir_ / "runs").string()};
     const std::vector<std::string> sets = fsae::test::control_test_sets();
     args.insert(args.end(), sets.begin(), sets.end());
     return args;
@@ -179,7 +183,8 @@ TEST_F(CarProcess, ASecondCarOnTheSameControlSegmentIsRefusedNamingTheFirst) {
   // Untouched: still running and every device of it streaming (waited for: on a loaded machine
   // one sample can catch a device between two late messages).
   EXPECT_EQ(::kill(control_.pid, 0), 0) << "the first car is still running";
-  EXPECT_TRUE(wait_until([&] { return all_streaming(); }, kSlow * 10s)) << "the first car is untouched";
+  EXPECT_TRUE(wait_until([&] { return all_streaming(); }, kSlow * 10s))
+      << "the first car is untouched";
   // Killed, its segment stays behind: the state stops and ctl says there is no car.
   control_.kill_and_reap();
   std::this_thread::sleep_for(1200ms);

@@ -3,12 +3,12 @@
 // refused while driving, the live stream at operator.sse_rate_hz with a client that does not
 // read dropped, and control independent of the operator (killed, restarted). No watchdog
 // here: driving itself is driving_test.cpp, on tests/mission's whole car.
-#include <algorithm>
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "tests/operator/operator_rig.hpp"

@@ -92,8 +92,7 @@ struct WatchdogProbeAdapter {
   static bool permitted(const Machine& m) {
     msg::WatchdogStatus st{};
     if (!m.rig.shm->watchdog.try_load(st)) return false;
-    return st.state == static_cast<std::uint8_t>(safety::State::driving) &&
-           st.driving_allowed != 0;
+    return st.state == static_cast<std::uint8_t>(safety::State::driving) && st.driving_allowed != 0;
   }
   static bool latched(const Machine& m) { return m.rig.state() == safety::State::emergency; }
   static void tick(Machine& m) { cycle(m, kPeriodNs); }

@@ -32,10 +32,10 @@ inline std::vector<std::string> control_test_sets(
       "drivers.ibeo.reply_timeout_s=" + std::to_string(std::min(10.0, 1.0 * slow)),
       "car.app.startup_timeout_s=" + std::to_string(10.0 * slow)};
   if (priorities == TestPriorities::none) {
-    kv.insert(kv.end(), {"loop.fifo_priority=0", "loop.lock_memory=false",
-                         "loop.hold_cpu_dma_latency=false", "drivers.readers.gps_priority=0",
-                         "drivers.readers.imu_priority=0", "drivers.readers.lidar_priority=0",
-                         "drivers.readers.lowlevel_priority=0"});
+    kv.insert(kv.end(),
+              {"loop.fifo_priority=0", "loop.lock_memory=false", "loop.hold_cpu_dma_latency=false",
+               "drivers.readers.gps_priority=0", "drivers.readers.imu_priority=0",
+               "drivers.readers.lidar_priority=0", "drivers.readers.lowlevel_priority=0"});
   }
   std::vector<std::string> args;
   for (std::string& s : kv) args.insert(args.end(), {"--set", std::move(s)});
