@@ -12,6 +12,7 @@ fsae_library(fsae_control
     trajectory/spline.cpp
     trajectory/progress.cpp
     trajectory/speed_profile.cpp
+    trajectory/grip_speed.cpp
     trajectory/reference.cpp
     trajectory/route_curve.cpp
     localisation/landmark_offset.cpp

@@ -184,6 +184,8 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(supervision_section(), p.supervision);
   loader.bind(recording_section(), p.recording);
   loader.bind(landmarks_section(), p.landmarks);
+  loader.bind(trajectory::grip_speed_section(), p.grip);
+  loader.bind(trajectory::car_section(), p.car);
 }
 
 ControlParams default_control_params() {
@@ -191,7 +193,8 @@ ControlParams default_control_params() {
           stanley_section().defaults(),     speed_section().defaults(),
           throttle_section().defaults(),    brake_section().defaults(),
           supervision_section().defaults(), recording_section().defaults(),
-          landmarks_section().defaults()};
+          landmarks_section().defaults(),  trajectory::grip_speed_section().defaults(),
+          trajectory::car_section().defaults()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
@@ -209,6 +212,10 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
     return Status::failure(
         "control.brake.stop_speed_mps must be below control.speed.max_speed_mps");
   }
+  if (const Status s = trajectory::make_grip_speed_config(p.grip, p.car, out.grip); !s.ok()) {
+    return s;
+  }
+  out.car = p.car;
   const double deg = std::numbers::pi / 180.0;
   out.progress = {p.trajectory.waypoint_radius_m, p.trajectory.pass_capture_m};
   out.reference = {p.trajectory.spline_waypoints, p.trajectory.lookahead_m};

@@ -12,6 +12,7 @@
 #include "control/map/recorder.hpp"
 #include "control/supervision/supervisor.hpp"
 #include "control/trajectory/progress.hpp"
+#include "control/trajectory/grip_speed.hpp"
 #include "control/trajectory/reference.hpp"
 #include "control/trajectory/speed_profile.hpp"
 
@@ -84,6 +85,9 @@ struct ControlParams {
   supervision::SupervisionConfig supervision;
   map::RecorderConfig recording;
   localisation::LandmarkOffsetConfig landmarks;
+  // Issue 17 item 3: the speed rule and the car it plans for (control/trajectory/grip_speed).
+  trajectory::GripSpeedParams grip;
+  racing::CarLimits car;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).
@@ -105,6 +109,8 @@ struct ControlConfig {
   double hold_brake;
   double stop_speed_mps;
   supervision::SupervisionConfig supervision;
+  trajectory::GripSpeedConfig grip;
+  racing::CarLimits car;
 };
 
 // Checks the rules that involve several keys; the error names them. Throws nothing.

@@ -14,6 +14,15 @@ void prepare_map(const map::Map& m, const trajectory::SpeedConfig& c, PreparedMa
   trajectory::build_speed_profile(out.map, c, out.profile);
 }
 
+map::Status prepare_map(const map::Map& m, const ControlConfig& c, PreparedMap& out) {
+  out.map = m;
+  if (c.grip.rule == trajectory::SpeedRule::grip) {
+    return trajectory::build_grip_profile(out.map, c.speed, c.car, c.grip, out.profile);
+  }
+  trajectory::build_speed_profile(out.map, c.speed, out.profile);
+  return map::Status::success();
+}
+
 namespace {
 
 bool finite_estimate(const Estimate& e) {
@@ -124,8 +133,12 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
   switch (s.mode) {
     case ControlMode::following: {
       if (ref.valid) s.steering = lateral(c, s, ref, e, dt_s);
-      const double desired = trajectory::desired_speed_mps(pm.profile, c.speed, s.progress.next,
-                                                           ref.distance_to_next_m);
+      const double desired =
+          c.grip.rule == trajectory::SpeedRule::grip
+              ? trajectory::grip_desired_speed_mps(pm.profile, c.speed, c.grip, s.progress.next,
+                                                   ref.distance_to_next_m, e.position_sigma_m)
+              : trajectory::desired_speed_mps(pm.profile, c.speed, s.progress.next,
+                                              ref.distance_to_next_m);
       out.desired_speed_mps = desired;
       if (!in.gate.driving_allowed) {
         // Engaged but not allowed to drive (safety Ready, or tripped): never throttle, and stop.

@@ -30,7 +30,11 @@ struct PreparedMap {
 };
 static_assert(std::is_trivially_copyable_v<PreparedMap>);
 
+// The curvature rule's profile (trajectory::build_speed_profile).
 void prepare_map(const map::Map& m, const trajectory::SpeedConfig& c, PreparedMap& out);
+// The configured rule's (c.grip.rule: curvature, or the grip limit on c.car); the grip rule
+// refuses a map its profile cannot be computed on, naming why (out is then unusable).
+[[nodiscard]] map::Status prepare_map(const map::Map& m, const ControlConfig& c, PreparedMap& out);
 
 // Pose and speed in the map's ENU frame (estimation/ gives its own frame; the loop converts).
 struct Estimate {
@@ -41,6 +45,8 @@ struct Estimate {
   bool stale = true;  // the estimator's own verdict
   // Compass: clockwise (turning right) positive. Last, so the fields before it keep their places.
   double yaw_rate_radps = 0.0;
+  // The estimator's horizontal position 1-sigma (0: exact); the grip rule slows as it grows.
+  double position_sigma_m = 0.0;
 };
 
 struct ControlInput {

@@ -339,6 +339,7 @@ void ControlCycle::step(std::int64_t now_ns, const CycleInputs& in, CycleOutputs
   ci.now_ns = now_ns;
   ci.estimate = m.frames ? adapt::to_control_estimate(e, *m.frames, m.offset.offset, now_ns)
                          : adapt::to_control_estimate(e, now_ns);
+  ci.estimate.position_sigma_m = e.pos_sigma_m;
   const auto lost = [&](msg::Device d) {
     const msg::DeviceHealth h = m.health[static_cast<std::size_t>(d)];
     return h == msg::DeviceHealth::stale || h == msg::DeviceHealth::lost;

@@ -64,7 +64,12 @@ std::string ControlCycle::offer_map_blocking(const msg::Map& map, std::uint32_t 
     m.offer.store(Impl::kOfferRejected, std::memory_order_release);
     return error;
   }
-  control::prepare_map(map, m.control_config.speed, *m.slots[slot]);
+  if (const control::map::Status s = control::prepare_map(map, m.control_config, *m.slots[slot]);
+      !s.ok()) {
+    std::snprintf(m.offer_error.data(), m.offer_error.size(), "%s", s.error.c_str());
+    m.offer.store(Impl::kOfferRejected, std::memory_order_release);
+    return s.error;
+  }
   m.slot_generation[slot] = generation;
   m.offer.store(Impl::kOfferReady, std::memory_order_release);
   return "";
