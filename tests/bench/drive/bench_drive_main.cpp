@@ -31,8 +31,10 @@
 #include "config/cli.hpp"
 #include "control/control_step.hpp"
 #include "control/map/geo.hpp"
+#include "control/racing/racing_params.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "tests/bench/drive/path_distance.hpp"
+#include "tests/bench/drive/race_figures.hpp"
 #include "tests/bench/estimation/series.hpp"
 #include "tests/car/sim_cycle.hpp"
 
@@ -44,6 +46,7 @@ using car::test::SimCycle;
 
 struct Settings {
   car::CycleConfig cycle;
+  control::racing::RacingConfig racing = control::racing::racing_section().defaults();
   double record_speed_mps = 5.0;
 };
 
@@ -144,6 +147,10 @@ struct DriveFigures {
   double xtrack_rms = NAN, xtrack_max = NAN;  // true position against the true recorded path
   double xtrack_map_rms = NAN;                // true position against the map's chords
   double lap_s = NAN, peak_lat_g = 0, fence_clearance_m = INFINITY;
+  // Issue 17: the body's closest approach to a track edge and to a cone, cones touched, and
+  // the peak longitudinal acceleration (either sign).
+  double edge_clearance_m = INFINITY, cone_clearance_m = INFINITY, peak_long_g = 0;
+  std::size_t cones_touched = 0;
   std::vector<double> step_us;
   bool finished = false;
   std::size_t waypoints = 0;
@@ -151,7 +158,8 @@ struct DriveFigures {
 
 // The cycle drives the recorded map from where the recording stopped, engaged 2 s later (the
 // operator loads the map and starts the run).
-DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) {
+DriveFigures drive_lap(SimCycle& sc, const Recording& rec, const sim::Scenario& scenario,
+                       const Body& body, double time_limit_s) {
   const cm::Map& recorded = *rec.map;
   std::vector<cm::EnuPoint> chords;
   for (const cm::Waypoint& w : recorded.route()) chords.push_back(w.pos);
@@ -169,6 +177,8 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) 
   std::size_t xn = 0;
   std::int64_t engaged_at = -1;
   bool asked = false;
+  std::vector<double> cones_now;
+  std::vector<bool> touched(scenario.obstacles.size(), false);
   sc.time_steps = &f.step_us;
   sc.after_step = [&](std::int64_t t, const car::CycleOutputs& out) {
     if (!asked && t + 10'000'000 - start_ns >= 2'000'000'000) {
@@ -194,6 +204,14 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) 
     ++xn;
     f.xtrack_max = std::isnan(f.xtrack_max) ? d : std::max(f.xtrack_max, d);
     f.peak_lat_g = std::max(f.peak_lat_g, std::fabs(v.ay_body_mps2) / 9.80665);
+    f.peak_long_g = std::max(f.peak_long_g, std::fabs(v.ax_body_mps2) / 9.80665);
+    f.edge_clearance_m = std::min(
+        f.edge_clearance_m, edge_clearance_m(scenario.track, body, v.x_m, v.y_m, v.yaw_rad));
+    cone_clearances_m(scenario.obstacles, body, v.x_m, v.y_m, v.yaw_rad, cones_now);
+    for (std::size_t k = 0; k < cones_now.size(); ++k) {
+      f.cone_clearance_m = std::min(f.cone_clearance_m, cones_now[k]);
+      touched[k] = touched[k] || cones_now[k] <= 0.0;
+    }
     for (std::size_t k = 0; k < recorded.fence_count; ++k) {
       const cm::EnuPoint p = recorded.fence_posts[k];
       f.fence_clearance_m = std::min(
@@ -207,6 +225,7 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, double time_limit_s) 
   sc.run_until(start_ns + static_cast<std::int64_t>(time_limit_s * 1e9));
   sc.after_step = nullptr;
   sc.time_steps = nullptr;
+  f.cones_touched = static_cast<std::size_t>(std::count(touched.begin(), touched.end(), true));
   if (xn > 0) {
     f.xtrack_rms = std::sqrt(xt2 / static_cast<double>(xn));
     f.xtrack_map_rms = std::sqrt(xm2 / static_cast<double>(xn));
@@ -234,6 +253,49 @@ const char* lateral_key(control::LateralController c) {
 
 }  // namespace
 
+// One mission: record a lap, drive it with `cycle`.
+DriveFigures mission(const sim::Scenario& scenario, const car::CycleConfig& cycle,
+                     const Settings& settings, bool landmarks) {
+  SimCycle sc(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, cycle, landmarks);
+  const Recording recorded = record_lap(sc, scenario, settings);
+  return drive_lap(sc, recorded, scenario, body_of(scenario, settings.racing),
+                   10.0 + scenario.track.length_m() / 2.0);
+}
+
+sim::Scenario load(const std::string& dir, const std::string& name, bool rtk) {
+  sim::Scenario scenario = sim::load_scenario(dir + "/" + name + ".toml");
+  scenario.gps = rtk ? sim::rtk_gps_profile() : sim::gps_profile_section().defaults();
+  return scenario;
+}
+
+void keep_worst(nlohmann::json& summary, const char* key, double x, bool larger_is_worse) {
+  if (!summary.contains(key) || summary[key].is_null()) {
+    summary[key] = x;
+    return;
+  }
+  const double prev = summary[key].get<double>();
+  summary[key] = larger_is_worse ? std::max(prev, x) : std::min(prev, x);
+}
+
+// Lap time against edge margin as the grip rule's fraction rises (paper loop, RTK, the
+// configured controller).
+void grip_sweep(const Settings& settings, const std::string& dir, bool landmarks) {
+  const sim::Scenario scenario = load(dir, "paper-loop", true);
+  const double bound = lap_bound_s(scenario, settings.racing);
+  std::printf("\ngrip sweep (paper-loop, RTK, control.grip.rule = grip; bound %.2f s):\n", bound);
+  std::printf("%-8s %6s %7s %7s %7s %6s %6s\n", "fraction", "lap_s", "lap/bnd", "edge_m", "cone_m",
+              "lat_g", "long_g");
+  for (const double fraction : {0.4, 0.5, 0.6, 0.7, 0.8, 1.0}) {
+    car::CycleConfig cycle = settings.cycle;
+    cycle.control.grip.rule = "grip";
+    cycle.control.grip.grip_fraction = fraction;
+    const DriveFigures f = mission(scenario, cycle, settings, landmarks);
+    std::printf("%-8.2f %6.2f %7.3f %7.2f %7.2f %6.2f %6.2f%s\n", fraction, f.lap_s,
+                f.lap_s / bound, f.edge_clearance_m, f.cone_clearance_m, f.peak_lat_g,
+                f.peak_long_g, f.finished ? "" : "  (lap not finished)");
+  }
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"Closed-loop drive on the simulated car"};
   bool quick = false, json = false;
@@ -251,15 +313,18 @@ int run(int argc, char** argv) {
   Settings settings;
   fsae::config::Loader loader;
   car::bind_cycle_config(loader, settings.cycle);
+  loader.bind(control::racing::racing_section(), settings.racing);
   settings.cycle.lidar_layers = car::default_cycle_config().lidar_layers;
   if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
 
   const bool landmarks = !no_landmarks;
   nlohmann::json summary = nlohmann::json::object();
   std::vector<double> all_steps;
-  std::printf("%-11s %-11s %-8s %6s %6s %7s %6s %6s %6s %6s %6s %6s %7s %5s\n", "scenario",
-              "controller", "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "xt_map",
-              "lap_s", "lat_g", "fence", "step_us", "wpts");
+  std::printf(
+      "%-11s %-11s %-8s %6s %6s %7s %6s %6s %6s %6s %6s %6s %7s %5s %6s %7s %6s %6s %4s %6s\n",
+      "scenario", "controller", "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "xt_map",
+      "lap_s", "lat_g", "fence", "step_us", "wpts", "bnd_s", "lap/bnd", "edge_m", "cone_m",
+      "hit", "lon_g");
   // The JSON's figures are the configured controller's, the worst of both scenarios (the
   // paper's metric: on the paper's loop with the consumer GPS, as the paper measured it).
   control::ControlConfig configured;
@@ -270,26 +335,27 @@ int run(int argc, char** argv) {
   for (const std::string& name : names) {
     for (const bool rtk : {false, true}) {
       if (quick && rtk) continue;
-      sim::Scenario scenario = sim::load_scenario(scenarios + "/" + name + ".toml");
-      scenario.gps = rtk ? sim::rtk_gps_profile() : sim::gps_profile_section().defaults();
+      const sim::Scenario scenario = load(scenarios, name, rtk);
+      const double bound_s = lap_bound_s(scenario, settings.racing);
       std::fprintf(stderr, "fsae-bench-drive: %s, %s GPS: recording a lap\n", name.c_str(),
                    rtk ? "RTK" : "consumer");
-      const double limit_s = 10.0 + scenario.track.length_m() / 2.0;
       for (const auto lateral :
            {control::LateralController::heading_pid, control::LateralController::stanley}) {
         // Each controller gets the same mission: the world and the recording are deterministic.
         car::CycleConfig cycle = settings.cycle;
         cycle.control.steering.controller =
             lateral == control::LateralController::stanley ? "stanley" : "heading_pid";
-        SimCycle sc(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, cycle, landmarks);
-        const Recording recorded = record_lap(sc, scenario, settings);
-        const DriveFigures f = drive_lap(sc, recorded, limit_s);
+        const DriveFigures f = mission(scenario, cycle, settings, landmarks);
         all_steps.insert(all_steps.end(), f.step_us.begin(), f.step_us.end());
+        // An unfinished lap has no lap time: its ratio is reported as not met.
+        const double over = f.finished ? f.lap_s / bound_s : INFINITY;
         std::printf(
-            "%-11s %-11s %-8s %6.2f %6.2f %7.2f %6.3f %6.2f %6.2f %6.1f %6.2f %6.2f %7.2f %5zu%s\n",
+            "%-11s %-11s %-8s %6.2f %6.2f %7.2f %6.3f %6.2f %6.2f %6.1f %6.2f %6.2f %7.2f %5zu "
+            "%6.2f %7.3f %6.2f %6.2f %4zu %6.2f%s\n",
             name.c_str(), name_of(lateral), rtk ? "RTK" : "consumer", f.paper_mean_fused,
             f.paper_closest_fused, f.paper_mean_true, f.xtrack_rms, f.xtrack_max, f.xtrack_map_rms,
             f.lap_s, f.peak_lat_g, f.fence_clearance_m, percentile(f.step_us, 0.99), f.waypoints,
+            bound_s, over, f.edge_clearance_m, f.cone_clearance_m, f.cones_touched, f.peak_long_g,
             f.finished ? "" : "  (lap not finished)");
         // Every run's figures from simulated time, for the golden check (tests/golden).
         summary["runs"][name][rtk ? "rtk" : "consumer"][lateral_key(lateral)] = {
@@ -301,9 +367,22 @@ int run(int argc, char** argv) {
             {"xtrack_rms_map_m", f.xtrack_map_rms},
             {"lap_s", f.lap_s},
             {"peak_lat_g", f.peak_lat_g},
+            {"peak_long_g", f.peak_long_g},
             {"fence_clearance_m", f.fence_clearance_m},
+            {"bound_s", bound_s},
+            {"edge_clearance_m", f.edge_clearance_m},
+            {"cones_touched", f.cones_touched},
             {"waypoints", f.waypoints},
             {"finished", f.finished}};
+        // A track with no cones has no cone figure (JSON has no infinity).
+        if (std::isfinite(f.cone_clearance_m)) {
+          summary["runs"][name][rtk ? "rtk" : "consumer"][lateral_key(lateral)]
+                 ["cone_clearance_m"] = f.cone_clearance_m;
+        }
+        // Issue 17's figures: the worst over tracks and both controllers.
+        keep_worst(summary, rtk ? "lap_over_bound_rtk" : "lap_over_bound_consumer", over, true);
+        keep_worst(summary, "min_edge_clearance_m", f.edge_clearance_m, false);
+        summary["cones_touched"] = summary.value("cones_touched", std::size_t{0}) + f.cones_touched;
         if (lateral == configured.lateral) {
           if (name == "paper-loop" && !rtk) {
             summary["paper_metric_mean_m"] = f.paper_mean_fused;
@@ -330,8 +409,14 @@ int run(int argc, char** argv) {
       "<= 0.10 m RTK); xt_map: true position against the map's waypoint chords (RMS, for "
       "comparison: the map holds the recording's GPS error); fence: closest true approach to "
       "the map's fence post (m, fence distance %.2f); step_us: the whole cycle step's p99 (ESKF, "
-      "lidar, control); all runs p99 %.2f us (target <= 1000: 10 %% of the 10 ms period)\n",
-      settings.cycle.control.supervision.fence_distance_m, percentile(all_steps, 0.99));
+      "lidar, control); all runs p99 %.2f us (target <= 1000: 10 %% of the 10 ms period)\n"
+      "bnd_s: the track's minimum-lap-time bound (control/racing, the sim's car); lap/bnd: the "
+      "lap (from a standing start) over it (targets <= 1.15 RTK, <= 1.30 consumer); edge_m / "
+      "cone_m: the body's (%.2f m wide) closest approach to a track edge (target >= 0.3) and to "
+      "a cone; hit: cones touched (target 0); lon_g: peak longitudinal g; speed rule: %s\n",
+      settings.cycle.control.supervision.fence_distance_m, percentile(all_steps, 0.99),
+      settings.racing.car_width_m, settings.cycle.control.grip.rule.c_str());
+  if (!quick) grip_sweep(settings, scenarios, landmarks);
   if (json) std::printf("%s\n", summary.dump().c_str());
   return 0;
 }
