@@ -135,7 +135,11 @@ int main(int argc, char** argv) {
   }
   auto pm = std::make_unique<PreparedMap>();
   const auto p0 = Clock::now();
-  prepare_map(*m, config.speed, *pm);
+  // The configured speed rule's profile ([control.grip] rule), as the car prepares it.
+  if (const map::Status s = prepare_map(*m, config, *pm); !s.ok()) {
+    std::fprintf(stderr, "fsae-bench-control-step: %s\n", s.error.c_str());
+    return 2;
+  }
   const double prepare_us = std::chrono::duration<double, std::micro>(Clock::now() - p0).count();
 
   const Figures base = time_steps(config, *pm, steps, true, line, 0.0);
