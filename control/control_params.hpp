@@ -13,6 +13,7 @@
 #include "control/map/recorder.hpp"
 #include "control/supervision/emergency_causes.hpp"
 #include "control/trajectory/progress.hpp"
+#include "control/trajectory/grip_speed.hpp"
 #include "control/trajectory/reference.hpp"
 #include "control/trajectory/speed_profile.hpp"
 
@@ -114,8 +115,11 @@ struct ControlParams {
   supervision::SupervisionConfig supervision;
   map::RecorderConfig recording;
   localisation::LandmarkOffsetConfig landmarks;
-  // Last, so the aggregate initialisers of the fields before it keep their places.
+  // Last, so the aggregate initialisers of the fields before them keep their places.
   LqrParams lqr;
+  // Issue 17 item 3: the speed rule and the car it plans for (control/trajectory/grip_speed).
+  trajectory::GripSpeedParams grip;
+  racing::CarLimits car;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).
@@ -140,6 +144,8 @@ struct ControlConfig {
   double hold_brake_fraction;
   double stop_speed_mps;
   supervision::SupervisionConfig supervision;
+  trajectory::GripSpeedConfig grip;
+  racing::CarLimits car;
 };
 
 // Checks the rules that involve several keys; the error names them. Designs the LQR's gain
