@@ -248,12 +248,18 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
 }
 
 ControlParams default_control_params() {
-  return {trajectory_section().defaults(),  steering_section().defaults(),
-          stanley_section().defaults(),     speed_section().defaults(),
-          throttle_section().defaults(),    brake_section().defaults(),
-          supervision_section().defaults(), recording_section().defaults(),
-          landmarks_section().defaults(),   lqr_section().defaults(),
-          trajectory::grip_speed_section().defaults(), trajectory::car_section().defaults()};
+  return {trajectory_section().defaults(),
+          steering_section().defaults(),
+          stanley_section().defaults(),
+          speed_section().defaults(),
+          throttle_section().defaults(),
+          brake_section().defaults(),
+          supervision_section().defaults(),
+          recording_section().defaults(),
+          landmarks_section().defaults(),
+          lqr_section().defaults(),
+          trajectory::grip_speed_section().defaults(),
+          trajectory::car_section().defaults()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {

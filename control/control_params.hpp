@@ -12,8 +12,8 @@
 #include "control/localisation/landmark_offset.hpp"
 #include "control/map/recorder.hpp"
 #include "control/supervision/emergency_causes.hpp"
-#include "control/trajectory/progress.hpp"
 #include "control/trajectory/grip_speed.hpp"
+#include "control/trajectory/progress.hpp"
 #include "control/trajectory/reference.hpp"
 #include "control/trajectory/speed_profile.hpp"
 

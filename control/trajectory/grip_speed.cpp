@@ -67,7 +67,8 @@ const config::Section<racing::CarLimits>& car_section() {
 map::Status make_grip_speed_config(const GripSpeedParams& p, const racing::CarLimits& car,
                                    GripSpeedConfig& out) {
   if (p.sigma_poor_m <= p.sigma_good_m) {
-    return map::Status::failure("control.grip.sigma_poor_m must be above control.grip.sigma_good_m");
+    return map::Status::failure(
+        "control.grip.sigma_poor_m must be above control.grip.sigma_good_m");
   }
   try {
     racing::check_car_limits(car);
@@ -129,20 +130,20 @@ map::Status build_grip_profile(const map::Map& m, const SpeedConfig& c,
 
 double confidence_fraction(const GripSpeedConfig& g, double sigma_m) noexcept {
   if (!std::isfinite(sigma_m)) return g.poor_fraction;
-  const double t = std::clamp((sigma_m - g.sigma_good_m) / (g.sigma_poor_m - g.sigma_good_m), 0.0,
-                              1.0);
+  const double t =
+      std::clamp((sigma_m - g.sigma_good_m) / (g.sigma_poor_m - g.sigma_good_m), 0.0, 1.0);
   return 1.0 - t * (1.0 - g.poor_fraction);
 }
 
-double grip_desired_speed_mps(const SpeedProfile& p, const SpeedConfig& c,
-                              const GripSpeedConfig& g, std::size_t next,
-                              double distance_to_next_m, double position_sigma_m) noexcept {
+double grip_desired_speed_mps(const SpeedProfile& p, const SpeedConfig& c, const GripSpeedConfig& g,
+                              std::size_t next, double distance_to_next_m,
+                              double position_sigma_m) noexcept {
   if (next >= p.count) return 0.0;
   const double v_next = p.speed_mps[next];
   const double braking =
       std::sqrt(v_next * v_next + 2.0 * g.decel_mps2 * std::max(0.0, distance_to_next_m));
-  const double v = std::min(g.top_speed_mps, braking) *
-                   std::sqrt(confidence_fraction(g, position_sigma_m));
+  const double v =
+      std::min(g.top_speed_mps, braking) * std::sqrt(confidence_fraction(g, position_sigma_m));
   return std::max(c.creep_speed_mps, v);
 }
 

@@ -56,8 +56,8 @@ const config::Section<racing::CarLimits>& car_section();
 // Refuses (naming the waypoint or the figure) what compute_qss_profile refuses, e.g. two
 // waypoints at one place. Off the loop: it allocates.
 [[nodiscard]] map::Status build_grip_profile(const map::Map& m, const SpeedConfig& c,
-                                             const racing::CarLimits& car,
-                                             const GripSpeedConfig& g, SpeedProfile& out);
+                                             const racing::CarLimits& car, const GripSpeedConfig& g,
+                                             SpeedProfile& out);
 
 // The share of the configured grip the estimator's position sigma leaves: 1 at or below
 // sigma_good_m, poor_fraction at or above sigma_poor_m, linear between; a non-finite sigma

@@ -206,8 +206,8 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, const sim::Scenario& 
     f.xtrack_max = std::isnan(f.xtrack_max) ? d : std::max(f.xtrack_max, d);
     f.peak_lat_g = std::max(f.peak_lat_g, std::fabs(v.ay_body_mps2) / 9.80665);
     f.peak_long_g = std::max(f.peak_long_g, std::fabs(v.ax_body_mps2) / 9.80665);
-    f.edge_clearance_m = std::min(
-        f.edge_clearance_m, edge_clearance_m(scenario.track, body, v.x_m, v.y_m, v.yaw_rad));
+    f.edge_clearance_m = std::min(f.edge_clearance_m,
+                                  edge_clearance_m(scenario.track, body, v.x_m, v.y_m, v.yaw_rad));
     cone_clearances_m(scenario.obstacles, body, v.x_m, v.y_m, v.yaw_rad, cones_now);
     for (std::size_t k = 0; k < cones_now.size(); ++k) {
       f.cone_clearance_m = std::min(f.cone_clearance_m, cones_now[k]);
@@ -346,8 +346,8 @@ int run(int argc, char** argv) {
   std::printf(
       "%-11s %-11s %-8s %6s %6s %7s %6s %6s %6s %6s %6s %6s %7s %5s %6s %7s %6s %6s %4s %6s\n",
       "scenario", "controller", "gps", "pm_fus", "pm_min", "pm_true", "xt_rms", "xt_max", "xt_map",
-      "lap_s", "lat_g", "fence", "step_us", "wpts", "bnd_s", "lap/bnd", "edge_m", "cone_m",
-      "hit", "lon_g");
+      "lap_s", "lat_g", "fence", "step_us", "wpts", "bnd_s", "lap/bnd", "edge_m", "cone_m", "hit",
+      "lon_g");
   // The JSON's figures are the configured controller's, the worst of both scenarios (the
   // paper's metric: on the paper's loop with the consumer GPS, as the paper measured it).
   control::ControlConfig configured;

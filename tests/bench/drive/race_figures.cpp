@@ -49,8 +49,7 @@ void cone_clearances_m(const std::vector<sim::Obstacle>& cones, const Body& body
 double lap_bound_s(const sim::Scenario& scenario, const control::racing::RacingConfig& racing) {
   try {
     return control::racing::compute_lap_bound(sim::tools::track_input_from(scenario.track),
-                                              sim::tools::car_limits_from(scenario.vehicle),
-                                              racing)
+                                              sim::tools::car_limits_from(scenario.vehicle), racing)
         .profile.lap_time_s;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "fsae-bench-drive: %s: no bound: %s\n", scenario.name.c_str(), e.what());
