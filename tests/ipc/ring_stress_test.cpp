@@ -170,27 +170,32 @@ TEST(ipc_RingStress, MonitorSeesAtMostTheOneItemInFlight) {
   std::uint64_t pushed_went_back = 0;
   std::thread monitor([&] {
     std::uint64_t last_pushed = 0;
+    Backoff backoff;  // three spinning threads on two cores: each must let the others run
     while (!stop.load(std::memory_order_relaxed)) {
       max_size = std::max(max_size, ring->size_approx());
       const std::uint64_t now = ring->pushed();
       pushed_went_back += now < last_pushed ? 1 : 0;
       last_pushed = now;
+      backoff.pause();
     }
   });
   std::thread producer([&] {
     const Deadline deadline(kBudget);
+    Backoff backoff;
     for (std::uint64_t seq = 0; seq < items && !timed_out; ++seq) {
       while (taken.load(std::memory_order_acquire) < seq) {
         if (deadline.expired()) {
           timed_out = true;
           return;
         }
+        backoff.pause();
       }
       EXPECT_TRUE(ring->try_push(seq));
     }
   });
   const Deadline deadline(kBudget);
   std::uint64_t out_of_order = 0;
+  Backoff backoff;
   for (std::uint64_t seq = 0; seq < items && !timed_out;) {
     std::uint64_t out = 0;
     if (ring->try_pop(out)) {
@@ -198,6 +203,8 @@ TEST(ipc_RingStress, MonitorSeesAtMostTheOneItemInFlight) {
       taken.store(++seq, std::memory_order_release);
     } else if (deadline.expired()) {
       timed_out = true;
+    } else {
+      backoff.pause();
     }
   }
   producer.join();

@@ -15,6 +15,7 @@
 namespace fsae::ipc {
 namespace {
 
+using test_support::Backoff;
 using test_support::Deadline;
 using test_support::kStressScale;
 
@@ -43,11 +44,13 @@ struct ReaderTally {
 void read_until(const Seqlock<Wide>& cell, const std::atomic<bool>& stop, ReaderTally& tally) {
   const Deadline deadline(std::chrono::seconds(60));
   std::uint64_t last = 0;
+  Backoff refused_backoff;  // a refused load: the writer is mid-store, perhaps off its core
   while (!stop.load(std::memory_order_acquire) && !deadline.expired()) {
     Wide out{};
     std::uint64_t sequence = 0;
     if (!cell.try_load(out, sequence)) {
       ++tally.loads_refused;
+      refused_backoff.pause();
       continue;
     }
     ++tally.loads_ok;

@@ -182,6 +182,7 @@ TEST(ipc_ShmProcess, SeqlockReaderInParentNeverSeesATornCopyFromTheChildWriter) 
 
   std::uint64_t loads_ok = 0, torn = 0, mismatched = 0, backwards = 0, last = 0;
   const Deadline deadline(kBudget);
+  Backoff refused_backoff;  // a refused load: the writer is mid-store, perhaps off its core
   while (last < stores && !deadline.expired()) {
     WideCell::Wide out{};
     std::uint64_t sequence = 0;
@@ -189,6 +190,7 @@ TEST(ipc_ShmProcess, SeqlockReaderInParentNeverSeesATornCopyFromTheChildWriter) 
       if (writer.exited() && shared->cell.sequence() < 2 * stores) {
         break;  // writer died
       }
+      refused_backoff.pause();
       continue;
     }
     ++loads_ok;
