@@ -104,17 +104,18 @@ class ReplayProcess : public ::testing::Test {
 };
 
 TEST_F(ReplayProcess, EveryCycleOfARealRunReplaysBitForBitAndAFlippedByteIsNamed) {
-  control_ = spawn(
-      {
-          FSAE_CONTROL_BINARY,
-          "--devices",
-          (dir_ / "sim" / "devices.json").string(),
-          "--set",
-          "car.app.control_shm_name=" + shm_,
-          "--set",
-          "car.app.run_dir_root=" + (dir_ / "runs").string(),
-      },
-      (dir_ / "control.log").string());
+  std::vector<std::string> args = {
+      FSAE_CONTROL_BINARY,
+      "--devices",
+      (dir_ / "sim" / "devices.json").string(),
+      "--set",
+      "car.app.control_shm_name=" + shm_,
+      "--set",
+      "car.app.run_dir_root=" + (dir_ / "runs").string(),
+  };
+  const std::vector<std::string> sets = fsae::test::control_test_sets();
+  args.insert(args.end(), sets.begin(), sets.end());
+  control_ = spawn(args, (dir_ / "control.log").string());
   const auto streaming = [&] {
     const nlohmann::json s = status();
     if (!s.is_object()) return false;
