@@ -138,8 +138,10 @@ struct ProcessRig {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
+  // Extra fsae-watchdog options for one test (start_all passes them).
+  std::vector<std::string> watchdog_extra;
   void start_all(ControlWriter writer = ControlWriter::standin) {
-    watchdog = spawn(watchdog_args(), log);
+    watchdog = spawn(watchdog_args(watchdog_extra), log);
     shm.emplace(ipc::ShmObject<msg::SafetyShm>::attach(shm_name, std::chrono::seconds(5)));
     control = spawn_control(writer,
                             writer == ControlWriter::standin ? FSAE_STANDIN_BIN : FSAE_CONTROL_BIN,

@@ -16,6 +16,10 @@ double ms_since(std::int64_t t0) {
 
 TEST(SafetyProcess, BasestationStopButtonTripsTheWatchdogAndAppliesTheBrake) {
   ProcessRig r;
+  // This test is about the button, and it sits 5 s in Ready: at the shipped 200 ms link timeout
+  // a base station stalled by a loaded machine trips base_link_lost first (CI, 2026-12-21,
+  // ASan beside the TSan build). The timeout itself is tested by BasestationDeath... below.
+  r.watchdog_extra = {"--set", "safety.base_timeout_s=2.0"};
   r.start_all();
   ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
   EXPECT_TRUE(r.car.active(Lines::relay));
