@@ -44,6 +44,13 @@ function(fsae_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   fsae_strict_warnings(${name})
+  if(FSAE_BUILD_TYPE_UPPER STREQUAL "RELEASE")
+    # The code under test is the libraries', which keep -O3; a test's own bodies and rigs need no
+    # more than -O1, which compiles them 24 % faster (12 test units: 52.9 s of CPU against
+    # 69.3 s at -O3, 2026-12-21; CI compiles ~200 of them from cold). Benchmarks are executables
+    # (fsae_executable) and keep the build type's level.
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
