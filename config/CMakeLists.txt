@@ -5,6 +5,7 @@ fsae_library(fsae_config
     cli.cpp
     declare.cpp
     vehicle_geometry.cpp
+    vehicle_dynamics.cpp
     loader.cpp
     print.cpp
     detail/check.cpp

@@ -92,18 +92,7 @@ const Section<LqrParams>& lqr_section() {
   using P = LqrParams;
   static const Section<P> s{
       "control.lqr",
-      {// The model: the simulator's [sim.vehicle] defaults (sim/vehicle/vehicle_params.cpp,
-       // typical small-FSAE estimates, not measurements of REV); measure the car.
-       real("mass_kg", &P::mass_kg, "kg", 100, 1000, 325, "Car plus driver (LQR model)"),
-       real("yaw_inertia_kgm2", &P::yaw_inertia_kgm2, "kg m^2", 10, 2000, 160,
-            "Yaw moment of inertia (LQR model)"),
-       real("cornering_stiffness_front_npr", &P::cornering_stiffness_front_npr, "N/rad", 1000,
-            200000, 22000, "Front axle cornering stiffness, both tyres (LQR model)"),
-       real("cornering_stiffness_rear_npr", &P::cornering_stiffness_rear_npr, "N/rad", 1000, 200000,
-            26000, "Rear axle cornering stiffness, both tyres (LQR model)"),
-       real("steer_lag_s", &P::steer_lag_s, "s", 0.001, 1, 0.08,
-            "Steering servo's first-order time constant (LQR model)"),
-       // Bryson's rule weights: the deviation of each state worth one unit of cost.
+      {// Bryson's rule weights: the deviation of each state worth one unit of cost.
        real("lateral_error_m", &P::lateral_error_m, "m", 0.001, 10, 0.1,
             "Lateral error of the centre of mass weighted as one unit"),
        real("lateral_rate_mps", &P::lateral_rate_mps, "m/s", 0.001, 100, 1.0,
@@ -244,7 +233,7 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(landmarks_section(), p.landmarks);
   loader.bind(lqr_section(), p.lqr);
   loader.bind(trajectory::grip_speed_section(), p.grip);
-  loader.bind(trajectory::car_section(), p.car);
+  loader.bind(config::vehicle_dynamics_section(), p.dynamics);
 }
 
 ControlParams default_control_params() {
@@ -259,7 +248,7 @@ ControlParams default_control_params() {
           landmarks_section().defaults(),
           lqr_section().defaults(),
           trajectory::grip_speed_section().defaults(),
-          trajectory::car_section().defaults()};
+          config::default_vehicle_dynamics()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
@@ -277,10 +266,10 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
     return Status::failure(
         "control.brake.stop_speed_mps must be below control.speed.max_speed_mps");
   }
-  if (const Status s = trajectory::make_grip_speed_config(p.grip, p.car, out.grip); !s.ok()) {
+  out.car = trajectory::car_limits(p.dynamics, p.stanley.wheelbase_m);
+  if (const Status s = trajectory::make_grip_speed_config(p.grip, out.car, out.grip); !s.ok()) {
     return s;
   }
-  out.car = p.car;
   const double deg = std::numbers::pi / 180.0;
   out.progress = {p.trajectory.waypoint_radius_m, p.trajectory.pass_capture_m};
   out.reference = {p.trajectory.spline_waypoints, p.trajectory.lookahead_m};
@@ -297,8 +286,9 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
   out.front_axle_m = p.stanley.front_axle_m;
   const LqrParams& q = p.lqr;
   const controllers::LqrDesign design{
-      {q.mass_kg, q.yaw_inertia_kgm2, q.cornering_stiffness_front_npr,
-       q.cornering_stiffness_rear_npr, q.wheelbase_m, q.cg_to_front_m, q.steer_lag_s},
+      {p.dynamics.mass_kg, p.dynamics.yaw_inertia_kgm2, p.dynamics.cornering_stiffness_front_npr,
+       p.dynamics.cornering_stiffness_rear_npr, q.wheelbase_m, q.cg_to_front_m,
+       p.dynamics.steer_lag_s},
       {q.lateral_error_m, q.lateral_rate_mps, q.heading_error_rad, q.heading_rate_radps,
        q.steer_rad, q.steer_lateral_accel_mps2},
       q.min_speed_mps,

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/params.hpp"
+#include "config/vehicle_dynamics.hpp"
 #include "config/vehicle_geometry.hpp"
 #include "control/controllers/lqr_lateral.hpp"
 #include "control/controllers/pid.hpp"
@@ -46,16 +47,10 @@ struct StanleyParams {
   double feedforward_gain;
 };
 
-// [control.lqr]: the LQR's model and weights (controllers/lqr_design.hpp). control/ may not
-// include sim/, so the car's mass, inertia, stiffnesses and servo lag are declared here, with
-// defaults equal to the simulator's [sim.vehicle] (tests/control/lqr_params_test.cpp holds them
-// equal); the geometry is [vehicle]'s, set by the composition as for Stanley.
+// [control.lqr]: the LQR's design choices (weights, feed-forward, gain table; controllers/
+// lqr_design.hpp). Its model's car (mass, inertia, stiffnesses, servo lag) is [vehicle.dynamics]
+// and its geometry [vehicle], both declared once in config/ and read by the simulator too.
 struct LqrParams {
-  double mass_kg;
-  double yaw_inertia_kgm2;
-  double cornering_stiffness_front_npr;
-  double cornering_stiffness_rear_npr;
-  double steer_lag_s;
   double lateral_error_m;
   double lateral_rate_mps;
   double heading_error_rad;
@@ -117,9 +112,11 @@ struct ControlParams {
   localisation::LandmarkOffsetConfig landmarks;
   // Last, so the aggregate initialisers of the fields before them keep their places.
   LqrParams lqr;
-  // Issue 17 item 3: the speed rule and the car it plans for (control/trajectory/grip_speed).
+  // Issue 17 item 3: the speed rule (control/trajectory/grip_speed).
   trajectory::GripSpeedParams grip;
-  racing::CarLimits car;
+  // [vehicle.dynamics] (config/vehicle_dynamics.hpp): the car the grip rule plans for and the
+  // LQR's model, the figures the simulator's car is built from.
+  config::VehicleDynamics dynamics;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).
@@ -145,7 +142,7 @@ struct ControlConfig {
   double stop_speed_mps;
   supervision::SupervisionConfig supervision;
   trajectory::GripSpeedConfig grip;
-  racing::CarLimits car;
+  racing::CarLimits car;  // [vehicle.dynamics] with [vehicle]'s wheelbase (trajectory::car_limits)
 };
 
 // Checks the rules that involve several keys; the error names them. Designs the LQR's gain

@@ -98,12 +98,20 @@ map::EnuPoint ahead_of(const map::EnuPoint& p, double heading_rad, double distan
           p.north_m + distance_m * std::cos(heading_rad)};
 }
 
+// The shared lateral input at a controller's own point on the path (Stanley's front axle, the
+// LQR's centre of mass), with the car's motion from the estimate.
+controllers::LateralInput lateral_input(double path_heading_rad, double path_curvature_1pm,
+                                        double cross_track_m, const Estimate& e) {
+  return {path_heading_rad, path_curvature_1pm, e.heading_rad,
+          e.yaw_rate_radps, cross_track_m,      e.speed_mps};
+}
+
 double lateral(const ControlConfig& c, ControlState& s, const map::Map& m,
                const trajectory::Reference& r, const Estimate& e, double dt_s) {
   if (c.lateral == LateralController::stanley) {
-    const controllers::StanleyInput in{r.path_heading_rad, r.path_curvature_1pm, e.heading_rad,
-                                       e.yaw_rate_radps,   r.cross_track_m,      e.speed_mps};
-    return controllers::stanley_step(c.stanley, s.stanley, in, dt_s);
+    return controllers::stanley_step(
+        c.stanley, s.stanley,
+        lateral_input(r.path_heading_rad, r.path_curvature_1pm, r.cross_track_m, e), dt_s);
   }
   if (c.lateral == LateralController::lqr) {
     const map::EnuPoint cg = ahead_of(e.position, e.heading_rad, c.cg_from_antenna_m);
@@ -113,12 +121,7 @@ double lateral(const ControlConfig& c, ControlState& s, const map::Map& m,
     const trajectory::RoutePoint f =
         preview_m > 0.0 ? lqr_route_point(m, s.progress, ahead_of(cg, e.heading_rad, preview_m))
                         : p;
-    const controllers::LqrInput in{p.heading_rad,
-                                   p.curvature_1pm,
-                                   e.heading_rad,
-                                   e.yaw_rate_radps,
-                                   p.cross_track_m,
-                                   e.speed_mps,
+    const controllers::LqrInput in{lateral_input(p.heading_rad, p.curvature_1pm, p.cross_track_m, e),
                                    f.valid ? f.curvature_1pm : p.curvature_1pm};
     return controllers::lqr_step(c.lqr, s.lqr, in, dt_s);
   }

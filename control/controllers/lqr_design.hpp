@@ -12,8 +12,8 @@
 
 namespace fsae::control::controllers {
 
-// The car as the model sees it. Mass, inertia and stiffnesses are [control.lqr]'s (defaults equal
-// to the simulator's [sim.vehicle]); the geometry is [vehicle]'s.
+// The car as the model sees it: mass, inertia, stiffnesses and servo lag from [vehicle.dynamics],
+// the geometry from [vehicle] (both declared once, read by the simulator's car too).
 struct LqrModel {
   double mass_kg;
   double yaw_inertia_kgm2;

@@ -33,10 +33,7 @@ LqrGainPoint lqr_gains_at(const LqrConfig& c, double speed_mps) noexcept {
 }
 
 double lqr_step(const LqrConfig& c, LqrState& s, const LqrInput& in, double dt_s) noexcept {
-  if (!std::isfinite(in.cross_track_m) || !std::isfinite(in.speed_mps) ||
-      !std::isfinite(in.heading_rad) || !std::isfinite(in.path_heading_rad) ||
-      !std::isfinite(in.path_curvature_1pm) || !std::isfinite(in.yaw_rate_radps) ||
-      !std::isfinite(in.feedforward_curvature_1pm) || c.count == 0) {
+  if (!all_finite(in) || !std::isfinite(in.feedforward_curvature_1pm) || c.count == 0) {
     return s.output;
   }
   const double v = std::max(0.0, in.speed_mps);

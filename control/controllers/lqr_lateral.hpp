@@ -9,11 +9,14 @@
 // The curvature is fed forward as the steady-state cornering solution: the road-wheel angle
 // L k + K_V v^2 k (the understeer gradient K_V) and the heading error the car then holds (its
 // sideslip), so on a constant curve the feedback has nothing left to do and e1 settles at zero.
-// Same conventions as Stanley (stanley.hpp): compass headings, curvature and yaw rate positive
-// turning right, cross-track positive left of the path, steering normalised -1 left .. +1 right.
+// Same conventions as Stanley (lateral_input.hpp): compass headings, curvature and yaw rate
+// positive turning right, cross-track positive left of the path, steering normalised -1 left ..
+// +1 right.
 
 #include <array>
 #include <cstddef>
+
+#include "control/controllers/lateral_input.hpp"
 
 namespace fsae::control::controllers {
 
@@ -41,15 +44,9 @@ struct LqrConfig {
   double feedforward_gain = 1.0;     // weight of the curvature's steady state; 0 = none
 };
 
-// As StanleyInput, but the cross-track is that of the centre of mass (the model's point).
-struct LqrInput {
-  double path_heading_rad = 0.0;
-  double path_curvature_1pm = 0.0;
-  double heading_rad = 0.0;
-  double yaw_rate_radps = 0.0;
-  double cross_track_m = 0.0;
-  double speed_mps = 0.0;
-  // The curvature the feed-forward uses: the path's a preview ahead (the servo lags), + right.
+// The shared input, its cross-track the centre of mass's (the model's point), and the
+// curvature the feed-forward uses: the path's a preview ahead (the servo lags), + right.
+struct LqrInput : LateralInput {
   double feedforward_curvature_1pm = 0.0;
 };
 

@@ -7,12 +7,8 @@
 
 namespace fsae::control::controllers {
 
-double stanley_step(const StanleyConfig& c, StanleyState& s, const StanleyInput& in, double dt_s) {
-  if (!std::isfinite(in.cross_track_m) || !std::isfinite(in.speed_mps) ||
-      !std::isfinite(in.heading_rad) || !std::isfinite(in.path_heading_rad) ||
-      !std::isfinite(in.path_curvature_1pm) || !std::isfinite(in.yaw_rate_radps)) {
-    return s.output;
-  }
+double stanley_step(const StanleyConfig& c, StanleyState& s, const LateralInput& in, double dt_s) {
+  if (!all_finite(in)) return s.output;
   const double v = std::max(0.0, in.speed_mps);
   s.heading_term_rad = c.heading_gain * wrap_pi(in.path_heading_rad - in.heading_rad);
   // Left of the path (positive e) needs a right (positive) correction.

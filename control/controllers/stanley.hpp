@@ -6,6 +6,8 @@
 // curvature's steady-state steer, atan(wheelbase x curvature), fed forward, without which a
 // constant curve is held only by a standing cross-track error.
 
+#include "control/controllers/lateral_input.hpp"
+
 namespace fsae::control::controllers {
 
 struct StanleyConfig {
@@ -19,17 +21,6 @@ struct StanleyConfig {
   double feedforward_gain;     // weight of atan(wheelbase x curvature); 0 = none
 };
 
-// Compass convention throughout: headings clockwise from north, curvature and yaw rate
-// positive turning right, cross-track positive when the front axle is left of the path.
-struct StanleyInput {
-  double path_heading_rad = 0.0;
-  double path_curvature_1pm = 0.0;
-  double heading_rad = 0.0;
-  double yaw_rate_radps = 0.0;
-  double cross_track_m = 0.0;
-  double speed_mps = 0.0;
-};
-
 struct StanleyState {
   double output = 0.0;
   // The terms of the last step, road-wheel radians, for logging.
@@ -40,6 +31,7 @@ struct StanleyState {
 };
 
 // Returns normalised steering, -1 left .. +1 right; a non-finite input holds the last output.
-double stanley_step(const StanleyConfig& c, StanleyState& s, const StanleyInput& in, double dt_s);
+// The input's cross-track is the front axle's (lateral_input.hpp for the conventions).
+double stanley_step(const StanleyConfig& c, StanleyState& s, const LateralInput& in, double dt_s);
 
 }  // namespace fsae::control::controllers

@@ -20,7 +20,7 @@ const config::Section<GripSpeedParams>& grip_speed_section() {
        // race pace) is not yet proven at the grip rule's speeds.
        config::text("rule", &P::rule, "curvature", {"curvature", "grip"},
                     "Speed profile: [control.speed]'s curvature rule, or the grip limit "
-                    "(friction circle, motor power, brakes of [control.car])"),
+                    "(friction circle, motor power, brakes of [vehicle.dynamics])"),
        real("grip_fraction", &P::grip_fraction, "", 0.05, 1, 0.8,
             "Share of mu * g the grip rule plans with (the g-g diagram's radius)"),
        // The ESKF's sigma with RTK is a few cm, with the consumer GPS 0.5-1.5 m
@@ -34,34 +34,23 @@ const config::Section<GripSpeedParams>& grip_speed_section() {
   return s;
 }
 
-const config::Section<racing::CarLimits>& car_section() {
-  using P = racing::CarLimits;
-  // The simulated car's [sim.vehicle] defaults (sources there), checked equal by
-  // tests/control/grip_speed_test.cpp.
-  static const config::Section<P> s{
-      "control.car",
-      {real("mass_kg", &P::mass_kg, "kg", 100, 1000, 325, "Car plus driver"),
-       real("friction_coefficient", &P::friction_coefficient, "", 0.1, 3.0, 1.3,
-            "Peak tyre-road friction"),
-       real("motor_torque_max_nm", &P::motor_torque_max_nm, "N m", 1, 500, 40,
-            "Peak torque of each driven motor"),
-       config::integer("motor_count", &P::motor_count, "", 1, 4, 2, "Driven motors"),
-       real("motor_gear_ratio", &P::motor_gear_ratio, "", 1, 20, 4.5,
-            "Reduction from motor to wheel"),
-       real("motor_power_max_w", &P::motor_power_max_w, "W", 100, 100000, 8000,
-            "Peak power of each motor"),
-       real("wheel_radius_m", &P::wheel_radius_m, "m", 0.1, 0.5, 0.2575, "Loaded wheel radius"),
-       real("top_speed_mps", &P::top_speed_mps, "m/s", 1, 60, 22.5, "Motors' speed limit"),
-       real("brake_force_max_n", &P::brake_force_max_n, "N", 100, 20000, 3200,
-            "Braking force at full brake"),
-       real("drag_area_m2", &P::drag_area_m2, "m^2", 0, 5, 1.1, "Drag coefficient times area"),
-       real("air_density_kgpm3", &P::air_density_kgpm3, "kg/m^3", 0.5, 1.5, 1.2, "Air density"),
-       real("rolling_resistance", &P::rolling_resistance, "", 0, 0.2, 0.015,
-            "Rolling resistance coefficient"),
-       real("wheelbase_m", &P::wheelbase_m, "m", 0.5, 5, 1.6, "Wheelbase"),
-       real("steer_lock_rad", &P::steer_lock_rad, "rad", 0.05, 1.0, 0.42,
-            "Road-wheel angle at full lock")}};
-  return s;
+racing::CarLimits car_limits(const config::VehicleDynamics& d, double wheelbase_m) {
+  racing::CarLimits c;
+  c.mass_kg = d.mass_kg;
+  c.friction_coefficient = d.friction_coefficient;
+  c.motor_torque_max_nm = d.motor_torque_max_nm;
+  c.motor_count = config::kDrivenMotors;
+  c.motor_gear_ratio = d.motor_gear_ratio;
+  c.motor_power_max_w = d.motor_power_max_w;
+  c.wheel_radius_m = d.wheel_radius_m;
+  c.top_speed_mps = d.top_speed_mps;
+  c.brake_force_max_n = d.brake_force_max_n;
+  c.drag_area_m2 = d.drag_area_m2;
+  c.air_density_kgpm3 = d.air_density_kgpm3;
+  c.rolling_resistance = d.rolling_resistance;
+  c.wheelbase_m = wheelbase_m;
+  c.steer_lock_rad = d.steer_lock_rad;
+  return c;
 }
 
 map::Status make_grip_speed_config(const GripSpeedParams& p, const racing::CarLimits& car,
@@ -73,7 +62,7 @@ map::Status make_grip_speed_config(const GripSpeedParams& p, const racing::CarLi
   try {
     racing::check_car_limits(car);
   } catch (const std::invalid_argument& e) {
-    return map::Status::failure(std::string("control.car: ") + e.what());
+    return map::Status::failure(std::string("vehicle.dynamics: ") + e.what());
   }
   out.rule = p.rule == "grip" ? SpeedRule::grip : SpeedRule::curvature;
   out.grip_fraction = p.grip_fraction;

@@ -6,15 +6,15 @@
 // (it allocates inside compute_qss_profile); the loop reads the fixed-size SpeedProfile and
 // scales it by the estimator's confidence (allocation-free).
 //
-// [control.car] is the car the profile drives: mass, grip, motors, brakes, drag, lock. Its
-// defaults are the simulated car's [sim.vehicle] figures (tests/control/grip_speed_test.cpp
-// fails when the two differ); control may not include sim/, so the simulator's adapter
-// (sim/tools/racing_inputs.hpp) stays the bound's source and this section the car's.
+// The car the profile drives is [vehicle.dynamics] (config/vehicle_dynamics.hpp, declared once
+// for the simulator and the car), turned into control/racing's plain CarLimits by car_limits,
+// which the lap-time bound's adapter (sim/tools/racing_inputs.hpp) calls too.
 
 #include <cstdint>
 #include <string>
 
 #include "config/params.hpp"
+#include "config/vehicle_dynamics.hpp"
 #include "control/map/map_types.hpp"
 #include "control/racing/car_limits.hpp"
 #include "control/trajectory/speed_profile.hpp"
@@ -43,7 +43,10 @@ struct GripSpeedConfig {
 };
 
 const config::Section<GripSpeedParams>& grip_speed_section();
-const config::Section<racing::CarLimits>& car_section();
+
+// The car's figures as control/racing takes them: two driven motors (config::kDrivenMotors),
+// the wheelbase from [vehicle]. The one place a CarLimits is filled from the declaration.
+[[nodiscard]] racing::CarLimits car_limits(const config::VehicleDynamics& d, double wheelbase_m);
 
 // Checks the keys together (sigma_poor_m above sigma_good_m, a car check_car_limits accepts);
 // the error names them.

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   config::Loader loader;
   loader.bind(drivers::gpio::gpio_section(), options.gpio);
   loader.bind(sim::safety_hardware_section(), options.safety);
-  loader.bind(sim::vehicle_section(), options.vehicle);
+  sim::bind_vehicle_params(loader, options.vehicle);
   loader.bind(sim::human_driver_section(), options.driver);
   try {
     if (config::apply_config_options(config_options, loader, std::cout)) return 0;

@@ -224,8 +224,11 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   apply_table(lowlevel_firmware_section(), subtable(file, root, "lowlevel", false), s.lowlevel,
               file, "lowlevel");
   s.vehicle = vehicle_base ? *vehicle_base : vehicle_section().defaults();
-  apply_table(vehicle_section(), subtable(file, root, "vehicle", false), s.vehicle, file,
-              "vehicle");
+  // [vehicle] holds [sim.vehicle]'s keys, [vehicle.dynamics] the car's figures (as in config).
+  const toml::table& vehicle = subtable(file, root, "vehicle", false);
+  apply_table(vehicle_section(), vehicle, s.vehicle, file, "vehicle", {"dynamics"});
+  apply_table(config::vehicle_dynamics_section(), subtable(file, vehicle, "dynamics", false),
+              static_cast<config::VehicleDynamics&>(s.vehicle), file, "vehicle.dynamics");
   if (s.lidar.start_angle_deg <= s.lidar.end_angle_deg) {
     throw ScenarioError(file, 1, "lidar.start_angle_deg", "must be greater than end_angle_deg");
   }

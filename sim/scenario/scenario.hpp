@@ -10,7 +10,8 @@
 //              (optional per point: left_m, right_m, verge, for the segment starting there)
 //   [[obstacle]] east_m, north_m, length_m, width_m, height_m, heading_deg, class
 //   [gps]      profile ("consumer" | "rtk") and any gps_profile.hpp key
-//   [imu] [lidar] [lowlevel] [vehicle]: any key of those sections
+//   [imu] [lidar] [lowlevel] [vehicle]: any key of those sections ([vehicle] is [sim.vehicle])
+//   [vehicle.dynamics]: any key of [vehicle.dynamics] (the car's figures for this scenario)
 
 #include <cstdint>
 #include <filesystem>
@@ -52,8 +53,8 @@ struct Scenario {
 };
 
 // Throws ScenarioError (file:line: key '...': what).
-// vehicle_base: the [sim.vehicle] values the scenario's [vehicle] keys override (declared
-// defaults when null).
+// vehicle_base: the [sim.vehicle] and [vehicle.dynamics] values the scenario's [vehicle] and
+// [vehicle.dynamics] keys override (declared defaults when null).
 Scenario load_scenario(const std::filesystem::path& path,
                        const VehicleParams* vehicle_base = nullptr);
 Scenario parse_scenario(std::string_view toml_text, const std::string& source_name,

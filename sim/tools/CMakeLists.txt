@@ -3,7 +3,7 @@
 # (tests/layering); sim/ sits above control/ and may link both.
 fsae_library(fsae_sim_racing
   SOURCES racing_inputs.cpp
-  DEPS fsae::fsae_sim fsae::fsae_racing)
+  DEPS fsae::fsae_sim fsae::fsae_racing fsae::fsae_control)
 
 # fsae-laptime TRACK [--json]: the minimum-lap-time bound of a scenario's track (issue 17).
 fsae_executable(fsae-laptime

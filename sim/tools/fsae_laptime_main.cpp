@@ -1,10 +1,11 @@
 // fsae-laptime: the minimum-lap-time bound of a track for the simulated car (issue 17).
 //   fsae-laptime TRACK [--json] [--every M] [--scenario-dir DIR] [--config FILE] [--set K=V]
-// TRACK: a scenario .toml path, or a name in config/scenarios. The car is [sim.vehicle] (with
-// the scenario's own [vehicle] overrides, as fsae-sim loads it); the line's width and margin
-// and the grip fraction are [control.racing]. Prints the bound, the line's length and the
-// speed along it every M metres; --json prints one line of figures instead. Exit 0 on success,
-// 1 for a track or car the bound refuses (the message names it), 2 for a bad command line.
+// TRACK: a scenario .toml path, or a name in config/scenarios. The car is [vehicle.dynamics]
+// (with the scenario's own [vehicle.dynamics] overrides, as fsae-sim loads it) and [vehicle]'s
+// declared wheelbase; the line's width and margin and the grip fraction are [control.racing].
+// Prints the bound, the line's length and the speed along it every M metres; --json prints one
+// line of figures instead. Exit 0 on success, 1 for a track or car the bound refuses (the
+// message names it), 2 for a bad command line.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
   sim::VehicleParams vehicle;
   racing::RacingConfig rc;
   config::Loader loader;
-  loader.bind(sim::vehicle_section(), vehicle);
+  sim::bind_vehicle_params(loader, vehicle);
   loader.bind(racing::racing_section(), rc);
   try {
     if (config::apply_config_options(config_options, loader, std::cout)) return 0;

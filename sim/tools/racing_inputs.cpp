@@ -4,25 +4,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "control/trajectory/grip_speed.hpp"
+
 namespace fsae::sim::tools {
 
 control::racing::CarLimits car_limits_from(const VehicleParams& v) {
-  control::racing::CarLimits c;
-  c.mass_kg = v.mass_kg;
-  c.friction_coefficient = v.friction_coefficient;
-  c.motor_torque_max_nm = v.motor_torque_max_nm;
-  c.motor_count = 2;
-  c.motor_gear_ratio = v.motor_gear_ratio;
-  c.motor_power_max_w = v.motor_power_max_w;
-  c.wheel_radius_m = v.wheel_radius_m;
-  c.top_speed_mps = v.top_speed_mps;
-  c.brake_force_max_n = v.brake_force_max_n;
-  c.drag_area_m2 = v.drag_area_m2;
-  c.air_density_kgpm3 = v.air_density_kgpm3;
-  c.rolling_resistance = v.rolling_resistance;
-  c.wheelbase_m = v.wheelbase_m;
-  c.steer_lock_rad = v.steer_lock_rad;
-  return c;
+  return control::trajectory::car_limits(v, v.wheelbase_m);
 }
 
 control::racing::TrackInput track_input_from(const Track& track) {

@@ -1,7 +1,7 @@
 #pragma once
 // The adapter between the simulator's declared parameters and control/racing's plain inputs,
 // on the sim side of the layering (control/ may not include sim/): the lap-time bound reads
-// the very [sim.vehicle] figures and scenario track the simulated car drives on.
+// the very [vehicle.dynamics] figures and scenario track the simulated car drives on.
 
 #include <filesystem>
 #include <string>
@@ -13,7 +13,8 @@
 
 namespace fsae::sim::tools {
 
-// Two rear motors (vehicle_model.cpp's force balance doubles the per-motor figures).
+// The simulated car's figures and wheelbase, through control::trajectory::car_limits (the one
+// filling of a CarLimits, so the bound and the grip rule see the same car).
 [[nodiscard]] control::racing::CarLimits car_limits_from(const VehicleParams& v);
 
 [[nodiscard]] control::racing::TrackInput track_input_from(const Track& track);

@@ -1,41 +1,34 @@
 #pragma once
-// [sim.vehicle]: the REV car's figures for the simulated vehicle, declared once in
-// vehicle_params.cpp (where each default's source is given).
+// The simulated car: the car's figures are [vehicle.dynamics] (config/vehicle_dynamics.hpp) and
+// its geometry [vehicle] (config/vehicle_geometry.hpp), both declared once for the car and the
+// simulator alike; [sim.vehicle] declares only the model's own choices (where the kinematic
+// and dynamic models hand over, the integration step), in vehicle_params.cpp.
 
 #include "config/params.hpp"
+#include "config/vehicle_dynamics.hpp"
 #include "config/vehicle_geometry.hpp"
 
 namespace fsae::sim {
 
-struct VehicleParams {
-  double mass_kg;           // car plus driver
-  double yaw_inertia_kgm2;  // about the vertical axis through the centre of mass
-  // From [vehicle] (config/vehicle_geometry.hpp), declared once there for the car and the
-  // simulator alike; whoever builds a VehicleModel from a configured [vehicle] sets them.
+// The dynamics are the base so the model reads them as its own fields (params.mass_kg).
+struct VehicleParams : config::VehicleDynamics {
+  // The car's figures start at their declared defaults; whoever builds a VehicleModel from a
+  // configured [vehicle.dynamics] sets them (bind_vehicle_params, or the composition).
+  VehicleParams() : config::VehicleDynamics(config::default_vehicle_dynamics()) {}
+
+  // From [vehicle], set as above by whoever builds a VehicleModel from a configured [vehicle].
   double wheelbase_m = config::default_vehicle_geometry().wheelbase_m;
   double cg_to_front_m = config::default_vehicle_geometry().cg_to_front_m;
-  double cornering_stiffness_front_npr;  // both front tyres together, N per rad of slip
-  double cornering_stiffness_rear_npr;   // both rear tyres together
-  double friction_coefficient;           // caps each axle's lateral force at mu * its load
-  double wheel_radius_m;
-  double motor_torque_max_nm;   // per motor; two rear motors
-  double motor_gear_ratio;      // motor turns per wheel turn
-  double motor_power_max_w;     // per motor
-  double top_speed_mps;         // drive force fades to zero here (motor speed limit)
-  double motor_lag_s;           // first-order lag from throttle command to torque
-  double brake_force_max_n;     // all four wheels at full brake
-  double brake_lag_s;           // hydraulic lag from brake command to force
-  double steer_lock_rad;        // road-wheel angle at full lock, either side
-  double steer_rate_max_radps;  // steering actuator slew limit at the road wheels
-  double steer_lag_s;           // steering actuator's first-order time constant
-  double drag_area_m2;          // Cd * frontal area
-  double air_density_kgpm3;
-  double rolling_resistance;   // coefficient, force = c * m * g
-  double kinematic_below_mps;  // pure kinematic model at or below this speed
-  double dynamic_above_mps;    // pure dynamic model at or above; linear blend between
-  double step_s;               // fixed integration step
+  double kinematic_below_mps = 0;  // pure kinematic model at or below this speed
+  double dynamic_above_mps = 0;    // pure dynamic model at or above; linear blend between
+  double step_s = 0;               // fixed integration step
 };
 
+// [sim.vehicle]; its defaults() carry [vehicle.dynamics]'s defaults too (the constructor).
 const config::Section<VehicleParams>& vehicle_section();
+
+// Binds [vehicle.dynamics] and [sim.vehicle] to `v` (which must outlive the loader): what an
+// executable that builds the simulated car binds. [vehicle]'s geometry is left to the caller.
+void bind_vehicle_params(config::Loader& loader, VehicleParams& v);
 
 }  // namespace fsae::sim

@@ -29,10 +29,11 @@ fsae_test(control_tests
   DEPS fsae::fsae_control fsae::fsae_rt
   LABELS unit)
 
-# The LQR's model defaults against the simulator's (control/ itself may not include sim/).
+# [control.lqr]'s choices, and [vehicle.dynamics] reaching each consumer on both sides of the
+# layering (control/ itself may not include sim/; a test may link both).
 fsae_test(control_lqr_params_tests
-  SOURCES lqr_params_test.cpp
-  DEPS fsae::fsae_control fsae::fsae_sim
+  SOURCES lqr_params_test.cpp vehicle_dynamics_test.cpp
+  DEPS fsae::fsae_control fsae::fsae_sim fsae::fsae_sim_racing
   LABELS unit)
 
 # g++ 12 -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329); the
@@ -51,9 +52,8 @@ target_compile_options(control_cli_tests PRIVATE -Wno-restrict)
 target_compile_definitions(control_cli_tests PRIVATE FSAE_MAP_BIN="$<TARGET_FILE:fsae-map>")
 add_dependencies(control_cli_tests fsae-map)
 
-# The grip rule's speed profile (issue 17 item 3); it links the simulator's racing adapter only
-# to check that [control.car] is the simulated car.
+# The grip rule's speed profile (issue 17 item 3).
 fsae_test(control_grip_tests
   SOURCES grip_speed_test.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
-  DEPS fsae::fsae_control fsae::fsae_rt fsae::fsae_sim_racing
+  DEPS fsae::fsae_control fsae::fsae_rt
   LABELS unit)

@@ -11,8 +11,6 @@
 
 #include "control/control_step.hpp"
 #include "rt/alloc_guard.hpp"
-#include "sim/tools/racing_inputs.hpp"
-#include "sim/vehicle/vehicle_params.hpp"
 
 namespace fsae::control {
 namespace {
@@ -51,27 +49,6 @@ std::unique_ptr<map::Map> straight(std::size_t n, double spacing_m) {
     m->waypoints[m->waypoint_count++] = {{0.0, static_cast<double>(i) * spacing_m}, 0.0};
   }
   return m;
-}
-
-TEST(ControlGripSpeed, CarSectionIsTheSimulatedCar) {
-  // [control.car]'s defaults must be the simulator's [sim.vehicle] figures: one car, whichever
-  // side reads it (the geometry comes from [vehicle] on both sides).
-  const racing::CarLimits sim = sim::tools::car_limits_from(sim::vehicle_section().defaults());
-  const racing::CarLimits car = trajectory::car_section().defaults();
-  EXPECT_EQ(car.mass_kg, sim.mass_kg);
-  EXPECT_EQ(car.friction_coefficient, sim.friction_coefficient);
-  EXPECT_EQ(car.motor_torque_max_nm, sim.motor_torque_max_nm);
-  EXPECT_EQ(car.motor_count, sim.motor_count);
-  EXPECT_EQ(car.motor_gear_ratio, sim.motor_gear_ratio);
-  EXPECT_EQ(car.motor_power_max_w, sim.motor_power_max_w);
-  EXPECT_EQ(car.wheel_radius_m, sim.wheel_radius_m);
-  EXPECT_EQ(car.top_speed_mps, sim.top_speed_mps);
-  EXPECT_EQ(car.brake_force_max_n, sim.brake_force_max_n);
-  EXPECT_EQ(car.drag_area_m2, sim.drag_area_m2);
-  EXPECT_EQ(car.air_density_kgpm3, sim.air_density_kgpm3);
-  EXPECT_EQ(car.rolling_resistance, sim.rolling_resistance);
-  EXPECT_EQ(car.wheelbase_m, sim.wheelbase_m);
-  EXPECT_EQ(car.steer_lock_rad, sim.steer_lock_rad);
 }
 
 TEST(ControlGripSpeed, CurvatureRuleIsTheDefault) {

@@ -11,9 +11,9 @@ namespace {
 // feed-forward.
 constexpr StanleyConfig kC{1.0, 1.0, 0.42, 0.0, 1.0, 0.0, 1.6, 0.0};
 
-StanleyInput at(double path_heading_rad, double heading_rad, double cross_track_m,
+LateralInput at(double path_heading_rad, double heading_rad, double cross_track_m,
                 double speed_mps) {
-  StanleyInput in;
+  LateralInput in;
   in.path_heading_rad = path_heading_rad;
   in.heading_rad = heading_rad;
   in.cross_track_m = cross_track_m;
@@ -50,7 +50,7 @@ TEST(ControlStanley, FeedForwardHoldsACurveAndDampingActsOnlyBeyondItsRate) {
   StanleyConfig c = kC;
   c.feedforward_gain = 1.0;
   c.yaw_rate_gain_s = 0.2;
-  StanleyInput in = at(1.0, 1.0, 0.0, 5.0);
+  LateralInput in = at(1.0, 1.0, 0.0, 5.0);
   in.path_curvature_1pm = 0.1;
   in.yaw_rate_radps = 5.0 * 0.1;
   StanleyState s;
@@ -74,7 +74,7 @@ TEST(ControlStanley, SaturatesAndRateLimits) {
   StanleyState l;
   EXPECT_NEAR(stanley_step(limited, l, at(1.5, 0.0, 10.0, 0.0), 0.01), 0.02, 1e-12);
   EXPECT_NEAR(stanley_step(limited, l, at(1.5, 0.0, NAN, 0.0), 0.01), 0.02, 1e-12) << "NaN holds";
-  StanleyInput bad = at(1.5, 0.0, 1.0, 0.0);
+  LateralInput bad = at(1.5, 0.0, 1.0, 0.0);
   bad.yaw_rate_radps = NAN;
   EXPECT_NEAR(stanley_step(limited, l, bad, 0.01), 0.02, 1e-12) << "NaN yaw rate holds";
 }

@@ -68,7 +68,7 @@ TEST(RacingLaptimeCli, TableByPathAndTheDeclaredParametersApply) {
   const auto half = nlohmann::json::parse(
       laptime("paper-loop --json --set control.racing.grip_fraction=0.5").output);
   const auto slick = nlohmann::json::parse(
-      laptime("paper-loop --json --set sim.vehicle.friction_coefficient=0.65").output);
+      laptime("paper-loop --json --set vehicle.dynamics.friction_coefficient=0.65").output);
   EXPECT_GT(half.at("bound_s").get<double>(), 1.2 * full.at("bound_s").get<double>());
   EXPECT_NEAR(slick.at("bound_s").get<double>(), half.at("bound_s").get<double>(), 1e-6);
 }

@@ -115,7 +115,9 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
   expect_error(text + "[imu]\nmodel = \"mk9\"\n", 18, "imu.model", "not one of");
   expect_error(text + "[lidar]\nportt = 1\n", 18, "lidar.portt", "unknown key");
   expect_error(text + "colour = 3\n", 17, "track.point[1].colour", "unknown key");
-  expect_error(text + "[vehicle]\nmass_kg = \"heavy\"\n", 18, "vehicle.mass_kg", "number");
+  expect_error(text + "[vehicle.dynamics]\nmass_kg = \"heavy\"\n", 18, "vehicle.dynamics.mass_kg",
+               "number");
+  expect_error(text + "[vehicle]\nmass_kg = 300\n", 18, "vehicle.mass_kg", "unknown key");
   std::string bad_verge = kMinimal;
   bad_verge.replace(bad_verge.find("\"curb\""), 6, "\"sand\"");
   expect_error(bad_verge, 9, "track.verge", "grass");
