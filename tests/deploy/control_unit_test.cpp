@@ -15,6 +15,7 @@
 #include "ipc/shm_segment.hpp"
 #include "msg/control_segment.hpp"
 #include "tests/deploy/service_run.hpp"
+#include "tests/support/control_test_sets.hpp"
 
 namespace fsae::deploy::test {
 namespace {
@@ -54,19 +55,19 @@ TEST(ControlUnit, ReadyWithDevicesUpPingsOnlyWhileTheLoopRuns) {
   ASSERT_TRUE(
       safety::test::wait_until([&] { return fs::exists(dir / "sim" / "devices.json"); }, 20s));
   // The conffile's values, then this test's stand-ins for the car: the simulator's devices, a
-  // private segment, no RT priorities (the VM is shared), no watchdog.
+  // private segment, no watchdog, and the shared test settings (no RT priorities: the VM is
+  // shared; tests/support/control_test_sets.hpp).
   std::vector<std::string> argv = mapped_exec_start(unit, FSAE_CONTROL_BIN);
   const std::vector<std::string> stand_ins = {
       "--devices", (dir / "sim" / "devices.json").string(), "--set",
       "car.app.control_shm_name=" + shm, "--set", "car.app.run_dir_root=" + (dir / "runs").string(),
-      "--set", "safety_link.shm_name=", "--set", "loop.fifo_priority=0",
+      "--set", "safety_link.shm_name=",
       // 50 Hz: a 20 ms period, which SCHED_OTHER on a shared VM rarely misses (every miss
       // withholds the pings for a second of cycles, as on the car).
-      "--set", "loop.rate_hz=50", "--set", "loop.lock_memory=false", "--set",
-      "loop.hold_cpu_dma_latency=false", "--set", "drivers.readers.gps_priority=0", "--set",
-      "drivers.readers.imu_priority=0", "--set", "drivers.readers.lidar_priority=0", "--set",
-      "drivers.readers.lowlevel_priority=0"};
+      "--set", "loop.rate_hz=50"};
   argv.insert(argv.end(), stand_ins.begin(), stand_ins.end());
+  const std::vector<std::string> shared = fsae::test::control_test_sets();
+  argv.insert(argv.end(), shared.begin(), shared.end());
   NotifyReceiver rx((dir / "notify").string());
   // 400 ms: a ping earned every 200 ms, a sample every 100 ms (the unit's 3 s works the same,
   // only slower).

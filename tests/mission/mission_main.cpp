@@ -16,6 +16,7 @@
 
 #include "sim/scenario/scenario.hpp"
 #include "tests/mission/mission.hpp"
+#include "tests/support/relaxed_timeouts.hpp"
 
 namespace {
 
@@ -109,16 +110,14 @@ int main(int argc, char** argv) {
     const sim::Scenario scenario = sim::load_scenario(scenario_file);
     RunSettings s = make_run_settings(run_root, scenario_file);
     if (o.functional) {
-      // A loaded shared VM has woken fsae-control's SCHED_FIFO loop 41 ms late (its cycle log,
-      // in CI), past the watchdog's 30 ms control timeout: a trip that tells about the machine,
-      // not the car. The functional run judges what the car does, so it allows 100 ms; the
-      // timeout itself is proven by scripts/fault-inject and judged by the full mission.
-      s.watchdog_sets.push_back("safety.control_timeout_s=0.1");
-      // Likewise the simulated hardware watchdog (0.1 s) and the read-back debounce (0.1 s),
-      // which a stall of fsae-sim's or fsae-watchdog's loop of that length trips
-      // (hardware_mismatch in Ready, seen with three builds running beside the mission).
-      s.sim_sets.push_back("sim.safety.watchdog_timeout_s=0.3");
-      s.watchdog_sets.push_back("safety.readback_debounce_s=0.3");
+      // The functional run judges what the car does, not the machine: the watchdog's control
+      // timeout, the simulated hardware watchdog and the read-back debounce relaxed, from the
+      // whole-car tests' one source (why: tests/support/relaxed_timeouts.json); the timeouts
+      // themselves are proven by scripts/fault-inject and judged by the full mission.
+      for (std::string& set : fsae::test::relaxed_timeout_sets("fsae-watchdog"))
+        s.watchdog_sets.push_back(std::move(set));
+      for (std::string& set : fsae::test::relaxed_timeout_sets("fsae-sim"))
+        s.sim_sets.push_back(std::move(set));
     }
     Report report;
     report.run_dir = s.run_dir.string();

@@ -8,6 +8,7 @@
 
 #include "tests/mission/car_rig.hpp"
 #include "tests/operator/operator_rig.hpp"
+#include "tests/support/relaxed_timeouts.hpp"
 
 namespace fsae::op::test {
 
@@ -16,15 +17,13 @@ struct WholeCar {
       : settings(relaxed(
             mission::make_run_settings(op.dir() / "car", "config/scenarios/paper-loop.toml"))),
         car(binaries(), settings) {}
-  // The timeouts the mission's functional run relaxes (tests/mission/mission_main.cpp): these
-  // tests judge the operator and what the car does, and a loaded machine (a sanitizer build
-  // beside them) stalls a loop past the 0.1 s simulated hardware watchdog or read-back
-  // debounce: hardware_mismatch, seen mid-test with the load average at 10 (2026-12-20).
-  // The timeouts themselves are judged by tests/safety and scripts/fault-inject.
+  // The timeouts the mission's functional run relaxes, from their one source (why:
+  // tests/support/relaxed_timeouts.json): these tests judge the operator and what the car does.
   static mission::RunSettings relaxed(mission::RunSettings s) {
-    s.watchdog_sets.push_back("safety.control_timeout_s=0.1");
-    s.sim_sets.push_back("sim.safety.watchdog_timeout_s=0.3");
-    s.watchdog_sets.push_back("safety.readback_debounce_s=0.3");
+    for (std::string& set : fsae::test::relaxed_timeout_sets("fsae-watchdog"))
+      s.watchdog_sets.push_back(std::move(set));
+    for (std::string& set : fsae::test::relaxed_timeout_sets("fsae-sim"))
+      s.sim_sets.push_back(std::move(set));
     return s;
   }
   static mission::Binaries binaries() {

@@ -52,11 +52,14 @@ const FAST_ARMING = {
   arm_debounce_s: '0.01', arm_hold_s: '0.05', relay_settle_s: '0.01',
   arm_confirm_s: '0.05', arm_settle_s: '0.05', release_settle_s: '0.05',
 };
-// The read-back debounce (safety.readback_debounce_s, 0.1 s by default) raised for this rig:
-// under a loaded CI machine the simulator's GPIO echo lagged the relay by more than 0.1 s and
-// tripped hardware_mismatch 0.7 s into Driving (2026-12-20, load average 8 on 2 cores). The
-// read-back is the watchdog's own tests' subject, not the console's.
-const READBACK_DEBOUNCE_S = '0.5';
+// The whole-car tests' relaxed timeouts (watchdog control timeout, read-back debounce, the
+// simulated hardware watchdog), from their one source, which says why (tests/mission and
+// tests/operator read it too): each program's { key: value } pairs.
+const RELAXED = JSON.parse(fs.readFileSync(new URL('../../../tests/support/relaxed_timeouts.json', import.meta.url), 'utf8'));
+const relaxedSets = (program) => {
+  if (!RELAXED[program]) throw new Error(`tests/support/relaxed_timeouts.json: no table for program '${program}'`);
+  return Object.entries(RELAXED[program]).flatMap(([k, v]) => ['--set', `${k}=${v}`]);
+};
 const READY_DWELL_MS = 5050; // the rule's 5 s in Ready before GO, as car_rig.cpp waits
 
 export class Rig {
@@ -121,8 +124,7 @@ export class Rig {
     const simDir = path.join(this.dir, 'sim');
     this.simDir = simDir;
     // The simulated hardware watchdog and the control timeout relaxed as in the mission's
-    // functional run (tests/mission/mission_main.cpp): a loaded shared VM stalls a SCHED_FIFO
-    // loop past 0.1 s and 30 ms, a trip that says nothing about the console under test.
+    // functional run (RELAXED above): a trip that says nothing about the console under test.
     // The simulated Arduino's command timeout too (its [lowlevel] table, which --set does not
     // reach): a start-up stall of control's writer past 0.5 s latched ER5 at sim time 2.76 s in
     // one CI run, and the firmware keeps that e-brake until it is power-cycled, so no autonomous
@@ -132,13 +134,13 @@ export class Rig {
     if (/^\[lowlevel\]/m.test(base)) throw new Error(`${this.scenario} has its own [lowlevel] table`);
     fs.writeFileSync(scenario, `${base}\n[lowlevel]\ncommand_timeout_s = 2.0\n`);
     this.run('fsae-sim', ['--scenario', scenario, '--run-dir', simDir, '--lidar-port', '0',
-      '--set', `drivers.gpio.shm_name=${this.shm.gpio}`, '--set', 'sim.safety.watchdog_timeout_s=0.3']);
+      '--set', `drivers.gpio.shm_name=${this.shm.gpio}`, ...relaxedSets('fsae-sim')]);
     const devices = path.join(simDir, 'devices.json');
     await waitFor(() => fs.existsSync(devices), 15, `fsae-sim's devices.json\n${this.tail('fsae-sim')}`);
     this.truthCsv = JSON.parse(fs.readFileSync(devices, 'utf8')).truth_csv;
 
-    const fast = Object.entries({ ...FAST_ARMING, readback_debounce_s: READBACK_DEBOUNCE_S, control_timeout_s: 0.1 })
-      .flatMap(([k, v]) => ['--set', `safety.${k}=${v}`]);
+    const fast = [...Object.entries(FAST_ARMING).flatMap(([k, v]) => ['--set', `safety.${k}=${v}`]),
+      ...relaxedSets('fsae-watchdog')];
     this.run('fsae-watchdog', ['--set', `watchdog.key_file=${this.keyFile}`, '--set', `watchdog.port=${this.watchdogPort}`,
       '--set', 'watchdog.bind_address=127.0.0.1', '--set', 'watchdog.car_id=1',
       '--set', `watchdog.shm_name=${this.shm.safety}`, '--set', `drivers.gpio.shm_name=${this.shm.gpio}`, ...fast]);
