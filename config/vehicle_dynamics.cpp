@@ -20,7 +20,8 @@ const Section<VehicleDynamics>& vehicle_dynamics_section() {
           real("cornering_stiffness_rear_npr", &D::cornering_stiffness_rear_npr, "N/rad", 1000,
                200000, 26000, "Rear axle cornering stiffness, both tyres (linear tyre)"),
           real("friction_coefficient", &D::friction_coefficient, "", 0.1, 3.0, 1.3,
-               "Peak tyre-road friction (the simulator caps each axle's lateral force at mu * its load)"),
+               "Peak tyre-road friction (the simulator caps each axle's lateral force at mu * its "
+               "load)"),
           real("wheel_radius_m", &D::wheel_radius_m, "m", 0.1, 0.5, 0.2575,
                "Loaded wheel radius (original firmware's odometry constant)"),
           real("motor_torque_max_nm", &D::motor_torque_max_nm, "N m", 1, 500, 40,

@@ -121,8 +121,9 @@ double lateral(const ControlConfig& c, ControlState& s, const map::Map& m,
     const trajectory::RoutePoint f =
         preview_m > 0.0 ? lqr_route_point(m, s.progress, ahead_of(cg, e.heading_rad, preview_m))
                         : p;
-    const controllers::LqrInput in{lateral_input(p.heading_rad, p.curvature_1pm, p.cross_track_m, e),
-                                   f.valid ? f.curvature_1pm : p.curvature_1pm};
+    const controllers::LqrInput in{
+        lateral_input(p.heading_rad, p.curvature_1pm, p.cross_track_m, e),
+        f.valid ? f.curvature_1pm : p.curvature_1pm};
     return controllers::lqr_step(c.lqr, s.lqr, in, dt_s);
   }
   return controllers::heading_pid_step(c.steering, s.heading_pid, r.bearing_rad, e.heading_rad,

@@ -3,12 +3,15 @@
 // simulator's vehicle model and scenarios (sim), and the lap-time bound's adapter (sim/tools).
 // Each test sets a figure through the one declaration and finds it in that consumer; the
 // expected values are worked out here from the physics, not read back from the code.
+#include "config/vehicle_dynamics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 
-#include "config/vehicle_dynamics.hpp"
 #include "control/control_params.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/tools/racing_inputs.hpp"
@@ -20,7 +23,7 @@ namespace {
 
 constexpr double kG = 9.81;
 
-ControlConfig configured(ControlParams& p) {
+ControlConfig configured(const ControlParams& p) {
   ControlConfig c;
   const map::Status s = make_control_config(p, c);
   EXPECT_TRUE(s.ok()) << s.error;
@@ -47,12 +50,23 @@ TEST(ControlVehicleDynamics, TheGripRulesCarIsTheDeclaration) {
   EXPECT_EQ(c.grip.top_speed_mps, 20.0);
 }
 
-TEST(ControlVehicleDynamics, TheLqrModelIsTheDeclaration) {
+// The control side bound to a loader, and the configuration its defaults give (the reference a
+// changed figure must move away from).
+struct ControlSide {
+  ControlSide() {
+    bind_control_params(loader, p);
+    d = configured(p);
+  }
   config::Loader loader;
   ControlParams p;
-  bind_control_params(loader, p);
-  ControlParams before = p;
-  const ControlConfig d = configured(before);
+  ControlConfig d;
+};
+
+TEST(ControlVehicleDynamics, TheLqrModelIsTheDeclaration) {
+  ControlSide side;
+  config::Loader& loader = side.loader;
+  ControlParams& p = side.p;
+  const ControlConfig& d = side.d;
   loader.set("vehicle.dynamics.mass_kg", "400");
   loader.set("vehicle.dynamics.cornering_stiffness_front_npr", "30000");
   loader.set("vehicle.dynamics.cornering_stiffness_rear_npr", "20000");
@@ -73,34 +87,24 @@ TEST(ControlVehicleDynamics, TheLqrModelIsTheDeclaration) {
 }
 
 TEST(ControlVehicleDynamics, TheYawInertiaReachesTheLqrGains) {
-  config::Loader loader;
-  ControlParams p;
-  bind_control_params(loader, p);
-  ControlParams before = p;
-  const ControlConfig d = configured(before);
-  loader.set("vehicle.dynamics.yaw_inertia_kgm2", "320");
-  const ControlConfig c = configured(p);
+  ControlSide side;
+  side.loader.set("vehicle.dynamics.yaw_inertia_kgm2", "320");
+  const ControlConfig c = configured(side.p);
+  const ControlConfig& d = side.d;
   ASSERT_EQ(c.lqr.count, d.lqr.count);
   // The steady state does not involve the inertia; the transient gains do.
   EXPECT_EQ(c.lqr.table[5].steer_per_curvature_rad_m, d.lqr.table[5].steer_per_curvature_rad_m);
   EXPECT_NE(c.lqr.table[5].k[3], d.lqr.table[5].k[3]);
 }
 
-constexpr const char* kScenario = R"(name = "t"
-[datum]
-lat_deg = -31.98
-lon_deg = 115.81
-[start]
-heading_deg = 90
-[track]
-width_m = 8
-[[track.point]]
-east_m = 0
-north_m = 0
-[[track.point]]
-east_m = 100
-north_m = 0
-)";
+// A shipped scenario's text (the tests run from the repository's root).
+std::string scenario_text(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 TEST(ControlVehicleDynamics, OneFileGivesTheControllerAndTheSimulatorOneCar) {
   // fsae-control binds the control side, fsae-sim and fsae-laptime the simulator's: both read
@@ -122,8 +126,10 @@ TEST(ControlVehicleDynamics, OneFileGivesTheControllerAndTheSimulatorOneCar) {
   const sim::VehicleModel model(v);
   EXPECT_NEAR(model.max_drive_force_n(20.0), 500.0, 1e-9);
   // A scenario's own [vehicle.dynamics] overrides the configured car, key by key.
-  const sim::Scenario s = sim::parse_scenario(
-      std::string(kScenario) + "[vehicle.dynamics]\nfriction_coefficient = 0.9\n", "t.toml", &v);
+  const sim::Scenario s =
+      sim::parse_scenario(scenario_text("config/scenarios/paper-loop.toml") +
+                              "\n[vehicle.dynamics]\nfriction_coefficient = 0.9\n",
+                          "paper-loop.toml", &v);
   EXPECT_EQ(s.vehicle.friction_coefficient, 0.9);
   EXPECT_EQ(s.vehicle.mass_kg, 410.0);
   // The lap-time bound's car is the same figures through the same adapter as the grip rule's.

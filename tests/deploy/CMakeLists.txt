@@ -3,7 +3,8 @@
 if(NOT FSAE_TSAN)
   fsae_test(deploy_unit_tests
     SOURCES notify_message_test.cpp log_names_test.cpp journal_log_test.cpp unit_files_test.cpp
-    DEPS fsae::fsae_notify fsae::fsae_safety fsae::fsae_rt
+      relaxed_timeouts_test.cpp
+    DEPS fsae::fsae_notify fsae::fsae_safety fsae::fsae_rt nlohmann_json::nlohmann_json
     LABELS unit
     PREFIX deploy.)
   target_compile_definitions(deploy_unit_tests PRIVATE
