@@ -3,7 +3,7 @@
 fsae_executable(fsae-mission
   SOURCES mission_main.cpp mission.cpp kills.cpp loop_figures.cpp car_rig.cpp run_settings.cpp
     truth_tail.cpp brake_watch.cpp lowlevel_link.cpp laps.cpp report.cpp replays.cpp
-    centre_line_map.cpp
+    centre_line_map.cpp trips.cpp
     ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
   DEPS fsae::fsae_sim_app fsae::fsae_watchdog_io fsae::fsae_msg_segments fsae::fsae_rt
     fsae::fsae_safety fsae::fsae_control CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
@@ -24,6 +24,6 @@ add_test(NAME Mission.Quick
 set_tests_properties(Mission.Quick PROPERTIES LABELS integration TIMEOUT 420)
 
 fsae_test(mission_tests
-  SOURCES laps_test.cpp laps.cpp report.cpp ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
+  SOURCES laps_test.cpp trips_test.cpp laps.cpp report.cpp trips.cpp ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
   DEPS fsae::fsae_sim nlohmann_json::nlohmann_json
   LABELS unit)

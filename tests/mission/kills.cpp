@@ -4,11 +4,23 @@
 #include <cstdio>
 #include <thread>
 
+#include "safety/trip_reason.hpp"
 #include "tests/mission/mission.hpp"
+#include "tests/mission/trips.hpp"
 
 namespace fsae::mission {
 
 using namespace std::chrono_literals;
+
+std::string observed_trip(CarRig& rig, const std::string& step) {
+  if (step == "fsae-watchdog") {
+    const CarRig::SimStatus st = rig.sim_status();
+    return st.drive_power ? std::string("none (drive power still on)") : kHardwareWatchdog;
+  }
+  const auto reason = static_cast<safety::TripReason>(rig.status().trip_reason);
+  if (reason == safety::TripReason::none) return "none (" + rig.describe() + ")";
+  return safety::to_string(reason);
+}
 
 void Mission::kills() {
   const char* const names[] = {"fsae-control", "fsae-watchdog", "fsae-basestation",
@@ -39,7 +51,10 @@ void Mission::kills() {
     k.stopped = s.reached;
     k.distance_m = s.distance_m;
     k.to_standstill_s = s.to_standstill_s;
+    // From the speed when the process died (the 2 m margin covers the detection time).
     k.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
+    k.expected_trip = expected_trip(name).reason;
+    k.trip = observed_trip(rig_, name);
     // The supervisor's brake line as well (the Arduino's own brake is in the truth): a
     // heartbeat timeout takes 250 ms, so it is given 2 s.
     const bool line_braked =

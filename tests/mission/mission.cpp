@@ -10,6 +10,7 @@
 #include "rt/clock.hpp"
 #include "tests/mission/centre_line_map.hpp"
 #include "tests/mission/laps.hpp"
+#include "tests/mission/trips.hpp"
 
 namespace fsae::mission {
 namespace {
@@ -365,6 +366,9 @@ void Mission::stop_during_lap() {
                                        1e6);
   const Stopping s = wait_standstill(st.time_s, 20);
   report_.stop.speed_mps = st.speed_mps;
+  report_.stop.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
+  report_.stop.expected_trip = expected_trip("STOP").reason;
+  report_.stop.trip = observed_trip(rig_, "STOP");
   if (s.reached) {
     report_.stop.to_standstill_s = s.to_standstill_s;
     report_.stop.distance_m = s.distance_m;

@@ -29,9 +29,12 @@ struct LoopConfig {
 
 // fsae-control's effective [loop] (its --print-config is valid TOML), so cyclictest runs at
 // the loop's own period, priority and CPU.
-LoopConfig control_loop_config(const Binaries& b, const std::filesystem::path& dir) {
+LoopConfig control_loop_config(const Binaries& b, const std::filesystem::path& dir,
+                               const std::string& control_config) {
   const std::string out = (dir / "control-config.toml").string();
-  safety::test::Child c = safety::test::spawn({b.control, "--print-config"}, out);
+  std::vector<std::string> cmd = {b.control, "--print-config"};
+  if (!control_config.empty()) cmd.insert(cmd.end(), {"--config", control_config});
+  safety::test::Child c = safety::test::spawn(cmd, out);
   if (c.wait_exit() != 0)
     throw std::runtime_error("fsae-control --print-config failed (" + out + ")");
   const toml::table t = toml::parse_file(out);
@@ -48,9 +51,11 @@ safety::test::Child start_bench(const Binaries& b, const RunSettings& s, const s
   const auto dir = s.run_dir / "bench-scenarios";
   std::filesystem::create_directories(dir);
   std::filesystem::create_symlink(s.scenario, dir / "paper-loop.toml");
-  return safety::test::spawn({"/usr/bin/nice", "-n", "19", b.bench_drive, "--quick", "--json",
-                              "--scenarios", dir.string()},
-                             out);
+  std::vector<std::string> cmd = {"/usr/bin/nice", "-n",     "19",          b.bench_drive,
+                                  "--quick",       "--json", "--scenarios", dir.string()};
+  // The same speed rule and gains as fsae-control's (the overlay's keys are [control.*]).
+  if (!s.control_config.empty()) cmd.insert(cmd.end(), {"--config", s.control_config});
+  return safety::test::spawn(cmd, out);
 }
 
 double bench_figure(safety::test::Child& bench, const std::string& out, Report& report) {
@@ -98,7 +103,24 @@ int main(int argc, char** argv) {
   app.add_flag("--functional", o.functional,
                "Judge only what the car did (steps, laps, stops and kills at rest, replays "
                "identical); timed targets are printed, not judged (the CTest's mode)");
+  bool race = false;
+  std::string control_config;
+  app.add_flag("--race", race,
+               "At race pace: fsae-control (and the in-process benchmark) run with "
+               "config/race.toml, the grip speed rule (docs/mission.md)");
+  app.add_option("--control-config", control_config,
+                 "fsae-control's --config overlay (--race: config/race.toml)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
+  if (race && control_config.empty()) control_config = "config/race.toml";
+  if (!control_config.empty()) {
+    if (!std::filesystem::is_regular_file(control_config)) {
+      std::fprintf(stderr, "fsae-mission: no control config '%s' (run from the repository)\n",
+                   control_config.c_str());
+      return 2;
+    }
+    control_config = std::filesystem::absolute(control_config).string();
+  }
   o.laps = laps > 0 ? laps : 2;
   o.stop_presses = presses > 0 ? presses : (o.quick ? 1 : 20);
   const Binaries bins{bin_dir + "/fsae-sim", bin_dir + "/fsae-watchdog",
@@ -108,6 +130,7 @@ int main(int argc, char** argv) {
   try {
     const sim::Scenario scenario = sim::load_scenario(scenario_file);
     RunSettings s = make_run_settings(run_root, scenario_file);
+    s.control_config = control_config;
     if (o.functional) {
       // A loaded shared VM has woken fsae-control's SCHED_FIFO loop 41 ms late (its cycle log,
       // in CI), past the watchdog's 30 ms control timeout: a trip that tells about the machine,
@@ -123,16 +146,19 @@ int main(int argc, char** argv) {
     Report report;
     report.run_dir = s.run_dir.string();
     report.quick = o.quick;
+    report.control_config = control_config;
     report.functional = o.functional;
     for (const std::string& set : s.watchdog_sets)
       std::printf("mission: fsae-watchdog --set %s\n", set.c_str());
     std::printf("mission: run %s, scenario %s (%.0f m lap), %d autonomous laps%s\n",
                 s.run_dir.c_str(), scenario.name.c_str(), scenario.track.length_m(), o.laps,
                 o.quick ? ", quick" : "");
+    if (!control_config.empty())
+      std::printf("mission: fsae-control --config %s\n", control_config.c_str());
     const std::string bench_out = (s.run_dir / "bench-drive.out").string();
     safety::test::Child bench;
     if (!no_inprocess) bench = start_bench(bins, s, bench_out);
-    const LoopConfig loop = control_loop_config(bins, s.run_dir);
+    const LoopConfig loop = control_loop_config(bins, s.run_dir, s.control_config);
     const std::string cyc_hist = (s.run_dir / "cyclictest.hist").string();
     {
       CarRig rig(bins, s);

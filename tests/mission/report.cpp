@@ -69,12 +69,24 @@ std::vector<Report::Check> Report::checks() const {
   std::snprintf(buf, sizeof buf, "STOP during a lap: at rest (%.2f s, %.2f m from %.2f m/s)",
                 stop.to_standstill_s, stop.distance_m, stop.speed_mps);
   c.push_back({buf, std::isfinite(stop.to_standstill_s), finite(stop.speed_mps)});
+  std::snprintf(buf, sizeof buf, "STOP during a lap at %.2f m/s: stopped in %.2f m <= %.2f m",
+                stop.speed_mps, stop.distance_m, stop.limit_m);
+  c.push_back({buf, stop.distance_m <= stop.limit_m, finite(stop.speed_mps), true});
+  if (!stop.expected_trip.empty()) {
+    std::snprintf(buf, sizeof buf, "STOP during a lap: tripped by %s (expected %s)",
+                  stop.trip.c_str(), stop.expected_trip.c_str());
+    c.push_back({buf, stop.trip == stop.expected_trip, finite(stop.speed_mps)});
+  }
   for (const KillFigures& k : kills) {
     std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: at rest", k.process.c_str(), k.speed_mps);
     c.push_back({buf, k.stopped, finite(k.speed_mps)});
     std::snprintf(buf, sizeof buf, "kill %s at %.2f m/s: stopped in %.2f m <= %.2f m",
                   k.process.c_str(), k.speed_mps, k.distance_m, k.limit_m);
     c.push_back({buf, k.stopped && k.distance_m <= k.limit_m, finite(k.speed_mps), true});
+    if (k.expected_trip.empty()) continue;
+    std::snprintf(buf, sizeof buf, "kill %s: tripped by %s (expected %s)", k.process.c_str(),
+                  k.trip.c_str(), k.expected_trip.c_str());
+    c.push_back({buf, k.trip == k.expected_trip, finite(k.speed_mps)});
   }
   // The loop's targets hold for the whole job; the loop-only stand-in's figures are printed,
   // not judged.
@@ -129,8 +141,9 @@ bool Report::all_met() const {
 }
 
 void Report::print_table() const {
-  std::printf("\n== mission figures (from the simulator's truth and the GPIO bank), run %s\n",
-              run_dir.c_str());
+  std::printf("\n== mission figures (from the simulator's truth and the GPIO bank), run %s%s%s\n",
+              run_dir.c_str(), control_config.empty() ? "" : ", fsae-control --config ",
+              control_config.c_str());
   std::printf("%-5s %10s %10s %14s %8s  %s\n", "lap", "xt_rms_m", "xt_max_m", "xt_rms_inproc",
               "lap_s", "against");
   for (std::size_t i = 0; i < laps.size(); ++i) {
@@ -145,15 +158,15 @@ void Report::print_table() const {
   const Percentiles s = percentiles(stop.to_brake_ms);
   std::printf(
       "\nSTOP -> brake (%zu presses): p50 %.2f  p99 %.2f  max %.2f ms; during a lap at %.2f m/s: "
-      "standstill after %.2f s and %.2f m\n",
+      "standstill after %.2f s and %.2f m (limit %.2f m), tripped by %s\n",
       stop.to_brake_ms.size(), s.p50, s.p99, s.max, stop.speed_mps, stop.to_standstill_s,
-      stop.distance_m);
-  std::printf("\n%-18s %9s %8s %11s %9s %13s  %s\n", "killed", "speed_mps", "stopped", "distance_m",
-              "limit_m", "standstill_s", "note");
+      stop.distance_m, stop.limit_m, stop.trip.c_str());
+  std::printf("\n%-18s %9s %8s %11s %9s %13s %-18s  %s\n", "killed", "speed_mps", "stopped",
+              "distance_m", "limit_m", "standstill_s", "tripped_by", "note");
   for (const KillFigures& k : kills) {
-    std::printf("%-18s %9.2f %8s %11.2f %9.2f %13.2f  %s\n", k.process.c_str(), k.speed_mps,
+    std::printf("%-18s %9.2f %8s %11.2f %9.2f %13.2f %-18s  %s\n", k.process.c_str(), k.speed_mps,
                 k.stopped ? "yes" : "NO", k.distance_m, k.limit_m, k.to_standstill_s,
-                k.note.c_str());
+                k.trip.c_str(), k.note.c_str());
   }
   std::printf(
       "limit = braking distance + 2 m; braking distance = v * brake_lag_s + v^2 / (2 * "
@@ -194,6 +207,7 @@ nlohmann::json Report::to_json() const {
   nlohmann::json j;
   j["run_dir"] = run_dir;
   j["quick"] = quick;
+  j["control_config"] = control_config;
   j["xtrack_rms_m_inprocess"] = num(xtrack_rms_m_inprocess);
   j["laps"] = nlohmann::json::array();
   for (const LapFigures& l : laps) {
@@ -204,10 +218,16 @@ nlohmann::json Report::to_json() const {
                          {"against", l.against}});
   }
   const Percentiles s = percentiles(stop.to_brake_ms);
-  j["stop"] = {{"presses", stop.to_brake_ms.size()}, {"to_brake_ms_p50", num(s.p50)},
-               {"to_brake_ms_p99", num(s.p99)},      {"to_brake_ms_max", num(s.max)},
-               {"speed_mps", num(stop.speed_mps)},   {"to_standstill_s", num(stop.to_standstill_s)},
-               {"distance_m", num(stop.distance_m)}};
+  j["stop"] = {{"presses", stop.to_brake_ms.size()},
+               {"to_brake_ms_p50", num(s.p50)},
+               {"to_brake_ms_p99", num(s.p99)},
+               {"to_brake_ms_max", num(s.max)},
+               {"speed_mps", num(stop.speed_mps)},
+               {"to_standstill_s", num(stop.to_standstill_s)},
+               {"distance_m", num(stop.distance_m)},
+               {"limit_m", num(stop.limit_m)},
+               {"trip", stop.trip},
+               {"expected_trip", stop.expected_trip}};
   j["kills"] = nlohmann::json::array();
   for (const KillFigures& k : kills) {
     j["kills"].push_back({{"process", k.process},
@@ -216,6 +236,8 @@ nlohmann::json Report::to_json() const {
                           {"distance_m", num(k.distance_m)},
                           {"limit_m", num(k.limit_m)},
                           {"to_standstill_s", num(k.to_standstill_s)},
+                          {"trip", k.trip},
+                          {"expected_trip", k.expected_trip},
                           {"note", k.note}});
   }
   j["loop"] = {{"job", loop.job},

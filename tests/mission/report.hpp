@@ -36,11 +36,14 @@ struct LapFigures {
 struct StopFigures {
   std::vector<double> to_brake_ms;  // every press
   double to_standstill_s = NAN, distance_m = NAN, speed_mps = NAN;
+  double limit_m = NAN;  // braking distance from speed_mps (the speed at the press) + 2 m
+  std::string trip, expected_trip;  // what tripped, and what should have (trips.hpp)
 };
 struct KillFigures {
   std::string process;
   double speed_mps = NAN, distance_m = NAN, limit_m = NAN, to_standstill_s = NAN;
   bool stopped = false;
+  std::string trip, expected_trip;  // what tripped, and what should have (trips.hpp)
   std::string note;
 };
 struct LoopFigures {
@@ -53,6 +56,8 @@ struct LoopFigures {
 struct Report {
   std::string run_dir;
   bool quick = false;
+  // fsae-control's config overlay (--race: config/race.toml), empty for the defaults.
+  std::string control_config;
   // The CTest's mode: only what the car did is judged (every step ran, every lap finished,
   // every stop and kill ended at rest, every replay bit-identical); the timed targets are
   // printed, not judged, as a loaded CI machine moves them (the benchmark run judges them).

@@ -78,19 +78,21 @@ std::vector<std::string> basestation_command(const Binaries& b, const RunSetting
 
 std::vector<std::string> control_command(const Binaries& b, const RunSettings& s,
                                          const std::string& devices_json) {
-  return {b.control,
-          "--devices",
-          devices_json,
-          "--safety-shm",
-          s.safety_shm,
-          "--set",
-          "car.app.control_shm_name=" + s.control_shm,
-          "--set",
-          "car.app.run_dir_root=" + control_run_root(s).string(),
-          "--report-json",
-          (s.run_dir / "control-report.json").string(),
-          "--histogram-file",
-          (s.run_dir / "control-wake-histogram.txt").string()};
+  std::vector<std::string> cmd = {b.control,
+                                  "--devices",
+                                  devices_json,
+                                  "--safety-shm",
+                                  s.safety_shm,
+                                  "--set",
+                                  "car.app.control_shm_name=" + s.control_shm,
+                                  "--set",
+                                  "car.app.run_dir_root=" + control_run_root(s).string(),
+                                  "--report-json",
+                                  (s.run_dir / "control-report.json").string(),
+                                  "--histogram-file",
+                                  (s.run_dir / "control-wake-histogram.txt").string()};
+  if (!s.control_config.empty()) cmd.insert(cmd.end(), {"--config", s.control_config});
+  return cmd;
 }
 
 std::filesystem::path control_run_root(const RunSettings& s) {

@@ -23,6 +23,8 @@ struct RunSettings {
   int car_id = 7;
   std::string safety_shm, control_shm, gpio_shm;
   std::string scenario;
+  // fsae-control's --config overlay (scripts/mission --race: config/race.toml); empty: defaults.
+  std::string control_config;
   // Extra --set words for fsae-watchdog and fsae-sim (the functional CTest's relaxed timeouts).
   std::vector<std::string> watchdog_sets, sim_sets;
 };
