@@ -17,6 +17,7 @@ fsae_library(fsae_control
     trajectory/route_curve.cpp
     localisation/landmark_offset.cpp
     controllers/pid.cpp
+    controllers/longitudinal_ff.cpp
     controllers/stanley.cpp
     controllers/lqr_lateral.cpp
     controllers/lqr_design.cpp

@@ -245,6 +245,7 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(lqr_section(), p.lqr);
   loader.bind(trajectory::grip_speed_section(), p.grip);
   loader.bind(trajectory::car_section(), p.car);
+  loader.bind(controllers::longitudinal_section(), p.longitudinal);
 }
 
 ControlParams default_control_params() {
@@ -259,7 +260,8 @@ ControlParams default_control_params() {
           landmarks_section().defaults(),
           lqr_section().defaults(),
           trajectory::grip_speed_section().defaults(),
-          trajectory::car_section().defaults()};
+          trajectory::car_section().defaults(),
+          controllers::longitudinal_section().defaults()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
@@ -281,6 +283,7 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
     return s;
   }
   out.car = p.car;
+  out.longitudinal = p.longitudinal;
   const double deg = std::numbers::pi / 180.0;
   out.progress = {p.trajectory.waypoint_radius_m, p.trajectory.pass_capture_m};
   out.reference = {p.trajectory.spline_waypoints, p.trajectory.lookahead_m};

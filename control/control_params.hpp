@@ -6,6 +6,7 @@
 
 #include "config/params.hpp"
 #include "config/vehicle_geometry.hpp"
+#include "control/controllers/longitudinal_ff.hpp"
 #include "control/controllers/lqr_lateral.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
@@ -120,6 +121,8 @@ struct ControlParams {
   // Issue 17 item 3: the speed rule and the car it plans for (control/trajectory/grip_speed).
   trajectory::GripSpeedParams grip;
   racing::CarLimits car;
+  // The speed profile's acceleration fed forward into throttle and brake (controllers/).
+  controllers::LongitudinalFfConfig longitudinal;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).
@@ -146,6 +149,7 @@ struct ControlConfig {
   supervision::SupervisionConfig supervision;
   trajectory::GripSpeedConfig grip;
   racing::CarLimits car;
+  controllers::LongitudinalFfConfig longitudinal;
 };
 
 // Checks the rules that involve several keys; the error names them. Designs the LQR's gain

@@ -126,6 +126,30 @@ double lateral(const ControlConfig& c, ControlState& s, const map::Map& m,
                                        dt_s);
 }
 
+// The speed profile's planned acceleration ahead of the car (the brake's lag ahead), fed
+// forward through [control.car]'s force model; braking fades out below the desired speed and
+// none is planned on the creep floor (LongitudinalFfConfig).
+controllers::LongitudinalFf longitudinal_ff(const ControlConfig& c, const PreparedMap& pm,
+                                            ControlState& s, const trajectory::Reference& ref,
+                                            const Estimate& e, double desired_mps) {
+  const bool grip = c.grip.rule == trajectory::SpeedRule::grip;
+  const double speed_mps = std::max(0.0, e.speed_mps);
+  double a = trajectory::planned_accel_mps2(
+      pm.profile, pm.map, s.progress.next, ref.distance_to_next_m,
+      speed_mps * c.longitudinal.preview_s, grip ? c.grip.decel_mps2 : c.speed.decel_mps2,
+      grip ? c.grip.top_speed_mps : c.speed.max_speed_mps);
+  // The grip rule scales its speeds by sqrt(confidence), so v dv/ds by the confidence itself.
+  if (grip) a *= trajectory::confidence_fraction(c.grip, e.position_sigma_m);
+  if (a < 0.0) {
+    const double below_mps = desired_mps - speed_mps;
+    a = desired_mps <= c.speed.creep_speed_mps
+            ? 0.0
+            : a * std::clamp(1.0 - below_mps / c.longitudinal.brake_fade_mps, 0.0, 1.0);
+  }
+  s.planned_accel_mps2 = a;
+  return controllers::longitudinal_feedforward(c.longitudinal, c.car, a, speed_mps);
+}
+
 }  // namespace
 
 ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, ControlState& s,
@@ -205,12 +229,18 @@ ControlOutput control_step(const ControlConfig& c, const PreparedMap& pm, Contro
             e.speed_mps < c.stop_speed_mps ? c.hold_brake_fraction : stop_brake(c, s, e, dt_s);
         break;
       }
-      cmd.brake = controllers::brake_pid_step(c.brake, s.brake_pid, desired, e.speed_mps, dt_s);
+      s.longitudinal_ff = longitudinal_ff(c, pm, s, ref, e, desired);
+      cmd.brake =
+          std::clamp(controllers::brake_pid_step(c.brake, s.brake_pid, desired, e.speed_mps, dt_s) +
+                         s.longitudinal_ff.brake,
+                     0.0, c.brake.pid.out_max);
       if (cmd.brake > 0.0) {
         controllers::throttle_pid_reset(s.throttle_pid);
       } else {
-        cmd.throttle =
-            controllers::throttle_pid_step(c.throttle, s.throttle_pid, desired, e.speed_mps, dt_s);
+        cmd.throttle = std::clamp(
+            controllers::throttle_pid_step(c.throttle, s.throttle_pid, desired, e.speed_mps, dt_s) +
+                s.longitudinal_ff.throttle,
+            0.0, c.throttle.out_max);
       }
       break;
     }

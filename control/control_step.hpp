@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "control/control_params.hpp"
+#include "control/controllers/longitudinal_ff.hpp"
 #include "control/controllers/lqr_lateral.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
@@ -98,6 +99,9 @@ struct ControlState {
   controllers::ThrottlePidState throttle_pid;
   double steering = 0.0;
   controllers::LqrState lqr;
+  // The last step's longitudinal feed-forward and the acceleration it planned, for logging.
+  double planned_accel_mps2 = 0.0;
+  controllers::LongitudinalFf longitudinal_ff;
 };
 
 [[nodiscard]] ControlOutput control_step(const ControlConfig& c, const PreparedMap& m,

@@ -67,4 +67,40 @@ double desired_speed_mps(const SpeedProfile& p, const SpeedConfig& c, std::size_
   return std::max(c.creep_speed_mps, std::min(c.max_speed_mps, braking));
 }
 
+namespace {
+
+// planned_accel_mps2 on the segment that ends at `next`, d_m before it.
+double segment_accel_mps2(const SpeedProfile& p, const map::Map& m, std::size_t n, std::size_t next,
+                          double d_m, double decel_mps2, double top_mps) {
+  const double v_next = p.speed_mps[next];
+  const double braking = std::sqrt(v_next * v_next + 2.0 * decel_mps2 * d_m);
+  if (braking >= top_mps || (next == 0 && !(m.closed && n > 1))) return 0.0;
+  const std::size_t prev = next > 0 ? next - 1 : n - 1;
+  const double v_prev = p.speed_mps[prev];
+  if (v_next > v_prev) {
+    const double length_m = distance_m(m.waypoints[prev].pos, m.waypoints[next].pos);
+    return length_m > 1e-6 ? (v_next * v_next - v_prev * v_prev) / (2.0 * length_m) : 0.0;
+  }
+  return braking < v_prev ? -decel_mps2 : 0.0;
+}
+
+}  // namespace
+
+double planned_accel_mps2(const SpeedProfile& p, const map::Map& m, std::size_t next,
+                          double distance_to_next_m, double ahead_m, double decel_mps2,
+                          double top_mps) noexcept {
+  const std::size_t n = std::min(p.count, m.waypoint_count);
+  if (next >= n || !std::isfinite(distance_to_next_m) || !std::isfinite(ahead_m)) return 0.0;
+  double d_m = std::max(0.0, distance_to_next_m) - std::max(0.0, ahead_m);
+  if (d_m < 0.0) {
+    // Past `next`: on the segment after it (the end of an open map stays at its last point).
+    const std::size_t after = next + 1 < n ? next + 1 : (m.closed && n > 1 ? 0 : next);
+    if (after != next) {
+      d_m += distance_m(m.waypoints[next].pos, m.waypoints[after].pos);
+      next = after;
+    }
+  }
+  return segment_accel_mps2(p, m, n, next, std::max(0.0, d_m), decel_mps2, top_mps);
+}
+
 }  // namespace fsae::control::trajectory

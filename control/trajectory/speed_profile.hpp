@@ -44,4 +44,15 @@ void build_speed_profile(const map::Map& m, const SpeedConfig& c, SpeedProfile& 
 [[nodiscard]] double desired_speed_mps(const SpeedProfile& p, const SpeedConfig& c,
                                        std::size_t next, double distance_to_next_m);
 
+// The acceleration the profile plans `ahead_m` past the point `distance_to_next_m` before
+// waypoint `next` (on the segment after `next` when that is past it), a = v dv/ds, for the
+// loop's feed-forward. On a segment the profile speeds up over, the constant a that takes
+// v_prev to v_next over its length; on a slower one, -decel_mps2 once the braking curve to
+// v_next (the loop's desired speed) is below v_prev, 0 before; 0 where the braking curve is at
+// or above top_mps (the loop's speed cap), on a level segment, and before the first waypoint of
+// an open map (no segment leads to it).
+[[nodiscard]] double planned_accel_mps2(const SpeedProfile& p, const map::Map& m, std::size_t next,
+                                        double distance_to_next_m, double ahead_m,
+                                        double decel_mps2, double top_mps) noexcept;
+
 }  // namespace fsae::control::trajectory

@@ -54,6 +54,6 @@ add_dependencies(control_cli_tests fsae-map)
 # The grip rule's speed profile (issue 17 item 3); it links the simulator's racing adapter only
 # to check that [control.car] is the simulated car.
 fsae_test(control_grip_tests
-  SOURCES grip_speed_test.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
+  SOURCES grip_speed_test.cpp longitudinal_ff_test.cpp $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_control fsae::fsae_rt fsae::fsae_sim_racing
   LABELS unit)
