@@ -23,6 +23,14 @@ add_test(NAME Mission.Quick
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Mission.Quick PROPERTIES LABELS integration TIMEOUT 420)
 
+# The same at race pace (issue 17 item 6; docs/mission.md): fsae-control on config/race.toml,
+# every stop and kill at rest and tripped by its own reason (2 m 45 s on 2 loaded cores).
+add_test(NAME Mission.Race
+  COMMAND fsae-mission --quick --race --functional --no-inprocess
+    --run-root ${CMAKE_BINARY_DIR}/mission-runs --json ${CMAKE_BINARY_DIR}/mission-runs/last-race.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Mission.Race PROPERTIES LABELS integration TIMEOUT 420)
+
 fsae_test(mission_tests
   SOURCES laps_test.cpp trips_test.cpp laps.cpp report.cpp trips.cpp ${PROJECT_SOURCE_DIR}/tests/bench/drive/path_distance.cpp
   DEPS fsae::fsae_sim nlohmann_json::nlohmann_json

@@ -53,8 +53,12 @@ void Mission::kills() {
     k.to_standstill_s = s.to_standstill_s;
     // From the speed when the process died (the 2 m margin covers the detection time).
     k.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
-    k.expected_trip = expected_trip(name).reason;
-    k.trip = observed_trip(rig_, name);
+    // Only a kill at speed is judged on its reason: at rest the car may already stand in an
+    // earlier emergency, whose reason says nothing about this kill.
+    if (v >= 1.0) {
+      k.expected_trip = expected_trip(name).reason;
+      k.trip = observed_trip(rig_, name);
+    }
     // The supervisor's brake line as well (the Arduino's own brake is in the truth): a
     // heartbeat timeout takes 250 ms, so it is given 2 s.
     const bool line_braked =

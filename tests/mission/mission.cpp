@@ -367,8 +367,10 @@ void Mission::stop_during_lap() {
   const Stopping s = wait_standstill(st.time_s, 20);
   report_.stop.speed_mps = st.speed_mps;
   report_.stop.limit_m = braking_distance_m(scenario_.vehicle, st.speed_mps) + kKillMarginM;
-  report_.stop.expected_trip = expected_trip("STOP").reason;
-  report_.stop.trip = observed_trip(rig_, "STOP");
+  if (v >= 1.0) {  // at rest the check is not run (listed below)
+    report_.stop.expected_trip = expected_trip("STOP").reason;
+    report_.stop.trip = observed_trip(rig_, "STOP");
+  }
   if (s.reached) {
     report_.stop.to_standstill_s = s.to_standstill_s;
     report_.stop.distance_m = s.distance_m;
