@@ -9,10 +9,12 @@
 #include <memory>
 
 #include "control/control_params.hpp"
+#include "control/control_step.hpp"
 #include "control/trajectory/speed_profile.hpp"
 #include "sim/tools/racing_inputs.hpp"
 #include "sim/vehicle/vehicle_model.hpp"
 #include "sim/vehicle/vehicle_params.hpp"
+#include "tests/control/control_step_util.hpp"
 
 namespace fsae::control {
 namespace {
@@ -151,6 +153,36 @@ TEST(ControlRaceOverlay, LoadsAsTheGripRuleAtFullThrottle) {
   EXPECT_EQ(p.car.brake_force_max_n, d.car.brake_force_max_n);
   EXPECT_EQ(p.supervision.fence_distance_m, d.supervision.fence_distance_m);
   EXPECT_EQ(p.brake.max_fraction, d.brake.max_fraction);
+}
+
+// In the loop: a car on the braking curve into the end of an open map, at the desired speed,
+// brakes from the step it is there; the PIDs alone (no overspeed past the dead band) do not.
+ActuatorCommand on_the_braking_curve(double gain, ControlState& s) {
+  ControlConfig c = test::default_config();
+  c.longitudinal.gain = gain;
+  // Waypoints at 5.5 .. 27.5 m, 0 m/s at the last, 2.5 m/s^2 into it: 10 m/s (the cap) at
+  // the first, sqrt(2 * 2.5 * 16.5) = 9.08 m/s at the second, 11 m.
+  const auto pm = test::north_route(5, c);
+  ControlOutput out = control_step(c, *pm, s, test::healthy(0, {0.0, 8.0}, 9.5));
+  const double desired = out.desired_speed_mps;
+  out = control_step(c, *pm, s, test::healthy(10 * test::kMs, {0.0, 8.05}, desired));
+  EXPECT_EQ(out.mode, ControlMode::following);
+  EXPECT_EQ(out.next_waypoint, 1u);
+  EXPECT_LT(desired, c.speed.max_speed_mps) << "on the curve, below the cap";
+  return out.command;
+}
+
+TEST(ControlLongitudinalFf, TheLoopBrakesOnTheCurveFromItsFirstStep) {
+  ControlState fed;
+  const ActuatorCommand with = on_the_braking_curve(1.0, fed);
+  // -2.5 m/s^2 on 325 kg less about 80 N of drag and rolling, over 3200 N: about 0.23.
+  EXPECT_NEAR(fed.planned_accel_mps2, -2.5, 1e-9);
+  EXPECT_GT(with.brake, 0.2);
+  EXPECT_LT(with.brake, 0.26);
+  EXPECT_EQ(with.throttle, 0.0);
+  ControlState alone;
+  const ActuatorCommand without = on_the_braking_curve(0.0, alone);
+  EXPECT_EQ(without.brake, 0.0);
 }
 
 }  // namespace
