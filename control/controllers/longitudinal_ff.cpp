@@ -9,7 +9,9 @@ const config::Section<LongitudinalFfConfig>& longitudinal_section() {
   using P = LongitudinalFfConfig;
   static const config::Section<P> s{
       "control.longitudinal",
-      {config::real("feedforward_gain", &P::gain, "", 0, 1.5, 1.0,
+      {// Off by default: on, the whole car's operator test on a short straight ended in
+       // fsae-control's emergency (control/README.md); config/race.toml turns it on.
+       config::real("feedforward_gain", &P::gain, "", 0, 1.5, 0.0,
                     "Share of the speed profile's planned force fed to throttle and brake "
                     "(0 = the PIDs alone)"),
        config::real("preview_s", &P::preview_s, "s", 0, 1, 0.15,
