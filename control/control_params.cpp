@@ -234,6 +234,7 @@ void bind_control_params(config::Loader& loader, ControlParams& p) {
   loader.bind(lqr_section(), p.lqr);
   loader.bind(trajectory::grip_speed_section(), p.grip);
   loader.bind(config::vehicle_dynamics_section(), p.dynamics);
+  loader.bind(controllers::longitudinal_section(), p.longitudinal);
 }
 
 ControlParams default_control_params() {
@@ -248,7 +249,8 @@ ControlParams default_control_params() {
           landmarks_section().defaults(),
           lqr_section().defaults(),
           trajectory::grip_speed_section().defaults(),
-          config::default_vehicle_dynamics()};
+          config::default_vehicle_dynamics(),
+          controllers::longitudinal_section().defaults()};
 }
 
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
@@ -270,6 +272,7 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
   if (const Status s = trajectory::make_grip_speed_config(p.grip, out.car, out.grip); !s.ok()) {
     return s;
   }
+  out.longitudinal = p.longitudinal;
   const double deg = std::numbers::pi / 180.0;
   out.progress = {p.trajectory.waypoint_radius_m, p.trajectory.pass_capture_m};
   out.reference = {p.trajectory.spline_waypoints, p.trajectory.lookahead_m};

@@ -7,6 +7,7 @@
 #include "config/params.hpp"
 #include "config/vehicle_dynamics.hpp"
 #include "config/vehicle_geometry.hpp"
+#include "control/controllers/longitudinal_ff.hpp"
 #include "control/controllers/lqr_lateral.hpp"
 #include "control/controllers/pid.hpp"
 #include "control/controllers/stanley.hpp"
@@ -117,6 +118,8 @@ struct ControlParams {
   // [vehicle.dynamics] (config/vehicle_dynamics.hpp): the car the grip rule plans for and the
   // LQR's model, the figures the simulator's car is built from.
   config::VehicleDynamics dynamics;
+  // The speed profile's acceleration fed forward into throttle and brake (controllers/).
+  controllers::LongitudinalFfConfig longitudinal;
 };
 
 // Writes the defaults into `p` and binds every section to it (p must outlive the loader).
@@ -143,6 +146,7 @@ struct ControlConfig {
   supervision::SupervisionConfig supervision;
   trajectory::GripSpeedConfig grip;
   racing::CarLimits car;  // [vehicle.dynamics] with [vehicle]'s wheelbase (trajectory::car_limits)
+  controllers::LongitudinalFfConfig longitudinal;
 };
 
 // Checks the rules that involve several keys; the error names them. Designs the LQR's gain
