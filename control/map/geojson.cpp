@@ -53,7 +53,34 @@ struct PendingPoint {
   GeoPoint at;
   double speed_limit_mps;
   std::size_t feature;
+  double left_edge_m = 0.0;
+  double right_edge_m = 0.0;
 };
+
+json line_feature(const json& coordinates, const char* kind) {
+  return {{"type", "Feature"},
+          {"geometry", {{"type", "LineString"}, {"coordinates", coordinates}}},
+          {"properties", {{"kind", kind}}}};
+}
+
+// The positions of LineString feature `index`, appended as `kind` points.
+std::string line_points(const json& features, std::size_t index, PointKind kind,
+                        std::vector<PendingPoint>& points) {
+  // const operator[] on a missing key is undefined behaviour in nlohmann: look first.
+  const json& geom = features[index]["geometry"];
+  if (!geom.contains("coordinates") || !geom["coordinates"].is_array()) {
+    return "feature " + std::to_string(index) + ": LineString without coordinates";
+  }
+  for (const auto& c : geom["coordinates"]) {
+    const auto at = read_position(c);
+    if (!at) {
+      return "feature " + std::to_string(index) +
+             ": a position is not [longitude, latitude] in range";
+    }
+    points.push_back({kind, *at, 0.0, index});
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -70,15 +97,19 @@ Status format_geojson(const Map& m, std::string& out) {
     if (m.waypoints[i].speed_limit_mps > 0.0) {
       props["speed_limit_mps"] = m.waypoints[i].speed_limit_mps;
     }
+    if (m.waypoints[i].left_edge_m > 0.0 || m.waypoints[i].right_edge_m > 0.0) {
+      props["left_edge_m"] = m.waypoints[i].left_edge_m;
+      props["right_edge_m"] = m.waypoints[i].right_edge_m;
+    }
     features.push_back(point_feature(g, std::move(props)));
     line.push_back(position(g));
   }
   if (m.closed && m.waypoint_count > 0) line.push_back(line.front());
-  if (line.size() >= 2) {
-    features.push_back({{"type", "Feature"},
-                        {"geometry", {{"type", "LineString"}, {"coordinates", line}}},
-                        {"properties", {{"kind", "route"}}}});
-  }
+  if (line.size() >= 2) features.push_back(line_feature(line, "route"));
+  json racing = json::array();
+  for (const auto& p : m.racing_line()) racing.push_back(position(frame.to_geo(p)));
+  // The line's points in order: a closed map's line closes back to its first point.
+  if (!racing.empty()) features.push_back(line_feature(racing, "racing_line"));
   for (const auto& p : m.fences()) {
     features.push_back(point_feature(frame.to_geo(p), {{"kind", "fence_post"}}));
   }
@@ -129,6 +160,7 @@ Status interpret(const json& doc, const std::string& src, Map& out) {
   std::optional<Datum> datum;
   std::vector<PendingPoint> points;
   std::optional<std::size_t> route_line;
+  std::optional<std::size_t> racing_line;
   const json& features = doc["features"];
   for (std::size_t i = 0; i < features.size(); ++i) {
     const json& f = features[i];
@@ -146,6 +178,10 @@ Status interpret(const json& doc, const std::string& src, Map& out) {
         props.contains("kind") && props["kind"].is_string() ? props["kind"].get<std::string>() : "";
     if (type == "LineString") {
       if (!route_line && (kind.empty() || kind == "route")) route_line = i;
+      if (kind == "racing_line") {
+        if (racing_line) return ffail("second racing_line");
+        racing_line = i;
+      }
       continue;
     }
     if (type != "Point") continue;  // polygons and others belong to other tools
@@ -161,7 +197,13 @@ Status interpret(const json& doc, const std::string& src, Map& out) {
     } else if (kind == "waypoint" || kind.empty()) {
       const json v = props.value("speed_limit_mps", json(0.0));
       if (!v.is_number()) return ffail("speed_limit_mps is not a number");
-      points.push_back({PointKind::waypoint, *at, v.get<double>(), i});
+      const json left = props.value("left_edge_m", json(0.0));
+      const json right = props.value("right_edge_m", json(0.0));
+      if (!left.is_number() || !right.is_number()) {
+        return ffail("left_edge_m or right_edge_m is not a number");
+      }
+      points.push_back(
+          {PointKind::waypoint, *at, v.get<double>(), i, left.get<double>(), right.get<double>()});
     } else if (kind == "fence_post") {
       points.push_back({PointKind::fence_post, *at, 0.0, i});
     } else if (kind == "detected_post") {
@@ -173,20 +215,12 @@ Status interpret(const json& doc, const std::string& src, Map& out) {
   const bool has_waypoints = std::any_of(
       points.begin(), points.end(), [](const auto& p) { return p.kind == PointKind::waypoint; });
   if (!has_waypoints && route_line) {
-    // const operator[] on a missing key is undefined behaviour in nlohmann: look first.
-    const json& geom = features[*route_line]["geometry"];
-    if (!geom.contains("coordinates") || !geom["coordinates"].is_array()) {
-      return fail("feature " + std::to_string(*route_line) + ": LineString without coordinates");
-    }
-    const json& coords = geom["coordinates"];
-    for (const auto& c : coords) {
-      const auto at = read_position(c);
-      if (!at) {
-        return fail("feature " + std::to_string(*route_line) +
-                    ": a position is not [longitude, latitude] in range");
-      }
-      points.push_back({PointKind::waypoint, *at, 0.0, *route_line});
-    }
+    const std::string e = line_points(features, *route_line, PointKind::waypoint, points);
+    if (!e.empty()) return fail(e);
+  }
+  if (racing_line) {
+    const std::string e = line_points(features, *racing_line, PointKind::racing_line_point, points);
+    if (!e.empty()) return fail(e);
   }
   if (!datum) {
     const auto first = std::find_if(points.begin(), points.end(),
@@ -204,8 +238,11 @@ Status interpret(const json& doc, const std::string& src, Map& out) {
   const LocalFrame frame(out.datum);
   for (const auto& p : points) {
     const EnuPoint e = frame.to_enu(p.at);
-    Status s = p.kind == PointKind::waypoint ? append_waypoint(out, e, p.speed_limit_mps)
-                                             : append_point(out, p.kind, e);
+    const bool waypoint = p.kind == PointKind::waypoint;
+    Status s = waypoint ? append_waypoint(out, e, p.speed_limit_mps) : append_point(out, p.kind, e);
+    if (s.ok() && waypoint) {
+      s = set_waypoint_edges(out, out.waypoint_count - 1, p.left_edge_m, p.right_edge_m);
+    }
     if (!s.ok()) {
       return fail("feature " + std::to_string(p.feature) + ": " + point_kind_name(p.kind) + ": " +
                   s.error);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace fsae::control::map {
 
@@ -13,6 +14,8 @@ const char* point_kind_name(PointKind kind) {
       return "fence post";
     case PointKind::detected_post:
       return "detected post";
+    case PointKind::racing_line_point:
+      return "racing line point";
   }
   return "point";
 }
@@ -51,6 +54,29 @@ Status check_speed_limit(double speed_limit_mps) {
   return Status::success();
 }
 
+Status check_edges(double left_edge_m, double right_edge_m) {
+  for (const auto& [side, d] : {std::pair{"left", left_edge_m}, std::pair{"right", right_edge_m}}) {
+    if (!std::isfinite(d) || d < 0.0 || d > kMaxEdgeDistance_m) {
+      return Status::failure(std::string(side) + " edge " + std::to_string(d) +
+                             " m is outside (0, " +
+                             std::to_string(static_cast<int>(kMaxEdgeDistance_m)) +
+                             "] m (0 = unknown)");
+    }
+  }
+  return Status::success();
+}
+
+Status set_waypoint_edges(Map& m, std::size_t index, double left_edge_m, double right_edge_m) {
+  if (index >= m.waypoint_count) {
+    return Status::failure("edges for waypoint " + std::to_string(index) + " of " +
+                           std::to_string(m.waypoint_count));
+  }
+  if (Status s = check_edges(left_edge_m, right_edge_m); !s.ok()) return s;
+  m.waypoints[index].left_edge_m = left_edge_m;
+  m.waypoints[index].right_edge_m = right_edge_m;
+  return Status::success();
+}
+
 Status append_point(Map& m, PointKind kind, const EnuPoint& p) {
   if (Status s = check_point(p); !s.ok()) return s;
   auto full = [&](std::size_t cap) {
@@ -69,6 +95,10 @@ Status append_point(Map& m, PointKind kind, const EnuPoint& p) {
     case PointKind::detected_post:
       if (m.detected_count >= kMaxDetectedPosts) return full(kMaxDetectedPosts);
       m.detected_posts[m.detected_count++] = p;
+      break;
+    case PointKind::racing_line_point:
+      if (m.racing_line_count >= kMaxRacingLinePoints) return full(kMaxRacingLinePoints);
+      m.racing_line_points[m.racing_line_count++] = p;
       break;
   }
   return Status::success();

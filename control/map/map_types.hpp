@@ -14,6 +14,8 @@ using msg::Datum;
 using msg::EnuPoint;
 using msg::GeoPoint;
 using msg::kMaxDetectedPosts;
+using msg::kMaxEdgeDistance_m;
+using msg::kMaxRacingLinePoints;
 using msg::kMaxFencePosts;
 using msg::kMaxRangeFromDatum_m;
 using msg::kMaxSpeedLimit_mps;

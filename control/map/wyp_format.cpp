@@ -87,6 +87,9 @@ class Parser {
         return point(head.substr(1), fields, PointKind::fence_post);
       case 'I':
         return point(head.substr(1), fields, PointKind::detected_post);
+      case 'R':
+        if (version_ != WypVersion::v3) return fail("'R' (racing line) needs version 3 ('V,3')");
+        return point(head.substr(1), fields, PointKind::racing_line_point);
       default:
         return point(head, fields, PointKind::waypoint);
     }
@@ -111,8 +114,10 @@ class Parser {
       version_ = WypVersion::v1_legacy;
     } else if (f.f[1] == "2") {
       version_ = WypVersion::v2;
+    } else if (f.f[1] == "3") {
+      version_ = WypVersion::v3;
     } else {
-      return fail("unsupported version '" + std::string(f.f[1]) + "' (known: 1, 2)");
+      return fail("unsupported version '" + std::string(f.f[1]) + "' (known: 1, 2, 3)");
     }
     records_before_version_ = true;
     return Status::success();
@@ -136,7 +141,9 @@ class Parser {
 
   Status closed(std::string_view head, const Fields& f) {
     records_before_version_ = true;
-    if (version_ != WypVersion::v2) return fail("'C' (closed map) needs version 2 ('V,2')");
+    if (version_ == WypVersion::v1_legacy) {
+      return fail("'C' (closed map) needs version 2 or 3 ('V,2')");
+    }
     if (head != "C" || f.n != 2 || (f.f[1] != "0" && f.f[1] != "1")) {
       return fail("closed flag must be 'C,0' or 'C,1'");
     }
@@ -153,17 +160,20 @@ class Parser {
       return fail("unknown record '" + std::string(f.f[0]) + "' (expected V, D, C, F<n>, I<n> or " +
                   "a waypoint index)");
     }
-    const std::size_t max_fields = kind == PointKind::waypoint ? 4 : 3;
-    if (f.n < 3 || f.n > max_fields) {
-      return fail(name + " needs " + (kind == PointKind::waypoint ? "3 or 4" : "3") +
-                  " fields, got " + std::to_string(f.n));
+    const bool waypoint = kind == PointKind::waypoint;
+    const bool v3 = version_ == WypVersion::v3;
+    const std::size_t max_fields = waypoint ? (v3 ? 6 : 4) : 3;
+    if (f.n < 3 || f.n > max_fields || (waypoint && f.n == 5)) {
+      return fail(name + " needs " + (waypoint ? (v3 ? "3, 4 or 6" : "3 or 4") : "3") +
+                  " fields, got " + std::to_string(f.n) +
+                  (waypoint && !v3 && f.n > 4 ? " (road edges need version 3, 'V,3')" : ""));
     }
     if (!frame_) return fail(name + " before the datum line");
     const auto a = to_double(f.f[1]);
     const auto b = to_double(f.f[2]);
     if (!a || !b) return fail(name + " coordinate is not a finite number");
     EnuPoint p;
-    if (version_ == WypVersion::v2) {
+    if (version_ != WypVersion::v1_legacy) {
       const GeoPoint g{*a, *b};
       if (!valid_geo(g)) return fail(name + " latitude/longitude out of range");
       p = frame_->to_enu(g);
@@ -175,14 +185,20 @@ class Parser {
       p = frame_->to_enu(*g);
     }
     double speed = 0.0;
-    if (f.n == 4) {
+    if (f.n >= 4) {
       const auto v = to_double(f.f[3]);
       if (!v) return fail("speed limit is not a finite number");
       speed = *v;
     }
-    Status s =
-        kind == PointKind::waypoint ? append_waypoint(map_, p, speed) : append_point(map_, kind, p);
+    Status s = waypoint ? append_waypoint(map_, p, speed) : append_point(map_, kind, p);
     if (!s.ok()) return fail(name + ": " + s.error);
+    if (f.n == 6) {
+      const auto left = to_double(f.f[4]);
+      const auto right = to_double(f.f[5]);
+      if (!left || !right) return fail("road edge is not a finite number");
+      s = set_waypoint_edges(map_, map_.waypoint_count - 1, *left, *right);
+      if (!s.ok()) return fail(name + ": " + s.error);
+    }
     return Status::success();
   }
 
@@ -234,13 +250,18 @@ Status format_wyp(const Map& m, WypVersion version, std::string& out) {
   if (!m.has_datum) return Status::failure("map has no datum");
   const LocalFrame frame(m.datum);
   const GeoPoint datum{m.datum.lat_deg, m.datum.lon_deg};
-  const bool v2 = version == WypVersion::v2;
+  const bool v2 = version != WypVersion::v1_legacy;
+  const bool v3 = version == WypVersion::v3 || m.has_edges() || m.racing_line_count > 0;
   if (!v2) {
     if (m.closed) return Status::failure("version 1 cannot store a closed map; use version 2");
     for (const auto& w : m.route()) {
       if (w.speed_limit_mps > 0.0) {
         return Status::failure("version 1 cannot store speed limits; use version 2");
       }
+    }
+    if (m.has_edges()) return Status::failure("version 1 cannot store road edges; use version 3");
+    if (m.racing_line_count > 0) {
+      return Status::failure("version 1 cannot store a racing line; use version 3");
     }
   }
   auto coords = [&](const EnuPoint& p) {
@@ -250,8 +271,13 @@ Status format_wyp(const Map& m, WypVersion version, std::string& out) {
       return std::array<double, 2>{xy.east_m, xy.north_m};
     }();
   };
-  out.reserve(64 * (m.waypoint_count + m.fence_count + m.detected_count) + 128);
-  if (v2) {
+  out.reserve(64 * (m.waypoint_count + m.fence_count + m.detected_count + m.racing_line_count) +
+              128);
+  if (v3) {
+    out += "# fsae-auto map: version 3, positions as WGS-84 latitude,longitude in degrees; ";
+    out += "waypoints <n>,lat,lon,speed_mps,left_edge_m,right_edge_m; R: racing line\n";
+    out += "V,3\n";
+  } else if (v2) {
     out += "# fsae-auto map: version 2, positions as WGS-84 latitude,longitude in degrees\n";
     out += "V,2\n";
   }
@@ -268,9 +294,17 @@ Status format_wyp(const Map& m, WypVersion version, std::string& out) {
   for (std::size_t i = 0; i < m.waypoint_count; ++i) {
     const auto c = coords(m.waypoints[i].pos);
     append_record(out, 0, i, c[0], c[1]);
-    if (m.waypoints[i].speed_limit_mps > 0.0) {
+    const Waypoint& w = m.waypoints[i];
+    const bool edges = v3 && (w.left_edge_m > 0.0 || w.right_edge_m > 0.0);
+    if (w.speed_limit_mps > 0.0 || edges) {
       out.push_back(',');
-      append_number(out, m.waypoints[i].speed_limit_mps);
+      append_number(out, w.speed_limit_mps);
+    }
+    if (edges) {
+      out.push_back(',');
+      append_number(out, w.left_edge_m);
+      out.push_back(',');
+      append_number(out, w.right_edge_m);
     }
     out.push_back('\n');
   }
@@ -282,6 +316,11 @@ Status format_wyp(const Map& m, WypVersion version, std::string& out) {
   for (std::size_t i = 0; i < m.detected_count; ++i) {
     const auto c = coords(m.detected_posts[i]);
     append_record(out, 'I', i, c[0], c[1]);
+    out.push_back('\n');
+  }
+  for (std::size_t i = 0; i < m.racing_line_count; ++i) {
+    const auto c = coords(m.racing_line_points[i]);
+    append_record(out, 'R', i, c[0], c[1]);
     out.push_back('\n');
   }
   return Status::success();

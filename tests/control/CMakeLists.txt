@@ -8,6 +8,7 @@ fsae_test(control_map_tests
     map_edit_test.cpp
     example_maps_test.cpp
     map_mutation_test.cpp
+    map_edges_test.cpp
   DEPS fsae::fsae_control nlohmann_json::nlohmann_json
   LABELS unit)
 

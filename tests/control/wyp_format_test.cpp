@@ -131,7 +131,7 @@ TEST(ControlWyp, ErrorsNameFileLineAndProblem) {
       {"0,1,2\nD,1,2\n", "t.wyp:1:", "before the datum"},
       {"D,1,2\nD,1,2\n", "t.wyp:2:", "second datum"},
       {"D,95,2\n", "t.wyp:1:", "latitude"},
-      {"V,3\nD,1,2\n", "t.wyp:1:", "unsupported version"},
+      {"V,4\nD,1,2\n", "t.wyp:1:", "unsupported version"},
       {"D,1,2\nV,2\n", "t.wyp:2:", "before every other record"},
       {"D,1,2\nC,1\n", "t.wyp:2:", "needs version 2"},
       {"V,2\nD,1,2\nC,yes\n", "t.wyp:3:", "C,0"},

@@ -35,13 +35,13 @@ FSAE_RECORDED(WatchdogStatus, 5, 200, 8);
 FSAE_RECORDED(VehicleState, 2, 200, 8);
 FSAE_RECORDED(OperatorCommand, 1, 48, 8);
 FSAE_RECORDED(OperatorReply, 1, 104, 8);
-FSAE_RECORDED(Map, 1, 131128, 8);
+FSAE_RECORDED(Map, 2, 262208, 8);  // 2: waypoint edges, racing line (issue 17)
 FSAE_RECORDED(ScanSnapshot, 1, 8240, 8);
 FSAE_RECORDED(ActuatorCommand, 1, 56, 8);
 FSAE_RECORDED(CycleRecord, 2, 376, 8);
 FSAE_RECORDED(RunEvent, 1, 80, 8);
 // The segments: their cells are cache-line aligned (ipc/seqlock.hpp, ipc/spsc_ring.hpp).
-FSAE_RECORDED(ControlShm, 102010101, 283904, 128);
+FSAE_RECORDED(ControlShm, 102010102, 546048, 128);
 FSAE_RECORDED(SafetyShm, 1005, 384, 128);
 #undef FSAE_RECORDED
 
