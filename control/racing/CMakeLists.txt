@@ -10,5 +10,6 @@ fsae_library(fsae_racing
     qss_profile.cpp
     racing_params.cpp
     lap_bound.cpp
-  DEPS fsae::fsae_config
+    map_line.cpp
+  DEPS fsae::fsae_config fsae::fsae_msg
   PRIVATE_DEPS Eigen3::Eigen)

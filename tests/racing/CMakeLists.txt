@@ -5,7 +5,7 @@ if(FSAE_TSAN)
 endif()
 
 fsae_test(racing_tests
-  SOURCES qss_profile_test.cpp racing_line_test.cpp
+  SOURCES qss_profile_test.cpp racing_line_test.cpp map_line_test.cpp
   DEPS fsae::fsae_sim_racing
   LABELS unit)
 
