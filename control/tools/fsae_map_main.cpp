@@ -1,8 +1,13 @@
 // fsae-map: check and convert map files off the car (host side).
 //   fsae-map check FILE...          parse each map, print a summary, exit 1 on the first error
-//   fsae-map convert IN OUT [--version 1|2]
+//   fsae-map convert IN OUT [--version 1|2|3]
 //                                   IN: .wyp (any version, including the original's) or GeoJSON;
 //                                   OUT: by extension (.geojson/.json or .wyp), saved atomically
+//   fsae-map racing-line IN OUT     the racing line inside IN's road edges ([control.racing]:
+//                                   car width, margin; [control.car]: turning circle, grip), stored
+//                                   in OUT (.wyp version 3 or GeoJSON); a map without edges, a
+//                                   road narrower than the car or tighter than its turning circle
+//                                   is refused with the waypoint and the reason (exit 1)
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +19,7 @@
 #include "config/cli.hpp"
 #include "control/control_params.hpp"
 #include "control/map/map_file.hpp"
+#include "control/racing/map_line.hpp"
 #include "control/trajectory/speed_profile.hpp"
 
 namespace {
@@ -62,12 +68,19 @@ int main(int argc, char** argv) {
   convert->add_option("in", in_path, "Input map")->required();
   convert->add_option("out", out_path, "Output map (.wyp, .geojson or .json)")->required();
   convert->add_option("--version", version, "Version of a .wyp output (1 = the original's)")
-      ->check(CLI::IsMember({1, 2}));
+      ->check(CLI::IsMember({1, 2, 3}));
+  std::string line_in;
+  std::string line_out;
+  auto* line = app.add_subcommand("racing-line", "Compute the racing line inside a map's edges");
+  line->add_option("in", line_in, "Input map with road edges")->required();
+  line->add_option("out", line_out, "Output map (.wyp or .geojson/.json)")->required();
   CLI11_PARSE(app, argc, argv);
 
   ControlParams params;
+  racing::RacingConfig racing_config{};
   fsae::config::Loader loader;
   bind_control_params(loader, params);
+  loader.bind(racing::racing_section(), racing_config);
   try {
     if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
   } catch (const fsae::config::ConfigError& e) {
@@ -90,12 +103,38 @@ int main(int argc, char** argv) {
       std::cerr << s.error << "\n";
       return 1;
     }
-    const auto v = version == 1 ? map::WypVersion::v1_legacy : map::WypVersion::v2;
+    const auto v = static_cast<map::WypVersion>(version);
     if (map::Status s = map::save_map_file_blocking(out_path, *m, v); !s.ok()) {
       std::cerr << s.error << "\n";
       return 1;
     }
     summarise(out_path, *m, params.speed);
+    return 0;
+  }
+  if (line->parsed()) {
+    if (map::Status s = map::load_map_file_blocking(line_in, *m); !s.ok()) {
+      std::cerr << s.error << "\n";
+      return 1;
+    }
+    if (!m->has_edges()) {
+      std::cerr << line_in
+                << ": no waypoint has road edges (left_edge_m, right_edge_m): no racing line\n";
+      return 1;
+    }
+    const racing::MapLineResult r = racing::set_racing_line(*m, params.car, racing_config);
+    if (!r.ok()) {
+      std::cerr << line_in << ": " << r.error << "\n";
+      return 1;
+    }
+    if (map::Status s = map::save_map_file_blocking(line_out, *m); !s.ok()) {
+      std::cerr << s.error << "\n";
+      return 1;
+    }
+    std::printf(
+        "%s: racing line of %zu points, %.1f m, tightest radius %.2f m, car's side at least "
+        "%.2f m from an edge; bound lap %.2f s at grip fraction %.2f\n",
+        line_out.c_str(), m->racing_line_count, r.length_m, r.min_radius_m, r.min_clearance_m,
+        r.lap_s, racing_config.grip_fraction);
     return 0;
   }
   std::cerr << app.help();

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -43,6 +44,47 @@ TEST(ControlMapCli, ConvertsALegacyMapToGeoJsonAndBack) {
     EXPECT_NEAR(a->waypoints[i].pos.east_m, b->waypoints[i].pos.east_m, 1e-6);
     EXPECT_NEAR(a->waypoints[i].pos.north_m, b->waypoints[i].pos.north_m, 1e-6);
   }
+}
+
+// The example loop with `edge_m` of road each side of every waypoint, saved as `path`.
+void write_edged_loop(const std::filesystem::path& path, double edge_m) {
+  auto m = std::make_unique<Map>();
+  ASSERT_TRUE(load_map_file_blocking("config/maps/example-loop.wyp", *m).ok());
+  for (std::size_t i = 0; i < m->waypoint_count; ++i) {
+    ASSERT_TRUE(set_waypoint_edges(*m, i, edge_m, edge_m).ok());
+  }
+  ASSERT_TRUE(save_map_file_blocking(path, *m).ok());
+}
+
+TEST(ControlMapCli, RacingLineIsStoredInsideTheEdges) {
+  test::TempDir dir;
+  const auto in = dir.path / "edged.wyp";
+  const auto out = dir.path / "line.geojson";
+  write_edged_loop(in, 3.0);
+  const ToolRun r = run("racing-line " + in.string() + " " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("racing line of "), std::string::npos) << r.output;
+  auto m = std::make_unique<Map>();
+  ASSERT_TRUE(load_map_file_blocking(out, *m).ok());
+  EXPECT_GT(m->racing_line_count, 10U);
+  EXPECT_EQ(m->waypoint_count, 37U);
+  EXPECT_DOUBLE_EQ(m->waypoints[3].left_edge_m, 3.0);
+}
+
+TEST(ControlMapCli, RacingLineRefusesNoEdgesAndANarrowRoad) {
+  test::TempDir dir;
+  const auto out = dir.path / "line.wyp";
+  ToolRun r = run("racing-line config/maps/example-loop.wyp " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no waypoint has road edges"), std::string::npos) << r.output;
+  const auto narrow = dir.path / "narrow.wyp";
+  // 0.9 m each side: under the 2 m the 1.4 m car and its 0.3 m margins need.
+  write_edged_loop(narrow, 0.9);
+  r = run("racing-line " + narrow.string() + " " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("point 0 "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("narrower than the car"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(ControlMapCli, BadFilesAndRequestsFailWithTheReason) {
