@@ -9,13 +9,40 @@ using supervision::emergency_invalid_input;
 
 constexpr double kMaxStepDt_s = 0.1;
 
+namespace {
+
+// The route the loop drives: the map's racing line when it has one (issue 17 item 2), each
+// point with the speed limit of the waypoint nearest it, else the waypoints themselves. The
+// fence posts and everything else stay the map's.
+void route_of(const map::Map& m, map::Map& out) {
+  out = m;
+  if (m.racing_line_count < 2) return;
+  for (std::size_t i = 0; i < m.racing_line_count; ++i) {
+    const map::EnuPoint& p = m.racing_line_points[i];
+    double best_m2 = INFINITY;
+    double limit_mps = 0.0;
+    // Brute force, off the loop: 4096 x 4096 squared distances is some 20 ms at worst.
+    for (const map::Waypoint& w : m.route()) {
+      const double de = w.pos.east_m - p.east_m, dn = w.pos.north_m - p.north_m;
+      if (de * de + dn * dn < best_m2) {
+        best_m2 = de * de + dn * dn;
+        limit_mps = w.speed_limit_mps;
+      }
+    }
+    out.waypoints[i] = map::Waypoint{p, limit_mps, 0.0, 0.0};
+  }
+  out.waypoint_count = m.racing_line_count;
+}
+
+}  // namespace
+
 void prepare_map(const map::Map& m, const trajectory::SpeedConfig& c, PreparedMap& out) {
-  out.map = m;
+  route_of(m, out.map);
   trajectory::build_speed_profile(out.map, c, out.profile);
 }
 
 map::Status prepare_map(const map::Map& m, const ControlConfig& c, PreparedMap& out) {
-  out.map = m;
+  route_of(m, out.map);
   if (c.grip.rule == trajectory::SpeedRule::grip) {
     return trajectory::build_grip_profile(out.map, c.speed, c.car, c.grip, out.profile);
   }

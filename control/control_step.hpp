@@ -24,7 +24,9 @@
 
 namespace fsae::control {
 
-// A map as the loop uses it: the map and its speed profile, computed off the loop.
+// A map as the loop uses it: the map and its speed profile, computed off the loop. A map with a
+// racing line is driven on it: `map`'s waypoints are then the line's points (speed limits from
+// the nearest waypoint), and next_waypoint counts along the line.
 struct PreparedMap {
   map::Map map;
   trajectory::SpeedProfile profile;

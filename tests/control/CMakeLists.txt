@@ -26,6 +26,7 @@ fsae_test(control_tests
     control_step_test.cpp
     closed_loop_test.cpp
     lqr_lateral_test.cpp
+    racing_line_drive_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_control fsae::fsae_rt
   LABELS unit)
