@@ -38,6 +38,17 @@ Status points(const nlohmann::json& j, const char* key, cm::PointKind kind, msg:
       if (Status s = cm::append_waypoint(out, p, limit); !s.ok()) {
         return Status::failure(where + ": " + s.error);
       }
+      // The road edges are optional (each 0 = unknown).
+      double edge[2] = {0, 0};
+      const char* const edge_keys[2] = {"left_edge_m", "right_edge_m"};
+      for (int k = 0; k < 2; ++k) {
+        if (!(*it)[i].contains(edge_keys[k])) continue;
+        if (Status s = number_at((*it)[i], where, edge_keys[k], edge[k]); !s.ok()) return s;
+      }
+      if (Status s = cm::set_waypoint_edges(out, out.waypoint_count - 1, edge[0], edge[1]);
+          !s.ok()) {
+        return Status::failure(where + ": " + s.error);
+      }
     } else if (Status s = cm::append_point(out, kind, p); !s.ok()) {
       return Status::failure(where + ": " + s.error);
     }
@@ -58,7 +69,9 @@ nlohmann::ordered_json map_to_json(const std::string& name, const msg::Map& m) {
   for (const auto& w : m.route()) {
     wps.push_back({{"east_m", w.pos.east_m},
                    {"north_m", w.pos.north_m},
-                   {"speed_limit_mps", w.speed_limit_mps}});
+                   {"speed_limit_mps", w.speed_limit_mps},
+                   {"left_edge_m", w.left_edge_m},
+                   {"right_edge_m", w.right_edge_m}});
   }
   nlohmann::ordered_json datum = nullptr;
   if (m.has_datum) {
@@ -69,14 +82,16 @@ nlohmann::ordered_json map_to_json(const std::string& name, const msg::Map& m) {
           {"datum", datum},
           {"waypoints", wps},
           {"fence_posts", enu_list(m.fences())},
-          {"detected_posts", enu_list(m.detected())}};
+          {"detected_posts", enu_list(m.detected())},
+          {"racing_line", enu_list(m.racing_line())}};
 }
 
 Status map_from_json(const nlohmann::json& j, msg::Map& out) {
   msg::clear(out);
   if (!j.is_object()) return Status::failure("map: expected a JSON object");
-  static const char* const kKnown[] = {"name",      "closed",      "datum",
-                                       "waypoints", "fence_posts", "detected_posts"};
+  // racing_line is read-only: computed from the edges on save (server_maps.cpp), ignored here.
+  static const char* const kKnown[] = {"name",        "closed",         "datum",      "waypoints",
+                                       "fence_posts", "detected_posts", "racing_line"};
   for (const auto& [key, value] : j.items()) {
     if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
       return Status::failure(key + ": unknown field");

@@ -12,20 +12,39 @@ namespace tj = control::trajectory;
 
 PreviewConfig preview_config(const control::ControlParams& p) {
   const double steer_rad = p.steering.max_steer_angle_deg * std::numbers::pi / 180.0;
-  return {p.speed, std::tan(steer_rad) / p.stanley.wheelbase_m, 8};
+  // [control.racing] is not among ControlParams' sections: its defaults, as fsae-map's.
+  return {p.speed, std::tan(steer_rad) / p.stanley.wheelbase_m, 8, p.car,
+          control::racing::racing_section().defaults()};
 }
 
-nlohmann::ordered_json preview_map(const msg::Map& m, const PreviewConfig& c) {
+nlohmann::ordered_json preview_map(const msg::Map& edited, const PreviewConfig& c) {
   nlohmann::ordered_json errors = nlohmann::ordered_json::array();
   nlohmann::ordered_json spline = nlohmann::ordered_json::array();
   nlohmann::ordered_json infeasible = nlohmann::ordered_json::array();
-  const std::size_t n = m.waypoint_count;
-  if (!m.has_datum) errors.push_back("map has no datum");
-  if (n < 2) errors.push_back("map has " + std::to_string(n) + " waypoints (at least 2)");
+  nlohmann::ordered_json racing_line = nlohmann::ordered_json::array();
+  double racing_line_lap_s = 0;
+  if (!edited.has_datum) errors.push_back("map has no datum");
+  if (edited.waypoint_count < 2) {
+    errors.push_back("map has " + std::to_string(edited.waypoint_count) +
+                     " waypoints (at least 2)");
+  }
+  auto with_line = std::make_unique<msg::Map>(edited);
+  if (edited.waypoint_count >= 2) {
+    const control::racing::MapLineResult r =
+        control::racing::set_racing_line(*with_line, c.car, c.racing);
+    if (!r.ok()) errors.push_back(r.error);
+    racing_line_lap_s = r.lap_s;
+    for (const auto& p : with_line->racing_line()) {
+      racing_line.push_back({{"east_m", p.east_m}, {"north_m", p.north_m}});
+    }
+  }
   double s_m = 0, lap_s = 0;
-  if (n >= 2) {
-    auto prepared = std::make_unique<control::PreparedMap>();
-    control::prepare_map(m, c.speed, *prepared);
+  auto prepared = std::make_unique<control::PreparedMap>();
+  control::prepare_map(*with_line, c.speed, *prepared);
+  // The route the car drives: the racing line's points when there is one.
+  const msg::Map& m = prepared->map;
+  const std::size_t n = m.waypoint_count;
+  if (edited.waypoint_count >= 2 && n >= 2) {
     const tj::SpeedProfile& prof = prepared->profile;
     // Segment k ends at waypoint k; on a lap the segment into waypoint 0 closes it.
     const std::size_t first = m.closed && n > 2 ? 0 : 1;
@@ -70,7 +89,12 @@ nlohmann::ordered_json preview_map(const msg::Map& m, const PreviewConfig& c) {
       s_m += chord_m;
     }
   }
-  return {{"errors", errors}, {"spline", spline}, {"infeasible", infeasible}, {"lap_s", lap_s}};
+  return {{"errors", errors},
+          {"spline", spline},
+          {"infeasible", infeasible},
+          {"lap_s", lap_s},
+          {"racing_line", racing_line},
+          {"racing_line_lap_s", racing_line_lap_s}};
 }
 
 }  // namespace fsae::op

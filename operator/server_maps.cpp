@@ -8,6 +8,7 @@
 
 #include "control/map/geojson.hpp"
 #include "control/map/wyp_format.hpp"
+#include "control/racing/map_line.hpp"
 #include "operator/map_json.hpp"
 #include "operator/operator_server.hpp"
 
@@ -41,6 +42,14 @@ bool map_body(const nlohmann::json& body, msg::Map& m, httplib::Response& res) {
     return false;
   }
   return true;
+}
+
+// The map's racing line from its road edges (none without), as the car will drive it; a road
+// narrower than the car or tighter than its turning circle answers 400 naming the waypoint.
+bool with_racing_line(const Context& ctx, msg::Map& m, httplib::Response& res) {
+  const auto r = control::racing::set_racing_line(m, ctx.preview.car, ctx.preview.racing);
+  if (!r.ok()) send_error(res, 400, r.error);
+  return r.ok();
 }
 
 }  // namespace
@@ -82,7 +91,7 @@ void install_map_routes(httplib::Server& svr, Context& ctx) {
               return send_error(res, 400, "name: the body's name differs from the path's");
             }
             auto m = std::make_unique<msg::Map>();
-            if (!map_body(body, *m, res)) return;
+            if (!map_body(body, *m, res) || !with_racing_line(ctx, *m, res)) return;
             std::size_t versions = 0;
             if (const auto s = ctx.store.save_blocking(name, *m, versions); !s.ok()) {
               return send_error(res, 409, s.error);
@@ -105,6 +114,7 @@ void install_map_routes(httplib::Server& svr, Context& ctx) {
     if (const auto s = control::map::parse_wyp(text, "wyp", *m); !s.ok()) {
       return send_error(res, 400, s.error);
     }
+    if (!with_racing_line(ctx, *m, res)) return;
     std::size_t versions = 0;
     if (const auto s = ctx.store.save_blocking(*name, *m, versions); !s.ok()) {
       return send_error(res, 409, s.error);
@@ -121,7 +131,9 @@ void install_map_routes(httplib::Server& svr, Context& ctx) {
                        {{"errors", {s.error}},
                         {"spline", nlohmann::ordered_json::array()},
                         {"infeasible", nlohmann::ordered_json::array()},
-                        {"lap_s", 0.0}});
+                        {"lap_s", 0.0},
+                        {"racing_line", nlohmann::ordered_json::array()},
+                        {"racing_line_lap_s", 0.0}});
     }
     send_json(res, 200, preview_map(*m, ctx.preview));
   });

@@ -157,5 +157,38 @@ TEST_F(MapsApi, ThePreviewGivesTheSplineSpeedsAndFlagsWhatTheCarCannotDrive) {
             std::string::npos);
 }
 
+// Road edges on every waypoint: the preview draws the racing line the save stores (the same
+// C++, control/racing/map_line.hpp), and the curve it previews is the line's.
+TEST_F(MapsApi, EdgesGiveARacingLineInThePreviewAndTheSavedMap) {
+  nlohmann::json map = example_map_json();
+  map.erase("name");
+  for (auto& w : map["waypoints"]) {
+    w["left_edge_m"] = 3.0;
+    w["right_edge_m"] = 3.0;
+  }
+  const nlohmann::json plain = console_.post("/api/maps/preview", example_map_json()).json();
+  EXPECT_TRUE(plain["racing_line"].empty());
+  const nlohmann::json p = console_.post("/api/maps/preview", map).json();
+  EXPECT_TRUE(p["errors"].empty()) << p["errors"];
+  ASSERT_GT(p["racing_line"].size(), 10U);
+  EXPECT_GT(p["racing_line_lap_s"].get<double>(), 0.0);
+  const Http saved = console_.send("PUT", "/api/maps/edged", map.dump());
+  ASSERT_EQ(saved.status, 200) << saved.body;
+  EXPECT_NE(stored("edged").find("\nV,3\n"), std::string::npos);
+  const nlohmann::json back = console_.get("/api/maps/edged").json();
+  EXPECT_EQ(back["racing_line"].size(), p["racing_line"].size());
+  EXPECT_DOUBLE_EQ(back["waypoints"][2]["left_edge_m"].get<double>(), 3.0);
+  // 0.9 m each side is under the 2 m the car and its margins need: refused, nothing stored.
+  for (auto& w : map["waypoints"]) w["left_edge_m"] = w["right_edge_m"] = 0.9;
+  const Http narrow = console_.send("PUT", "/api/maps/narrow", map.dump());
+  EXPECT_EQ(narrow.status, 400);
+  EXPECT_NE(narrow.body.find("narrower than the car"), std::string::npos) << narrow.body;
+  EXPECT_FALSE(std::filesystem::exists(rig_.map_dir() / "narrow.wyp"));
+  map["waypoints"][1]["left_edge_m"] = -1.0;
+  const Http negative = console_.send("PUT", "/api/maps/narrow", map.dump());
+  EXPECT_EQ(negative.status, 400);
+  EXPECT_NE(negative.body.find("waypoints[1]: left edge"), std::string::npos) << negative.body;
+}
+
 }  // namespace
 }  // namespace fsae::op::test
