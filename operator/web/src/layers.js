@@ -1,7 +1,8 @@
 // Map layers shared by Live and the editor: the route as the controller will follow it (the
-// preview's spline, coloured by its speed profile), the places it cannot drive, the posts.
+// preview's spline, coloured by its speed profile), the racing line inside the road edges
+// (read-only: computed by the C++ from the edges), the places it cannot drive, the posts.
 import L from 'leaflet';
-import { toLatLng } from './lib/geometry.js';
+import { lineLatLngs, toLatLng } from './lib/geometry.js';
 
 /** Speed -> colour, slow red through fast blue, over [0, max_mps]. */
 export function speedColour(speed_mps, max_mps) {
@@ -9,9 +10,18 @@ export function speedColour(speed_mps, max_mps) {
   return `hsl(${Math.round(f * 220)}, 80%, 42%)`;
 }
 
-/** Draws a preview reply (operator/API.md, POST /api/maps/preview) into `group`. */
-export function drawPreview(group, preview) {
+/**
+ * Draws a preview reply (operator/API.md, POST /api/maps/preview) into `group`; `closed`: the
+ * map is a lap, so its racing line closes.
+ */
+export function drawPreview(group, preview, closed = false) {
   group.clearLayers();
+  const line = lineLatLngs(preview?.racing_line, closed);
+  if (line.length >= 2) {
+    // Under the spline (which then runs along it): wide and pale, so both stay visible.
+    L.polyline(line, { color: '#b0f', weight: 7, opacity: 0.35, interactive: false, className: 'racing-line' })
+      .addTo(group);
+  }
   const spline = preview?.spline ?? [];
   const max = spline.reduce((m, p) => Math.max(m, p.speed_mps ?? 0), 0);
   // One polyline per segment so the colour follows the profile; a lap is a few thousand

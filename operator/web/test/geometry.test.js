@@ -2,7 +2,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   toLatLng, fromLatLng, distanceToSegment_m, nearestIndex, insertionIndex, gridSpacing_m,
-  gridLines, headingAxes, carTriangle, edgeLines, Trail, bounds,
+  gridLines, headingAxes, carTriangle, edgeLines, Trail, bounds, lineLatLngs,
 } from '../src/lib/geometry.js';
 
 const P = (east_m, north_m) => ({ east_m, north_m });
@@ -11,6 +11,13 @@ const near = (a, b, eps = 1e-9) => assert.ok(Math.abs(a - b) <= eps, `${a} != ${
 test('Leaflet order is [north, east] and back', () => {
   assert.deepEqual(toLatLng(P(3, 7)), [7, 3]);
   assert.deepEqual(fromLatLng({ lat: 7, lng: 3 }), P(3, 7));
+});
+
+test('a lap\'s line closes back to its first point, an open one does not', () => {
+  const pts = [P(0, 0), P(10, 0), P(10, 10)];
+  assert.deepEqual(lineLatLngs(pts, true), [[0, 0], [0, 10], [10, 10], [0, 0]]);
+  assert.deepEqual(lineLatLngs(pts, false), [[0, 0], [0, 10], [10, 10]]);
+  assert.deepEqual(lineLatLngs(undefined, true), []);
 });
 
 test('distance to a segment: inside, beyond either end, degenerate', () => {

@@ -10,7 +10,7 @@ const base = () => edit.normalizeMap({
 
 test('normalize fills what a legacy map lacks and refuses a broken one by field', () => {
   const m = edit.normalizeMap({ name: 'x', closed: 1, waypoints: [{ east_m: 1, north_m: 2 }] });
-  assert.deepEqual(m, { name: 'x', closed: true, datum: null, waypoints: [{ east_m: 1, north_m: 2, speed_limit_mps: 0 }], fence_posts: [], detected_posts: [] });
+  assert.deepEqual(m, { name: 'x', closed: true, datum: null, waypoints: [{ east_m: 1, north_m: 2, speed_limit_mps: 0, left_edge_m: 0, right_edge_m: 0 }], fence_posts: [], detected_posts: [] });
   assert.throws(() => edit.normalizeMap({ name: '', waypoints: [] }), /map.name must be a non-empty string/);
   assert.throws(() => edit.normalizeMap({ name: 'x', waypoints: [{ east_m: 'a', north_m: 0 }] }), /waypoints\[0\]\.east_m must be a finite number/);
   assert.throws(() => edit.normalizeMap({ name: 'x' }), /map.waypoints must be an array/);
@@ -24,10 +24,24 @@ test('edits return new maps and leave the old untouched', () => {
   const c = edit.deleteWaypoint(b, 2);
   const d = edit.setSpeedLimit(c, 0, 7.5);
   assert.equal(JSON.stringify(m), frozen);
-  assert.deepEqual(a.waypoints[1], { east_m: 5, north_m: 1, speed_limit_mps: 5 }, 'takes the limit of the one before');
-  assert.deepEqual(b.waypoints[0], { east_m: -1, north_m: -1, speed_limit_mps: 5 });
+  assert.deepEqual(a.waypoints[1], { east_m: 5, north_m: 1, speed_limit_mps: 5, left_edge_m: 0, right_edge_m: 0 }, 'takes the limit of the one before');
+  assert.deepEqual(b.waypoints[0], { east_m: -1, north_m: -1, speed_limit_mps: 5, left_edge_m: 0, right_edge_m: 0 });
   assert.equal(c.waypoints.length, 2);
   assert.equal(d.waypoints[0].speed_limit_mps, 7.5);
+});
+
+test('road edges survive normalising and every edit; a new waypoint takes its neighbour\'s', () => {
+  const m = edit.normalizeMap({
+    name: 'edged', closed: true, racing_line: [{ east_m: 0, north_m: 1 }],
+    waypoints: [{ east_m: 0, north_m: 0, left_edge_m: 3, right_edge_m: 2.5 }, { east_m: 10, north_m: 0, left_edge_m: 4, right_edge_m: 1 }],
+  });
+  assert.equal(m.racing_line, undefined, 'the line is the server\'s, recomputed from the edges');
+  const a = edit.addWaypoint(m, { east_m: 5, north_m: 1 }, 1);
+  assert.equal(a.waypoints[1].left_edge_m, 3);
+  assert.equal(a.waypoints[1].right_edge_m, 2.5);
+  const b = edit.moveWaypoint(a, 2, { east_m: 11, north_m: 0 });
+  assert.equal(b.waypoints[2].left_edge_m, 4);
+  assert.throws(() => edit.normalizeMap({ name: 'x', waypoints: [{ east_m: 0, north_m: 0, left_edge_m: 'wide' }] }), /waypoints\[0\]\.left_edge_m must be a finite number/);
 });
 
 test('fence posts: add, move, delete; open or closed', () => {
@@ -66,9 +80,9 @@ test('an editing session undoes and redoes through the History', () => {
   h.push(edit.deleteWaypoint(h.present, 0));
   assert.equal(h.present.waypoints.length, 2);
   h.undo();
-  assert.deepEqual(h.present.waypoints[2], { east_m: 6, north_m: 6, speed_limit_mps: 3 });
+  assert.deepEqual(h.present.waypoints[2], { east_m: 6, north_m: 6, speed_limit_mps: 3, left_edge_m: 0, right_edge_m: 0 });
   h.undo();
-  assert.deepEqual(h.present.waypoints[2], { east_m: 5, north_m: 5, speed_limit_mps: 3 });
+  assert.deepEqual(h.present.waypoints[2], { east_m: 5, north_m: 5, speed_limit_mps: 3, left_edge_m: 0, right_edge_m: 0 });
   h.redo();
   h.redo();
   assert.equal(h.present.waypoints.length, 2);

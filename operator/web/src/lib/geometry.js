@@ -6,6 +6,15 @@ export function toLatLng(p) {
   return [p.north_m, p.east_m];
 }
 
+/**
+ * A polyline's Leaflet positions; a closed one (a lap) ends back at its first point. The racing
+ * line (POST /api/maps/preview's racing_line) lists a lap's points once.
+ */
+export function lineLatLngs(points, closed) {
+  const ll = (points ?? []).map(toLatLng);
+  return closed && ll.length > 2 ? [...ll, ll[0]] : ll;
+}
+
 /** @param {{lat: number, lng: number}} ll */
 export function fromLatLng(ll) {
   return { east_m: ll.lng, north_m: ll.lat };

@@ -36,19 +36,30 @@ export function normalizeMap(m) {
     waypoints: m.waypoints.map((w, i) => ({
       ...point(w, `waypoints[${i}]`),
       speed_limit_mps: finite(w.speed_limit_mps ?? 0, `waypoints[${i}].speed_limit_mps`),
+      // The road edges (0 = unknown): kept through every edit, so a save recomputes the line.
+      left_edge_m: finite(w.left_edge_m ?? 0, `waypoints[${i}].left_edge_m`),
+      right_edge_m: finite(w.right_edge_m ?? 0, `waypoints[${i}].right_edge_m`),
     })),
     fence_posts: (m.fence_posts ?? []).map((p, i) => point(p, `fence_posts[${i}]`)),
     detected_posts: (m.detected_posts ?? []).map((p, i) => point(p, `detected_posts[${i}]`)),
   };
 }
 
-/** Inserts a waypoint before `at` (default: the end); a new one takes its neighbour's limit. */
+/**
+ * Inserts a waypoint before `at` (default: the end); a new one takes its neighbour's limit and
+ * road edges (it lies on the same road).
+ */
 export function addWaypoint(map, p, at = map.waypoints.length) {
   if (!Number.isInteger(at) || at < 0 || at > map.waypoints.length) {
     throw new RangeError(`waypoint insertion index ${at} is out of range (0..${map.waypoints.length})`);
   }
   const neighbour = map.waypoints[Math.max(0, at - 1)];
-  const w = { ...point(p, 'waypoint'), speed_limit_mps: neighbour ? neighbour.speed_limit_mps : 0 };
+  const w = {
+    ...point(p, 'waypoint'),
+    speed_limit_mps: neighbour ? neighbour.speed_limit_mps : 0,
+    left_edge_m: neighbour?.left_edge_m ?? 0,
+    right_edge_m: neighbour?.right_edge_m ?? 0,
+  };
   const waypoints = map.waypoints.slice();
   waypoints.splice(at, 0, w);
   return { ...map, waypoints };

@@ -213,10 +213,13 @@ export function mountEditor(el, params = {}) {
       reply = { errors: [e.message], spline: [], infeasible: [] };
     }
     if (seq !== previewSeq) return; // a newer edit's preview is on its way
-    drawPreview(previewLayer, reply);
+    drawPreview(previewLayer, reply, m.closed);
     errors.replaceChildren(...(reply.errors ?? []).map((x) => h('li', {}, x)));
     infeasible.replaceChildren(...(reply.infeasible ?? []).map((x) => h('li', {}, `s = ${fmt(x.s_m, 1)} m (${fmt(x.east_m, 1)}, ${fmt(x.north_m, 1)}): ${x.why}`)));
     lap.textContent = typeof reply.lap_s === 'number' ? `Lap time at the profile: ${fmt(reply.lap_s, 1)} s` : '';
+    if (reply.racing_line?.length) {
+      lap.textContent += `; racing line ${reply.racing_line.length} points, bound ${fmt(reply.racing_line_lap_s, 1)} s`;
+    }
     const s = reply.spline ?? [];
     curvature.setData([s.map((p) => p.s_m), s.map((p) => p.curvature_1pm)]);
     speed.setData([s.map((p) => p.s_m), s.map((p) => p.speed_mps)]);

@@ -97,7 +97,7 @@ export function mountLive(el) {
     drawPosts(g.fence, m.fence_posts, { colour: '#8e44ad', radius: 5 });
     drawPosts(g.detected, m.detected_posts, { colour: '#16a085', radius: 4 });
     try {
-      drawPreview(g.route, await api.preview(m));
+      drawPreview(g.route, await api.preview(m), m.closed);
     } catch (e) {
       g.route.clearLayers();
       side.querySelector('#live-link').textContent = e.message;
