@@ -41,7 +41,8 @@ RecordError MapRecorder::start_rt(const GeoPoint& here, double alt_m) noexcept {
   last_position_ = {};
   driven_since_waypoint_m_ = 0.0;
   recording_ = true;
-  map_->waypoints[map_->waypoint_count++] = Waypoint{last_position_, 0.0};
+  map_->waypoints[map_->waypoint_count++] =
+      Waypoint{last_position_, 0.0, left_edge_m_, right_edge_m_};
   return RecordError::none;
 }
 
@@ -84,7 +85,7 @@ RecordError MapRecorder::update_rt(const GeoPoint& here) noexcept {
   driven_since_waypoint_m_ =
       std::fmod(driven_since_waypoint_m_ - config_.spacing_m, config_.spacing_m);
   if (map_->waypoint_count >= kMaxWaypoints) return RecordError::map_full;
-  map_->waypoints[map_->waypoint_count++] = Waypoint{p, 0.0};
+  map_->waypoints[map_->waypoint_count++] = Waypoint{p, 0.0, left_edge_m_, right_edge_m_};
   return RecordError::none;
 }
 
@@ -112,6 +113,15 @@ Status MapRecorder::add_fence_post(const GeoPoint& here) {
   EnuPoint p;
   if (Status s = to_local(here, p); !s.ok()) return s;
   return append_point(*map_, PointKind::fence_post, p);
+}
+
+void MapRecorder::set_road_edges_rt(double left_edge_m, double right_edge_m) noexcept {
+  // One side seen and not the other is kept as it is: the line refuses the waypoint by name.
+  auto seen = [](double d) {
+    return std::isfinite(d) && d > 0.0 && d <= kMaxEdgeDistance_m ? d : 0.0;
+  };
+  left_edge_m_ = seen(left_edge_m);
+  right_edge_m_ = seen(right_edge_m);
 }
 
 void MapRecorder::stop() noexcept {

@@ -47,6 +47,11 @@ class MapRecorder {
   // The same without messages, for the real-time loop.
   [[nodiscard]] RecordError start_rt(const GeoPoint& here, double alt_m = 0.0) noexcept;
   [[nodiscard]] RecordError update_rt(const GeoPoint& here) noexcept;
+  // The road edges the lidar sees beside the car now (estimation's road_edges: distance to the
+  // left and right edge; negative, zero, non-finite or beyond kMaxEdgeDistance_m: not seen),
+  // stored on every waypoint recorded until the next call, so a recorded map carries the edges
+  // its racing line needs (issue 17 item 5). Not wired from car/cycle yet.
+  void set_road_edges_rt(double left_edge_m, double right_edge_m) noexcept;
   // Ends the recording; the map stays readable through map().
   void stop() noexcept;
 
@@ -64,6 +69,8 @@ class MapRecorder {
   bool recording_ = false;
   EnuPoint last_position_{};
   double driven_since_waypoint_m_ = 0.0;
+  double left_edge_m_ = 0.0;  // 0: unknown
+  double right_edge_m_ = 0.0;
   double last_jump_m_ = 0.0;  // for the message
   std::uint64_t rejected_jumps_ = 0;
 };

@@ -29,6 +29,26 @@ TEST(ControlRecorder, WaypointEveryFivePointFiveMetresOfDrivenPath) {
   }
 }
 
+TEST(ControlRecorder, RoadEdgesSeenAreStoredOnTheWaypointsRecorded) {
+  MapRecorder r({5.5, 30.0});
+  r.set_road_edges_rt(2.5, 3.0);
+  ASSERT_TRUE(r.start({kStart.lat_deg, kStart.lon_deg}).ok());
+  for (int i = 1; i <= 60; ++i) ASSERT_TRUE(r.update(at(0.0, i * 0.1)).ok());  // to 6 m
+  // Not seen (negative), then beyond the 50 m a map holds, then non-finite: unknown (0).
+  r.set_road_edges_rt(-1.0, 50.01);
+  for (int i = 61; i <= 120; ++i) ASSERT_TRUE(r.update(at(0.0, i * 0.1)).ok());  // to 12 m
+  r.set_road_edges_rt(NAN, 50.0);
+  for (int i = 121; i <= 170; ++i) ASSERT_TRUE(r.update(at(0.0, i * 0.1)).ok());  // to 17 m
+  const Map& m = r.map();
+  ASSERT_EQ(m.waypoint_count, 4U);
+  EXPECT_DOUBLE_EQ(m.waypoints[0].left_edge_m, 2.5);
+  EXPECT_DOUBLE_EQ(m.waypoints[1].right_edge_m, 3.0);
+  EXPECT_DOUBLE_EQ(m.waypoints[2].left_edge_m, 0.0);
+  EXPECT_DOUBLE_EQ(m.waypoints[2].right_edge_m, 0.0);
+  EXPECT_DOUBLE_EQ(m.waypoints[3].left_edge_m, 0.0);
+  EXPECT_DOUBLE_EQ(m.waypoints[3].right_edge_m, 50.0);
+}
+
 TEST(ControlRecorder, SpacingIsDrivenDistanceNotStraightLine) {
   MapRecorder r({5.5, 30.0});
   ASSERT_TRUE(r.start({kStart.lat_deg, kStart.lon_deg}).ok());
