@@ -34,6 +34,7 @@
 #include "control/map/geo.hpp"
 #include "control/racing/racing_params.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "tests/bench/drive/map_edges.hpp"
 #include "tests/bench/drive/path_distance.hpp"
 #include "tests/bench/drive/race_figures.hpp"
 #include "tests/bench/estimation/series.hpp"
@@ -49,6 +50,9 @@ struct Settings {
   car::CycleConfig cycle;
   control::racing::RacingConfig racing = control::racing::racing_section().defaults();
   double record_speed_mps = 5.0;
+  // Issue 17 item 2: the recorded map gets the scenario's road widths and its racing line
+  // (false: the recorded centre line, as before).
+  bool racing_line = true;
 };
 
 // A recorded lap: the map, and the true path the car drove while it was recorded (in the
@@ -125,6 +129,14 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
   sc.after_step = nullptr;
   if (!m) m = std::make_unique<cm::Map>();  // nothing recorded: an empty map the load refuses
   m->closed = scenario.track.closed();
+  const car::adapt::MapFrames map_frames{sc.drive().frame(), cm::LocalFrame(m->datum)};
+  std::vector<cm::EnuPoint> true_path;
+  for (const auto& [east_m, north_m] : truth) true_path.push_back(map_frames.to_map(east_m, north_m));
+  if (s.racing_line && m->waypoint_count >= 3) {
+    const std::string e = add_racing_line(scenario.track, map_frames, true_path,
+                                          s.cycle.control.car, s.racing, *m);
+    if (!e.empty()) std::fprintf(stderr, "fsae-bench-drive: no racing line: %s\n", e.c_str());
+  }
   // An operator's fence post beside the route (a hazard marked by the road), 1.5 m beyond the
   // fence distance from the middle waypoint's line: driving past must not come within the
   // fence distance (or the run stops in an emergency and the lap is not finished).
@@ -132,14 +144,17 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
     const std::size_t i = m->waypoint_count / 2;
     const cm::EnuPoint a = m->waypoints[i - 1].pos, b = m->waypoints[i + 1].pos;
     const double dx = b.east_m - a.east_m, dy = b.north_m - a.north_m, len = std::hypot(dx, dy);
-    const double off = s.cycle.control.supervision.fence_distance_m + 1.5;
+    // On a line the car may be anywhere up to the edge less half its width and the margin:
+    // the post stands as far beyond that.
+    const double line_m = m->racing_line_count > 0
+                              ? std::max(0.0, m->waypoints[i].right_edge_m -
+                                                  0.5 * s.racing.car_width_m - s.racing.edge_margin_m)
+                              : 0.0;
+    const double off = line_m + s.cycle.control.supervision.fence_distance_m + 1.5;
     m->fence_posts[m->fence_count++] = {m->waypoints[i].pos.east_m + off * dy / len,
                                         m->waypoints[i].pos.north_m - off * dx / len};
   }
-  Recording r{std::move(m), {}};
-  const car::adapt::MapFrames frames{sc.drive().frame(), cm::LocalFrame(r.map->datum)};
-  for (const auto& [east_m, north_m] : truth) r.true_path.push_back(frames.to_map(east_m, north_m));
-  return r;
+  return Recording{std::move(m), std::move(true_path)};
 }
 
 struct DriveFigures {
@@ -330,10 +345,14 @@ int run(int argc, char** argv) {
                  "Lateral controllers to drive (control.steering.controller's names)")
       ->delimiter(',')
       ->check(CLI::IsMember({"heading_pid", "stanley", "lqr"}));
+  bool centre_line = false;
+  app.add_flag("--centre-line", centre_line,
+               "Maps without road edges: drive the recorded centre line (before issue 17 item 2)");
   fsae::config::CliOptions config_options;
   fsae::config::add_config_options(app, config_options);
   CLI11_PARSE(app, argc, argv);
   Settings settings;
+  settings.racing_line = !centre_line;
   fsae::config::Loader loader;
   car::bind_cycle_config(loader, settings.cycle);
   loader.bind(control::racing::racing_section(), settings.racing);
