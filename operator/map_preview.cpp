@@ -89,12 +89,9 @@ nlohmann::ordered_json preview_map(const msg::Map& edited, const PreviewConfig& 
       s_m += chord_m;
     }
   }
-  return {{"errors", errors},
-          {"spline", spline},
-          {"infeasible", infeasible},
-          {"lap_s", lap_s},
-          {"racing_line", racing_line},
-          {"racing_line_lap_s", racing_line_lap_s}};
+  return {{"errors", errors},           {"spline", spline},
+          {"infeasible", infeasible},   {"lap_s", lap_s},
+          {"racing_line", racing_line}, {"racing_line_lap_s", racing_line_lap_s}};
 }
 
 }  // namespace fsae::op

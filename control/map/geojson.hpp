@@ -4,10 +4,11 @@
 // Export: a FeatureCollection of Points with a "kind" property: "datum" (altitude_m), each
 // "waypoint" (index, optional speed_limit_mps, optional left_edge_m and right_edge_m, the road
 // edges), each "fence_post" and "detected_post"; plus one LineString of kind "route" for display
-// and, when the map has one, a LineString of kind "racing_line" (its points, read back). The collection's properties carry "closed".
-// Import reads that back. From other tools it also takes: Points without "kind" as waypoints,
-// or, when no waypoint Point is present, the first LineString as the route; with no datum
-// feature the first waypoint becomes the datum. Coordinates are [longitude, latitude].
+// and, when the map has one, a LineString of kind "racing_line" (its points, read back). The
+// collection's properties carry "closed". Import reads that back. From other tools it also takes:
+// Points without "kind" as waypoints, or, when no waypoint Point is present, the first LineString
+// as the route; with no datum feature the first waypoint becomes the datum. Coordinates are
+// [longitude, latitude].
 
 #include <string>
 #include <string_view>

@@ -57,10 +57,9 @@ Status check_speed_limit(double speed_limit_mps) {
 Status check_edges(double left_edge_m, double right_edge_m) {
   for (const auto& [side, d] : {std::pair{"left", left_edge_m}, std::pair{"right", right_edge_m}}) {
     if (!std::isfinite(d) || d < 0.0 || d > kMaxEdgeDistance_m) {
-      return Status::failure(std::string(side) + " edge " + std::to_string(d) +
-                             " m is outside (0, " +
-                             std::to_string(static_cast<int>(kMaxEdgeDistance_m)) +
-                             "] m (0 = unknown)");
+      return Status::failure(
+          std::string(side) + " edge " + std::to_string(d) + " m is outside (0, " +
+          std::to_string(static_cast<int>(kMaxEdgeDistance_m)) + "] m (0 = unknown)");
     }
   }
   return Status::success();

@@ -35,8 +35,8 @@ enum class WypVersion { v1_legacy = 1, v2 = 2, v3 = 3 };
 // Version 2 and 3 keep everything: asked for version 2, a map with road edges or a racing line is
 // written as version 3 (the lowest that carries them, so maps without stay readable by builds
 // that know only version 2). Version 1 is for the original's tools: no header, no comments,
-// x/y in its projection; it cannot carry speed limits, the closed flag, edges or a line, so it refuses a map
-// that has them rather than drop them silently.
+// x/y in its projection; it cannot carry speed limits, the closed flag, edges or a line, so it
+// refuses a map that has them rather than drop them silently.
 [[nodiscard]] Status format_wyp(const Map& m, WypVersion version, std::string& out);
 
 }  // namespace fsae::control::map

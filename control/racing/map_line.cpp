@@ -26,7 +26,8 @@ void resample(const RacingLine& line, std::size_t count, msg::Map& m) {
       ++seg;
     }
     const std::size_t a = seg, b = (seg + 1) % n;
-    const double u = line.segment_m[seg] > 0 ? std::clamp((s - seg_start) / line.segment_m[seg], 0.0, 1.0) : 0.0;
+    const double u =
+        line.segment_m[seg] > 0 ? std::clamp((s - seg_start) / line.segment_m[seg], 0.0, 1.0) : 0.0;
     m.racing_line_points[m.racing_line_count++] = {
         line.east_m[a] + u * (line.east_m[b] - line.east_m[a]),
         line.north_m[a] + u * (line.north_m[b] - line.north_m[a])};
@@ -66,7 +67,8 @@ MapLineResult set_racing_line(msg::Map& m, const CarLimits& car, const RacingCon
   const std::size_t segments = m.closed ? n : n - 1;
   const double spacing_m =
       std::max(config.spacing_m, b.corridor.centre_length_m / static_cast<double>(segments));
-  std::size_t count = static_cast<std::size_t>(std::max(2.0, std::round(b.line.length_m / spacing_m)));
+  std::size_t count =
+      static_cast<std::size_t>(std::max(2.0, std::round(b.line.length_m / spacing_m)));
   count = std::min(count, m.closed ? msg::kMaxRacingLinePoints : msg::kMaxRacingLinePoints - 1);
   resample(b.line, std::max<std::size_t>(count, 3), m);
   r.has_line = true;
@@ -77,9 +79,8 @@ MapLineResult set_racing_line(msg::Map& m, const CarLimits& car, const RacingCon
   for (std::size_t i = 0; i < b.corridor.points.size(); ++i) {
     const auto& q = b.corridor.points[i];
     const double a = b.line.offset_m[i];
-    r.min_clearance_m = std::min(r.min_clearance_m,
-                                 std::min(q.max_offset_m - a, a - q.min_offset_m) +
-                                     config.edge_margin_m);
+    r.min_clearance_m = std::min(
+        r.min_clearance_m, std::min(q.max_offset_m - a, a - q.min_offset_m) + config.edge_margin_m);
   }
   return r;
 }

@@ -16,7 +16,7 @@
 namespace fsae::control::racing {
 
 struct MapLineResult {
-  std::string error;  // empty: done
+  std::string error;      // empty: done
   bool has_line = false;  // false: the map has no edges, so no line (today's behaviour)
   double lap_s = 0;       // the bound's lap on the line (grip_fraction of config)
   double length_m = 0;

@@ -3,8 +3,8 @@
 #include <sys/wait.h>
 
 #include <array>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 

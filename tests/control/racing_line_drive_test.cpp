@@ -78,8 +78,9 @@ TEST(ControlRacingLineDrive, AMapWithEdgesIsDrivenOnItsLineNotItsCentre) {
   ASSERT_TRUE(r.has_line);
   const std::vector<EnuPoint> line(m->racing_line().begin(), m->racing_line().end());
   const Drive d = drive(*m, line, centre);
-  std::printf("racing line: %zu points; to the line rms %.3f m, to the centre rms %.3f m max %.3f m\n",
-              line.size(), d.to_line_rms_m, d.to_centre_rms_m, d.to_centre_max_m);
+  std::printf(
+      "racing line: %zu points; to the line rms %.3f m, to the centre rms %.3f m max %.3f m\n",
+      line.size(), d.to_line_rms_m, d.to_centre_rms_m, d.to_centre_max_m);
   EXPECT_TRUE(d.held);
   // The line's chords (5.5 m on 10 m bends) sit up to s^2 / 8R = 0.38 m inside the curve the
   // car drives through them: 0.5 m rms to the chords is following them.

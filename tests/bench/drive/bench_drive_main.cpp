@@ -131,10 +131,11 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
   m->closed = scenario.track.closed();
   const car::adapt::MapFrames map_frames{sc.drive().frame(), cm::LocalFrame(m->datum)};
   std::vector<cm::EnuPoint> true_path;
-  for (const auto& [east_m, north_m] : truth) true_path.push_back(map_frames.to_map(east_m, north_m));
+  for (const auto& [east_m, north_m] : truth)
+    true_path.push_back(map_frames.to_map(east_m, north_m));
   if (s.racing_line && m->waypoint_count >= 3) {
-    const std::string e = add_racing_line(scenario.track, map_frames, true_path,
-                                          s.cycle.control.car, s.racing, *m);
+    const std::string e =
+        add_racing_line(scenario.track, map_frames, true_path, s.cycle.control.car, s.racing, *m);
     if (!e.empty()) std::fprintf(stderr, "fsae-bench-drive: no racing line: %s\n", e.c_str());
   }
   // An operator's fence post beside the route (a hazard marked by the road), 1.5 m beyond the
@@ -146,10 +147,10 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
     const double dx = b.east_m - a.east_m, dy = b.north_m - a.north_m, len = std::hypot(dx, dy);
     // On a line the car may be anywhere up to the edge less half its width and the margin:
     // the post stands as far beyond that.
-    const double line_m = m->racing_line_count > 0
-                              ? std::max(0.0, m->waypoints[i].right_edge_m -
-                                                  0.5 * s.racing.car_width_m - s.racing.edge_margin_m)
-                              : 0.0;
+    const double line_m = m->racing_line_count > 0 ? std::max(0.0, m->waypoints[i].right_edge_m -
+                                                                       0.5 * s.racing.car_width_m -
+                                                                       s.racing.edge_margin_m)
+                                                   : 0.0;
     const double off = line_m + s.cycle.control.supervision.fence_distance_m + 1.5;
     m->fence_posts[m->fence_count++] = {m->waypoints[i].pos.east_m + off * dy / len,
                                         m->waypoints[i].pos.north_m - off * dx / len};

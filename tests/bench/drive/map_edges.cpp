@@ -39,8 +39,8 @@ void stamp_scenario_edges(const sim::Track& track, const car::adapt::MapFrames& 
       const auto a = centre[i], b = centre[(i + 1) % centre.size()];
       const double se = b.east_m - a.east_m, sn = b.north_m - a.north_m;
       const double l2 = se * se + sn * sn;
-      const double t = std::clamp(
-          ((q.east_m - a.east_m) * se + (q.north_m - a.north_m) * sn) / l2, 0.0, 1.0);
+      const double t =
+          std::clamp(((q.east_m - a.east_m) * se + (q.north_m - a.north_m) * sn) / l2, 0.0, 1.0);
       const double de = q.east_m - a.east_m - t * se, dn = q.north_m - a.north_m - t * sn;
       if (de * de + dn * dn < best_d2) {
         best_d2 = de * de + dn * dn;
