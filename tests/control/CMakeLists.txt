@@ -8,6 +8,7 @@ fsae_test(control_map_tests
     map_edit_test.cpp
     example_maps_test.cpp
     map_mutation_test.cpp
+    map_edges_test.cpp
   DEPS fsae::fsae_control nlohmann_json::nlohmann_json
   LABELS unit)
 
@@ -25,6 +26,7 @@ fsae_test(control_tests
     control_step_test.cpp
     closed_loop_test.cpp
     lqr_lateral_test.cpp
+    racing_line_drive_test.cpp
     $<TARGET_OBJECTS:fsae_alloc_guard>
   DEPS fsae::fsae_control fsae::fsae_rt
   LABELS unit)
