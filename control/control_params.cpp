@@ -253,6 +253,10 @@ ControlParams default_control_params() {
           controllers::longitudinal_section().defaults()};
 }
 
+racing::CarLimits control_car(const ControlParams& p) {
+  return trajectory::car_limits(p.dynamics, p.stanley.wheelbase_m);
+}
+
 map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
   using map::Status;
   if (p.trajectory.pass_capture_m <= p.trajectory.waypoint_radius_m) {
@@ -268,7 +272,7 @@ map::Status make_control_config(const ControlParams& p, ControlConfig& out) {
     return Status::failure(
         "control.brake.stop_speed_mps must be below control.speed.max_speed_mps");
   }
-  out.car = trajectory::car_limits(p.dynamics, p.stanley.wheelbase_m);
+  out.car = control_car(p);
   if (const Status s = trajectory::make_grip_speed_config(p.grip, out.car, out.grip); !s.ok()) {
     return s;
   }

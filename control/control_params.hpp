@@ -126,6 +126,10 @@ struct ControlParams {
 void bind_control_params(config::Loader& loader, ControlParams& p);
 [[nodiscard]] ControlParams default_control_params();
 
+// The car control plans for (the grip rule, the racing line's turning circle): [vehicle.dynamics]
+// with [vehicle]'s wheelbase.
+[[nodiscard]] racing::CarLimits control_car(const ControlParams& p);
+
 enum class LateralController { heading_pid, stanley, lqr };
 
 struct ControlConfig {

@@ -17,7 +17,7 @@ struct PreviewConfig {
   control::trajectory::SpeedConfig speed;  // [control.speed]
   double max_curvature_1pm;                // tan(max steer angle) / wheelbase
   int samples_per_segment;                 // points of the curve between two waypoints
-  control::racing::CarLimits car;          // [control.car]: turning circle and grip
+  control::racing::CarLimits car;          // [vehicle.dynamics]: turning circle and grip
   control::racing::RacingConfig racing;    // [control.racing]: car width, margin, spacing
 };
 

@@ -4,7 +4,7 @@
 //                                   IN: .wyp (any version, including the original's) or GeoJSON;
 //                                   OUT: by extension (.geojson/.json or .wyp), saved atomically
 //   fsae-map racing-line IN OUT     the racing line inside IN's road edges ([control.racing]:
-//                                   car width, margin; [control.car]: turning circle, grip), stored
+//                                   car width, margin; [vehicle.dynamics]: turning circle, grip), stored
 //                                   in OUT (.wyp version 3 or GeoJSON); a map without edges, a
 //                                   road narrower than the car or tighter than its turning circle
 //                                   is refused with the waypoint and the reason (exit 1)
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
                 << ": no waypoint has road edges (left_edge_m, right_edge_m): no racing line\n";
       return 1;
     }
-    const racing::MapLineResult r = racing::set_racing_line(*m, params.car, racing_config);
+    const racing::MapLineResult r = racing::set_racing_line(*m, control_car(params), racing_config);
     if (!r.ok()) {
       std::cerr << line_in << ": " << r.error << "\n";
       return 1;

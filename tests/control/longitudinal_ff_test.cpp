@@ -41,8 +41,7 @@ double sim_accel_mps2(const controllers::LongitudinalFf& ff, double speed_mps) {
 // The car control plans for: [vehicle.dynamics] with [vehicle]'s wheelbase, as make_control_config
 // builds it.
 racing::CarLimits default_car() {
-  const ControlParams p = default_control_params();
-  return trajectory::car_limits(p.dynamics, p.stanley.wheelbase_m);
+  return control_car(default_control_params());
 }
 
 TEST(ControlLongitudinalFf, TheSimulatedCarGivesThePlannedAcceleration) {

@@ -73,7 +73,7 @@ TEST(ControlRacingLineDrive, AMapWithEdgesIsDrivenOnItsLineNotItsCentre) {
   auto m = edged_rectangle(centre);
   const ControlParams p = default_control_params();
   const racing::MapLineResult r =
-      racing::set_racing_line(*m, p.car, racing::racing_section().defaults());
+      racing::set_racing_line(*m, control_car(p), racing::racing_section().defaults());
   ASSERT_TRUE(r.ok()) << r.error;
   ASSERT_TRUE(r.has_line);
   const std::vector<EnuPoint> line(m->racing_line().begin(), m->racing_line().end());
