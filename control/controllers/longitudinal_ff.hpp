@@ -15,7 +15,7 @@ namespace fsae::control::controllers {
 struct LongitudinalFfConfig {
   double gain;  // share of the planned force fed forward (0 = the PIDs alone)
   // The planned acceleration is read this long ahead of the car, so the brake's hydraulic lag
-  // (sim [sim.vehicle] brake_lag_s 0.15 s) is spent before the braking curve, not on it.
+  // ([vehicle.dynamics] brake_lag_s 0.15 s) is spent before the braking curve, not on it.
   double preview_s;
   // The braking feed-forward assumes the car is on the profile: it fades out as the car falls
   // this far below the desired speed, so a car already slower coasts back onto the curve instead

@@ -1,9 +1,9 @@
 #pragma once
 // The car as the lap-time bound sees it: a point mass with a friction circle, a powertrain
 // (torque, power and top-speed limits), brakes, drag and rolling resistance, and a turning
-// circle. A plain struct of control's own: the simulator's declared [sim.vehicle] figures are
-// copied in by an adapter on the sim side (sim/tools/racing_inputs.hpp), so control/ never
-// includes sim/.
+// circle. A plain struct of control's own, filled from the car's one declaration,
+// [vehicle.dynamics] (config/vehicle_dynamics.hpp), by control::trajectory::car_limits: the
+// simulated car is built from the same table, so control/ never includes sim/.
 
 namespace fsae::control::racing {
 

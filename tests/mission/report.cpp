@@ -171,7 +171,7 @@ void Report::print_table() const {
   std::printf(
       "limit = braking distance + 2 m; braking distance = v * brake_lag_s + v^2 / (2 * "
       "min(brake_force_max_n / mass_kg, friction_coefficient * g)), from the scenario's "
-      "[sim.vehicle]\n");
+      "[vehicle.dynamics]\n");
   std::printf(
       "\nloop (%s): wake p99 %.0f us, cyclictest p99 %.0f us (same run, same priority), compute "
       "p99 %.1f us of %.0f us, deadline misses %.0f, heap calls %.0f, page faults %.0f\n",

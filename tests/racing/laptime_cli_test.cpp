@@ -63,7 +63,7 @@ TEST(RacingLaptimeCli, TableByPathAndTheDeclaredParametersApply) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("fsae-laptime: paper-loop, closed track"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("speed_mps"), std::string::npos) << r.output;
-  // Less grip, a slower bound: [control.racing] and [sim.vehicle] are the tool's inputs.
+  // Less grip, a slower bound: [control.racing] and [vehicle.dynamics] are the tool's inputs.
   const auto full = nlohmann::json::parse(laptime("paper-loop --json").output);
   const auto half = nlohmann::json::parse(
       laptime("paper-loop --json --set control.racing.grip_fraction=0.5").output);
