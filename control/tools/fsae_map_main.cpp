@@ -4,9 +4,9 @@
 //                                   IN: .wyp (any version, including the original's) or GeoJSON;
 //                                   OUT: by extension (.geojson/.json or .wyp), saved atomically
 //   fsae-map racing-line IN OUT     the racing line inside IN's road edges ([control.racing]:
-//                                   car width, margin; [vehicle.dynamics]: turning circle, grip), stored
-//                                   in OUT (.wyp version 3 or GeoJSON); a map without edges, a
-//                                   road narrower than the car or tighter than its turning circle
+//                                   car width, margin; [vehicle.dynamics]: turning circle, grip),
+//                                   stored in OUT (.wyp version 3 or GeoJSON); a map without edges,
+//                                   a road narrower than the car or tighter than its turning circle
 //                                   is refused with the waypoint and the reason (exit 1)
 #include <CLI/CLI.hpp>
 #include <cmath>

@@ -134,8 +134,8 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
   for (const auto& [east_m, north_m] : truth)
     true_path.push_back(map_frames.to_map(east_m, north_m));
   if (s.racing_line && m->waypoint_count >= 3) {
-    const std::string e =
-        add_racing_line(scenario.track, map_frames, true_path, control::control_car(s.cycle.control), s.racing, *m);
+    const std::string e = add_racing_line(scenario.track, map_frames, true_path,
+                                          control::control_car(s.cycle.control), s.racing, *m);
     if (!e.empty()) std::fprintf(stderr, "fsae-bench-drive: no racing line: %s\n", e.c_str());
   }
   // An operator's fence post beside the route (a hazard marked by the road), 1.5 m beyond the
