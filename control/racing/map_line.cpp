@@ -45,6 +45,9 @@ MapLineResult set_racing_line(msg::Map& m, const CarLimits& car, const RacingCon
   const std::size_t starts = m.closed ? n : (n > 0 ? n - 1 : 0);
   TrackInput track;
   track.closed = m.closed;
+  // The tracking allowance narrows each side alike, by as much as the road leaves beyond the car
+  // and its edge margins (a road with no room to spare is driven on the bound's own corridor).
+  std::vector<double> allowance_m(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const msg::Waypoint& w = m.waypoints[i];
     if (i < starts && !(w.left_edge_m > 0 && w.right_edge_m > 0)) {
@@ -54,7 +57,11 @@ MapLineResult set_racing_line(msg::Map& m, const CarLimits& car, const RacingCon
                 " road edge (0 = unknown): a line needs both edges at every waypoint";
       return r;
     }
-    track.points.push_back({w.pos.east_m, w.pos.north_m, w.left_edge_m, w.right_edge_m});
+    const double spare_m =
+        0.5 * (w.left_edge_m + w.right_edge_m - config.car_width_m) - config.edge_margin_m;
+    allowance_m[i] = std::clamp(spare_m, 0.0, config.tracking_allowance_m);
+    track.points.push_back({w.pos.east_m, w.pos.north_m, w.left_edge_m - allowance_m[i],
+                            w.right_edge_m - allowance_m[i]});
   }
   LapBound b;
   try {
@@ -79,8 +86,9 @@ MapLineResult set_racing_line(msg::Map& m, const CarLimits& car, const RacingCon
   for (std::size_t i = 0; i < b.corridor.points.size(); ++i) {
     const auto& q = b.corridor.points[i];
     const double a = b.line.offset_m[i];
-    r.min_clearance_m = std::min(
-        r.min_clearance_m, std::min(q.max_offset_m - a, a - q.min_offset_m) + config.edge_margin_m);
+    r.min_clearance_m =
+        std::min(r.min_clearance_m, std::min(q.max_offset_m - a, a - q.min_offset_m) +
+                                        config.edge_margin_m + allowance_m[q.source_point]);
   }
   return r;
 }

@@ -13,6 +13,12 @@ const config::Section<RacingConfig>& racing_section() {
        // 0.3 m: issue 17's closest allowed approach to a track edge.
        real("edge_margin_m", &P::edge_margin_m, "m", 0, 3, 0.3,
             "Clearance kept between the car's side and a road edge"),
+       // 0.5 m: on the line with only edge_margin_m, the body crossed the edges by 0.15-0.26 m
+       // with the consumer GPS (tracking error about 0.5 m); the line kept 0.8 m from them had
+       // 0.31-0.58 m left (fsae-bench-drive, 2026-12-21). The bound keeps edge_margin_m alone.
+       real("tracking_allowance_m", &P::tracking_allowance_m, "m", 0, 3, 0.5,
+            "Clearance the map's racing line keeps beyond edge_margin_m for tracking error "
+            "(less where the road is too narrow)"),
        // 1 m: fine against FSAE radii (>= 4.5 m), a few hundred offsets per lap.
        real("spacing_m", &P::spacing_m, "m", 0.25, 5, 1.0,
             "Spacing of the resampled centre line and the racing line's points"),

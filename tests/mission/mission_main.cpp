@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
   std::string control_config;
   app.add_flag("--race", race,
                "At race pace: fsae-control (and the in-process benchmark) run with "
-               "config/race.toml, the grip speed rule (docs/mission.md)");
+               "config/race.toml, the grip speed rule, and the base link with "
+               "config/race-watchdog.toml and config/race-basestation.toml (docs/mission.md)");
   app.add_option("--control-config", control_config,
                  "fsae-control's --config overlay (--race: config/race.toml)")
       ->check(CLI::ExistingFile);
@@ -132,6 +133,11 @@ int main(int argc, char** argv) {
     const sim::Scenario scenario = sim::load_scenario(scenario_file);
     RunSettings s = make_run_settings(run_root, scenario_file);
     s.control_config = control_config;
+    if (race) {
+      // A faster car must notice a dead base station sooner (why: config/race-watchdog.toml).
+      s.watchdog_config = std::filesystem::absolute("config/race-watchdog.toml").string();
+      s.basestation_config = std::filesystem::absolute("config/race-basestation.toml").string();
+    }
     if (o.functional) {
       // The functional run judges what the car does, not the machine: the watchdog's control
       // timeout, the simulated hardware watchdog and the read-back debounce relaxed, from the
@@ -149,6 +155,9 @@ int main(int argc, char** argv) {
     report.functional = o.functional;
     for (const std::string& set : s.watchdog_sets)
       std::printf("mission: fsae-watchdog --set %s\n", set.c_str());
+    if (race)
+      std::printf("mission: fsae-watchdog --config %s, fsae-basestation --config %s\n",
+                  s.watchdog_config.c_str(), s.basestation_config.c_str());
     std::printf("mission: run %s, scenario %s (%.0f m lap), %d autonomous laps%s\n",
                 s.run_dir.c_str(), scenario.name.c_str(), scenario.track.length_m(), o.laps,
                 o.quick ? ", quick" : "");

@@ -52,6 +52,7 @@ std::vector<std::string> watchdog_command(const Binaries& b, const RunSettings& 
                                   "watchdog.shm_name=" + s.safety_shm,
                                   "--set",
                                   "drivers.gpio.shm_name=" + s.gpio_shm};
+  if (!s.watchdog_config.empty()) cmd.insert(cmd.end(), {"--config", s.watchdog_config});
   const std::vector<std::string> fast = safety::test::fast_arming_args();
   cmd.insert(cmd.end(), fast.begin(), fast.end());
   for (const std::string& set : s.watchdog_sets) cmd.insert(cmd.end(), {"--set", set});
@@ -73,6 +74,7 @@ std::vector<std::string> basestation_command(const Binaries& b, const RunSetting
         std::string("--set"), std::string("basestation.bind_address=127.0.0.1")}) {
     cmd.push_back(a);
   }
+  if (!s.basestation_config.empty()) cmd.insert(cmd.end(), {"--config", s.basestation_config});
   return cmd;
 }
 

@@ -25,6 +25,9 @@ struct RunSettings {
   std::string scenario;
   // fsae-control's --config overlay (scripts/mission --race: config/race.toml); empty: defaults.
   std::string control_config;
+  // fsae-watchdog's and fsae-basestation's --config overlays (--race: config/race-watchdog.toml
+  // and config/race-basestation.toml, the base link's race timeout and rate); empty: defaults.
+  std::string watchdog_config, basestation_config;
   // Extra --set words for fsae-watchdog and fsae-sim (the functional CTest's relaxed timeouts).
   std::vector<std::string> watchdog_sets, sim_sets;
 };

@@ -27,6 +27,16 @@ std::unique_ptr<msg::Map> circle_map(double r, int n, double left_m, double righ
   return m;
 }
 
+// How far the map's racing line strays outside the annulus inner_m .. outer_m about the origin.
+double outside_annulus_m(const msg::Map& m, double inner_m, double outer_m) {
+  double outside_m = 0;
+  for (const auto& p : m.racing_line()) {
+    const double radius = std::hypot(p.east_m, p.north_m);
+    outside_m = std::max({outside_m, radius - outer_m, inner_m - radius});
+  }
+  return outside_m;
+}
+
 TEST(RacingMapLine, NoEdgesNoLine) {
   auto m = circle_map(20, 24, 0, 0);
   m->racing_line_count = 5;  // a stale line is dropped
@@ -46,18 +56,44 @@ TEST(RacingMapLine, InsideTheEdgesAtTheWaypointsSpacing) {
   // 24 waypoints on a 125.7 m lap (5.2 m apart): the line keeps about that spacing.
   EXPECT_GE(m->racing_line_count, 20U);
   EXPECT_LE(m->racing_line_count, 30U);
-  double outside_m = 0;
-  for (const auto& p : m->racing_line()) {
-    const double radius = std::hypot(p.east_m, p.north_m);
-    outside_m = std::max({outside_m, radius - 22.0, 18.0 - radius});
-  }
   // The chords of a resampled circle cut inside by s^2 / 8R (0.17 m at 5.2 m on 20 m).
-  EXPECT_LE(outside_m, 0.2);
+  EXPECT_LE(outside_annulus_m(*m, 18.0, 22.0), 0.2);
   EXPECT_GE(r.min_clearance_m, 0.3 - 1e-6);
   EXPECT_GT(r.lap_s, 0);
   // The waypoints are a 24-gon, whose corners the line rounds more tightly than the circle
   // (16.6 m seen): never below the car's 3.58 m turning circle.
   EXPECT_GT(r.min_radius_m, 3.58);
+}
+
+TEST(RacingMapLine, TheLineKeepsTheTrackingAllowanceWhereTheRoadHasRoomForIt) {
+  RacingConfig rc = test::default_racing();
+  rc.edge_margin_m = 0.3;
+  rc.tracking_allowance_m = 0.5;
+  // 3 m each side: room for the whole allowance, so the car's centre stays within radii
+  // 18.5 .. 21.5 m (edges less 0.7 + 0.3 + 0.5) and 0.8 m is left between its side and an edge.
+  auto m = circle_map(20, 24, 3, 3);
+  const MapLineResult r = set_racing_line(*m, test::simulated_car(), rc);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_GE(r.min_clearance_m, 0.8 - 1e-6);
+  EXPECT_LE(outside_annulus_m(*m, 18.5, 21.5), 0.2);  // the chords' s^2 / 8R, as above
+  // Without it, the same road's line comes 0.3 m from an edge: the allowance is what moved it.
+  rc.tracking_allowance_m = 0;
+  auto bare = circle_map(20, 24, 3, 3);
+  const MapLineResult b = set_racing_line(*bare, test::simulated_car(), rc);
+  ASSERT_TRUE(b.ok()) << b.error;
+  EXPECT_LT(b.min_clearance_m, 0.5);
+}
+
+TEST(RacingMapLine, ANarrowRoadGivesUpTheAllowanceNotTheLine) {
+  RacingConfig rc = test::default_racing();
+  rc.edge_margin_m = 0.3;
+  rc.tracking_allowance_m = 0.5;
+  // 1.2 m each side: 0.2 m beyond the car and its margins on each side, so 0.2 m of the
+  // allowance is kept and the road is driven (not refused as narrower than the car).
+  auto m = circle_map(20, 24, 1.2, 1.2);
+  const MapLineResult r = set_racing_line(*m, test::simulated_car(), rc);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_NEAR(r.min_clearance_m, 0.5, 0.05);
 }
 
 TEST(RacingMapLine, AMissingEdgeIsNamed) {
