@@ -155,6 +155,7 @@ TEST(ControlRaceOverlay, LoadsAsTheGripRuleAtFullThrottle) {
   EXPECT_LT(c.grip.grip_fraction, 1.0) << "race pace keeps a margin below the grip";
   EXPECT_EQ(c.throttle.out_max, 1.0);
   EXPECT_GT(c.longitudinal.gain, 0.0) << "the profile's braking is fed forward";
+  EXPECT_GT(c.stanley.yaw_rate_gain_s, 0.0) << "the Stanley is damped at the grip rule's speeds";
   // Only the pace changes: the car and the safety-related keys keep their defaults.
   const ControlParams d = default_control_params();
   EXPECT_EQ(p.dynamics.brake_force_max_n, d.dynamics.brake_force_max_n);
