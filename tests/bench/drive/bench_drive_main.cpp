@@ -163,7 +163,10 @@ struct DriveFigures {
   double paper_mean_true = NAN, paper_closest_true = NAN;
   double xtrack_rms = NAN, xtrack_max = NAN;  // true position against the true recorded path
   double xtrack_map_rms = NAN;                // true position against the map's chords
-  double lap_s = NAN, peak_lat_g = 0, fence_clearance_m = INFINITY;
+  // lap_s: a closed track's second lap, flying, as the bound is (a closed lap's bound is
+  // periodic: it starts at the speed it finishes with); standing_lap_s: the first, from rest
+  // and merging onto the line. An open track has the first only.
+  double lap_s = NAN, standing_lap_s = NAN, peak_lat_g = 0, fence_clearance_m = INFINITY;
   // Issue 17: the body's closest approach to a track edge and to a cone, cones touched, and
   // the peak longitudinal acceleration (either sign).
   double edge_clearance_m = INFINITY, cone_clearance_m = INFINITY, peak_long_g = 0;
@@ -182,6 +185,7 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, const sim::Scenario& 
   for (const cm::Waypoint& w : recorded.route()) chords.push_back(w.pos);
   const car::adapt::MapFrames frames{sc.drive().frame(), cm::LocalFrame(recorded.datum)};
   const std::int64_t start_ns = sc.drive().world().now_ns();
+  const std::uint16_t laps_timed = recorded.closed ? 2 : 1;
   if (const std::string e = sc.cycle().offer_map_blocking(recorded, 1); !e.empty()) {
     std::fprintf(stderr, "fsae-bench-drive: the recorded map is refused: %s\n", e.c_str());
   }
@@ -192,14 +196,14 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, const sim::Scenario& 
   std::vector<double> closest_fused(recorded.waypoint_count, INFINITY), closest_true(closest_fused);
   double xt2 = 0, xm2 = 0;
   std::size_t xn = 0;
-  std::int64_t engaged_at = -1;
+  std::int64_t engaged_at = -1, lap_one_at = -1;
   bool asked = false;
   std::vector<double> cones_now;
   std::vector<bool> touched(scenario.obstacles.size(), false);
   sc.time_steps = &f.step_us;
   sc.after_step = [&](std::int64_t t, const car::CycleOutputs& out) {
     if (!asked && t + 10'000'000 - start_ns >= 2'000'000'000) {
-      sc.send(sc.set_mode(msg::CarMode::autonomous, 1));
+      sc.send(sc.set_mode(msg::CarMode::autonomous, laps_timed));
       asked = true;
     }
     const msg::VehicleState& st = out.state;
@@ -234,12 +238,21 @@ DriveFigures drive_lap(SimCycle& sc, const Recording& rec, const sim::Scenario& 
       f.fence_clearance_m = std::min(
           f.fence_clearance_m, std::hypot(truth.east_m - p.east_m, truth.north_m - p.north_m));
     }
-    if (st.laps >= 1) {
+    if (st.laps >= 1 && lap_one_at < 0) {
+      lap_one_at = t;
+      f.standing_lap_s = static_cast<double>(t - engaged_at) * 1e-9;
+    }
+    if (st.laps >= laps_timed && !f.finished) {
       f.finished = true;
-      f.lap_s = static_cast<double>(t - engaged_at) * 1e-9;
+      f.lap_s = laps_timed == 1 ? f.standing_lap_s : static_cast<double>(t - lap_one_at) * 1e-9;
     }
   };
-  sc.run_until(start_ns + static_cast<std::int64_t>(time_limit_s * 1e9));
+  // In half-second steps, ending with the timed lap (the car's stop after it is not the lap's).
+  const std::int64_t end_ns = start_ns + static_cast<std::int64_t>(time_limit_s * 1e9);
+  for (std::int64_t t = start_ns; t < end_ns && !f.finished;) {
+    t = std::min(end_ns, t + 500'000'000);
+    sc.run_until(t);
+  }
   sc.after_step = nullptr;
   sc.time_steps = nullptr;
   f.cones_touched = static_cast<std::size_t>(std::count(touched.begin(), touched.end(), true));
@@ -292,8 +305,9 @@ DriveFigures mission(const sim::Scenario& scenario, const car::CycleConfig& cycl
                      const Settings& settings, bool landmarks) {
   SimCycle sc(scenario, {{0, 0}, {2.0, settings.record_speed_mps}}, cycle, landmarks);
   const Recording recorded = record_lap(sc, scenario, settings);
+  // Two laps of a closed track (the second is timed) at no less than 2 m/s, after 10 s to start.
   return drive_lap(sc, recorded, scenario, body_of(scenario, settings.racing),
-                   10.0 + scenario.track.length_m() / 2.0);
+                   10.0 + scenario.track.length_m());
 }
 
 sim::Scenario load(const std::string& dir, const std::string& name, bool rtk) {
@@ -410,6 +424,7 @@ int run(int argc, char** argv) {
             {"xtrack_max_true_m", f.xtrack_max},
             {"xtrack_rms_map_m", f.xtrack_map_rms},
             {"lap_s", f.lap_s},
+            {"standing_lap_s", f.standing_lap_s},
             {"peak_lat_g", f.peak_lat_g},
             {"peak_long_g", f.peak_long_g},
             {"fence_clearance_m", f.fence_clearance_m},
@@ -455,7 +470,7 @@ int run(int argc, char** argv) {
       "the map's fence post (m, fence distance %.2f); step_us: the whole cycle step's p99 (ESKF, "
       "lidar, control); all runs p99 %.2f us (target <= 1000: 10 %% of the 10 ms period)\n"
       "bnd_s: the track's minimum-lap-time bound (control/racing, the sim's car); lap/bnd: the "
-      "lap (from a standing start) over it (targets <= 1.15 RTK, <= 1.30 consumer); edge_m / "
+      "second, flying lap of a closed track over it (targets <= 1.15 RTK, <= 1.30 consumer); edge_m / "
       "cone_m: the body's (%.2f m wide) closest approach to a track edge (target >= 0.3) and to "
       "a cone; hit: cones touched (target 0); lon_g: peak longitudinal g; speed rule: %s\n",
       settings.cycle.control.supervision.fence_distance_m, percentile(all_steps, 0.99),
