@@ -470,7 +470,8 @@ int run(int argc, char** argv) {
       "the map's fence post (m, fence distance %.2f); step_us: the whole cycle step's p99 (ESKF, "
       "lidar, control); all runs p99 %.2f us (target <= 1000: 10 %% of the 10 ms period)\n"
       "bnd_s: the track's minimum-lap-time bound (control/racing, the sim's car); lap/bnd: the "
-      "second, flying lap of a closed track over it (targets <= 1.15 RTK, <= 1.30 consumer); edge_m / "
+      "second, flying lap of a closed track over it (targets <= 1.15 RTK, <= 1.30 consumer); "
+      "edge_m / "
       "cone_m: the body's (%.2f m wide) closest approach to a track edge (target >= 0.3) and to "
       "a cone; hit: cones touched (target 0); lon_g: peak longitudinal g; speed rule: %s\n",
       settings.cycle.control.supervision.fence_distance_m, percentile(all_steps, 0.99),
