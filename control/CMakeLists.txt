@@ -8,6 +8,7 @@ fsae_library(fsae_control
     map/geojson.cpp
     map/map_file.cpp
     map/recorder.cpp
+    map/edge_sightings.cpp
     map/map_edit.cpp
     trajectory/spline.cpp
     trajectory/progress.cpp

@@ -45,9 +45,15 @@ bool map_body(const nlohmann::json& body, msg::Map& m, httplib::Response& res) {
 }
 
 // The map's racing line from its road edges (none without), as the car will drive it; a road
-// narrower than the car or tighter than its turning circle answers 400 naming the waypoint.
-bool with_racing_line(const Context& ctx, msg::Map& m, httplib::Response& res) {
+// narrower than the car or tighter than its turning circle answers 400 naming the waypoint. A
+// waypoint without edges among edged ones (a recording whose lidar missed an edge) is saved as
+// the centre-line map it still is, the reason in `note` for the reply.
+bool with_racing_line(const Context& ctx, msg::Map& m, httplib::Response& res, std::string& note) {
   const auto r = control::racing::set_racing_line(m, ctx.preview.car, ctx.preview.racing);
+  if (r.edges_incomplete) {
+    note = "no racing line: " + r.error;
+    return true;
+  }
   if (!r.ok()) send_error(res, 400, r.error);
   return r.ok();
 }
@@ -91,12 +97,15 @@ void install_map_routes(httplib::Server& svr, Context& ctx) {
               return send_error(res, 400, "name: the body's name differs from the path's");
             }
             auto m = std::make_unique<msg::Map>();
-            if (!map_body(body, *m, res) || !with_racing_line(ctx, *m, res)) return;
+            std::string note;
+            if (!map_body(body, *m, res) || !with_racing_line(ctx, *m, res, note)) return;
             std::size_t versions = 0;
             if (const auto s = ctx.store.save_blocking(name, *m, versions); !s.ok()) {
               return send_error(res, 409, s.error);
             }
-            send_json(res, 200, {{"name", name}, {"versions", versions}});
+            nlohmann::ordered_json reply = {{"name", name}, {"versions", versions}};
+            if (!note.empty()) reply["racing_line_note"] = note;
+            send_json(res, 200, reply);
           });
   svr.Post("/api/maps/import", [&ctx](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json body;
@@ -114,12 +123,15 @@ void install_map_routes(httplib::Server& svr, Context& ctx) {
     if (const auto s = control::map::parse_wyp(text, "wyp", *m); !s.ok()) {
       return send_error(res, 400, s.error);
     }
-    if (!with_racing_line(ctx, *m, res)) return;
+    std::string note;
+    if (!with_racing_line(ctx, *m, res, note)) return;
     std::size_t versions = 0;
     if (const auto s = ctx.store.save_blocking(*name, *m, versions); !s.ok()) {
       return send_error(res, 409, s.error);
     }
-    send_json(res, 200, map_to_json(*name, *m));
+    nlohmann::ordered_json reply = map_to_json(*name, *m);
+    if (!note.empty()) reply["racing_line_note"] = note;
+    send_json(res, 200, reply);
   });
   svr.Post("/api/maps/preview", [&ctx](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json body;

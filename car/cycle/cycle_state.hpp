@@ -78,6 +78,7 @@ struct ControlCycle::Impl {
   std::vector<Landmark> landmarks;
   std::size_t landmark_count = 0;
   bool recording_started = false;
+  std::int64_t recorded_edges_ns = -1;  // the scan whose road edges the recorder has
 
   // The map double buffer: the loop reads `active`; offer_map_blocking writes the other slot.
   enum Offer : int { offer_none = 0, offer_preparing = 1, offer_ready = 2, offer_rejected = 3 };

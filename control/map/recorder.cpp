@@ -1,5 +1,6 @@
 #include "control/map/recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -41,8 +42,8 @@ RecordError MapRecorder::start_rt(const GeoPoint& here, double alt_m) noexcept {
   last_position_ = {};
   driven_since_waypoint_m_ = 0.0;
   recording_ = true;
-  map_->waypoints[map_->waypoint_count++] =
-      Waypoint{last_position_, 0.0, left_edge_m_, right_edge_m_};
+  edges_.clear();
+  add_waypoint(last_position_);
   return RecordError::none;
 }
 
@@ -85,7 +86,7 @@ RecordError MapRecorder::update_rt(const GeoPoint& here) noexcept {
   driven_since_waypoint_m_ =
       std::fmod(driven_since_waypoint_m_ - config_.spacing_m, config_.spacing_m);
   if (map_->waypoint_count >= kMaxWaypoints) return RecordError::map_full;
-  map_->waypoints[map_->waypoint_count++] = Waypoint{p, 0.0, left_edge_m_, right_edge_m_};
+  add_waypoint(p);
   return RecordError::none;
 }
 
@@ -115,16 +116,39 @@ Status MapRecorder::add_fence_post(const GeoPoint& here) {
   return append_point(*map_, PointKind::fence_post, p);
 }
 
-void MapRecorder::set_road_edges_rt(double left_edge_m, double right_edge_m) noexcept {
-  // One side seen and not the other is kept as it is: the line refuses the waypoint by name.
-  auto seen = [](double d) {
-    return std::isfinite(d) && d > 0.0 && d <= kMaxEdgeDistance_m ? d : 0.0;
-  };
-  left_edge_m_ = seen(left_edge_m);
-  right_edge_m_ = seen(right_edge_m);
+void MapRecorder::add_waypoint(const EnuPoint& p) noexcept {
+  const double radius_m = 0.5 * config_.spacing_m;
+  map_->waypoints[map_->waypoint_count++] =
+      Waypoint{p, 0.0, edges_.nearest(EdgeSide::left, p, radius_m),
+               edges_.nearest(EdgeSide::right, p, radius_m)};
+}
+
+void MapRecorder::see_road_edge_rt(EdgeSide side, const GeoPoint& here, double heading_rad,
+                                   double ahead_m, double distance_m) noexcept {
+  EnuPoint car;
+  if (!std::isfinite(heading_rad) || !std::isfinite(ahead_m) ||
+      to_local_rt(here, car) != RecordError::none) {
+    return;
+  }
+  // Compass heading: east is its sine, north its cosine.
+  edges_.add(
+      side,
+      {car.east_m + ahead_m * std::sin(heading_rad), car.north_m + ahead_m * std::cos(heading_rad)},
+      distance_m);
 }
 
 void MapRecorder::stop() noexcept {
+  if (recording_) {
+    // The lidar's reach (about 20 m) is inside the ring's 64 m and these few waypoints: at most
+    // a few hundred distances, once.
+    const double radius_m = 0.5 * config_.spacing_m;
+    const auto first = static_cast<std::size_t>(std::ceil(kStartReach_m / config_.spacing_m)) + 1;
+    for (std::size_t i = 0; i < std::min<std::size_t>(first, map_->waypoint_count); ++i) {
+      Waypoint& w = map_->waypoints[i];
+      if (w.left_edge_m <= 0) w.left_edge_m = edges_.nearest(EdgeSide::left, w.pos, radius_m);
+      if (w.right_edge_m <= 0) w.right_edge_m = edges_.nearest(EdgeSide::right, w.pos, radius_m);
+    }
+  }
   recording_ = false;
 }
 

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "control/map/edge_sightings.hpp"
 #include "control/map/geo.hpp"
 #include "control/map/map_types.hpp"
 
@@ -35,6 +36,10 @@ enum class RecordError : std::uint8_t {
 
 class MapRecorder {
  public:
+  // How far from the start stop() looks for waypoints the lidar could not see ahead of the car
+  // while recording: past the lidar's reach of about 20 m.
+  static constexpr double kStartReach_m = 30.0;
+
   explicit MapRecorder(const RecorderConfig& config);
 
   // Clears the map, sets the datum here and records the first waypoint at it.
@@ -47,12 +52,17 @@ class MapRecorder {
   // The same without messages, for the real-time loop.
   [[nodiscard]] RecordError start_rt(const GeoPoint& here, double alt_m = 0.0) noexcept;
   [[nodiscard]] RecordError update_rt(const GeoPoint& here) noexcept;
-  // The road edges the lidar sees beside the car now (estimation's road_edges: distance to the
-  // left and right edge; negative, zero, non-finite or beyond kMaxEdgeDistance_m: not seen),
-  // stored on every waypoint recorded until the next call, so a recorded map carries the edges
-  // its racing line needs (issue 17 item 5). Not wired from car/cycle yet.
-  void set_road_edges_rt(double left_edge_m, double right_edge_m) noexcept;
-  // Ends the recording; the map stays readable through map().
+  // A road edge the lidar sees while recording (issue 17 item 2: the corridor of the map's
+  // racing line): `distance_m` to the `side` of the car's path, `ahead_m` in front of the car at
+  // `here` heading `heading_rad` (compass). It is kept by where it was seen (EdgeSightings), and
+  // each waypoint gets the nearest sighting of each side within half the spacing, since the
+  // lidar sees the road some 17-20 m ahead of the car; unseen: 0 (unknown). Ignored before
+  // start and for a distance that is not in (0, kMaxEdgeDistance_m].
+  void see_road_edge_rt(EdgeSide side, const GeoPoint& here, double heading_rad, double ahead_m,
+                        double distance_m) noexcept;
+  // Ends the recording; the map stays readable through map(). The first waypoints, which the
+  // lidar could see only from behind the start, take what it saw of them as the recording
+  // ended: on a lap, across its start.
   void stop() noexcept;
 
   [[nodiscard]] bool recording() const noexcept { return recording_; }
@@ -62,6 +72,8 @@ class MapRecorder {
  private:
   [[nodiscard]] Status to_local(const GeoPoint& here, EnuPoint& out) const;
   [[nodiscard]] RecordError to_local_rt(const GeoPoint& here, EnuPoint& out) const noexcept;
+  // Appends a waypoint at p with the edges seen there.
+  void add_waypoint(const EnuPoint& p) noexcept;
 
   RecorderConfig config_;
   std::unique_ptr<Map> map_;
@@ -69,8 +81,7 @@ class MapRecorder {
   bool recording_ = false;
   EnuPoint last_position_{};
   double driven_since_waypoint_m_ = 0.0;
-  double left_edge_m_ = 0.0;  // 0: unknown
-  double right_edge_m_ = 0.0;
+  EdgeSightings edges_;
   double last_jump_m_ = 0.0;  // for the message
   std::uint64_t rejected_jumps_ = 0;
 };

@@ -55,6 +55,7 @@ MapLineResult set_racing_line(msg::Map& m, const CarLimits& car, const RacingCon
                 std::to_string(w.pos.east_m) + ", N " + std::to_string(w.pos.north_m) +
                 ") has no " + (w.left_edge_m > 0 ? "right" : "left") +
                 " road edge (0 = unknown): a line needs both edges at every waypoint";
+      r.edges_incomplete = true;
       return r;
     }
     const double spare_m =

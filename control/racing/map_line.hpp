@@ -22,6 +22,9 @@ struct MapLineResult {
   double length_m = 0;
   double min_radius_m = 0;
   double min_clearance_m = 0;  // least distance left between the car's side and an edge
+  // The error is a waypoint without both edges among edged ones (a recording whose lidar missed
+  // an edge): the map is still a centre-line map, unlike a road too narrow or a line too tight.
+  bool edges_incomplete = false;
   [[nodiscard]] bool ok() const { return error.empty(); }
 };
 

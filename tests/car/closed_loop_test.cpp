@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "control/control_step.hpp"
@@ -88,6 +89,81 @@ TEST(CarClosedLoop, TheCycleDrivesALapOfThePaperLoopWithRtkAndStopsOnTheBrake) {
   EXPECT_LT(worst, 0.5);
   const sim::VehicleState& s = sc.drive().world().vehicle().state();
   EXPECT_LT(std::hypot(s.vx_mps, s.vy_mps), 0.1) << "at rest at the end";
+}
+
+// A road recorded with the lidar: each waypoint carries the road edges the lidar saw where it
+// lies, from some 18 m before the car got there (issue 17 item 2: the corridor of the map's
+// racing line). The ghost drives the
+// kerbed street (8 m, 6 m from 80 m to 120 m, a car parked against the right kerb at 50 m) at
+// 6 m/s; the two edges of a waypoint add up to the road's width there wherever the car was on
+// it. (The paper loop's edges are painted lines, which the lidar cannot see: its recordings
+// have no edges and keep today's centre line.)
+TEST(CarClosedLoop, ARoadRecordedWithTheLidarCarriesTheRoadEdgesOnItsWaypoints) {
+  sim::Scenario scenario = sim::load_scenario("config/scenarios/curb-road.toml");
+  scenario.gps = sim::rtk_gps_profile();
+  SimCycle sc(scenario, {{0, 0}, {2.0, 6.0}}, default_cycle_config(), /*with_lidar=*/true);
+  bool asked = false, started = false, done = false;
+  double driven_m = 0, last_e = 0, last_n = 0;
+  std::unique_ptr<msg::Map> recorded;
+  sc.after_step = [&](std::int64_t t, const CycleOutputs& out) {
+    if (out.recording_ready && !recorded) {
+      recorded = std::make_unique<msg::Map>(sc.cycle().recorded_map());
+      sc.cycle().release_recording();
+    }
+    const msg::VehicleState& v = out.state;
+    if (!asked && t >= 4'000'000'000) {
+      sc.send(sc.set_mode(msg::CarMode::record));
+      asked = true;
+    }
+    if (done || v.car_mode != static_cast<std::uint8_t>(msg::CarMode::record) || v.estimate_stale ||
+        v.waypoints == 0) {
+      if (!started) asked = asked && t < 6'000'000'000;  // refused early: ask again
+      return;
+    }
+    if (started) driven_m += std::hypot(v.east_m - last_e, v.north_m - last_n);
+    started = true;
+    last_e = v.east_m, last_n = v.north_m;
+    if (driven_m >= 0.9 * scenario.track.length_m()) {
+      done = true;
+      sc.ghost_brake = true;
+      msg::OperatorCommand save{};
+      save.version = msg::OperatorCommand::kVersion;
+      save.kind = static_cast<std::uint8_t>(msg::OperatorCommandKind::save_recording);
+      sc.send(save);
+    }
+  };
+  for (double t_s = 0.5; t_s < 60.0 && !recorded; t_s += 0.5) {
+    sc.run_until(static_cast<std::int64_t>(t_s * 1e9));
+  }
+  ASSERT_TRUE(recorded) << "the lap was recorded and saved";
+  const msg::Map& m = *recorded;
+  ASSERT_GE(m.waypoint_count, 20U);
+  std::size_t both = 0, true_width = 0, narrow = 0;
+  for (std::size_t i = 0; i < m.waypoint_count; ++i) {
+    const msg::Waypoint& w = m.waypoints[i];
+    // The narrow part's waypoints (82-112 m north: their 5.5 m segments lie in it) have its
+    // 3 m each side, seen some 18 m before the car got there (beside the car it was 4 m).
+    if (w.pos.north_m > 82.0 && w.pos.north_m < 112.0) {
+      ++narrow;
+      EXPECT_NEAR(w.left_edge_m, 3.0, 0.15) << "waypoint " << i;
+      EXPECT_NEAR(w.right_edge_m, 3.0, 0.15) << "waypoint " << i;
+    }
+    if (!(w.left_edge_m > 0 && w.right_edge_m > 0)) continue;
+    ++both;
+    // The recording's datum is the first fix, within centimetres of the scenario's origin (RTK).
+    const sim::TrackWhere at = scenario.track.locate(w.pos.east_m, w.pos.north_m);
+    const sim::TrackPoint& p = scenario.track.points()[at.segment];
+    if (std::fabs(w.left_edge_m + w.right_edge_m - (p.left_m + p.right_m)) < 0.5) ++true_width;
+  }
+  std::printf("recorded %zu waypoints: %zu with both edges, %zu within 0.5 m of the road's width\n",
+              static_cast<std::size_t>(m.waypoint_count), both, true_width);
+  EXPECT_GE(narrow, 5U);
+  // The first waypoints are behind where the lidar first looked (an open road: nothing sees
+  // them later), and the parked car hides the right kerb where it stands.
+  EXPECT_GE(static_cast<double>(both), 0.8 * static_cast<double>(m.waypoint_count));
+  // The edges change where the road does, within a segment of it: those waypoints and the
+  // parked car's miss the road's width.
+  EXPECT_GE(static_cast<double>(true_width), 0.7 * static_cast<double>(m.waypoint_count));
 }
 
 // What fsae-replay depends on: the inputs one cycle consumed, fed in the same order and times

@@ -29,24 +29,65 @@ TEST(ControlRecorder, WaypointEveryFivePointFiveMetresOfDrivenPath) {
   }
 }
 
-TEST(ControlRecorder, RoadEdgesSeenAreStoredOnTheWaypointsRecorded) {
+// Driving north: the lidar sees the edges `ahead_m` in front of the car; each waypoint gets the
+// sighting nearest it (within half the 5.5 m spacing), not what was seen beside the car.
+TEST(ControlRecorder, RoadEdgesSeenAheadGoOnTheWaypointsWhereTheyLie) {
   MapRecorder r({5.5, 30.0});
-  r.set_road_edges_rt(2.5, 3.0);
   ASSERT_TRUE(r.start({kStart.lat_deg, kStart.lon_deg}).ok());
-  for (int i = 1; i <= 60; ++i) ASSERT_TRUE(r.update(at(0.0, i * 0.1)).ok());  // to 6 m
-  // Not seen (negative), then beyond the 50 m a map holds, then non-finite: unknown (0).
-  r.set_road_edges_rt(-1.0, 50.01);
-  for (int i = 61; i <= 120; ++i) ASSERT_TRUE(r.update(at(0.0, i * 0.1)).ok());  // to 12 m
-  r.set_road_edges_rt(NAN, 50.0);
-  for (int i = 121; i <= 170; ++i) ASSERT_TRUE(r.update(at(0.0, i * 0.1)).ok());  // to 17 m
+  // Seen before the car moves: the road 18 m ahead is 2.5 m to the left and 3.0 m to the right.
+  r.see_road_edge_rt(EdgeSide::left, at(0.0, 0.0), 0.0, 18.0, 2.5);
+  r.see_road_edge_rt(EdgeSide::right, at(0.0, 0.0), 0.0, 18.0, 3.0);
+  for (int i = 1; i <= 250; ++i) {
+    const double north_m = i * 0.1;
+    ASSERT_TRUE(r.update(at(0.0, north_m)).ok());
+    // From 5 m on the road narrows: 1.5 m each side from 23 m north. Not seen (negative),
+    // beyond the 50 m a map holds and non-finite distances are not kept.
+    if (north_m >= 5.0) {
+      r.see_road_edge_rt(EdgeSide::left, at(0.0, north_m), 0.0, 18.0, 1.5);
+      r.see_road_edge_rt(EdgeSide::right, at(0.0, north_m), 0.0, 18.0, 1.5);
+      r.see_road_edge_rt(EdgeSide::right, at(0.0, north_m), 0.0, 18.0, -1.0);
+      r.see_road_edge_rt(EdgeSide::left, at(0.0, north_m), 0.0, 18.0, 50.01);
+      r.see_road_edge_rt(EdgeSide::left, at(0.0, north_m), 0.0, 18.0, NAN);
+    }
+  }
   const Map& m = r.map();
-  ASSERT_EQ(m.waypoint_count, 4U);
-  EXPECT_DOUBLE_EQ(m.waypoints[0].left_edge_m, 2.5);
-  EXPECT_DOUBLE_EQ(m.waypoints[1].right_edge_m, 3.0);
-  EXPECT_DOUBLE_EQ(m.waypoints[2].left_edge_m, 0.0);
-  EXPECT_DOUBLE_EQ(m.waypoints[2].right_edge_m, 0.0);
-  EXPECT_DOUBLE_EQ(m.waypoints[3].left_edge_m, 0.0);
-  EXPECT_DOUBLE_EQ(m.waypoints[3].right_edge_m, 50.0);
+  ASSERT_EQ(m.waypoint_count, 5U);  // 0, 5.5, 11, 16.5, 22 m
+  // The start and the first 11 m: nothing seen there (the lidar's view began 18 m ahead).
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(m.waypoints[i].left_edge_m, 0.0) << i;
+    EXPECT_EQ(m.waypoints[i].right_edge_m, 0.0) << i;
+  }
+  EXPECT_DOUBLE_EQ(m.waypoints[3].left_edge_m, 2.5);  // 16.5 m: seen from the start, 18 m on
+  EXPECT_DOUBLE_EQ(m.waypoints[3].right_edge_m, 3.0);
+  EXPECT_DOUBLE_EQ(m.waypoints[4].left_edge_m, 1.5);  // 22 m: seen from 4 m before it
+  EXPECT_DOUBLE_EQ(m.waypoints[4].right_edge_m, 1.5);
+}
+
+// A lap: the start's waypoints were behind the lidar's view when they were recorded; the lidar
+// saw them across the start as the lap ended, and stop() gives them those sightings.
+TEST(ControlRecorder, TheStartOfALapTakesTheEdgesSeenAcrossItAtTheEnd) {
+  MapRecorder r({5.5, 30.0});
+  ASSERT_TRUE(r.start({kStart.lat_deg, kStart.lon_deg}).ok());
+  // A 20 m radius circle anticlockwise from (0, 0) (centre (-20, 0)), the edges seen 15 m
+  // along the chord ahead: 2 m left, 2.5 m right.
+  const double radius_m = 20.0;
+  for (int i = 1; i <= 360; ++i) {
+    const double a = i * M_PI / 180.0;
+    const GeoPoint here = at(-radius_m + radius_m * std::cos(a), radius_m * std::sin(a));
+    ASSERT_TRUE(r.update(here).ok());
+    const double heading_rad = std::fmod(2.0 * M_PI - a, 2.0 * M_PI);  // compass, turning left
+    const double turn = 15.0 / (2.0 * radius_m);                       // half the chord's angle
+    r.see_road_edge_rt(EdgeSide::left, here, heading_rad - turn, 15.0, 2.0);
+    r.see_road_edge_rt(EdgeSide::right, here, heading_rad - turn, 15.0, 2.5);
+  }
+  EXPECT_EQ(r.map().waypoints[0].left_edge_m, 0.0) << "not given before the lap ends";
+  r.stop();
+  const Map& m = r.map();
+  ASSERT_GE(m.waypoint_count, 22U);
+  for (std::size_t i = 0; i < m.waypoint_count; ++i) {
+    EXPECT_DOUBLE_EQ(m.waypoints[i].left_edge_m, 2.0) << i;
+    EXPECT_DOUBLE_EQ(m.waypoints[i].right_edge_m, 2.5) << i;
+  }
 }
 
 TEST(ControlRecorder, SpacingIsDrivenDistanceNotStraightLine) {

@@ -178,6 +178,17 @@ TEST_F(MapsApi, EdgesGiveARacingLineInThePreviewAndTheSavedMap) {
   const nlohmann::json back = console_.get("/api/maps/edged").json();
   EXPECT_EQ(back["racing_line"].size(), p["racing_line"].size());
   EXPECT_DOUBLE_EQ(back["waypoints"][2]["left_edge_m"].get<double>(), 3.0);
+  // One waypoint's edges unknown among edged ones (a recording whose lidar missed them): saved
+  // as the centre-line map it is, with no line and the reason naming the waypoint.
+  map["waypoints"][3]["left_edge_m"] = 0.0;
+  const Http gap = console_.send("PUT", "/api/maps/gap", map.dump());
+  ASSERT_EQ(gap.status, 200) << gap.body;
+  const nlohmann::json gap_reply = nlohmann::json::parse(gap.body);
+  EXPECT_NE(gap_reply["racing_line_note"].get<std::string>().find("waypoint 3"), std::string::npos)
+      << gap.body;
+  EXPECT_TRUE(console_.get("/api/maps/gap").json()["racing_line"].empty());
+  EXPECT_FALSE(saved.body.find("racing_line_note") != std::string::npos)
+      << "a map with every edge has no note";
   // 0.9 m each side is under the 2 m the car and its margins need: refused, nothing stored.
   for (auto& w : map["waypoints"]) w["left_edge_m"] = w["right_edge_m"] = 0.9;
   const Http narrow = console_.send("PUT", "/api/maps/narrow", map.dump());

@@ -102,6 +102,7 @@ TEST(RacingMapLine, AMissingEdgeIsNamed) {
   const MapLineResult r = set_racing_line(*m, test::simulated_car(), test::default_racing());
   EXPECT_NE(r.error.find("waypoint 7"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("no right road edge"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.edges_incomplete) << "a centre-line map still (the operator saves it so)";
   EXPECT_EQ(m->racing_line_count, 0U);
 }
 
@@ -113,6 +114,7 @@ TEST(RacingMapLine, NarrowerThanTheCarIsRefusedWithThePlace) {
   const MapLineResult r = set_racing_line(*m, test::simulated_car(), test::default_racing());
   EXPECT_NE(r.error.find("point 5"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("narrower than the car"), std::string::npos) << r.error;
+  EXPECT_FALSE(r.edges_incomplete);
   EXPECT_EQ(m->racing_line_count, 0U);
   // Just over: 1.01 m each side is driven.
   m->waypoints[5].left_edge_m = 1.01;
