@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   // [control.*] too: the preview must use the speed profile's settings the car runs with.
   fsae::control::ControlParams control{};
   fsae::control::bind_control_params(loader, control);
+  // [control.racing]: a saved map's racing line as fsae-map places it.
+  fsae::control::racing::RacingConfig racing{};
+  loader.bind(fsae::control::racing::racing_section(), racing);
   try {
     if (fsae::config::apply_config_options(config_options, loader, std::cout)) return 0;
     fsae::control::ControlConfig checked{};
@@ -51,7 +54,7 @@ int main(int argc, char** argv) {
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
     ::signal(SIGPIPE, SIG_IGN);
-    fsae::op::OperatorServer server(params, control, hash);
+    fsae::op::OperatorServer server(params, control, racing, hash);
     std::thread stopper([&] {
       int sig = 0;
       sigwait(&stop_signals, &sig);

@@ -10,11 +10,10 @@
 namespace fsae::op {
 namespace tj = control::trajectory;
 
-PreviewConfig preview_config(const control::ControlParams& p) {
+PreviewConfig preview_config(const control::ControlParams& p,
+                             const control::racing::RacingConfig& racing) {
   const double steer_rad = p.steering.max_steer_angle_deg * std::numbers::pi / 180.0;
-  // [control.racing] is not among ControlParams' sections: its defaults, as fsae-map's.
-  return {p.speed, std::tan(steer_rad) / p.stanley.wheelbase_m, 8, control::control_car(p),
-          control::racing::racing_section().defaults()};
+  return {p.speed, std::tan(steer_rad) / p.stanley.wheelbase_m, 8, control::control_car(p), racing};
 }
 
 nlohmann::ordered_json preview_map(const msg::Map& edited, const PreviewConfig& c) {

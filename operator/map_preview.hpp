@@ -21,7 +21,8 @@ struct PreviewConfig {
   control::racing::RacingConfig racing;    // [control.racing]: car width, margin, spacing
 };
 
-[[nodiscard]] PreviewConfig preview_config(const control::ControlParams& p);
+[[nodiscard]] PreviewConfig preview_config(const control::ControlParams& p,
+                                           const control::racing::RacingConfig& racing);
 
 // {"errors", "spline", "infeasible", "lap_s", "racing_line", "racing_line_lap_s"} of
 // operator/API.md.

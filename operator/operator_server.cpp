@@ -12,9 +12,10 @@
 
 namespace fsae::op {
 
-Context::Context(const OperatorParams& p, const control::ControlParams& c, std::string hash)
+Context::Context(const OperatorParams& p, const control::ControlParams& c,
+                 const control::racing::RacingConfig& racing, std::string hash)
     : params(p),
-      preview(preview_config(c)),
+      preview(preview_config(c, racing)),
       password_hash(std::move(hash)),
       store(p.map_dir),
       car(p.control_shm_name, p.safety_shm_name, p.command_timeout_s),
@@ -48,8 +49,9 @@ bool parse_json_body(const httplib::Request& req, httplib::Response& res, nlohma
 }
 
 OperatorServer::OperatorServer(const OperatorParams& p, const control::ControlParams& c,
+                               const control::racing::RacingConfig& racing,
                                std::string password_hash)
-    : ctx_(std::make_unique<Context>(p, c, std::move(password_hash))),
+    : ctx_(std::make_unique<Context>(p, c, racing, std::move(password_hash))),
       svr_(std::make_unique<httplib::Server>()) {
   const auto threads = static_cast<std::size_t>(p.http_threads);
   svr_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };

@@ -31,7 +31,8 @@ namespace fsae::op {
 class JoystickReceiver;
 
 struct Context {
-  Context(const OperatorParams& p, const control::ControlParams& c, std::string password_hash);
+  Context(const OperatorParams& p, const control::ControlParams& c,
+          const control::racing::RacingConfig& racing, std::string password_hash);
   ~Context();
   OperatorParams params;
   PreviewConfig preview;
@@ -62,8 +63,9 @@ void install_joystick_routes(httplib::Server& svr, Context& ctx);
 class OperatorServer {
  public:
   // Throws std::runtime_error naming what failed (the map store, the listen address).
+  // `racing` ([control.racing]): how a saved map's racing line is placed, as fsae-map's.
   OperatorServer(const OperatorParams& p, const control::ControlParams& c,
-                 std::string password_hash);
+                 const control::racing::RacingConfig& racing, std::string password_hash);
   ~OperatorServer();
   OperatorServer(const OperatorServer&) = delete;
   OperatorServer& operator=(const OperatorServer&) = delete;

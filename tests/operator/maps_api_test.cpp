@@ -201,5 +201,20 @@ TEST_F(MapsApi, EdgesGiveARacingLineInThePreviewAndTheSavedMap) {
   EXPECT_NE(negative.body.find("waypoints[1]: left edge"), std::string::npos) << negative.body;
 }
 
+// fsae-operator reads [control.racing] as fsae-map does: with a 2.4 m edge margin the same
+// 6 m road is narrower than the 1.4 m car plus its margins, and the save says so.
+TEST(MapsApiConfig, TheSavedLineFollowsControlRacingFromTheConfig) {
+  Rig rig;
+  rig.start_operator({"control.racing.edge_margin_m=2.4"});
+  Console console(rig.port());
+  ASSERT_EQ(console.login(kPassword).status, 200);
+  nlohmann::json map = example_map_json();
+  map.erase("name");
+  for (auto& w : map["waypoints"]) w["left_edge_m"] = w["right_edge_m"] = 3.0;
+  const Http saved = console.send("PUT", "/api/maps/edged", map.dump());
+  EXPECT_EQ(saved.status, 400) << saved.body;
+  EXPECT_NE(saved.body.find("margin 2.4"), std::string::npos) << saved.body;
+}
+
 }  // namespace
 }  // namespace fsae::op::test

@@ -3,6 +3,9 @@
 // bounds asserted are the safety ones (it trips, for the right reason, and never early).
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "tests/safety/process_rig.hpp"
 
 namespace fsae::safety::test {
@@ -121,6 +124,36 @@ TEST(SafetyProcess, WatchdogExitOpensTheRelay) {
   EXPECT_EQ(r.watchdog.wait_exit(), 0) << r.log_text();
   EXPECT_FALSE(r.car.active(Lines::relay));
   EXPECT_TRUE(r.brake());
+}
+
+// A rig that dies without its destructors (SIGKILL, a runner's timeout) takes its programs with
+// it: here a process that spawned `sleep` and was killed, and the sleep is gone too.
+TEST(SafetyProcess, ASpawnedProgramDiesWithTheProcessThatSpawnedIt) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t rig = ::fork();
+  ASSERT_GE(rig, 0);
+  if (rig == 0) {
+    Child c = spawn({"/bin/sleep", "30"}, "/dev/null");
+    const pid_t pid = c.pid;
+    (void)!::write(fds[1], &pid, sizeof pid);
+    for (;;) ::pause();  // killed below, its Child never destroyed
+  }
+  ::close(fds[1]);
+  pid_t sleeper = -1;
+  ASSERT_EQ(::read(fds[0], &sleeper, sizeof sleeper), static_cast<ssize_t>(sizeof sleeper));
+  ::close(fds[0]);
+  ASSERT_GT(sleeper, 0);
+  EXPECT_EQ(::kill(sleeper, 0), 0) << "running while its rig is";
+  ::kill(rig, SIGKILL);
+  ASSERT_EQ(::waitpid(rig, nullptr, 0), rig);
+  // Gone, or a zombie until whoever adopted it reaps it: either way no longer running.
+  const auto running = [sleeper] {
+    std::ifstream stat("/proc/" + std::to_string(sleeper) + "/stat");
+    std::string pid, comm, state;
+    return static_cast<bool>(stat >> pid >> comm >> state) && state != "Z";
+  };
+  EXPECT_TRUE(wait_until([&] { return !running(); }, std::chrono::milliseconds(5000)));
 }
 
 TEST(SafetyProcess, StartUpErrorsAreNamed) {

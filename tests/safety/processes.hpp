@@ -3,6 +3,7 @@
 // here): spawn a binary with its output in a log, a control-heartbeat stand-in, waiting.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -56,8 +57,14 @@ inline Child spawn(const std::vector<std::string>& args, const std::string& log,
   int pipe_fds[2] = {-1, -1};
   // Close-on-exec, so only this child holds its pipe (dup2 clears the flag on its stdin).
   if (with_stdin && ::pipe2(pipe_fds, O_CLOEXEC) != 0) return {};
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // Killed with the rig that started it, however the rig ends (a test runner's timeout, a
+    // stopped mission): a leftover car would disturb whatever runs next. Spawned from the main
+    // thread, whose end is the process's; the check covers a parent gone before the prctl.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) _exit(127);
     if (with_stdin) {
       ::dup2(pipe_fds[0], STDIN_FILENO);
       ::close(pipe_fds[1]);
