@@ -51,9 +51,12 @@ def preprocess_key(entry, root, salt):
     r = subprocess.run(pp, cwd=entry["directory"], capture_output=True)
     if r.returncode != 0:
         return None
+    # The checkout's own path (in the command, and in __FILE__'s expansions) is left out, so
+    # another clone of the same tree finds its results in a shared cache, as ccache's
+    # CCACHE_BASEDIR does for the objects.
     h = hashlib.sha256(salt)
-    h.update(" ".join(args).encode())
-    h.update(r.stdout)
+    h.update(" ".join(args).replace(root, "<root>").encode())
+    h.update(r.stdout.replace(root.encode(), b"<root>"))
     return h.hexdigest()
 
 
