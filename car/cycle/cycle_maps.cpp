@@ -133,6 +133,8 @@ void ControlCycle::Impl::record(const estimation::NavEstimate& e) noexcept {
   }
   // A jump or a full map is counted by the recorder; recording goes on.
   (void)recorder.update_rt({g.lat_deg, g.lon_deg});
+  if (road_edges.time_ns == recorded_edges_ns) return;  // this scan's edges are in already
+  recorded_edges_ns = road_edges.time_ns;
   // The road edges this scan found, for the waypoints where they lie (issue 17 item 2: the
   // racing line's corridor), as seen from the recorded point, the antenna: the detection lies
   // the lidar's mount ahead of it plus the detection's own distance, and the lidar's lateral
@@ -145,8 +147,6 @@ void ControlCycle::Impl::record(const estimation::NavEstimate& e) noexcept {
     recorder.see_road_edge_rt(side, {g.lat_deg, g.lon_deg}, e.heading_rad,
                               lidar_ahead_m + edge.forward_m, edge.distance_m + from_antenna_m);
   };
-  if (road_edges.time_ns == recorded_edges_ns) return;  // this scan's edges are in already
-  recorded_edges_ns = road_edges.time_ns;
   see(control::map::EdgeSide::left, road_edges.left, lidar_left_m);
   see(control::map::EdgeSide::right, road_edges.right, -lidar_left_m);
 }

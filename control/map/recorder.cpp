@@ -117,10 +117,15 @@ Status MapRecorder::add_fence_post(const GeoPoint& here) {
 }
 
 void MapRecorder::add_waypoint(const EnuPoint& p) noexcept {
+  Waypoint& w = map_->waypoints[map_->waypoint_count++];
+  w = Waypoint{p, 0.0, 0.0, 0.0};
+  give_seen_edges(w);
+}
+
+void MapRecorder::give_seen_edges(Waypoint& w) const noexcept {
   const double radius_m = 0.5 * config_.spacing_m;
-  map_->waypoints[map_->waypoint_count++] =
-      Waypoint{p, 0.0, edges_.nearest(EdgeSide::left, p, radius_m),
-               edges_.nearest(EdgeSide::right, p, radius_m)};
+  if (w.left_edge_m <= 0) w.left_edge_m = edges_.nearest(EdgeSide::left, w.pos, radius_m);
+  if (w.right_edge_m <= 0) w.right_edge_m = edges_.nearest(EdgeSide::right, w.pos, radius_m);
 }
 
 void MapRecorder::see_road_edge_rt(EdgeSide side, const GeoPoint& here, double heading_rad,
@@ -141,12 +146,9 @@ void MapRecorder::stop() noexcept {
   if (recording_) {
     // The lidar's reach (about 20 m) is inside the ring's 64 m and these few waypoints: at most
     // a few hundred distances, once.
-    const double radius_m = 0.5 * config_.spacing_m;
     const auto first = static_cast<std::size_t>(std::ceil(kStartReach_m / config_.spacing_m)) + 1;
     for (std::size_t i = 0; i < std::min<std::size_t>(first, map_->waypoint_count); ++i) {
-      Waypoint& w = map_->waypoints[i];
-      if (w.left_edge_m <= 0) w.left_edge_m = edges_.nearest(EdgeSide::left, w.pos, radius_m);
-      if (w.right_edge_m <= 0) w.right_edge_m = edges_.nearest(EdgeSide::right, w.pos, radius_m);
+      give_seen_edges(map_->waypoints[i]);
     }
   }
   recording_ = false;

@@ -74,6 +74,8 @@ class MapRecorder {
   [[nodiscard]] RecordError to_local_rt(const GeoPoint& here, EnuPoint& out) const noexcept;
   // Appends a waypoint at p with the edges seen there.
   void add_waypoint(const EnuPoint& p) noexcept;
+  // Gives w's unknown sides the nearest sighting within half the spacing.
+  void give_seen_edges(Waypoint& w) const noexcept;
 
   RecorderConfig config_;
   std::unique_ptr<Map> map_;

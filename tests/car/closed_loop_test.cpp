@@ -126,10 +126,7 @@ TEST(CarClosedLoop, ARoadRecordedWithTheLidarCarriesTheRoadEdgesOnItsWaypoints) 
     if (driven_m >= 0.9 * scenario.track.length_m()) {
       done = true;
       sc.ghost_brake = true;
-      msg::OperatorCommand save{};
-      save.version = msg::OperatorCommand::kVersion;
-      save.kind = static_cast<std::uint8_t>(msg::OperatorCommandKind::save_recording);
-      sc.send(save);
+      sc.send(sc.command(msg::OperatorCommandKind::save_recording));
     }
   };
   for (double t_s = 0.5; t_s < 60.0 && !recorded; t_s += 0.5) {

@@ -75,10 +75,15 @@ SimCycle::SimCycle(const sim::Scenario& scenario, bench::SpeedSchedule schedule,
   events_.every_10ms = [this](std::int64_t t) { step(t); };
 }
 
-msg::OperatorCommand SimCycle::set_mode(msg::CarMode m, std::uint16_t laps) const {
+msg::OperatorCommand SimCycle::command(msg::OperatorCommandKind kind) const {
   msg::OperatorCommand c{};
   c.version = msg::OperatorCommand::kVersion;
-  c.kind = static_cast<std::uint8_t>(msg::OperatorCommandKind::set_mode);
+  c.kind = static_cast<std::uint8_t>(kind);
+  return c;
+}
+
+msg::OperatorCommand SimCycle::set_mode(msg::CarMode m, std::uint16_t laps) const {
+  msg::OperatorCommand c = command(msg::OperatorCommandKind::set_mode);
   c.mode = static_cast<std::uint8_t>(m);
   c.laps = laps;
   return c;

@@ -34,6 +34,7 @@ class SimCycle {
 
   // Operator commands for the next step (sent_ns and seq filled in here when 0).
   void send(msg::OperatorCommand c);
+  [[nodiscard]] msg::OperatorCommand command(msg::OperatorCommandKind kind) const;
   [[nodiscard]] msg::OperatorCommand set_mode(msg::CarMode m, std::uint16_t laps = 0) const;
 
   // When true the ghost drives (the cycle's command is not sent); `ghost_brake` stops the car

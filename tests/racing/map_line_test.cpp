@@ -65,10 +65,16 @@ TEST(RacingMapLine, InsideTheEdgesAtTheWaypointsSpacing) {
   EXPECT_GT(r.min_radius_m, 3.58);
 }
 
-TEST(RacingMapLine, TheLineKeepsTheTrackingAllowanceWhereTheRoadHasRoomForIt) {
+// The defaults' margins, written here: 0.3 m from an edge, 0.5 m more for tracking.
+RacingConfig with_allowance() {
   RacingConfig rc = test::default_racing();
   rc.edge_margin_m = 0.3;
   rc.tracking_allowance_m = 0.5;
+  return rc;
+}
+
+TEST(RacingMapLine, TheLineKeepsTheTrackingAllowanceWhereTheRoadHasRoomForIt) {
+  RacingConfig rc = with_allowance();
   // 3 m each side: room for the whole allowance, so the car's centre stays within radii
   // 18.5 .. 21.5 m (edges less 0.7 + 0.3 + 0.5) and 0.8 m is left between its side and an edge.
   auto m = circle_map(20, 24, 3, 3);
@@ -85,9 +91,7 @@ TEST(RacingMapLine, TheLineKeepsTheTrackingAllowanceWhereTheRoadHasRoomForIt) {
 }
 
 TEST(RacingMapLine, ANarrowRoadGivesUpTheAllowanceNotTheLine) {
-  RacingConfig rc = test::default_racing();
-  rc.edge_margin_m = 0.3;
-  rc.tracking_allowance_m = 0.5;
+  const RacingConfig rc = with_allowance();
   // 1.2 m each side: 0.2 m beyond the car and its margins on each side, so 0.2 m of the
   // allowance is kept and the road is driven (not refused as narrower than the car).
   auto m = circle_map(20, 24, 1.2, 1.2);

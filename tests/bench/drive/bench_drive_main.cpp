@@ -114,10 +114,7 @@ Recording record_lap(SimCycle& sc, const sim::Scenario& scenario, const Settings
     if (driven >= lap_m - 0.5 * s.cycle.control.recording.spacing_m) {
       done = true;
       sc.ghost_brake = true;  // the person at the wheel stops the car
-      msg::OperatorCommand save{};
-      save.version = msg::OperatorCommand::kVersion;
-      save.kind = static_cast<std::uint8_t>(msg::OperatorCommandKind::save_recording);
-      sc.send(save);
+      sc.send(sc.command(msg::OperatorCommandKind::save_recording));
     }
   };
   const double end_s = 8.0 + lap_m / s.record_speed_mps * 1.2;
