@@ -18,6 +18,7 @@ fsae_library(fsae_sim
     scenario/section_table.cpp
     scenario/track.cpp
     scenario/scenario.cpp
+    scenario/cone_lines.cpp
     world/safety_hardware.cpp
     world/sim_world.cpp
     world/human_driver.cpp

@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include "sim/scenario/cone_lines.hpp"
+
 namespace fsae::sim {
 namespace {
 
@@ -114,7 +116,7 @@ Track read_track(const std::string& file, const toml::table& t) {
   surface.cross_fall = r.real("cross_fall_pct", 0, 10, 2.0) / 100.0;
   surface.curb_height_m = r.real("curb_height_m", 0.02, 0.5, 0.12);
   surface.grass_roughness_m = r.real("grass_roughness_m", 0, 0.3, 0.04);
-  r.finish({"point"});
+  r.finish({"point", "cones"});
   const toml::node* pts = t.get("point");
   if (pts == nullptr || !pts->is_array_of_tables()) {
     throw ScenarioError(file, line_of(t), "track.point",
@@ -182,7 +184,8 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   s.start_yaw_rad = yaw_from_compass_deg(start.real("heading_deg", -360, 360, 0.0));
   start.finish();
 
-  s.track = read_track(file, subtable(file, root, "track", true));
+  const toml::table& track = subtable(file, root, "track", true);
+  s.track = read_track(file, track);
 
   if (const toml::node* obs = root.get("obstacle")) {
     if (!obs->is_array_of_tables()) {
@@ -202,6 +205,20 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
       o.finish();
       s.obstacles.push_back(ob);
     }
+  }
+
+  if (const toml::node* cones = track.get("cones")) {
+    if (!cones->is_table())
+      throw ScenarioError(file, line_of(*cones), "track.cones", "expected a table");
+    Reader c{file, *cones->as_table(), "track.cones", {}};
+    ConeLines lines;
+    lines.spacing_m = c.real("spacing_m", 0.5, 50, std::nullopt);
+    lines.outside_m = c.real("outside_m", 0, 5, lines.outside_m);
+    lines.base_m = c.real("base_m", 0.05, 2, lines.base_m);
+    lines.height_m = c.real("height_m", 0.05, 2, lines.height_m);
+    c.finish();
+    const std::vector<Obstacle> placed = cone_lines(s.track, lines);
+    s.obstacles.insert(s.obstacles.end(), placed.begin(), placed.end());
   }
 
   const toml::table& gps = subtable(file, root, "gps", false);

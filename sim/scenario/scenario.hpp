@@ -8,6 +8,8 @@
 //   [track]    closed, width_m, verge ("grass" | "curb" | "none"), cross_fall_pct,
 //              curb_height_m, grass_roughness_m, and [[track.point]] east_m, north_m
 //              (optional per point: left_m, right_m, verge, for the segment starting there)
+//              [track.cones] spacing_m, outside_m, base_m, height_m: a cone line along each
+//              edge (cone_lines.hpp)
 //   [[obstacle]] east_m, north_m, length_m, width_m, height_m, heading_deg, class
 //   [gps]      profile ("consumer" | "rtk") and any gps_profile.hpp key
 //   [imu] [lidar] [lowlevel] [vehicle]: any key of those sections ([vehicle] is [sim.vehicle])

@@ -75,6 +75,34 @@ TEST(Scenario, AutocrossUsesRtkAndHasCones) {
   EXPECT_GT(s.track.length_m(), 300);
 }
 
+// [track.cones]: a line along each edge, every cone beyond its edge by outside_m, one per
+// spacing of centre line, none on the road, none bunched up inside a corner.
+TEST(Scenario, ConeLinesMarkBothEdgesFromTheTrack) {
+  const auto s = parse_scenario(std::string(kMinimal) + "[track.cones]\nspacing_m = 5\n", "c.toml");
+  // 100 m open: stations 0, 5, ... 100 on each side.
+  ASSERT_EQ(s.obstacles.size(), 42u);
+  int left = 0;
+  for (const Obstacle& o : s.obstacles) {
+    EXPECT_NEAR(std::fabs(o.north_m), 4.0 + 0.3, 1e-9);  // the 8 m road's edge, plus 0.3
+    EXPECT_NEAR(std::fmod(o.east_m, 5.0), 0.0, 1e-9);
+    EXPECT_EQ(o.classification, 1);
+    left += o.north_m > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(left, 21);
+  const auto a = load_scenario("config/scenarios/autocross.toml");
+  // About 408 m of centre line each side, less what the corners' insides leave out.
+  EXPECT_GT(a.obstacles.size(), 140u);
+  EXPECT_LE(a.obstacles.size(), 164u);
+  for (const Obstacle& o : a.obstacles) {
+    const TrackWhere w = a.track.locate(o.east_m, o.north_m);
+    EXPECT_GT(std::fabs(w.offset_m), w.half_width_m + 0.15) << o.east_m << ", " << o.north_m;
+    for (const Obstacle& p : a.obstacles) {
+      if (&p == &o) continue;
+      EXPECT_GE(std::hypot(p.east_m - o.east_m, p.north_m - o.north_m), 2.5);
+    }
+  }
+}
+
 TEST(Scenario, TrackOffsetsAndHeights) {
   const auto s = parse_scenario(kMinimal, "min.toml");
   const auto& t = s.track;
@@ -125,6 +153,11 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
   no_lat.replace(no_lat.find("lat_deg = -31.98\n"), 17, "");
   expect_error(no_lat, 2, "datum.lat_deg", "missing");
   expect_error("name = \"x\"\n[datum\n", 2, "", "");
+  expect_error(text + "[track.cones]\nspacing_m = 0\n", 18, "track.cones.spacing_m",
+               "out of range");
+  expect_error(text + "[track.cones]\noutside_m = 1\n", 17, "track.cones.spacing_m", "missing");
+  expect_error(text + "[track.cones]\nspacing_m = 5\ncolour = 2\n", 19, "track.cones.colour",
+               "unknown key");
   std::string repeat = kMinimal;
   repeat.replace(repeat.find("east_m = 100"), 12, "east_m = 0");
   expect_error(repeat, 11, "track.point", "repeats");
