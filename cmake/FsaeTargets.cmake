@@ -37,10 +37,11 @@ function(fsae_executable name)
   endif()
 endfunction()
 
-# fsae_test(NAME SOURCES... DEPS ... LABELS unit|integration [PREFIX p] [TIMEOUT s]) : a GoogleTest binary registered
-# with CTest; each test case becomes its own CTest entry carrying the labels.
+# fsae_test(NAME SOURCES... DEPS ... LABELS unit|integration [PREFIX p] [TIMEOUT s]
+#           [PROPERTIES k v ...]) : a GoogleTest binary registered with CTest; each test case
+# becomes its own CTest entry carrying the labels and any further test properties (a fixture).
 function(fsae_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT;PREFIX" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;PREFIX" "SOURCES;DEPS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   fsae_strict_warnings(${name})
@@ -58,7 +59,7 @@ function(fsae_test name)
   # PREFIX keeps CTest names apart when several binaries share one test source.
   gtest_discover_tests(${name}
     TEST_PREFIX "${ARG_PREFIX}"
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ${ARG_PROPERTIES}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
 endfunction()

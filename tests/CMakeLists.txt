@@ -40,6 +40,8 @@ add_subdirectory(racing)
 add_subdirectory(car)  # only its threaded test under TSan
 # fsae-control as a process (its pure parts as unit tests; fsae-sim + fsae-control under TSan).
 add_subdirectory(car_app)
+# One real run directory made once per CTest run, for the tests that read one (replay, mcap).
+add_subdirectory(real_run)
 # The run directory and fsae-replay (a record/replay round trip as processes).
 add_subdirectory(replay)
 # fsae-mcap: a run directory as MCAP, read back by our reader and by npm @mcap/core.

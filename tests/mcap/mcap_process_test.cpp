@@ -1,10 +1,10 @@
-// fsae-mcap on a real run directory (fsae-sim + fsae-control, tests/mcap/run_rig.hpp): the file
-// reads back complete through our strict reader, each topic holding exactly what the run
-// directory holds (every capture record, cycle and event; every GPS fix and lidar scan the
-// drivers' parsers decode from the captures); bad input (no run directory, a truncated
-// cycles.bin, an unwritable OUT) is named, exits 2 and leaves no OUT, no temp file and a
-// previous OUT as it was; a run cut short exports its whole records when allowed. Prints MB/s
-// and the size against the run directory's.
+// fsae-mcap on a real run directory (fsae-sim + fsae-control, tests/real_run/real_run.hpp, the
+// fixture made once per CTest run): the file reads back complete through our strict reader, each
+// topic holding exactly what the run directory holds (every capture record, cycle and event; every
+// GPS fix and lidar scan the drivers' parsers decode from the captures); bad input (no run
+// directory, a truncated cycles.bin, an unwritable OUT) is named, exits 2 and leaves no OUT, no
+// temp file and a previous OUT as it was; a run cut short exports its whole records when allowed.
+// Prints MB/s and the size against the run directory's.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -21,21 +21,23 @@
 #include "drivers/capture/capture_format.hpp"
 #include "msg/cycle_record.hpp"
 #include "tests/mcap/cut_checks.hpp"
-#include "tests/mcap/run_rig.hpp"
+#include "tests/real_run/real_run.hpp"
 #include "tests/safety/processes.hpp"
 
 namespace fsae::mcap {
 namespace {
 
 namespace fs = std::filesystem;
-using test::read_all;
-using test::run_command;
+using fsae::test::read_all;
+using fsae::test::run_command;
 
 class McapProcess : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     work_ = fs::temp_directory_path() / ("fsae-mcap-test-" + std::to_string(::getpid()));
-    run_ = std::make_unique<test::RealRun>(test::make_real_run(work_));
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+    run_ = std::make_unique<fsae::test::RealRun>(fsae::test::shared_real_run(work_ / "own-run"));
   }
   static void TearDownTestSuite() { fs::remove_all(work_); }
   void SetUp() override { ASSERT_TRUE(run_->error.empty()) << run_->error; }
@@ -58,10 +60,10 @@ class McapProcess : public ::testing::Test {
   }
 
   static fs::path work_;
-  static std::unique_ptr<test::RealRun> run_;
+  static std::unique_ptr<fsae::test::RealRun> run_;
 };
 fs::path McapProcess::work_;
-std::unique_ptr<test::RealRun> McapProcess::run_;
+std::unique_ptr<fsae::test::RealRun> McapProcess::run_;
 
 TEST_F(McapProcess, EveryRecordOfARealRunIsInTheFileOnItsTopic) {
   const fs::path out = work_ / "out.mcap";
@@ -244,7 +246,7 @@ TEST_F(McapProcess, AFsaeMcapKilledMidRunLeavesItsCompleteChunksReadable) {
     const std::uintmax_t n = fs::file_size(temp, ec);    // (uintmax_t)-1 while it is not there
     return (!ec && n > 1024 * 1024) || fs::exists(out);  // ~a fifth of the file
   };
-  ASSERT_TRUE(safety::test::wait_until(grown, std::chrono::seconds(30 * test::kSlow)));
+  ASSERT_TRUE(safety::test::wait_until(grown, std::chrono::seconds(30 * fsae::test::kSlow)));
   child.kill_and_reap();
   if (fs::exists(out))
     GTEST_SKIP() << "the export finished before the kill (" << read_all(work_ / "sigkill.log")

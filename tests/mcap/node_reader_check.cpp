@@ -1,7 +1,8 @@
-// The independent reader as a CTest: a real run directory (run_rig.hpp) through fsae-mcap,
-// then tests/mcap/check_mcap.mjs (npm @mcap/core's stream and indexed readers) must agree with
-// what fsae-mcap said it wrote. Exit 77 (CTest's SKIP_RETURN_CODE) when node or
-// tests/mcap/node_modules is missing (`npm ci --prefix tests/mcap`, done by scripts/setup).
+// The independent reader as a CTest: a real run directory (tests/real_run/real_run.hpp, the fixture
+// made once per CTest run) through fsae-mcap, then tests/mcap/check_mcap.mjs (npm @mcap/core's
+// stream and indexed readers) must agree with what fsae-mcap said it wrote. Exit 77 (CTest's
+// SKIP_RETURN_CODE) when node or tests/mcap/node_modules is missing (`npm ci --prefix tests/mcap`,
+// done by scripts/setup).
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,11 +10,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/mcap/run_rig.hpp"
+#include "tests/real_run/real_run.hpp"
 
 namespace fs = std::filesystem;
-using fsae::mcap::test::read_all;
-using fsae::mcap::test::run_command;
+using fsae::test::read_all;
+using fsae::test::run_command;
 
 int main() {
   const fs::path work =
@@ -26,7 +27,9 @@ int main() {
     std::puts("SKIP: tests/mcap/node_modules is missing (npm ci --prefix tests/mcap)");
     return 77;
   }
-  const fsae::mcap::test::RealRun run = fsae::mcap::test::make_real_run(work);
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const fsae::test::RealRun run = fsae::test::shared_real_run(work / "own-run");
   if (!run.error.empty()) {
     std::printf("FAIL: no run directory: %s\n", run.error.c_str());
     return 1;

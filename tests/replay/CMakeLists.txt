@@ -7,12 +7,13 @@ if(NOT FSAE_TSAN)
     LABELS unit)
 endif()
 
+# The run it replays is the fixture's (tests/real_run).
 fsae_test(replay_process_tests
   SOURCES replay_process_test.cpp
-  DEPS fsae::fsae_msg nlohmann_json::nlohmann_json
+  DEPS fsae_test_real_run fsae::fsae_msg nlohmann_json::nlohmann_json
   LABELS integration
-  TIMEOUT 300)
+  TIMEOUT 300
+  PROPERTIES ${FSAE_REAL_RUN_PROPERTIES})
 target_compile_definitions(replay_process_tests PRIVATE
-  FSAE_CONTROL_BINARY="$<TARGET_FILE:fsae-control>" FSAE_SIM_BINARY="$<TARGET_FILE:fsae-sim>"
   FSAE_REPLAY_BINARY="$<TARGET_FILE:fsae-replay>")
-add_dependencies(replay_process_tests fsae-control fsae-sim fsae-replay)
+add_dependencies(replay_process_tests fsae-replay)
