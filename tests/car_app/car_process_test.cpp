@@ -221,6 +221,15 @@ TEST_F(CarProcess, AMalformedCtlWordIsRefusedAndNoCarIsSaid) {
 
 TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
   start_car();
+  // Recording starts from the estimate: on a loaded machine it can be uninitialised a while after
+  // every device streams (refused, estimate_not_ready, at -j2 under ASan, 2026-12-21).
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const nlohmann::json s = status();
+        return s.is_object() && s.contains("estimate_stale") && s["estimate_stale"] == false;
+      },
+      kSlow * 20s))
+      << ctl({"status"}).out;
   const Finished record = ctl({"mode", "record"});
   ASSERT_EQ(record.code, 0) << record.out << record.err;
   EXPECT_EQ(record.out.rfind("accepted", 0), 0U) << record.out;

@@ -94,6 +94,15 @@ RealRun make_real_run(const fs::path& folder) {
   if (ctl({"load-map", "config/maps/example-loop.wyp"}) != 0) {
     return finish("load-map refused: " + read_all(folder / "ctl.out"));
   }
+  // Recording starts from the estimate, which a loaded machine can leave uninitialised a while
+  // after every device streams.
+  const auto estimate_ready = [&] {
+    const nlohmann::json s = status();
+    return s.is_object() && s.contains("estimate_stale") && s["estimate_stale"] == false;
+  };
+  if (!wait_until(estimate_ready, kSlow * 20s)) {
+    return finish("the estimate never became ready: " + read_all(folder / "ctl.out"));
+  }
   if (ctl({"mode", "record"}) != 0)
     return finish("record refused: " + read_all(folder / "ctl.out"));
   // The simulated car moved 30 m while recording: the recording has waypoints to save.

@@ -26,6 +26,7 @@
 #include "tests/safety/fast_arming.hpp"
 #include "tests/safety/processes.hpp"
 #include "tests/safety/watchdog_rig.hpp"
+#include "tests/support/relaxed_timeouts.hpp"
 
 namespace fsae::safety::test {
 
@@ -116,6 +117,14 @@ struct ProcessRig {
                                   "drivers.gpio.shm_name=" + car_gpio};
     const std::vector<std::string> fast = fast_arming_args();
     a.insert(a.end(), fast.begin(), fast.end());
+    // These tests tell trips and their reasons apart; they do not time the control timeout or
+    // the read-back debounce (scripts/fault-inject and the full mission do), so they run with
+    // the whole-car tests' relaxed ones: with the shipped 30 ms, a stand-in's heartbeat late on
+    // a loaded machine tripped control_frozen before the trip under test (CI under ASan,
+    // 2026-12-21; ASan integration suite at -j2, 2026-12-21).
+    for (const std::string& kv : fsae::test::relaxed_timeout_sets("fsae-watchdog")) {
+      a.insert(a.end(), {"--set", kv});
+    }
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }

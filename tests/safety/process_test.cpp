@@ -64,11 +64,7 @@ TEST(SafetyProcess, KilledStoppedAndFrozenControlAreToldApart) {
   for (const Case c :
        {Case{SIGKILL, TripReason::control_dead}, Case{SIGSTOP, TripReason::control_stopped},
         Case{SIGUSR1, TripReason::control_frozen}}) {
-    ProcessRig r;
-    // The reasons are told apart, not timed: the control timeout is relaxed from 30 ms to the
-    // whole-car tests' 0.1 s (tests/support/relaxed_timeouts.json), since the shipped one
-    // tripped control_frozen while arming a fresh stand-in under ASan in CI (2026-12-21).
-    r.watchdog_extra = {"--set", "safety.control_timeout_s=0.1"};
+    ProcessRig r;  // the reasons are told apart, not timed (the rig's relaxed timeouts)
     r.start_all();
     ASSERT_TRUE(r.arm_to_ready()) << r.log_text();
     const std::int64_t t0 = rt::monotonic_now_ns();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace fsae::sim {
 namespace {
@@ -90,6 +91,7 @@ TEST(Scenario, ConeLinesMarkBothEdgesFromTheTrack) {
   }
   EXPECT_EQ(left, 21);
   const auto a = load_scenario("config/scenarios/autocross.toml");
+  std::printf("autocross: %zu cones\n", a.obstacles.size());
   // About 408 m of centre line each side, less what the corners' insides leave out.
   EXPECT_GT(a.obstacles.size(), 140u);
   EXPECT_LE(a.obstacles.size(), 164u);
