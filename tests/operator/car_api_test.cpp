@@ -148,10 +148,17 @@ TEST_F(CarApi, AKilledOperatorLeavesControlInItsModeAndARestartedOneReattaches) 
   ASSERT_EQ(go.status, 200) << go.body;
   rig_.kill_operator();
   const std::uint64_t cycle0 = rig_.car_state()["cycle"];
-  std::this_thread::sleep_for(1s);
+  // The loop keeps cycling: a count, not a rate (a loaded machine skips periods; at 100 Hz 50
+  // cycles take 0.5 s).
+  EXPECT_TRUE(wait_until(
+      [&] {
+        const nlohmann::json s = rig_.car_state();
+        return s.is_object() && s["cycle"].get<std::uint64_t>() > cycle0 + 50;
+      },
+      kSlow * 10s))
+      << rig_.car_state().dump();
   const nlohmann::json after = rig_.car_state();
   EXPECT_EQ(after["car_mode"], "autonomous") << "control runs on without the operator";
-  EXPECT_GT(after["cycle"].get<std::uint64_t>(), cycle0 + 50) << "the loop keeps cycling";
   EXPECT_LT(after["age_s"].get<double>(), 0.5 * kSlow);
   ASSERT_NO_THROW(rig_.start_operator());
   console_ = Console(rig_.port());
