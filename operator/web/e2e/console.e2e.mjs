@@ -207,7 +207,12 @@ test('a waypoint moved in the editor is saved and still there after a reload', a
   await page.locator('#editor-status', { hasText: `saved ${edited}` }).waitFor({ timeout: 10000 });
   const original = await page.evaluate((n) => fetch(`/api/maps/${n}`).then((r) => r.json()), recorded);
 
+  // A reload, not only a new hash: a hash change remounts the editor in the same document, and a
+  // pick made while the old page's handles were still drawn was lost when the map arrived (CI,
+  // 2026-12-21). In the reloaded page the name is the map's only once the map is in.
   await page.goto(`${rig.origin}/#/editor?map=${edited}`);
+  await page.reload();
+  await page.waitForFunction((n) => document.querySelector('#editor-name')?.value === n, edited, { timeout: 10000 });
   await page.locator('.handle.waypoint').nth(5).waitFor({ timeout: 10000 });
   const after_reload = await pickFive();
   assert.equal(after_reload, where, 'the moved waypoint came back where it was saved');
