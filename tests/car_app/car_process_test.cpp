@@ -25,6 +25,7 @@
 #include "msg/safety_segment.hpp"
 #include "safety/link/key_file.hpp"
 #include "tests/safety/processes.hpp"
+#include "tests/support/car_state_checks.hpp"
 #include "tests/support/control_test_sets.hpp"
 
 namespace fsae::car {
@@ -32,16 +33,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using fsae::test::kSlow;
 using safety::test::Child;
 using safety::test::spawn;
 using safety::test::wait_until;
-
-// Sanitized builds run every process several times slower: the waits scale, the checks do not.
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-constexpr int kSlow = 5;
-#else
-constexpr int kSlow = 1;
-#endif
 
 struct Finished {
   int code = -1;
@@ -129,14 +124,7 @@ class CarProcess : public ::testing::Test {
     return nlohmann::json::parse(r.out, nullptr, false);
   }
 
-  bool all_streaming() const {
-    const nlohmann::json s = status();
-    if (s.is_null() || s.is_discarded()) return false;
-    for (const char* d : {"gps", "imu", "lidar", "lowlevel"}) {
-      if (s["device_health"][d] != "streaming") return false;
-    }
-    return true;
-  }
+  bool all_streaming() const { return fsae::test::every_device_streaming(status()); }
 
   void start_car() {
     control_ = spawn(control_args(dir_ / "sim" / "devices.json"), (dir_ / "control.log").string());
@@ -223,12 +211,7 @@ TEST_F(CarProcess, RecordModeFollowsTheSimulatedCarAndIdleEndsIt) {
   start_car();
   // Recording starts from the estimate: on a loaded machine it can be uninitialised a while after
   // every device streams (refused, estimate_not_ready, at -j2 under ASan, 2026-12-21).
-  ASSERT_TRUE(wait_until(
-      [&] {
-        const nlohmann::json s = status();
-        return s.is_object() && s.contains("estimate_stale") && s["estimate_stale"] == false;
-      },
-      kSlow * 20s))
+  ASSERT_TRUE(wait_until([&] { return fsae::test::estimate_ready(status()); }, kSlow * 20s))
       << ctl({"status"}).out;
   const Finished record = ctl({"mode", "record"});
   ASSERT_EQ(record.code, 0) << record.out << record.err;

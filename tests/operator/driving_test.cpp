@@ -69,7 +69,7 @@ TEST(Driving, ALapRecordedThroughTheConsoleIsSavedIntoTheStore) {
   ASSERT_NO_THROW(w.op.start_operator(w.operator_sets()));
   Console console(w.op.port());
   ASSERT_EQ(console.login(kPassword).status, 200);
-  ASSERT_TRUE(wait_until([&] { return w.op.car_state()["estimate_stale"] == false; }, 30s));
+  ASSERT_TRUE(wait_until([&] { return fsae::test::estimate_ready(w.op.car_state()); }, 30s));
   ASSERT_TRUE(w.arm()) << w.car.why() << "\n" << w.car.describe();
   const Http record = console.post("/api/control/mode", {{"mode", "record"}});
   ASSERT_EQ(record.status, 200) << record.body;
@@ -102,7 +102,7 @@ TEST(Driving, AKilledOperatorLeavesTheCarDrivingAndStaleManualCommandsBrakeIt) {
   ASSERT_EQ(console.send("PUT", "/api/maps/straight", straight_map().dump()).status, 200);
   const Http loaded = console.post("/api/control/load_map", {{"name", "straight"}});
   ASSERT_EQ(loaded.status, 200) << loaded.body;
-  ASSERT_TRUE(wait_until([&] { return op.car_state()["estimate_stale"] == false; }, 30s));
+  ASSERT_TRUE(wait_until([&] { return fsae::test::estimate_ready(op.car_state()); }, 30s));
   ASSERT_TRUE(w.arm()) << car.why() << "\n" << car.describe();
   const nlohmann::json seen = console.get("/api/state").json();
   EXPECT_EQ(seen["watchdog"]["state"], "driving") << seen.dump();

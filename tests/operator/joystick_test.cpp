@@ -47,7 +47,7 @@ TEST(Joystick, AWrongKeyIsRefusedTheRightOneDrivesInManualModeAndALostStickBrake
   ASSERT_NO_THROW(op.start_operator(sets));
   Console console(op.port());
   ASSERT_EQ(console.login(kPassword).status, 200);
-  ASSERT_TRUE(eventually([&] { return op.car_state()["estimate_stale"] == false; }, 30s));
+  ASSERT_TRUE(eventually([&] { return fsae::test::estimate_ready(op.car_state()); }, 30s));
   ASSERT_TRUE(w.arm()) << car.why() << "\n" << car.describe();
   const auto joystick = [&] { return console.get("/api/joystick").json(); };
   ASSERT_EQ(joystick()["enabled"], true) << joystick().dump();

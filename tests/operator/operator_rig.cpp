@@ -141,11 +141,7 @@ void Rig::start_car(const std::string& scenario, CarPriorities priorities,
   const bool streaming = wait_until(
       [&] {
         const nlohmann::json s = car_state();
-        if (s.is_null() || s["estimate_stale"] == true) return false;
-        for (const char* d : {"gps", "imu", "lidar", "lowlevel"}) {
-          if (s["device_health"][d] != "streaming") return false;
-        }
-        return true;
+        return fsae::test::estimate_ready(s) && fsae::test::every_device_streaming(s);
       },
       kSlow * 40s);
   if (!streaming) throw std::runtime_error("the car did not stream: " + log("control.log"));

@@ -15,16 +15,13 @@
 #include <vector>
 
 #include "tests/safety/processes.hpp"
+#include "tests/support/car_state_checks.hpp"
 
 namespace fsae::op::test {
 
 namespace fs = std::filesystem;
 
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-inline constexpr int kSlow = 5;
-#else
-inline constexpr int kSlow = 1;
-#endif
+using fsae::test::kSlow;
 
 inline constexpr const char* kPassword = "correct horse battery";
 

@@ -80,15 +80,7 @@ RealRun make_real_run(const fs::path& folder) {
   const std::vector<std::string> sets = control_test_sets();
   args.insert(args.end(), sets.begin(), sets.end());
   control = spawn(args, (folder / "control.log").string());
-  const auto streaming = [&] {
-    const nlohmann::json s = status();
-    if (!s.is_object() || !s.contains("device_health")) return false;
-    for (const char* d : {"gps", "imu", "lidar", "lowlevel"}) {
-      if (s["device_health"][d] != "streaming") return false;
-    }
-    return true;
-  };
-  if (!wait_until(streaming, kSlow * 40s)) {
+  if (!wait_until([&] { return every_device_streaming(status()); }, kSlow * 40s)) {
     return finish("devices never all streamed: " + read_all(folder / "control.log"));
   }
   if (ctl({"load-map", "config/maps/example-loop.wyp"}) != 0) {
@@ -96,11 +88,7 @@ RealRun make_real_run(const fs::path& folder) {
   }
   // Recording starts from the estimate, which a loaded machine can leave uninitialised a while
   // after every device streams.
-  const auto estimate_ready = [&] {
-    const nlohmann::json s = status();
-    return s.is_object() && s.contains("estimate_stale") && s["estimate_stale"] == false;
-  };
-  if (!wait_until(estimate_ready, kSlow * 20s)) {
+  if (!wait_until([&] { return estimate_ready(status()); }, kSlow * 20s)) {
     return finish("the estimate never became ready: " + read_all(folder / "ctl.out"));
   }
   if (ctl({"mode", "record"}) != 0)

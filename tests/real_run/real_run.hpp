@@ -14,14 +14,9 @@
 #include <string>
 #include <vector>
 
-namespace fsae::test {
+#include "tests/support/car_state_checks.hpp"  // kSlow
 
-// Sanitized builds run every process several times slower: the waits scale, the checks do not.
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-inline constexpr int kSlow = 5;
-#else
-inline constexpr int kSlow = 1;
-#endif
+namespace fsae::test {
 
 struct RealRun {
   std::filesystem::path run_dir;  // <folder>/runs/<name>/, read only: copy it to change it
